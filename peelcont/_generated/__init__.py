@@ -1,0 +1,1 @@
+"""Generated numba kernels. Do not edit: regenerate with ``python -m symbolic``."""
