@@ -1,0 +1,134 @@
+"""The ``peelcont`` command line: parses, calls the library, prints.
+
+Every user error (a bad scene key, a missing file, an out-of-range value) is a
+:class:`peelcont.errors.PeelcontError`; it is printed as one line on stderr and the
+process exits with status 2, before any output folder is created.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from peelcont.errors import PeelcontError
+
+EXIT_USAGE = 2
+
+
+def _add_scene_args(p: argparse.ArgumentParser, *, optional: bool = True) -> None:
+    if optional:
+        p.add_argument("scene", nargs="?", default=None,
+                       help="built-in scene name or path to a TOML file (default: gecko)")
+    else:
+        p.add_argument("scene", help="built-in scene name or path to a TOML file")
+    p.add_argument("--set", dest="overrides", action="append", default=[],
+                   metavar="SECTION.KEY=VALUE",
+                   help="override one scene key, e.g. --set material.E=20 (repeatable)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="peelcont",
+        description="Arc-length continuation and stability of thin films peeled off a "
+                    "substrate by van der Waals adhesion.")
+    from peelcont import __version__
+    parser.add_argument("--version", action="version", version=f"peelcont {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    p = sub.add_parser("run", help="trace the equilibrium branch of a scene")
+    _add_scene_args(p)
+    p.add_argument("--out", default=None, help="output folder (default: named after the scene)")
+    p.add_argument("--json", action="store_true", help="print a JSON summary as the last line")
+    p.add_argument("--no-plot", action="store_true", help="do not write the PNG")
+    p.add_argument("--resume", action="store_true",
+                   help="resume from the checkpoint in the output folder")
+
+    sub.add_parser("scenes", help="list the built-in scenes")
+
+    p = sub.add_parser("show-scene", help="print a scene as TOML")
+    _add_scene_args(p, optional=False)
+
+    p = sub.add_parser("check", help="validate a scene without running it")
+    _add_scene_args(p, optional=False)
+
+    p = sub.add_parser("analytic", help="analytic reference values of SPEC §6")
+    _add_scene_args(p)
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+
+    p = sub.add_parser("study", help="run one study of studies/")
+    p.add_argument("name", nargs="?", default=None, help="study name")
+    p.add_argument("--list", action="store_true", help="list the studies")
+    p.add_argument("--quick", action="store_true", help="coarse settings, seconds")
+    return parser
+
+
+def _cmd_scenes(args) -> int:
+    from peelcont.scene import builtin_names, load_scene
+    for name in builtin_names():
+        print(f"{name:16s} {load_scene(name).description}")
+    return 0
+
+
+def _cmd_show_scene(args) -> int:
+    from peelcont.scene import load_scene, scene_to_toml
+    print(scene_to_toml(load_scene(args.scene, args.overrides)), end="")
+    return 0
+
+
+def _cmd_check(args) -> int:
+    from peelcont.scene import load_scene
+    scene = load_scene(args.scene, args.overrides)
+    print(f"{scene.name}: ok")
+    return 0
+
+
+def _cmd_analytic(args) -> int:
+    from peelcont.analytic import format_reference_table, reference_values
+    from peelcont.scene import load_scene
+    values = reference_values(load_scene(args.scene, args.overrides))
+    if args.json:
+        print(json.dumps(values))
+    else:
+        print(format_reference_table(values))
+    return 0
+
+
+def _cmd_run(args) -> int:
+    from peelcont.runner import run_command
+    return run_command(args)
+
+
+def _cmd_study(args) -> int:
+    from peelcont.studies_cli import study_command
+    return study_command(args)
+
+
+_COMMANDS = {
+    "run": _cmd_run,
+    "scenes": _cmd_scenes,
+    "show-scene": _cmd_show_scene,
+    "check": _cmd_check,
+    "analytic": _cmd_analytic,
+    "study": _cmd_study,
+}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.command is None:
+        parser.print_help()
+        return 0
+    try:
+        return _COMMANDS[args.command](args)
+    except PeelcontError as exc:
+        print(f"peelcont: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("peelcont: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())
