@@ -1,0 +1,128 @@
+"""Adhesion line energy W(r_M, θ) of a cross-section (SPEC S6), per effect combination.
+
+A section with axis height ``r_M`` and rotation ``θ`` has its fibres ``ξ ∈ [−h/2, h/2]``
+at heights ``r_M + ξ cos θ``; integrating T (S4) through the thickness gives (S6)::
+
+    W(r_M, θ) = ∫ T(r_M + ξ c) dξ = [V(r2) − V(r1)] / c,   c = cos θ,
+    r1 = r_M − (h/2) c,   r2 = r_M + (h/2) c.
+
+Effects (SPEC §5), each combination its own kernel:
+
+=================  ================  ==============  =====================================
+kernel             section_rotation  upper_face      W
+=================  ================  ==============  =====================================
+adhesion_full      on                on              [V(r2) − V(r1)] / c
+adhesion_thick     on                off             −V(r1) / c
+adhesion_flat      off               on              V(r_M + h/2) − V(r_M − h/2)
+adhesion_flat_thick off              off             −V(r_M − h/2)
+=================  ================  ==============  =====================================
+
+Vertical sections. For ``adhesion_full`` the closed form is 0/0 as c → 0; its limit is
+``h T(r_M)``. With the small parameter ``s = h |c| / (2 r_M)`` (half the thickness's
+vertical extent over the axis height) the closed form loses about ``ε / s³`` relative in
+its second θ-derivative to cancellation, while the thickness series::
+
+    W = Σ_{k=0}^{N} h^{2k+1} c^{2k} T^{(2k)}(r_M) / (4^k (2k+1)!)
+
+has a truncation error of order ``C(2k+9, 2k) s^{2k} / (2k+1)`` at ``k = N+1`` (the
+r⁻⁹ term dominates). With ``SERIES_SWITCH = 0.05`` and ``N = SERIES_ORDER = 6`` both
+are below ~2e-12 at the switch, so value, gradient and Hessian are continuous across it
+to far better than 1e-9. Switching on ``s`` rather than on ``c`` alone keeps both errors
+bounded for every axis height, down to strong repulsion.
+
+The thick-film kernel (``upper_face`` off) keeps only the bottom face: ``−V(r1)/c`` is
+the energy of a half-space turned by θ, which has no finite limit as c → 0 (a vertical
+half-space has infinite interaction). There is no series branch to switch to; the kernel
+returns an infinite or very large value there, and the model treats a non-finite energy
+as an inadmissible state. Use it only where sections stay far from vertical or far from
+the substrate (its SPEC use is the thick-film limit h > 3.5 nm).
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from symbolic.lennard_jones import energy_density, hamaker, potential, r, r0
+
+#: Switch to the thickness series where h|cos θ| / (2 r_M) is below this.
+SERIES_SWITCH = sp.Rational(1, 20)
+#: Highest power of cos θ in the series is 2·SERIES_ORDER.
+SERIES_ORDER = 6
+
+rM = sp.Symbol("rM", positive=True)
+th = sp.Symbol("th", real=True)
+h = sp.Symbol("h", positive=True)
+ARGS = (rM, th, hamaker, r0, h)
+
+#: kernel stem → (section_rotation, upper_face)
+COMBINATIONS = {
+    "adhesion_full": (True, True),
+    "adhesion_thick": (True, False),
+    "adhesion_flat": (False, True),
+    "adhesion_flat_thick": (False, False),
+}
+
+
+def closed_form(section_rotation: bool, upper_face: bool):
+    """W of (S6) in closed form for one effect combination [nJ/m per nm = GPa·nm]."""
+    c = sp.cos(th) if section_rotation else sp.Integer(1)
+    r1 = rM - h / 2 * c
+    r2 = rM + h / 2 * c
+    top = potential(r2) if upper_face else sp.Integer(0)
+    return (top - potential(r1)) / c
+
+
+def series(order: int = SERIES_ORDER):
+    """Thickness series of W for the full kernel, exact to O(c^(2·order+2))."""
+    c = sp.cos(th)
+    t = energy_density(r)
+    total = sp.Integer(0)
+    for k in range(order + 1):
+        dt = sp.diff(t, r, 2 * k).subs(r, rM)
+        total += h ** (2 * k + 1) * c ** (2 * k) * dt / (4**k * sp.factorial(2 * k + 1))
+    return total
+
+
+def series_condition() -> str:
+    """The switch as source code on the kernel's argument names."""
+    return f"abs(math.cos(th)) * h < {2 * float(SERIES_SWITCH)!r} * rM"
+
+
+def value_gradient_hessian(w):
+    """(W, W_r, W_θ, W_rr, W_rθ, W_θθ) of an expression in (r_M, θ)."""
+    wr, wt = sp.diff(w, rM), sp.diff(w, th)
+    return [w, wr, wt, sp.diff(wr, rM), sp.diff(wr, th), sp.diff(wt, th)]
+
+
+def expressions(stem: str, branch: str = "closed"):
+    """The six outputs of one kernel on one branch ("closed" or "series")."""
+    section_rotation, upper_face = COMBINATIONS[stem]
+    if branch == "series":
+        if stem != "adhesion_full":
+            raise ValueError(f"{stem} has no series branch")
+        return value_gradient_hessian(series())
+    return value_gradient_hessian(closed_form(section_rotation, upper_face))
+
+
+def kernels():
+    from symbolic.codegen import Kernel
+
+    out = []
+    parts = {
+        "energy": (slice(0, 1), "W [GPa·nm]"),
+        "gradient": (slice(1, 3), "(∂W/∂r_M, ∂W/∂θ)"),
+        "hessian": (slice(3, 6), "(∂²W/∂r_M², ∂²W/∂r_M∂θ, ∂²W/∂θ²)"),
+        "all": (slice(0, 6), "(W, W_r, W_θ, W_rr, W_rθ, W_θθ)"),
+    }
+    for stem, (rot, upper) in COMBINATIONS.items():
+        closed = expressions(stem, "closed")
+        ser = expressions(stem, "series") if stem == "adhesion_full" else None
+        effects = f"section_rotation={'on' if rot else 'off'}, upper_face={'on' if upper else 'off'}"
+        for part, (sl, what) in parts.items():
+            name = stem if part == "all" else f"{stem}_{part}"
+            piece = None
+            if ser is not None:
+                piece = (series_condition(), ser[sl])
+            out.append(Kernel(name, ARGS, closed[sl], piecewise=piece,
+                              doc=f"{what} of (S6) with {effects}."))
+    return out

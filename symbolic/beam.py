@@ -1,0 +1,89 @@
+"""Two-node geometrically exact Reissner beam element (SPEC S1–S2).
+
+Nodal unknowns ``q = (u_x1, u_y1, θ1, u_x2, u_y2, θ2)``; linear interpolation; one-point
+(midpoint) integration of all three strain energies, which removes shear locking.
+
+Strains (S1) at the midpoint, with ``u' = (u_2 − u_1)/ℓ``, ``θ_m = (θ1 + θ2)/2``::
+
+    Γ1 = (1 + u_x') cos θ_m + u_y' sin θ_m − 1
+    Γ2 = −(1 + u_x') sin θ_m + u_y' cos θ_m
+    κ  = (θ2 − θ1)/ℓ
+
+Energy (S2): ``Π_e = ℓ/2 (EA Γ1² + GA_s Γ2² + EI κ²)``. A rigid motion (translation, or
+rotation by any angle α: u' = (cos α − 1, sin α), θ = α) gives Γ1 = Γ2 = κ = 0 exactly.
+
+Shear-rigid variant (SPEC §4): the same element with the shear term replaced by the
+penalty ``GA_pen = SHEAR_PENALTY · EI / ℓ²``. The penalty is tied to the element's own
+bending stiffness so that the conditioning does not depend on E or h: the shear
+θ-stiffness ``GA_pen ℓ / 4`` exceeds the bending stiffness ``EI / ℓ`` by
+``SHEAR_PENALTY / 4`` (250), while the residual shear compliance changes deflections by a
+relative ``(ℓ / ℓ_d)² / SHEAR_PENALTY`` over a deformation length ``ℓ_d`` (≈ 2e-5 for the
+gecko strip's process zone of a few nm with ℓ = 0.67 nm).
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+#: Shear penalty of the shear-rigid element, in units of EI/ℓ² (see the module docstring).
+SHEAR_PENALTY = 1000
+
+le, EA, GA, EI = sp.symbols("le EA GA EI", positive=True)
+ux1, uy1, t1, ux2, uy2, t2 = sp.symbols("ux1 uy1 t1 ux2 uy2 t2", real=True)
+DOFS = (ux1, uy1, t1, ux2, uy2, t2)
+
+
+def strains():
+    """Midpoint strains (Γ1, Γ2, κ) of (S1)."""
+    dux = (ux2 - ux1) / le
+    duy = (uy2 - uy1) / le
+    tm = (t1 + t2) / 2
+    g1 = (1 + dux) * sp.cos(tm) + duy * sp.sin(tm) - 1
+    g2 = -(1 + dux) * sp.sin(tm) + duy * sp.cos(tm)
+    kappa = (t2 - t1) / le
+    return g1, g2, kappa
+
+
+def element_energy(shear: bool = True):
+    """Element energy Π_e of (S2) with one-point integration [nJ/m].
+
+    ``shear=False`` gives the shear-rigid (penalty) element; its stiffness arguments are
+    then ``(le, EA, EI)``.
+    """
+    g1, g2, kappa = strains()
+    ga = GA if shear else SHEAR_PENALTY * EI / le**2
+    return le / 2 * (EA * g1**2 + ga * g2**2 + EI * kappa**2)
+
+
+def stiffness_args(shear: bool = True):
+    return (le, EA, GA, EI) if shear else (le, EA, EI)
+
+
+def derivatives(shear: bool = True):
+    """(energy, residual (6), tangent (6×6) as a flat row-major list)."""
+    pi = element_energy(shear)
+    res = [sp.diff(pi, d) for d in DOFS]
+    tan = [sp.diff(ri, d) for ri in res for d in DOFS]
+    return pi, res, tan
+
+
+def kernels():
+    from symbolic.codegen import Kernel
+
+    out = []
+    for shear, tag in ((True, "reissner"), (False, "rigid")):
+        args = stiffness_args(shear) + DOFS
+        pi, res, tan = derivatives(shear)
+        kind = "shear-flexible (Reissner)" if shear else "shear-rigid (penalty)"
+        out += [
+            Kernel(f"beam_{tag}_energy", args, [pi],
+                   doc=f"Energy (S2) of one {kind} element [nJ/m]."),
+            Kernel(f"beam_{tag}_residual", args, res, out_arrays=("r",),
+                   doc=f"Residual ∂Π_e/∂q (6) of one {kind} element, written into r."),
+            Kernel(f"beam_{tag}_tangent", args, tan, out_arrays=("k",),
+                   doc=f"Tangent ∂²Π_e/∂q² (6×6 row-major) of one {kind} element, into k."),
+            Kernel(f"beam_{tag}_residual_tangent", args, res + tan, out_arrays=("r", "k"),
+                   split=(6,),
+                   doc=f"Residual (into r, 6) and tangent (into k, 36) of one {kind} element."),
+        ]
+    return out

@@ -1,0 +1,153 @@
+"""Print sympy expressions as numba kernels (SPEC §7).
+
+Each :class:`Kernel` becomes one ``@njit(cache=True)`` function on plain floats (and,
+for array outputs, preallocated 1-D float arrays). Common subexpressions are eliminated
+with :func:`sympy.cse` before printing; integer powers are printed as products (numba
+would otherwise call ``pow``), constants as exact-rounded float literals.
+
+``error_model="numpy"`` makes a division by zero give inf/nan instead of raising, so
+that the caller can test ``isfinite`` on a kernel's output in a hot loop; no kernel
+divides by zero in its domain (the thick-film kernel at cos θ = 0 is outside it).
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import sympy as sp
+from sympy.printing.pycode import PythonCodePrinter
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+@dataclass(frozen=True)
+class Kernel:
+    """One generated function.
+
+    Parameters
+    ----------
+    name : str
+        Function name in the generated module.
+    args : tuple of sympy.Symbol
+        Scalar arguments, in order.
+    outputs : list of sympy.Expr
+        Output expressions (the ``else`` branch when ``piecewise`` is given).
+    out_arrays : tuple of str
+        If empty the function returns its outputs (a float, or a tuple of floats).
+        Otherwise the outputs are written into these 1-D arrays, appended to the
+        arguments; ``split`` gives the output indices where the next array starts.
+    piecewise : (str, list of sympy.Expr) or None
+        A condition in the kernel's argument names and the outputs used where it holds.
+    doc : str
+        First line of the docstring.
+    """
+
+    name: str
+    args: tuple
+    outputs: list
+    out_arrays: tuple = ()
+    split: tuple = ()
+    piecewise: tuple | None = None
+    doc: str = ""
+    _unused: dict = field(default_factory=dict, compare=False, repr=False)
+
+
+class NumbaPrinter(PythonCodePrinter):
+    """Python printer with integer powers unrolled and rationals as float literals."""
+
+    def _print_Pow(self, expr, rational=False):
+        base, exp = expr.as_base_exp()
+        if exp.is_Integer:
+            n = int(exp)
+            b = self.parenthesize(base, 100)
+            if n == 0:
+                return "1.0"
+            prod = "*".join([b] * abs(n))
+            if n > 0:
+                return prod if n == 1 else f"({prod})"
+            return f"(1.0/({prod}))"
+        if exp == sp.Rational(1, 2):
+            return f"math.sqrt({self._print(base)})"
+        if exp == -sp.Rational(1, 2):
+            return f"(1.0/math.sqrt({self._print(base)}))"
+        return super()._print_Pow(expr, rational=rational)
+
+    def _print_Rational(self, expr):
+        return repr(float(expr))
+
+    def _print_Integer(self, expr):
+        return f"{int(expr)}.0"
+
+    def _print_Float(self, expr):
+        return repr(float(expr))
+
+
+_PRINTER = NumbaPrinter({"standard": "python3", "fully_qualified_modules": True})
+
+
+def _print(expr) -> str:
+    return _PRINTER.doprint(expr)
+
+
+def _body(outputs, indent: str, out_arrays, split, prefix: str):
+    """CSE and print; returns (lines, printed outputs)."""
+    syms = sp.numbered_symbols(prefix)
+    replacements, reduced = sp.cse([sp.sympify(e) for e in outputs], symbols=syms)
+    lines = [f"{indent}{s} = {_print(e)}" for s, e in replacements]
+    printed = [_print(e) for e in reduced]
+    if out_arrays:
+        bounds = (0,) + tuple(split) + (len(printed),)
+        for arr, lo, hi in zip(out_arrays, bounds[:-1], bounds[1:]):
+            lines += [f"{indent}{arr}[{i - lo}] = {printed[i]}" for i in range(lo, hi)]
+        lines.append(f"{indent}return")
+    elif len(printed) == 1:
+        lines.append(f"{indent}return {printed[0]}")
+    else:
+        lines.append(f"{indent}return ({', '.join(printed)})")
+    return lines
+
+
+def render_kernel(k: Kernel) -> str:
+    argnames = [str(a) for a in k.args] + list(k.out_arrays)
+    out = [
+        "@njit(cache=True, error_model=\"numpy\")",
+        f"def {k.name}({', '.join(argnames)}):",
+        f'    """{k.doc}"""',
+    ]
+    if k.piecewise is not None:
+        cond, branch_outputs = k.piecewise
+        out.append(f"    if {cond}:")
+        out += _body(branch_outputs, " " * 8, k.out_arrays, k.split, "s")
+    out += _body(k.outputs, " " * 4, k.out_arrays, k.split, "x")
+    return "\n".join(out) + "\n"
+
+
+def source_hash(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def render_module(module_name: str, kernels, sources) -> str:
+    """Whole generated file: header, imports, kernels, ``__all__``."""
+    lines = [
+        f"# GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/{module_name}.py.",
+    ]
+    for src in sources:
+        rel = src.relative_to(REPO).as_posix()
+        lines.append(f"# source sha256 {rel}: {source_hash(src)}")
+    lines += [
+        f"# Edit symbolic/{module_name}.py and regenerate; `python -m symbolic --check` verifies.",
+        f'"""Generated numba kernels of symbolic/{module_name}.py (see its docstring)."""',
+        "",
+        "import math",
+        "",
+        "from numba import njit",
+        "",
+        "__all__ = [" + ", ".join(f'"{k.name}"' for k in kernels) + "]",
+        "",
+    ]
+    text = "\n".join(lines)
+    for k in kernels:
+        text += "\n\n" + render_kernel(k)
+    return text

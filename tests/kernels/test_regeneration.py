@@ -1,0 +1,65 @@
+"""The committed kernels are exactly what symbolic/ generates (SPEC §7)."""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import symbolic.__main__ as gen_main
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def test_check_passes_on_committed_kernels():
+    proc = subprocess.run([sys.executable, "-m", "symbolic", "--check"], cwd=REPO,
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-2000:]
+
+
+def test_check_fails_with_a_diff_on_an_edited_kernel(tmp_path, monkeypatch, capsys):
+    for path in (REPO / "peelcont" / "_generated").glob("*.py"):
+        (tmp_path / path.name).write_text(path.read_text())
+    edited = tmp_path / "beam.py"
+    edited.write_text(edited.read_text().replace("x0 = ", "x0 = 1.0 + ", 1))
+    monkeypatch.setattr(gen_main, "GENERATED", tmp_path)
+    assert gen_main.check() == 1
+    out = capsys.readouterr().out
+    assert "--- committed/beam.py" in out and "+++ regenerated/beam.py" in out
+
+
+def test_headers_name_source_and_hash():
+    from symbolic.codegen import source_hash
+    for name, (_, deps) in gen_main.MODULES.items():
+        head = (REPO / "peelcont" / "_generated" / f"{name}.py").read_text().splitlines()[:6]
+        assert "DO NOT EDIT" in head[0] and f"symbolic/{name}.py" in head[0]
+        for d in deps:
+            digest = source_hash(REPO / "symbolic" / f"{d}.py")
+            assert any(digest in line for line in head), (name, d)
+
+
+def test_import_compiles_nothing():
+    """Importing the package and its kernels compiles no kernel (numba is lazy)."""
+    code = (
+        "import peelcont, peelcont.cli\n"
+        "from peelcont._generated import adhesion, beam, lennard_jones\n"
+        "mods = (adhesion, beam, lennard_jones)\n"
+        "n = sum(len(getattr(m, k).signatures) for m in mods for k in m.__all__)\n"
+        "print(n)\n"
+    )
+    env = dict(os.environ, NUMBA_DISABLE_JIT="0")
+    proc = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True,
+                          text=True, env=env, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == "0"
+
+
+@pytest.mark.parametrize("seed", ["0", "12345"])
+def test_generation_is_deterministic(tmp_path, seed):
+    proc = subprocess.run([sys.executable, "-m", "symbolic", "--out", str(tmp_path)], cwd=REPO,
+                          capture_output=True, text=True, timeout=300,
+                          env=dict(os.environ, PYTHONHASHSEED=seed))
+    assert proc.returncode == 0, proc.stderr
+    for path in tmp_path.glob("*.py"):
+        assert path.read_text() == (REPO / "peelcont" / "_generated" / path.name).read_text()
