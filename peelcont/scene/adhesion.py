@@ -1,0 +1,51 @@
+"""The ``[adhesion]`` section: Lennard-Jones law and which of its effects are on (SPEC §5)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from peelcont.scene.parameter import flag, integer, real
+from peelcont.scene.section import Section
+
+
+@dataclass(frozen=True)
+class Adhesion(Section):
+    """Lennard-Jones adhesion between the strip and a rigid half-space (S3–S7).
+
+    Parameters
+    ----------
+    hamaker : float
+        Hamaker constant A_H in GPa·nm³, ``hamaker > 0``. Default 0.1
+        (1e-19 J, SPEC §3).
+    r0 : float
+        Lennard-Jones equilibrium distance r0 in nm, ``r0 > 0``. Default 0.4.
+    gauss_points : int
+        Gauss points per element for the adhesion energy (S7),
+        ``1 <= gauss_points <= 16``. Default 4.
+    section_rotation : bool
+        True: the adhesion sees the rotated cross-section, with the 1/cos θ
+        factor and the line moment M_c (S6). False: the classical approximation
+        W = ∫ T(r_M + ξ) dξ. Default true.
+    upper_face : bool
+        True: keep the T(r2)/V(r2) terms of the upper face. False: drop them
+        (thick-film limit, accurate for h > 3.5 nm with r0 = 0.4 nm). Default true.
+    cutoff : float or None
+        Quadrature points farther than this from the substrate (in nm) are
+        skipped, for speed (SPEC §5); ``cutoff > 0``. None (key absent): no
+        cutoff, every point is evaluated. Default None.
+
+    Raises
+    ------
+    SceneValueError
+        A value has the wrong type or is out of range.
+    """
+
+    section_name = "adhesion"
+
+    hamaker: float = real(0.1, "Hamaker constant A_H", "GPa*nm^3", gt=0)
+    r0: float = real(0.4, "Lennard-Jones equilibrium distance", "nm", gt=0)
+    gauss_points: int = integer(4, "Gauss points per element", ge=1, le=16)
+    section_rotation: bool = flag(True, "adhesion sees the rotated section (1/cos, M_c)")
+    upper_face: bool = flag(True, "keep the upper-face terms T(r2), V(r2)")
+    cutoff: float | None = real(None, "skip quadrature points farther than this", "nm",
+                                gt=0, optional=True, absent="no cutoff")

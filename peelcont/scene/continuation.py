@@ -1,0 +1,110 @@
+"""The ``[continuation]`` section: options of the arc-length engine, as a scene states them.
+
+Only types and ranges are checked here; what the numbers do is the engine's
+business (SPEC §8). Step lengths are measured in the engine's scaled norm,
+‖(Δu, ℓ Δθ, w Δλ)‖, with displacements in nm, rotations multiplied by the length
+ℓ = ``rotation_length`` and Δλ by ``lambda_weight``: without the scaling a step
+would mix nm and rad and its size would depend on the units.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from peelcont.scene.parameter import SceneValueError, choice, integer, real
+from peelcont.scene.section import Section
+
+STOPS = ("detached", "snap-off", "lambda_max")
+"""Allowed values of ``continuation.stop``."""
+
+
+@dataclass(frozen=True)
+class Continuation(Section):
+    """Pseudo-arclength continuation options of a scene (SPEC §8).
+
+    Parameters
+    ----------
+    initial_step : float
+        First arc-length step in the scaled norm (nm), ``initial_step > 0`` and
+        ``min_step <= initial_step <= max_step``. Default 0.05.
+    min_step : float
+        Smallest arc-length step before the run fails, ``min_step > 0``.
+        Default 1e-7.
+    max_step : float
+        Largest arc-length step, ``max_step >= min_step``. Default 2.0.
+    max_lambda_step : float
+        Cap on |Δλ| per step, for dense output of the curve, ``> 0``; in nm for
+        displacement control, rad for rotation, N/m for force. Default 0.25
+        (Δu ≤ 0.25 nm, SPEC §3).
+    target_iterations : int
+        Newton iterations per step the step control aims at,
+        ``1 <= target_iterations <= max_iterations``. Default 4.
+    max_iterations : int
+        Newton iterations after which a step is rejected and shortened,
+        ``max_iterations >= 2``. Default 15.
+    tolerance : float
+        Newton tolerance on the relative residual, ``0 < tolerance < 1``.
+        Default 1e-9.
+    max_steps : int
+        Continuation steps after which the run stops, ``max_steps >= 1``.
+        Default 100000.
+    lambda_max : float
+        The run stops when λ exceeds it, ``lambda_max > 0``, in the unit of λ.
+        Default 400 (nm of end displacement: twice the strip length).
+    stop : {"detached", "snap-off", "lambda_max"}
+        What ends a successful run: full detachment of the strip, the first loss
+        of stability (snap-off, SPEC §8), or λ > ``lambda_max`` only. Exceeding
+        ``lambda_max`` or ``max_steps`` always stops. Default ``"detached"``.
+    rotation_length : float or None
+        Length ℓ in nm that multiplies rotations in the arc-length norm,
+        ``rotation_length > 0``; None (key absent): the strip height. Default None.
+    lambda_weight : float
+        Weight w of Δλ in the arc-length norm (nm per unit of λ),
+        ``lambda_weight > 0``. Default 1.0.
+    eigenvalues : int
+        How many of the lowest eigenvalues of K_qq to report per point,
+        ``1 <= eigenvalues <= 10``. Default 3.
+
+    Raises
+    ------
+    SceneValueError
+        A value has the wrong type or is out of range, or
+        ``min_step <= initial_step <= max_step`` or
+        ``target_iterations <= max_iterations`` fails.
+    """
+
+    section_name = "continuation"
+
+    initial_step: float = real(0.05, "first arc-length step (scaled norm)", "nm", gt=0,
+                               relation="min_step <= initial_step <= max_step")
+    min_step: float = real(1e-7, "smallest arc-length step", "nm", gt=0)
+    max_step: float = real(2.0, "largest arc-length step", "nm", gt=0,
+                           relation="max_step >= min_step")
+    max_lambda_step: float = real(0.25, "cap on |d lambda| per step, in the unit of lambda",
+                                  gt=0)
+    target_iterations: int = integer(4, "Newton iterations the step control aims at", ge=1,
+                                     relation="target_iterations <= max_iterations")
+    max_iterations: int = integer(15, "Newton iterations before a step is rejected", ge=2)
+    tolerance: float = real(1e-9, "Newton tolerance, relative residual", gt=0, lt=1)
+    max_steps: int = integer(100000, "continuation steps at most", ge=1)
+    lambda_max: float = real(400.0, "stop when lambda exceeds it, in the unit of lambda", gt=0)
+    stop: str = choice("detached", "what ends the run", STOPS)
+    rotation_length: float | None = real(None, "length multiplying rotations in the norm",
+                                         "nm", gt=0, optional=True,
+                                         absent="the strip height")
+    lambda_weight: float = real(1.0, "weight of d lambda in the norm", gt=0)
+    eigenvalues: int = integer(3, "lowest eigenvalues reported per point", ge=1, le=10)
+
+    def _check_relations(self) -> None:
+        if self.max_step < self.min_step:
+            raise SceneValueError("continuation.max_step", self.max_step,
+                                  f"must satisfy max_step >= min_step = {self.min_step!r}")
+        if not self.min_step <= self.initial_step <= self.max_step:
+            raise SceneValueError(
+                "continuation.initial_step", self.initial_step,
+                f"must satisfy min_step <= initial_step <= max_step "
+                f"(min_step = {self.min_step!r}, max_step = {self.max_step!r})")
+        if self.target_iterations > self.max_iterations:
+            raise SceneValueError(
+                "continuation.target_iterations", self.target_iterations,
+                f"must satisfy target_iterations <= max_iterations = {self.max_iterations}")
