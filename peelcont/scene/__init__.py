@@ -28,10 +28,11 @@ from peelcont.scene.output import Output
 from peelcont.scene.overrides import Override, apply_overrides, parse_override
 from peelcont.scene.parameter import SceneValueError
 from peelcont.scene.scene import SECTION_TYPES, Scene
+from peelcont.scene.toml_writer import scene_to_toml
 
 __all__ = [
     "Adhesion", "Beam", "CONTROLS", "Continuation", "DEFAULT_SCENE", "Geometry", "Loading",
     "Material", "Mesh", "Output", "Override", "SECTION_TYPES", "STOPS", "Scene",
     "SceneValueError", "apply_overrides", "builtin_names", "load_scene", "parse_override",
-    "scene_from_dict", "scene_to_dict",
+    "scene_from_dict", "scene_to_dict", "scene_to_toml",
 ]
