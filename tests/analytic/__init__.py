@@ -1,0 +1,1 @@
+"""Tests of the analytic reference models (SPEC §6)."""
