@@ -1,7 +1,8 @@
 """Analytic reference models of SPEC §6, in SPEC §2 units.
 
-Lennard-Jones laws (S3–S5); the flat film's gap, work of adhesion and maximum tension;
-Kendall's force; pure-bending peel.
+Lennard-Jones laws (S3–S5) and the inclined section (S6); the flat film's gap, work of
+adhesion and maximum tension; Kendall's force; pure-bending peel; the partial works of
+adhesion (S9).
 """
 
 from peelcont.analytic.flat_film import (
@@ -21,9 +22,12 @@ from peelcont.analytic.lennard_jones import (
     traction_potential,
     traction_star,
 )
+from peelcont.analytic.partial_work import PartialWork, partial_work
 from peelcont.analytic.pure_bending import pure_bending_moment, pure_bending_radius
+from peelcont.analytic.section_adhesion import section_adhesion
 
 __all__ = [
+    "PartialWork",
     "body_force",
     "equilibrium_gap",
     "equilibrium_gap_finite_h",
@@ -31,8 +35,10 @@ __all__ = [
     "limit_work",
     "max_tension",
     "max_tension_gap",
+    "partial_work",
     "pure_bending_moment",
     "pure_bending_radius",
+    "section_adhesion",
     "traction",
     "traction_derivative",
     "traction_potential",
