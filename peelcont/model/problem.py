@@ -1,0 +1,202 @@
+"""The discretised peeling problem: the engine's problem protocol for one scene (SPEC §8).
+
+:class:`PeelingProblem` is the only place that knows about beams. It owns the mesh,
+the chosen kernels, the boundary conditions of the scene's control and preallocated
+buffers; the continuation engine sees unknowns ``q`` (the free DOFs, node-wise ordered),
+the control parameter λ, a banded tangent and scalar energies and reactions.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from peelcont.model import assembly
+from peelcont.model.boundary import make_control
+from peelcont.model.kernels import adhesion_kernels, beam_kernels
+from peelcont.model.mesh import BANDWIDTH, TH, UX, UY, Mesh
+
+#: A strip is detached when its adhesion energy has fallen below this fraction of the
+#: initial one (and the reaction is small, see :meth:`PeelingProblem.terminal`).
+DETACHED_FRACTION = 1e-4
+
+
+class PeelingProblem:
+    """Residual, tangent, energies and reaction of one scene.
+
+    Parameters
+    ----------
+    scene : peelcont.scene.Scene
+        The validated scene.
+
+    Notes
+    -----
+    The reference axis is at ``y0 = r_eq + h/2`` (SPEC §4) with the thick-film gap
+    ``r_eq = 15^(−1/6) r0``. Energies are per unit width [nJ/m]; residual entries are
+    forces [N/m] for displacement DOFs and moments [nN] for rotations.
+    """
+
+    bandwidth = BANDWIDTH
+
+    def __init__(self, scene):
+        self.scene = scene
+        g, m, a = scene.geometry, scene.material, scene.adhesion
+        self.mesh = Mesh.uniform(g.length, scene.mesh.elements, g.adhesive_length,
+                                 a.gauss_points)
+        self.control = make_control(scene.loading.control, self.mesh, scene.loading.angle)
+        self.control_kind = self.control.kind
+        self.r_eq = 15.0 ** (-1.0 / 6.0) * a.r0
+        self.y0 = self.r_eq + 0.5 * g.height
+        self.h = g.height
+        self.stiffness = (scene.EA, scene.GA_s, scene.EI)
+        self.adhesion_params = (a.hamaker, a.r0, g.height)
+        self.rotated = bool(a.section_rotation)
+        self.cutoff = math.inf if a.cutoff is None else float(a.cutoff)
+        self._beam_rt, self._beam_e = beam_kernels(scene.beam.shear)
+        self._adh_all, self._adh_e = adhesion_kernels(a.section_rotation, a.upper_face)
+
+        n = self.mesh.n_dofs
+        presc = np.array(sorted(self.control.prescribed), dtype=np.int64)
+        self.free_dofs = np.setdiff1d(np.arange(n, dtype=np.int64), presc)
+        self.free_of = -np.ones(n, dtype=np.int64)
+        self.free_of[self.free_dofs] = np.arange(self.free_dofs.size)
+        self.size = int(self.free_dofs.size)
+        self._load_free = (None if self.control.load is None
+                           else self.control.load[self.free_dofs].copy())
+        # preallocated buffers of the assembly
+        self._R = np.empty(n)
+        self._band = np.empty((BANDWIDTH + 1, n))
+        self._re = np.empty(6)
+        self._ke = np.empty(36)
+        self._key = None
+        self._lin = None
+        self._initial = None
+        self._pi_c0 = None
+
+    # --- state mapping --------------------------------------------------------------
+
+    def full_displacement(self, q, lam) -> np.ndarray:
+        """All nodal DOFs (u_x, u_y, θ node by node) from the unknowns and λ."""
+        u = np.zeros(self.mesh.n_dofs)
+        u[self.free_dofs] = q
+        if self.control.driven >= 0:
+            u[self.control.driven] = lam
+        return u
+
+    def deformed_axis(self, q, lam):
+        """Current axis (x, y) [nm] and section rotations θ [rad] at the nodes."""
+        u = self.full_displacement(q, lam).reshape(-1, 3)
+        return self.mesh.X + u[:, UX], self.y0 + u[:, UY], u[:, TH]
+
+    def lower_face_gaps(self, q, lam) -> np.ndarray:
+        """Gap r1 between the bottom face and the substrate at the nodes [nm]."""
+        _, y, th = self.deformed_axis(q, lam)
+        c = np.abs(np.cos(th)) if self.rotated else 1.0
+        return y - 0.5 * self.h * c
+
+    # --- assembly ---------------------------------------------------------------------
+
+    def _assemble(self, q, lam):
+        q = np.asarray(q, dtype=float)
+        key = self._key
+        if key is not None and key[1] == lam and np.array_equal(key[0], q):
+            return self._lin
+        u = self.full_displacement(q, lam)
+        ok, _ = assembly.assemble(
+            self._beam_rt, self._adh_all, self.mesh.element_length, self.y0, u,
+            *self.stiffness, self.mesh.gauss_xi, self.mesh.gauss_w,
+            *self.adhesion_params, self.rotated, self.cutoff,
+            self._R, self._band, self._re, self._ke)
+        nf = self.size
+        R, ab, col = np.empty(nf), np.empty((BANDWIDTH + 1, nf)), np.empty(nf)
+        assembly.extract_free(self._R, self._band, self.free_of, self.free_dofs,
+                              self.control.driven, R, ab, col)
+        if self._load_free is not None:
+            R -= lam * self._load_free
+            col = -self._load_free.copy()
+        reaction = (float(self._R[self.control.driven]) if self.control.driven >= 0
+                    else float(u @ self.control.load))
+        self._key = (q.copy(), lam)
+        self._lin = (bool(ok), R, ab, col, reaction)
+        return self._lin
+
+    def full_residual(self, q, lam) -> np.ndarray:
+        """∂(Π_int + Π_c)/∂u over all nodal DOFs, prescribed ones included [N/m, nN]."""
+        self._assemble(q, lam)
+        return self._R.copy()
+
+    def linearize(self, q, lam):
+        """Residual R(q, λ) and tangent K_qq in lower banded storage (6, n)."""
+        _, R, ab, _, _ = self._assemble(q, lam)
+        return R.copy(), ab.copy()
+
+    def residual(self, q, lam) -> np.ndarray:
+        """R(q, λ) = ∂Π/∂q of the free DOFs (minus the dead load for force control)."""
+        return self._assemble(q, lam)[1].copy()
+
+    def dR_dlam(self, q, lam) -> np.ndarray:
+        """∂R/∂λ: the tangent's column of the driven DOF, or −(load direction)."""
+        return self._assemble(q, lam)[3].copy()
+
+    def reaction(self, q, lam) -> float:
+        """Conjugate of λ: P [N/m], M [nN] or δ [nm] (see :mod:`peelcont.model.boundary`)."""
+        return self._assemble(q, lam)[4]
+
+    def admissible(self, q, lam) -> bool:
+        """False where a quadrature point penetrates (r1 ≤ 0) or a kernel is not finite."""
+        if not np.all(np.isfinite(q)) or not math.isfinite(lam):
+            return False
+        return self._assemble(q, lam)[0]
+
+    def energies(self, q, lam) -> dict:
+        """Π_int (S2), Π_c (S7) and their sum "total" [nJ/m]; for force control also the
+        potential of the dead load and the total potential."""
+        u = self.full_displacement(q, lam)
+        pi_int, pi_c, _ = assembly.energies(
+            self._beam_e, self._adh_e, self.mesh.element_length, self.y0, u,
+            *self.stiffness, self.mesh.gauss_xi, self.mesh.gauss_w,
+            *self.adhesion_params, self.rotated, self.cutoff)
+        out = {"internal": float(pi_int), "adhesion": float(pi_c),
+               "total": float(pi_int + pi_c)}
+        if self.control.load is not None:
+            out["load"] = -float(lam * (u @ self.control.load))
+            out["potential"] = out["total"] + out["load"]
+        return out
+
+    def norm_weights(self) -> np.ndarray:
+        """1 for displacements, ``rotation_length`` (default h) for rotations."""
+        w = np.ones(self.mesh.n_dofs)
+        w[TH::3] = self.scene.rotation_length
+        return w[self.free_dofs]
+
+    # --- initial state and end of the branch --------------------------------------------
+
+    def initial_state(self):
+        """Equilibrium at λ = 0 (Newton from the reference configuration), cached."""
+        if self._initial is None:
+            from peelcont.model.equilibrium import solve_initial
+            self._initial = solve_initial(self)
+            self._pi_c0 = self.energies(self._initial.q, 0.0)["adhesion"]
+        return self._initial.q.copy(), 0.0
+
+    @property
+    def initial(self):
+        """The :class:`~peelcont.model.equilibrium.InitialEquilibrium` (settled gap etc.)."""
+        self.initial_state()
+        return self._initial
+
+    def terminal(self, q, lam):
+        """"detached" once the adhesion energy is below DETACHED_FRACTION of its initial
+        value and the reaction is below that fraction of the work of adhesion's scale."""
+        if self.control.kind != "kinematic":
+            return None
+        self.initial_state()
+        pi_c = self.energies(q, lam)["adhesion"]
+        scale = abs(self._pi_c0)
+        force_scale = scale / self.scene.geometry.adhesive_length
+        if abs(pi_c) <= DETACHED_FRACTION * scale and \
+                abs(self.reaction(q, lam)) <= 10 * DETACHED_FRACTION * force_scale * \
+                (1.0 if self.control.name == "displacement" else self.scene.geometry.length):
+            return "detached"
+        return None

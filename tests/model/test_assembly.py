@@ -1,0 +1,166 @@
+"""Assembled residual and tangent of the whole strip (SPEC S2, S7, §8)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from peelcont.model import assembly
+from tests.model.helpers import deformed_state, dense, problem
+
+CONTROLS = ["displacement", "rotation", "force"]
+EFFECTS = [dict(), dict(adhesion={"section_rotation": False}),
+           dict(adhesion={"upper_face": False}), dict(beam={"shear": False})]
+
+
+def relerr(a, b):
+    return float(np.linalg.norm(np.asarray(a) - np.asarray(b)) / np.linalg.norm(b))
+
+
+@pytest.mark.parametrize("effects", EFFECTS, ids=["full", "flat", "thick", "shear-rigid"])
+@pytest.mark.parametrize("control", CONTROLS)
+def test_tangent_equals_finite_differences_of_residual(control, effects):
+    p = problem(control, elements=24, **effects)
+    rng = np.random.default_rng(11)
+    for _ in range(3):
+        q, lam = deformed_state(p, rng)
+        assert p.admissible(q, lam)
+        R, ab = p.linearize(q, lam)
+        K = dense(ab)
+        step = 1e-7
+        K_fd = np.empty_like(K)
+        for j in range(p.size):
+            e = np.zeros(p.size)
+            e[j] = step
+            K_fd[:, j] = (p.residual(q + e, lam) - p.residual(q - e, lam)) / (2 * step)
+        assert relerr(K_fd, K) <= 1e-6
+        # ∂R/∂λ against a central difference in λ
+        d_fd = (p.residual(q, lam + step) - p.residual(q, lam - step)) / (2 * step)
+        assert relerr(d_fd, p.dR_dlam(q, lam)) <= 1e-6
+
+
+@pytest.mark.parametrize("control", CONTROLS)
+def test_residual_equals_finite_differences_of_energy(control):
+    p = problem(control, elements=24)
+    rng = np.random.default_rng(12)
+    key = "potential" if control == "force" else "total"
+    for _ in range(3):
+        q, lam = deformed_state(p, rng)
+        R = p.residual(q, lam)
+        step = 1e-6
+        g = np.empty(p.size)
+        for j in range(p.size):
+            e = np.zeros(p.size)
+            e[j] = step
+            g[j] = (p.energies(q + e, lam)[key] - p.energies(q - e, lam)[key]) / (2 * step)
+        assert relerr(g, R) <= 1e-6
+
+
+@pytest.mark.parametrize("control", ["displacement", "rotation"])
+def test_reaction_is_energy_derivative_in_lambda(control):
+    """P = ∂Π/∂u_y(L) (and M = ∂Π/∂θ(L)) at fixed free DOFs."""
+    p = problem(control, elements=24)
+    q, lam = deformed_state(p, np.random.default_rng(13))
+    step = 1e-6
+    d = (p.energies(q, lam + step)["total"] - p.energies(q, lam - step)["total"]) / (2 * step)
+    assert abs(d - p.reaction(q, lam)) <= 1e-6 * abs(d)
+
+
+def test_tangent_is_symmetric_and_banded():
+    p = problem(elements=24)
+    q, lam = deformed_state(p, np.random.default_rng(14))
+    _, ab = p.linearize(q, lam)
+    assert ab.shape == (6, p.size)
+    K = dense(ab)
+    assert np.allclose(K, K.T)
+
+
+def test_adhesion_has_no_horizontal_force():
+    """With the beam switched off the residual has exactly zero u_x entries."""
+    p = problem(elements=24)
+    q, lam = deformed_state(p, np.random.default_rng(15))
+    u = p.full_displacement(q, lam)
+    R, band = np.empty(p.mesh.n_dofs), np.empty((6, p.mesh.n_dofs))
+    ok, _ = assembly.assemble(p._beam_rt, p._adh_all, p.mesh.element_length, p.y0, u,
+                              0.0, 0.0, 0.0, p.mesh.gauss_xi, p.mesh.gauss_w,
+                              *p.adhesion_params, p.rotated, p.cutoff, R, band,
+                              np.empty(6), np.empty(36))
+    assert ok
+    assert np.all(R[0::3] == 0.0)
+    assert np.abs(R[1::3]).max() > 1e-3  # the vertical line force is there
+
+
+def test_rigid_horizontal_translation_costs_nothing():
+    """Sliding the whole strip sideways changes neither Π_int nor Π_c."""
+    p = problem("rotation", elements=24)
+    q, lam = deformed_state(p, np.random.default_rng(16))
+    u = p.full_displacement(q, lam)
+    slid = u.copy()
+    slid[0::3] += 3.7
+    args = (p._beam_e, p._adh_e, p.mesh.element_length, p.y0)
+    tail = (*p.stiffness, p.mesh.gauss_xi, p.mesh.gauss_w, *p.adhesion_params,
+            p.rotated, p.cutoff)
+    a = assembly.energies(*args, u, *tail)
+    b = assembly.energies(*args, slid, *tail)
+    assert abs(a[0] - b[0]) <= 1e-12 * abs(a[0]) and abs(a[1] - b[1]) <= 1e-12 * abs(a[1])
+
+
+def test_no_horizontal_reaction_at_equilibrium():
+    """At equilibrium the reaction of the u_x(L) = 0 support vanishes (SPEC §3)."""
+    from peelcont.model import newton_at
+    p = problem(elements=60)
+    q0, _ = p.initial_state()
+    for u in (0.0, 0.3):
+        q, ok, _ = newton_at(p, u, q0)
+        assert ok
+        R = p.full_residual(q, u)
+        ux_L = p.mesh.dof(-1, 0)
+        assert abs(R[ux_L]) <= 1e-10 * max(abs(R[p.control.driven]), 1e-3)
+        q0 = q
+
+
+def test_elements_beyond_adhesive_length_carry_no_adhesion():
+    p = problem(elements=40)
+    n_adh = p.mesh.n_adhesive_elements
+    assert n_adh == 30  # L_c = 150 of L = 200 falls on node 30
+    q, lam = p.initial_state()
+    base = p.energies(q, lam)["adhesion"]
+    u = p.full_displacement(q, lam).reshape(-1, 3)
+    u[n_adh + 1:, 1] -= 5.0  # push the free part deep "into" the substrate
+    q2 = u.ravel()[p.free_dofs]
+    assert p.energies(q2, lam)["adhesion"] == base
+    assert p.admissible(q2, lam)
+
+
+def test_partial_adhesive_element_is_integrated_over_its_adhesive_part():
+    p = problem(elements=7)  # ℓ = 28.57 nm, L_c = 150 ends inside element 5
+    frac = p.mesh.gauss_w.sum(axis=1) / p.mesh.element_length
+    assert p.mesh.n_adhesive_elements == 6
+    assert np.allclose(frac[:5], 1.0) and math.isclose(frac[5], 150 / (200 / 7) - 5)
+    assert math.isclose(p.mesh.gauss_w.sum(), 150.0)
+
+
+@pytest.mark.parametrize("cutoff", [1.0, 2.0, 4.0])
+@pytest.mark.parametrize("upper_face", [True, False])
+def test_cutoff_error_within_documented_bound(cutoff, upper_face):
+    rng = np.random.default_rng(17)
+    full = problem(elements=60, adhesion={"upper_face": upper_face})
+    cut = problem(elements=60, adhesion={"upper_face": upper_face, "cutoff": cutoff})
+    q, lam = deformed_state(full, rng, amplitude=3.0)
+    th = full.full_displacement(q, lam)[2::3]
+    d = abs(full.energies(q, lam)["adhesion"] - cut.energies(q, lam)["adhesion"])
+    bound = assembly.cutoff_energy_bound(150.0, 10.0, 0.1, cutoff, upper_face,
+                                         cos_min=float(np.abs(np.cos(th)).min()))
+    assert d <= bound
+    assert d > 0  # something was skipped: the test exercises the cutoff
+
+
+def test_penetration_is_inadmissible():
+    p = problem(elements=24)
+    q, lam = p.initial_state()
+    u = p.full_displacement(q, lam).reshape(-1, 3)
+    u[3, 1] -= 0.3  # bottom face of node 3 below the substrate
+    assert not p.admissible(u.ravel()[p.free_dofs], lam)
+    assert not p.admissible(q * np.nan, lam)

@@ -1,0 +1,117 @@
+"""The peeling problem: initial equilibrium, scaling identity, kernel selection."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+
+from peelcont.model import newton_at
+from tests.kernels.reference import T
+from tests.model.helpers import deformed_state, problem
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def finite_h_gap(h=10.0, A=0.1, r0=0.4):
+    """Root of T(r1) − T(r1 + h) = 0 near r_eq (SPEC §6), written out independently."""
+    r_eq = 15 ** (-1 / 6) * r0
+    return brentq(lambda r: T(r, A, r0) - T(r + h, A, r0), 0.9 * r_eq, 1.1 * r_eq, xtol=1e-15)
+
+
+@pytest.mark.parametrize("control", ["displacement", "rotation", "force"])
+def test_initial_gap_is_the_finite_height_equilibrium_gap(control):
+    p = problem(control, elements=60)
+    init = p.initial
+    root = finite_h_gap()
+    assert abs(init.gap - root) <= 1e-9
+    assert abs(init.gap_left - root) <= 1e-9
+    assert root != pytest.approx(p.r_eq, abs=1e-8)  # the finite-h gap differs from r_eq
+    assert init.residual_norm <= 1e-12
+
+
+def test_initial_gap_for_another_height_and_hamaker():
+    p = problem(elements=60, geometry={"height": 2.0}, adhesion={"hamaker": 0.3})
+    assert abs(p.initial.gap - finite_h_gap(h=2.0, A=0.3)) <= 1e-9
+
+
+def test_thick_film_settles_at_r_eq():
+    p = problem(elements=60, adhesion={"upper_face": False})
+    assert abs(p.initial.gap - 15 ** (-1 / 6) * 0.4) <= 1e-9
+
+
+@pytest.mark.parametrize("gamma", [10.0, 0.1])
+def test_scaling_identity_on_a_deformed_state(gamma):
+    """P(γE, A_H) = γ P(E, A_H/γ) at equal u (SPEC §8): exact at every state."""
+    a = problem(elements=40, material={"E": 2.0 * gamma})
+    b = problem(elements=40, adhesion={"hamaker": 0.1 / gamma})
+    q, lam = deformed_state(a, np.random.default_rng(21))
+    assert math.isclose(a.reaction(q, lam), gamma * b.reaction(q, lam), rel_tol=1e-12)
+    assert np.allclose(a.residual(q, lam), gamma * b.residual(q, lam), rtol=1e-12, atol=0)
+
+
+def test_scaling_identity_at_equilibrium():
+    gamma = 3.0
+    a = problem(elements=60, material={"E": 2.0 * gamma})
+    b = problem(elements=60, adhesion={"hamaker": 0.1 / gamma})
+    qa, qb = a.initial_state()[0], b.initial_state()[0]
+    for u in (0.1, 0.2, 0.4):
+        qa, ok_a, _ = newton_at(a, u, qa)
+        qb, ok_b, _ = newton_at(b, u, qb)
+        assert ok_a and ok_b
+        assert math.isclose(a.reaction(qa, u), gamma * b.reaction(qb, u), rel_tol=1e-9)
+
+
+def test_force_control_reaction_is_displacement_along_the_load():
+    p = problem("force", elements=24, loading={"angle": 30.0})
+    q, lam = deformed_state(p, np.random.default_rng(22))
+    u = p.full_displacement(q, lam)
+    a = math.radians(30.0)
+    expect = u[p.mesh.dof(-1, 0)] * math.cos(a) + u[p.mesh.dof(-1, 1)] * math.sin(a)
+    assert math.isclose(p.reaction(q, lam), expect, rel_tol=1e-14)
+
+
+def test_norm_weights_scale_rotations_by_the_height():
+    p = problem(elements=10)
+    w = p.norm_weights()
+    full = np.ones(p.mesh.n_dofs)
+    full[2::3] = 10.0
+    assert np.array_equal(w, full[p.free_dofs])
+
+
+def test_detached_strip_is_terminal_and_adhered_is_not():
+    p = problem(elements=40)
+    q, lam = p.initial_state()
+    assert p.terminal(q, lam) is None
+    u = p.full_displacement(q, lam).reshape(-1, 3)
+    u[:, 1] += 1000.0
+    lifted = u.ravel()
+    assert p.terminal(lifted[p.free_dofs], lifted[p.control.driven]) == "detached"
+
+
+@pytest.mark.parametrize("flags,compiled,absent", [
+    ("adhesion.section_rotation=false", "adhesion_flat", "adhesion_full"),
+    ("beam.shear=false", "rigid_residual_tangent", "beam_reissner_residual_tangent"),
+])
+def test_a_run_compiles_only_the_kernels_it_uses(flags, compiled, absent):
+    code = (
+        "from peelcont.scene import load_scene\n"
+        "from peelcont.model import PeelingProblem\n"
+        "from peelcont._generated import adhesion, beam\n"
+        f"p = PeelingProblem(load_scene('gecko', ['mesh.elements=10', '{flags}']))\n"
+        "p.initial_state()\n"
+        "import peelcont.model.kernels as k\n"
+        "find = lambda n: next(getattr(m, n) for m in (adhesion, beam, k) if hasattr(m, n))\n"
+        f"f, g = find('{compiled}'), find('{absent}')\n"
+        "print(len(f.signatures), len(g.signatures))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True,
+                         text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    used, unused = map(int, out.stdout.split())
+    assert used >= 1 and unused == 0
