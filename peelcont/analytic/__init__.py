@@ -1,8 +1,8 @@
 """Analytic reference models of SPEC §6, in SPEC §2 units.
 
 Lennard-Jones laws (S3–S5) and the inclined section (S6); the flat film's gap, work of
-adhesion and maximum tension; Kendall's force; pure-bending peel; the partial works of
-adhesion (S9).
+adhesion and maximum tension; Kendall's force; pure-bending peel; the rigid-strip limits
+P∞,1, P∞,2 (S8) and P∞,free (S8b); the partial works of adhesion (S9).
 """
 
 from peelcont.analytic.flat_film import (
@@ -24,13 +24,28 @@ from peelcont.analytic.lennard_jones import (
 )
 from peelcont.analytic.partial_work import PartialWork, partial_work
 from peelcont.analytic.pure_bending import pure_bending_moment, pure_bending_radius
+from peelcont.analytic.rigid_fixed_rotation import rigid_fixed_rotation_force
+from peelcont.analytic.rigid_free_rotation import (
+    RigidFreeRotation,
+    free_rotation_force,
+    rigid_free_rotation,
+)
+from peelcont.analytic.rigid_free_strip import (
+    FreeStripState,
+    free_strip_branch,
+    rigid_free_strip,
+)
 from peelcont.analytic.section_adhesion import section_adhesion
 
 __all__ = [
+    "FreeStripState",
     "PartialWork",
+    "RigidFreeRotation",
     "body_force",
     "equilibrium_gap",
     "equilibrium_gap_finite_h",
+    "free_rotation_force",
+    "free_strip_branch",
     "kendall_force",
     "limit_work",
     "max_tension",
@@ -38,6 +53,9 @@ __all__ = [
     "partial_work",
     "pure_bending_moment",
     "pure_bending_radius",
+    "rigid_fixed_rotation_force",
+    "rigid_free_rotation",
+    "rigid_free_strip",
     "section_adhesion",
     "traction",
     "traction_derivative",
