@@ -17,7 +17,8 @@ T_c / cos α). Both factors are 1 + O(α²), about 1 + 1.3e-7 at the maximum
 
 The peak is sharp on a linear scale of α and sits far below 1 (about 0.3 r_eq / L_c),
 so it is bracketed by a log-spaced scan over α L_c / r0 ∈ [1e-4, 1e2] and refined by a
-bounded scalar optimiser in log α.
+bounded scalar optimiser in log α. The scan stops at 1 rad, beyond any small angle, and
+before the lever L* vanishes (tan α = 2L/h, short thick strips).
 """
 
 from __future__ import annotations
@@ -38,6 +39,9 @@ logger = logging.getLogger(__name__)
 
 #: Log-spaced scan of α L_c / r0 that brackets the maximum.
 _SCAN = np.logspace(-4.0, 2.0, 61)
+
+#: Largest angle scanned, rad.
+_MAX_ANGLE = 1.0
 
 #: Tolerance of the refinement in log α (relative in α).
 _LOG_ALPHA_TOL = 1e-9
@@ -70,12 +74,15 @@ def free_rotation_force(alpha, *, length, height, adhesive_length,
         P(α) in N/m (positive = pulling away from the substrate).
     """
     c, s = math.cos(alpha), math.sin(alpha)
+    lever = length * c - 0.5 * height * s
+    if not (0.0 < alpha < math.pi / 2 and lever > 0.0):
+        raise ValueError(f"need 0 < alpha < pi/2 and L* = L cos(alpha) - (h/2) sin(alpha) > 0;"
+                         f" got alpha={alpha}, L*={lever}")
     gap = equilibrium_gap(r0)
     x, weights = gap_quadrature(adhesive_length * c, gap, math.tan(alpha))
     r1 = gap + x * math.tan(alpha)
     force, moment = section_adhesion(r1 + 0.5 * height * c, alpha, height, hamaker, r0)[1:]
     t_c = force * c
-    lever = length * c - 0.5 * height * s
     return float(-np.dot(weights, (x - 0.5 * height * s) * t_c + moment) / lever)
 
 
@@ -103,6 +110,7 @@ def rigid_free_rotation(*, length, height, adhesive_length, hamaker=HAMAKER, r0=
     geometry = dict(length=length, height=height, adhesive_length=adhesive_length,
                     hamaker=hamaker, r0=r0)
     alphas = _SCAN * r0 / adhesive_length
+    alphas = alphas[alphas < min(_MAX_ANGLE, 0.99 * math.atan(2.0 * length / height))]
     forces = np.array([free_rotation_force(a, **geometry) for a in alphas])
     k = int(np.argmax(forces))
     if not 0 < k < len(alphas) - 1:

@@ -91,3 +91,10 @@ def test_fixed_rotation_force(adhesive_length):
 def test_fixed_rotation_bounds_free_rotation():
     forces = [free_rotation_force(a, **GECKO) for a in np.logspace(-6, -1, 30)]
     assert max(forces) < rigid_fixed_rotation_force(GECKO["adhesive_length"])
+
+
+@pytest.mark.parametrize("alpha, geometry", [(0.0, GECKO), (math.pi / 2, GECKO),
+                                             (0.5, dict(GECKO, length=2.0))])
+def test_rejects_angles_without_lever(alpha, geometry):
+    with pytest.raises(ValueError):
+        free_rotation_force(alpha, **geometry)
