@@ -2,7 +2,8 @@
 
 Lennard-Jones laws (S3–S5) and the inclined section (S6); the flat film's gap, work of
 adhesion and maximum tension; Kendall's force; pure-bending peel; the rigid-strip limits
-P∞,1, P∞,2 (S8) and P∞,free (S8b); the partial works of adhesion (S9).
+P∞,1, P∞,2 (S8) and P∞,free (S8b); the partial works of adhesion (S9); and
+:func:`reference_values` collecting them for a scene.
 """
 
 from peelcont.analytic.flat_film import (
@@ -24,6 +25,7 @@ from peelcont.analytic.lennard_jones import (
 )
 from peelcont.analytic.partial_work import PartialWork, partial_work
 from peelcont.analytic.pure_bending import pure_bending_moment, pure_bending_radius
+from peelcont.analytic.reference import format_reference_table, reference_values
 from peelcont.analytic.rigid_fixed_rotation import rigid_fixed_rotation_force
 from peelcont.analytic.rigid_free_rotation import (
     RigidFreeRotation,
@@ -44,6 +46,7 @@ __all__ = [
     "body_force",
     "equilibrium_gap",
     "equilibrium_gap_finite_h",
+    "format_reference_table",
     "free_rotation_force",
     "free_strip_branch",
     "kendall_force",
@@ -53,6 +56,7 @@ __all__ = [
     "partial_work",
     "pure_bending_moment",
     "pure_bending_radius",
+    "reference_values",
     "rigid_fixed_rotation_force",
     "rigid_free_rotation",
     "rigid_free_strip",
