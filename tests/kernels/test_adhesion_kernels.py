@@ -23,8 +23,12 @@ def call_all(stem, *args):
     return np.array(getattr(gen, stem)(*args), dtype=float)
 
 
-def random_states(rng, n, stem, near_vertical=False):
-    """(rM, th, A, r0, h) with the lower face gap in [0.5 r0, 50 nm]."""
+def random_states(rng, n, stem, gap_min=0.7):
+    """(rM, th, A, r0, h) with the lower face gap in [gap_min r0, 50 nm].
+
+    Below about 0.7 r0 the repulsive and attractive parts of W cancel to a few digits
+    (W itself is ill-conditioned there, whatever evaluates it); those states are tested
+    at 1e-10 in :func:`test_strong_repulsion_matches_mpmath`."""
     out = []
     while len(out) < n:
         A, r0, h = rng.uniform(0.02, 1.0), rng.uniform(0.2, 0.8), rng.uniform(0.5, 20.0)
@@ -32,7 +36,7 @@ def random_states(rng, n, stem, near_vertical=False):
         if stem == "adhesion_thick":
             th = rng.uniform(-1.2, 1.2)  # thick film: sections far from vertical
         c = math.cos(th) if stem in ROTATED else 1.0
-        gap = r0 * math.exp(rng.uniform(math.log(0.5), math.log(50 / r0)))
+        gap = r0 * math.exp(rng.uniform(math.log(gap_min), math.log(50 / r0)))
         rM = gap + 0.5 * h * abs(c)
         s = 0.5 * h * abs(c) / rM
         if stem == "adhesion_full" and 0.5 * S_SWITCH < s < 4 * S_SWITCH:
@@ -66,6 +70,20 @@ def test_kernel_matches_mpmath(stem):
         assert relerr(getattr(gen, f"{stem}_gradient")(*args), got[1:3], 1e-300) <= 1e-13
         assert relerr(getattr(gen, f"{stem}_hessian")(*args), got[3:6], 1e-300) <= 1e-13
     WORST[stem] = worst
+
+
+@pytest.mark.parametrize("stem", STEMS)
+def test_strong_repulsion_matches_mpmath(stem):
+    rng = np.random.default_rng(4)
+    ref = adhesion_reference(stem, "closed")
+    ser = adhesion_reference(stem, "series") if stem == "adhesion_full" else None
+    for args in random_states(rng, 100, stem, gap_min=0.5):
+        rM, th, A, r0, h = args
+        use_series = ser is not None and abs(math.cos(th)) * h < 2 * S_SWITCH * rM
+        expect = (ser if use_series else ref)(*args)
+        got = call_all(stem, *args)
+        for sl in GROUPS.values():
+            assert relerr(got[sl], expect[sl], floor=1e-300) <= 1e-10
 
 
 def test_series_branch_matches_exact_function():
