@@ -106,6 +106,8 @@ def format_reference_table(values):
             for key, *_ in REFERENCE_ROWS if key in values]
     rows += [(key, "", value, "") for key, value in values.items() if key not in known]
     cells = [(desc, sym, f"{value:.7g}", unit) for desc, sym, value, unit in rows]
+    if not cells:
+        return ""
     widths = [max(len(c[i]) for c in cells) for i in range(3)]
     lines = [f"{desc:<{widths[0]}}  {sym:<{widths[1]}}  {val:>{widths[2]}}  {unit}".rstrip()
              for desc, sym, val, unit in cells]

@@ -12,7 +12,7 @@ with r1 = r_eq + x tan α, r_M = r1 + (h/2) cos α, r2 = r1 + h cos α and T_c, 
 
 (S8) is the small-angle form of P = (dΠ_c/dα) / (du/dα) with Π_c of (S7): the exact
 derivative carries 1/cos α from dX = dx / cos α and another on T_c (the line force is
-T_c / cos α). Both factors are 1 + O(α²), about 1 + 1.3e-7 at the maximum
+T_c / cos α). Together they change P by a relative α² + O(α⁴), 2.6e-7 at the maximum
 (α ≈ 5.1e-4 rad), so (S8) is implemented as written.
 
 The peak is sharp on a linear scale of α and sits far below 1 (about 0.3 r_eq / L_c),

@@ -13,8 +13,9 @@ For each α > 0 the moment condition g(v) = 0 has its root at v < 0: g < 0 at v 
 (the whole face is attracted, T < 0 beyond r_eq) and g → +∞ as the corner approaches
 the substrate, v → −r_eq. The branch from u = 0 is followed in α on a log-spaced scan
 (α L_c / r0 ∈ [1e-4, 1e2]); each root is bracketed by stepping down from the previous
-v, so the nearest root below it, the one continuous with the branch, is taken, and is
-then polished with ``brentq``. The peak of P is refined by a bounded optimiser in log α
+v in doubling steps from 1e-6 r0, so the bracket is at most twice as far from v as the
+nearest root below it (the one continuous with the branch), and polished with
+``brentq``. The peak of P is refined by a bounded optimiser in log α
 between the scan neighbours of the largest P. This is the limit the beam tends to as
 E → ∞ (SPEC §8), not P∞,2 of (S8), which assumes a hinge (v = 0).
 """
