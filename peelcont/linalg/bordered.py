@@ -1,0 +1,265 @@
+r"""Bordered systems with a banded symmetric block, solved in O(n).
+
+The Riks/pseudo-arclength corrector and the tangent predictor solve
+
+.. math::
+
+    M \begin{bmatrix} x \\ y \end{bmatrix}
+    = \begin{bmatrix} K & B \\ C^T & E \end{bmatrix}
+      \begin{bmatrix} x \\ y \end{bmatrix}
+    = \begin{bmatrix} f \\ g \end{bmatrix},
+
+with K = K_qq (n × n, symmetric banded), B = R_λ, C = W t_q and E = w_λ² t_λ (border
+width p = 1; wider borders work the same way). M is nonsingular on a regular branch,
+through folds included, while K is singular *at* a fold. Three methods share one
+factorization of K:
+
+``"elimination"``
+    Classic block elimination: V = K⁻¹[B f] (two solves), y = S⁻¹(g − Cᵀ K⁻¹ f) with the
+    Schur complement S = E − Cᵀ K⁻¹ B, x = K⁻¹ f − K⁻¹ B y. Cheapest, but as K becomes
+    singular K⁻¹B and K⁻¹f grow like 1/μ (μ the small eigenvalue) and x is their
+    difference: the error grows like eps·cond(K) and the method fails outright at an
+    exact fold.
+
+``"deflated"``
+    With the LDLᵀ factor, change variables z = Lᵀx. Then M is congruent to the
+    *arrowhead* matrix [[D, L⁻¹B], [(L⁻¹C)ᵀ, E]]. Pivots d_i that are not small are
+    eliminated exactly as above (this part is perfectly conditioned: it divides only by
+    large pivots); the few pivots with |d_i| <= τ max|d| (τ = ``deflation_threshold``) are
+    *kept* together with the border in a small dense system of size (#deflated + p),
+    solved by LU with partial pivoting. At an exact fold the zero pivot sits in that
+    small system next to the border that makes it nonsingular, so nothing is divided by
+    it. Cost: three forward and one backward banded sweep, i.e. the same O(n kd) as plain
+    elimination; with no pivot deflated the arithmetic *is* block elimination. Pivots
+    that are small but above τ are followed by one step of iterative refinement (see
+    :data:`REFINE_BELOW`), so accuracy does not dip between "regular" and "deflated". When the
+    factorization is the LU fallback (no D to deflate), ``"deflated"`` uses Govaerts'
+    BED instead.
+
+``"bed"``
+    Govaerts' deflated block elimination (W. Govaerts, SIAM J. Matrix Anal. Appl. 12
+    (1991) 541–553), which needs only a backward-stable solver for K and Kᵀ (= K here):
+    a first solution y₁ from the transposed Schur complement, then one correction
+    (x, y₂) that restores accuracy. Four solves, any factorization.
+
+Each call also returns the sign of det M, obtained from the same arithmetic (the product
+of the signs of the eliminated pivots and of the determinant of the small system). It is
+the branch-point test function of the continuation (SPEC §8).
+
+The choice: ``"deflated"`` is the engine's default because it costs the same as plain
+elimination, stays accurate at and next to an exact fold (tested against dense solves
+with exactly singular K), and gives det M without cancellation; BED is kept as the path
+for the LU fallback and as an independent cross-check in the tests.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from peelcont.linalg.banded import banded_matvec
+
+#: Pivots with |d_i| <= DEFLATION_THRESHOLD · max|d| are kept in the small dense system.
+#: Block elimination loses about log10(1/τ) digits in the directions of the eliminated
+#: pivots; with τ = 1e-8 ≈ √eps every eliminated division keeps at least half the digits
+#: *and* the loss is confined to components that the small system does not determine,
+#: so in practice the solves stay accurate to ~1e-14 relative near a fold (tests).
+DEFLATION_THRESHOLD = 1e-8
+
+#: When the pivot ratio min|d|/max|d| is below REFINE_BELOW, the deflated solve is followed
+#: by one step of iterative refinement (residual by a banded product, O(n kd)). Pivots
+#: between τ and REFINE_BELOW are eliminated with a relative error up to eps/ratio (≤ 1e-8);
+#: one refinement step squares that error away. Far from folds the ratio is above the
+#: bound and the refinement costs nothing.
+REFINE_BELOW = 1e-4
+
+#: At most this many pivots are deflated (the smallest ones); the dense system stays tiny.
+MAX_DEFLATED = 8
+
+_EPS = np.finfo(float).eps
+
+
+@dataclass(frozen=True)
+class BorderedSolution:
+    """Solution of a bordered system and what the solve learned about M.
+
+    Attributes
+    ----------
+    x : (n,) ndarray
+    y : (p,) ndarray
+    det_sign : int
+        Sign of det M (0 if the small system is exactly singular).
+    rcond : float
+        Reciprocal condition estimate of the small (Schur / deflated) system, relative
+        to the size of the terms that formed it: ~eps means M is numerically singular.
+    deflated : int
+        Number of pivots kept in the small system (0: plain elimination arithmetic).
+    method : str
+        The method actually used ("elimination", "deflated" or "bed").
+    """
+
+    x: np.ndarray
+    y: np.ndarray
+    det_sign: int
+    rcond: float
+    deflated: int
+    method: str
+
+    @property
+    def singular(self) -> bool:
+        """True if M is numerically singular (the solution is not to be trusted)."""
+        return not (self.rcond > 100 * _EPS) or not (np.all(np.isfinite(self.x))
+                                                     and np.all(np.isfinite(self.y)))
+
+
+def _borders(B, C, E, G):
+    B = np.asarray(B, dtype=float)
+    C = np.asarray(C, dtype=float)
+    B = B.reshape(B.shape[0], -1)
+    C = C.reshape(C.shape[0], -1)
+    p = B.shape[1]
+    if C.shape != B.shape:
+        raise ValueError("border column B and border row C must have the same shape")
+    E = np.asarray(E, dtype=float).reshape(p, p)
+    G = np.asarray(G, dtype=float).reshape(p)
+    return B, C, E, G, p
+
+
+def _small_solve(S, rhs, scale):
+    """Solve the small dense system; sign of its det and a relative rcond."""
+    m = S.shape[0]
+    if not np.all(np.isfinite(S)):
+        return np.full(m, np.nan), 0, 0.0
+    if m == 1:
+        s = S[0, 0]
+        det_sign = int(np.sign(s))
+        rc = abs(s) / scale if scale > 0 else (1.0 if s != 0 else 0.0)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return rhs / s, det_sign, rc
+    try:
+        lu_sign, logdet = np.linalg.slogdet(S)
+        sol = np.linalg.solve(S, rhs)
+        rc = 1.0 / np.linalg.cond(S, 1)
+    except np.linalg.LinAlgError:
+        return np.full(m, np.nan), 0, 0.0
+    return sol, int(lu_sign) if np.isfinite(logdet) else 0, float(rc)
+
+
+def _elimination(fact, B, C, E, F, G, p):
+    V = fact.solve(np.column_stack([B, F]))
+    VB, VF = V[:, :p], V[:, p]
+    CtVB = C.T @ VB
+    S = E - CtVB
+    scale = float(np.abs(E).sum() + np.abs(CtVB).sum())
+    y, s_sign, rc = _small_solve(S, G - C.T @ VF, scale)
+    x = VF - VB @ y
+    return BorderedSolution(x, y, int(fact.det_sign * s_sign), rc, 0, "elimination")
+
+
+def _deflated_ldlt(fact, B, C, E, F, G, p, threshold):
+    H = fact.forward(np.column_stack([B, C, F]))
+    Bh, Ch, Fh = H[:, :p], H[:, p:2 * p], H[:, 2 * p]
+    d = fact.pivots
+    ad = np.abs(d)
+    dmax = ad.max() if ad.size else 0.0
+    small = np.flatnonzero(ad <= threshold * dmax)
+    if small.size > MAX_DEFLATED:
+        small = small[np.argsort(ad[small], kind="stable")[:MAX_DEFLATED]]
+    if small.size:
+        keep = np.ones(d.size, dtype=bool)
+        keep[small] = False
+        dk, Bk, Ck, Fk = d[keep], Bh[keep], Ch[keep], Fh[keep]
+    else:
+        dk, Bk, Ck, Fk = d, Bh, Ch, Fh
+    Bs = Bk / dk[:, None]
+    CtB = Ck.T @ Bs
+    S = E - CtB
+    r = G - Ck.T @ (Fk / dk)
+    m = small.size
+    if m:
+        Red = np.zeros((m + p, m + p))
+        Red[np.arange(m), np.arange(m)] = d[small]
+        Red[:m, m:] = Bh[small]
+        Red[m:, :m] = Ch[small].T
+        Red[m:, m:] = S
+        rhs = np.concatenate([Fh[small], r])
+        sol, red_sign, rc = _small_solve(Red, rhs, 1.0)
+        zs, y = sol[:m], sol[m:]
+    else:
+        scale = float(np.abs(E).sum() + np.abs(CtB).sum())
+        y, red_sign, rc = _small_solve(S, r, scale)
+    z = np.empty(d.size)
+    if m:
+        z[keep] = (Fk - Bk @ y) / dk
+        z[small] = zs
+    else:
+        z[:] = (Fh - Bh @ y) / d
+    x = fact.backward(z.reshape(-1, 1))[:, 0]
+    n_neg = int(np.count_nonzero(dk < 0.0))
+    det_sign = (-1 if n_neg % 2 else 1) * red_sign
+    return BorderedSolution(x, np.asarray(y, dtype=float), int(det_sign), float(rc), int(m),
+                            "deflated")
+
+
+def _bed(fact, B, C, E, F, G, p):
+    # Step 1 (from the left): y1 from the transposed Schur complement (K symmetric).
+    VW = fact.solve(np.column_stack([C, B]))
+    V, W = VW[:, :p], VW[:, p:]
+    d_star = E - V.T @ B
+    scale_star = float(np.abs(E).sum() + np.abs(V.T @ B).sum())
+    y1, _, rc1 = _small_solve(d_star, G - V.T @ F, scale_star)
+    F1 = F - B @ y1
+    G1 = G - E @ y1
+    # Step 2 (from the right): correct with ordinary block elimination on the new rhs.
+    xi = fact.solve(F1)
+    CtW = C.T @ W
+    delta = E - CtW
+    scale = float(np.abs(E).sum() + np.abs(CtW).sum())
+    y2, s_sign, rc = _small_solve(delta, G1 - C.T @ xi, scale)
+    x = xi - W @ y2
+    return BorderedSolution(x, y1 + y2, int(fact.det_sign * s_sign), float(min(rc, rc1)), 0,
+                            "bed")
+
+
+def solve_bordered(fact, B, C, E, F, G, *, method: str = "deflated",
+                   deflation_threshold: float = DEFLATION_THRESHOLD) -> BorderedSolution:
+    """Solve [[K, B], [Cᵀ, E]] [x; y] = [F; G] with a factorization of K.
+
+    Parameters
+    ----------
+    fact : LDLTFactorization or BandedLUFactorization
+        From :func:`peelcont.linalg.factor_symmetric_banded`.
+    B, C : (n,) or (n, p) array_like
+        Border column and (transposed) border row.
+    E : float or (p, p) array_like
+        Corner block.
+    F : (n,) array_like
+    G : float or (p,) array_like
+    method : {"deflated", "elimination", "bed"}
+        See the module docstring.
+    deflation_threshold : float
+        Relative pivot size below which "deflated" keeps a pivot in the small system.
+
+    Returns
+    -------
+    BorderedSolution
+    """
+    B, C, E, G, p = _borders(B, C, E, G)
+    F = np.asarray(F, dtype=float).reshape(-1)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        if method == "elimination":
+            return _elimination(fact, B, C, E, F, G, p)
+        if method == "bed":
+            return _bed(fact, B, C, E, F, G, p)
+        if method == "deflated":
+            if fact.method != "ldlt":
+                return _bed(fact, B, C, E, F, G, p)
+            sol = _deflated_ldlt(fact, B, C, E, F, G, p, deflation_threshold)
+            if fact.pivot_ratio < REFINE_BELOW and not sol.singular:
+                rx = F - banded_matvec(fact.ab, sol.x) - B @ sol.y
+                ry = G - C.T @ sol.x - E @ sol.y
+                corr = _deflated_ldlt(fact, B, C, E, rx, ry, p, deflation_threshold)
+                sol = replace(sol, x=sol.x + corr.x, y=sol.y + corr.y)
+            return sol
+    raise ValueError(f"unknown bordered method {method!r}")
