@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
+import math
 import sys
 
 from peelcont.errors import PeelcontError
@@ -88,7 +90,9 @@ def _cmd_analytic(args) -> int:
     from peelcont.scene import load_scene
     values = reference_values(load_scene(args.scene, args.overrides))
     if args.json:
-        print(json.dumps(values))
+        # a limit that does not exist for this scene is null, never a bare NaN
+        print(json.dumps({k: (v if not isinstance(v, float) or math.isfinite(v) else None)
+                          for k, v in values.items()}, allow_nan=False))
     else:
         print(format_reference_table(values))
     return 0
@@ -117,6 +121,7 @@ _COMMANDS = {
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.WARNING, format="peelcont: %(levelname)s: %(message)s")
     if args.command is None:
         parser.print_help()
         return 0
