@@ -62,6 +62,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("name", nargs="?", default=None, help="study name")
     p.add_argument("--list", action="store_true", help="list the studies")
     p.add_argument("--quick", action="store_true", help="coarse settings, seconds")
+    p.add_argument("--out", default=None, help="output folder (default: studies/output)")
     return parser
 
 
