@@ -51,6 +51,12 @@ class Continuation(Section):
     lambda_max : float
         The run stops when λ exceeds it, ``lambda_max > 0``, in the unit of λ.
         Default 400 (nm of end displacement: twice the strip length).
+    lambda_min : float
+        The run stops when λ falls below it, ``lambda_min <= 0`` (the start is λ = 0).
+        Default 0: a branch that returns below its starting load or lift has left the
+        physical range (under displacement control the pulled end would go below its
+        initial height, and the non-adhesive part of the strip, which has no contact
+        with the substrate, would pass through it).
     stop : {"detached", "snap-off", "lambda_max"}
         What ends a successful run: full detachment of the strip, the first loss
         of stability (snap-off, SPEC §8), or λ > ``lambda_max`` only. Exceeding
@@ -88,6 +94,8 @@ class Continuation(Section):
     tolerance: float = real(1e-9, "Newton tolerance, relative residual", gt=0, lt=1)
     max_steps: int = integer(100000, "continuation steps at most", ge=1)
     lambda_max: float = real(400.0, "stop when lambda exceeds it, in the unit of lambda", gt=0)
+    lambda_min: float = real(0.0, "stop when lambda falls below it, in the unit of lambda",
+                             le=0)
     stop: str = choice("detached", "what ends the run", STOPS)
     rotation_length: float | None = real(None, "length multiplying rotations in the norm",
                                          "nm", gt=0, optional=True,
