@@ -1,0 +1,226 @@
+"""``peelcont run``: trace one scene's branch, write its files, print a summary.
+
+The scene is loaded and validated before anything is created, so bad input leaves no
+folder behind. The numba kernels are compiled (or loaded from numba's cache) while the
+initial equilibrium is solved, before the continuation's clock starts: ``wall_time`` is
+the continuation alone.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+import os
+import sys
+import time
+from pathlib import Path
+
+from peelcont.errors import PeelcontError
+
+log = logging.getLogger(__name__)
+
+#: Keys of the ``--json`` line (SPEC §8 quantities under their user-facing names).
+SUMMARY_KEYS = ("status", "peak_force", "peak_u", "snap_off_u", "snap_off_force",
+                "peeling_work", "peeling_work_energy", "points", "newton_iterations",
+                "wall_time")
+
+
+class OutputError(PeelcontError):
+    """The output folder cannot be used."""
+
+
+def options_from_scene(scene, checkpoint_path=None):
+    """The engine's :class:`ContinuationOptions` from a scene's ``[continuation]`` and
+    ``[output]`` sections."""
+    from peelcont.continuation import ContinuationOptions
+
+    c, o = scene.continuation, scene.output
+    return ContinuationOptions(
+        initial_step=c.initial_step, min_step=c.min_step, max_step=c.max_step,
+        max_lambda_step=c.max_lambda_step, target_iterations=c.target_iterations,
+        max_iterations=c.max_iterations, tolerance=c.tolerance, max_steps=c.max_steps,
+        lambda_max=c.lambda_max, lambda_min=c.lambda_min, stop=c.stop,
+        lambda_weight=c.lambda_weight, n_eigenvalues=c.eigenvalues,
+        state_stride=max(o.state_stride, 1),
+        checkpoint_every=o.checkpoint_every if checkpoint_path else 0,
+        checkpoint_path=str(checkpoint_path) if checkpoint_path else None)
+
+
+def summarize(branch, problem) -> dict:
+    """The run's key numbers (names of SPEC §8, with λ = u for displacement control)."""
+    so = branch.snap_off
+    out = {
+        "status": branch.status,
+        "stop_reason": branch.stop_reason,
+        "message": branch.message,
+        "control": problem.control.name,
+        "peak_force": branch.peak_reaction,
+        "peak_u": branch.peak_lambda,
+        "snap_off_u": None if so is None else so.lam,
+        "snap_off_force": None if so is None else so.reaction,
+        "snap_off_status": None if so is None else so.status,
+        "peeling_work": branch.peeling_work,
+        "peeling_work_energy": branch.peeling_work_energy,
+        "work_agreement": branch.work_agreement,
+        "points": len(branch),
+        "newton_iterations": branch.counters.newton_iterations,
+        "rejected_steps": branch.counters.rejected_steps,
+        "wall_time": branch.wall_time,
+        "initial_gap": problem.initial.gap,
+        "special_points": [(sp.kind, sp.status, sp.lam, sp.reaction)
+                           for sp in branch.special_points],
+    }
+    return {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
+            for k, v in out.items()}
+
+
+def format_summary(s: dict, problem) -> str:
+    c = problem.control
+    lines = [f"status: {s['status']} ({s['message']})",
+             f"initial gap: {s['initial_gap']:.6f} nm"]
+
+    def num(v, fmt):
+        return "—" if v is None else format(v, fmt)
+
+    lines.append(f"peak {c.reaction_name} = {num(s['peak_force'], '.6g')} {c.reaction_unit} "
+                 f"at {c.lambda_name} = {num(s['peak_u'], '.6g')} {c.lambda_unit}")
+    if s["snap_off_u"] is None:
+        lines.append("snap-off: none on the traced branch")
+    else:
+        lines.append(f"snap-off ({s['snap_off_status']}): {c.lambda_name} = "
+                     f"{s['snap_off_u']:.6g} {c.lambda_unit}, {c.reaction_name} = "
+                     f"{s['snap_off_force']:.6g} {c.reaction_unit}")
+        agree = "agree" if s["work_agreement"] else "DISAGREE"
+        lines.append(f"peeling work: {num(s['peeling_work'], '.7g')} nJ/m (integral), "
+                     f"{num(s['peeling_work_energy'], '.7g')} nJ/m (energy identity): {agree}")
+    lines.append(f"{s['points']} points, {s['newton_iterations']} Newton iterations, "
+                 f"{s['rejected_steps']} rejected steps, {s['wall_time']:.3f} s")
+    kinds = {}
+    for kind, status, lam, _ in s["special_points"]:
+        kinds.setdefault(kind, []).append(f"{lam:.4g}" + ("" if status == "located" else "?"))
+    for kind, lams in kinds.items():
+        lines.append(f"  {kind}: {c.lambda_name} = {', '.join(lams)}")
+    return "\n".join(lines)
+
+
+class _ProgressBar:
+    """One self-overwriting status line on a terminal; silent otherwise."""
+
+    def __init__(self, stream=sys.stderr, every=0.1):
+        self.stream = stream
+        self.enabled = stream.isatty()
+        self.every = every
+        self.last = 0.0
+        self.c = None
+
+    def attach(self, problem):
+        self.c = problem.control
+
+    def __call__(self, p):
+        if not self.enabled or self.c is None:
+            return
+        now = time.monotonic()
+        if now - self.last < self.every and p.status == "running":
+            return
+        self.last = now
+        state = "stable  " if p.stable else "unstable"
+        self.stream.write(f"\r{self.c.lambda_name} = {p.lam:9.4f} {self.c.lambda_unit}  "
+                          f"{self.c.reaction_name} = {p.reaction:11.5g} {self.c.reaction_unit}  "
+                          f"{state}  step {p.step:8.3g}  points {p.index + 1:6d}")
+        self.stream.flush()
+
+    def close(self):
+        if self.enabled:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+def _prepare_output(path: Path) -> None:
+    if path.exists() and not path.is_dir():
+        raise OutputError(f"--out {path}: exists and is not a folder")
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"--out {path}: cannot create the folder ({exc.strerror})") from None
+    if not os.access(path, os.W_OK):
+        raise OutputError(f"--out {path}: the folder is not writable")
+
+
+def run_scene(scene, out=None, *, plot=True, progress=None, resume=False):
+    """Trace ``scene`` and (if ``out``) write its files. Returns ``(branch, problem, summary)``.
+
+    ``progress`` is called with each accepted point's
+    :class:`~peelcont.continuation.Progress`, or, if it has an ``attach`` method, first
+    attached to the problem (the terminal progress bar uses that for units).
+    """
+    from peelcont.continuation import continuation
+    from peelcont.model import PeelingProblem
+
+    problem = PeelingProblem(scene)
+    problem.initial_state()  # compiles the kernels outside the continuation's clock
+    if progress is not None and hasattr(progress, "attach"):
+        progress.attach(problem)
+    ckpt = None
+    if out is not None:
+        out = Path(out)
+        ckpt = out / f"{scene.name}.checkpoint"
+    options = options_from_scene(scene, ckpt)
+    branch = continuation(problem, options, progress=progress,
+                          resume=ckpt if resume and ckpt is not None and ckpt.exists() else None)
+    summary = summarize(branch, problem)
+    if out is not None:
+        from peelcont.io import atomic_write_text
+        from peelcont.scene import scene_to_toml
+        branch.save(out, scene.name)
+        atomic_write_text(out / f"{scene.name}.scene.toml", scene_to_toml(scene))
+        if plot and len(branch) > 1:
+            write_plot(branch, problem, out / f"{scene.name}.png")
+    return branch, problem, summary
+
+
+def write_plot(branch, problem, path):
+    """The branch as a PNG (written atomically)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from peelcont.io import atomic_write_bytes
+    import io
+
+    c = problem.control
+    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=110)
+    branch.plot(ax=ax)
+    ax.set_xlabel(f"{c.lambda_name} [{c.lambda_unit}]")
+    ax.set_ylabel(f"{c.reaction_name} [{c.reaction_unit}]")
+    ax.set_title(problem.scene.name)
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    plt.close(fig)
+    atomic_write_bytes(path, buf.getvalue())
+
+
+def run_command(args) -> int:
+    from peelcont.scene import load_scene
+
+    scene = load_scene(args.scene, args.overrides)
+    out = Path(args.out) if args.out else Path(scene.name)
+    _prepare_output(out)
+    bar = _ProgressBar()
+    t0 = time.perf_counter()
+    try:
+        branch, problem, summary = run_scene(
+            scene, out, plot=scene.output.plot and not args.no_plot,
+            progress=bar, resume=args.resume)
+    finally:
+        bar.close()
+    log.info("run took %.2f s including compilation", time.perf_counter() - t0)
+    print(format_summary(summary, problem))
+    print(f"wrote {out}/{scene.name}.{{npz,csv,json,scene.toml"
+          f"{',png' if scene.output.plot and not args.no_plot else ''}}}")
+    if args.json:
+        print(json.dumps(summary, allow_nan=False))
+    if branch.status == "interrupted":
+        return 130
+    return 0 if branch.status == "finished" else 1
