@@ -1,0 +1,88 @@
+"""``peelcont run``: files, summary, JSON line, bad input, interruption."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from peelcont import runner
+from peelcont.cli import main
+
+QUICK = ["--set", "mesh.elements=60", "--set", 'continuation.stop="snap-off"',
+         "--set", "continuation.max_lambda_step=1.0", "--set", "continuation.eigenvalues=1"]
+
+
+@pytest.fixture
+def cwd(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    return tmp_path
+
+
+def test_run_writes_branch_files_and_json_summary(cwd, capsys):
+    assert main(["run", "gecko", *QUICK, "--json", "--out", "res"]) == 0
+    out = capsys.readouterr().out
+    summary = json.loads(out.strip().splitlines()[-1])
+    for key in runner.SUMMARY_KEYS:
+        assert key in summary
+    assert summary["status"] == "finished"
+    assert summary["snap_off_u"] is not None and summary["snap_off_u"] > summary["peak_u"]
+    # the two peeling works agree (SPEC §8 energy identity); with this coarse mesh and
+    # Δu ≤ 1 nm the integral of P du is only good to ~1e-4 (the engine's tests check 1e-6)
+    assert math.isclose(summary["peeling_work"], summary["peeling_work_energy"], rel_tol=1e-4)
+    files = sorted(p.name for p in (cwd / "res").iterdir())
+    for suffix in ("csv", "json", "npz", "png", "scene.toml"):
+        assert f"gecko.{suffix}" in files
+    assert not any(name.endswith(".tmp") for name in files)
+    saved = json.loads((cwd / "res" / "gecko.json").read_text())
+    assert saved["points"] == summary["points"]
+    assert "peak P" in out and "snap-off" in out
+
+
+def test_default_output_folder_is_named_after_the_scene(cwd, capsys):
+    assert main(["run", *QUICK, "--no-plot"]) == 0
+    assert (cwd / "gecko" / "gecko.csv").exists()
+    assert not (cwd / "gecko" / "gecko.png").exists()
+
+
+@pytest.mark.parametrize("argv,fragment", [
+    (["run", "gecko", "--set", "material.E=-1"], "material.E"),
+    (["run", "nosuchscene"], "nosuchscene"),
+    (["run", "missing.toml"], "missing.toml"),
+    (["run", "gecko", "--set", "mesh.elements=1"], "mesh.elements"),
+])
+def test_bad_input_is_one_line_exit_2_and_no_folder(cwd, capsys, argv, fragment):
+    assert main(argv) == 2
+    out, err = capsys.readouterr()
+    assert err.count("\n") == 1 and err.startswith("peelcont: error: ") and fragment in err
+    assert "Traceback" not in err
+    assert list(cwd.iterdir()) == []
+
+
+def test_out_that_is_a_file_is_an_error(cwd, capsys):
+    (cwd / "taken").write_text("precious")
+    assert main(["run", "gecko", *QUICK, "--out", "taken"]) == 2
+    assert (cwd / "taken").read_text() == "precious"
+    assert "taken" in capsys.readouterr().err
+
+
+def test_ctrl_c_keeps_a_partial_branch(cwd, capsys, monkeypatch):
+    calls = {"n": 0}
+    original = runner._ProgressBar.__call__
+
+    def interrupting(self, p):
+        calls["n"] += 1
+        if calls["n"] == 15:
+            raise KeyboardInterrupt
+        return original(self, p)
+
+    monkeypatch.setattr(runner._ProgressBar, "__call__", interrupting)
+    assert main(["run", "gecko", *QUICK, "--out", "part", "--json"]) == 130
+    summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert summary["status"] == "interrupted"
+    saved = json.loads((cwd / "part" / "gecko.json").read_text())
+    assert saved["status"] == "interrupted" and saved["points"] == summary["points"] >= 15
+    with np.load(cwd / "part" / "gecko.npz") as z:
+        assert np.all(np.isfinite(z["lam"])) and z["lam"].size == summary["points"]
