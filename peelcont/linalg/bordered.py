@@ -107,10 +107,17 @@ class BorderedSolution:
     method: str
 
     @property
+    def finite(self) -> bool:
+        """True if the solution is finite."""
+        return bool(np.all(np.isfinite(self.x)) and np.all(np.isfinite(self.y)))
+
+    @property
     def singular(self) -> bool:
-        """True if M is numerically singular (the solution is not to be trusted)."""
-        return not (self.rcond > 100 * _EPS) or not (np.all(np.isfinite(self.x))
-                                                     and np.all(np.isfinite(self.y)))
+        """True if M is singular to working precision (rcond below 100 eps) or the
+        solution is not finite. Next to a simple branch point M itself is singular, yet
+        its solve may still be the best available (Newton, which re-evaluates the
+        residual, decides): the corrector therefore only rejects non-finite solves."""
+        return not (self.rcond > 100 * _EPS) or not self.finite
 
 
 def _borders(B, C, E, G):
@@ -164,6 +171,8 @@ def _deflated_ldlt(fact, B, C, E, F, G, p, threshold):
     ad = np.abs(d)
     dmax = ad.max() if ad.size else 0.0
     small = np.flatnonzero(ad <= threshold * dmax)
+    if fact.regularized:
+        small = np.union1d(small, fact.zero_pivots)
     if small.size > MAX_DEFLATED:
         small = small[np.argsort(ad[small], kind="stable")[:MAX_DEFLATED]]
     if small.size:

@@ -57,9 +57,10 @@ class LDLTFactorization:
         The diagonal D (a view of ``ld[0]``).
     negative_count : int
         Number of negative pivots = number of negative eigenvalues of K (Sylvester).
-    regularized : int
-        Number of exactly zero pivots (K exactly singular, with nothing left to eliminate
-        below them) that were replaced by ``eps · ‖K‖∞``, as in the LU fallback: the
+    zero_pivots : ndarray of int
+        Indices of exactly zero pivots (K exactly singular, with nothing left to
+        eliminate below them); ``regularized`` is their number. They were replaced by
+        ``eps · ‖K‖∞`` (eps if K = 0), as in the LU fallback: the
         factorization is then exact for a matrix within rounding of K, solves stay
         finite, and the deflated bordered solvers stay accurate.
     det_sign : int
@@ -71,9 +72,10 @@ class LDLTFactorization:
 
     method = "ldlt"
 
-    def __init__(self, ld: np.ndarray, norm: float, ab: np.ndarray, regularized: int = 0):
+    def __init__(self, ld: np.ndarray, norm: float, ab: np.ndarray, zero_pivots=()):
         self.ab = ab
-        self.regularized = regularized
+        self.zero_pivots = np.asarray(zero_pivots, dtype=np.int64)
+        self.regularized = int(self.zero_pivots.size)
         self.ld = ld
         self.n = ld.shape[1]
         self.kd = ld.shape[0] - 1
@@ -82,7 +84,7 @@ class LDLTFactorization:
         neg, _, dmin, dmax = pivot_summary(self.pivots)
         self.negative_count = int(neg)
         self.det_sign = -1 if neg % 2 else 1
-        self.pivot_ratio = float(dmin / dmax) if dmax > 0 else 0.0
+        self.pivot_ratio = float(dmin / dmax) if dmax > 0 and not self.regularized else 0.0
 
     def forward(self, b: np.ndarray) -> np.ndarray:
         """L⁻¹ b for b of shape (n, k) (a new array)."""
@@ -142,11 +144,11 @@ class BandedLUFactorization:
         udiag = lub[diag_row]
         self.regularized = int(np.count_nonzero(udiag == 0.0))
         if self.regularized:
-            tiny = np.finfo(float).eps * max(norm, np.finfo(float).tiny)
-            udiag[udiag == 0.0] = tiny
+            udiag[udiag == 0.0] = np.finfo(float).eps * (norm if norm > 0 else 1.0)
         self.lub, self.piv = lub, piv
         a = np.abs(udiag)
-        self.pivot_ratio = float(a.min() / a.max()) if a.max() > 0 else 0.0
+        self.pivot_ratio = (float(a.min() / a.max()) if a.max() > 0 and not self.regularized
+                            else 0.0)
         swaps = int(np.count_nonzero(piv != np.arange(self.n)))  # scipy: 0-based
         u_neg = int(np.count_nonzero(udiag < 0.0))
         # sign of det of the (regularized) factored matrix: U's diagonal and the row swaps
@@ -209,10 +211,10 @@ def factor_symmetric_banded(ab: np.ndarray, *, growth_limit: float = GROWTH_LIMI
             ld[i, max(n - i, 0):] = 0.0
         bad = ldlt_factor_inplace(ld, growth_limit * max(norm, np.finfo(float).tiny))
         if bad < 0:
-            zero = ld[0] == 0.0
-            if zero.any():  # exactly singular, nothing left to eliminate: regularize
-                ld[0, zero] = np.finfo(float).eps * max(norm, np.finfo(float).tiny)
-            return LDLTFactorization(ld, norm, ab, int(zero.sum()))
+            zero = np.flatnonzero(ld[0] == 0.0)
+            if zero.size:  # exactly singular, nothing left to eliminate: regularize
+                ld[0, zero] = np.finfo(float).eps * (norm if norm > 0 else 1.0)
+            return LDLTFactorization(ld, norm, ab, zero)
         if method == "ldlt":
             raise np.linalg.LinAlgError(f"LDLᵀ breakdown at column {bad}")
         logger.debug("LDLT breakdown at column %d of %d; falling back to banded LU", bad, n)
