@@ -1,0 +1,48 @@
+"""The scaled arc-length metric of the pseudo-arclength method.
+
+    ⟨a, b⟩_W = Σ_i w_i² a_qi b_qi + w_λ² a_λ b_λ,      ds² = ⟨dx, dx⟩_W,
+
+with w_i from ``problem.norm_weights()`` and w_λ = ``lambda_weight``. Why scale: the
+unknowns mix displacements [nm] and rotations [rad]; an unscaled norm would treat a
+rotation of 1 rad like a displacement of 1 nm and let either dominate the step by
+accident of units. Multiplying rotations by a length (the strip height, say) makes every
+component a length, so a step of "1" means the same geometric change everywhere. λ gets
+its own weight because it is one number against n, and because for a load control it
+is not a length at all.
+
+The pseudo-arclength constraint of a step of length h from (q0, λ0) with unit tangent
+t0 = (t_q, t_λ) is ``⟨t0, x − x0⟩_W = h``; its gradient, the border row of the bordered
+system, is ``(W² t_q, w_λ² t_λ)``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+class ArcLengthMetric:
+    """The weighted inner product and norm on (q, λ)."""
+
+    def __init__(self, weights, lambda_weight: float):
+        w = np.asarray(weights, dtype=float).reshape(-1)
+        if not np.all(np.isfinite(w)) or np.any(w <= 0):
+            raise ValueError("problem.norm_weights() must be positive and finite")
+        self.weights = w
+        self.w2 = w * w
+        self.lambda_weight = float(lambda_weight)
+        self.wl2 = self.lambda_weight ** 2
+
+    def inner(self, aq, al, bq, bl) -> float:
+        return float(np.dot(self.w2 * aq, bq) + self.wl2 * al * bl)
+
+    def norm(self, q, lam) -> float:
+        return float(np.sqrt(self.inner(q, lam, q, lam)))
+
+    def border(self, tq, tl):
+        """Gradient of ⟨t, x⟩_W: the row (W² t_q, w_λ² t_λ) of the bordered system."""
+        return self.w2 * tq, self.wl2 * tl
+
+    def normalize(self, tq, tl):
+        """(t_q, t_λ) scaled to unit W-norm."""
+        nrm = self.norm(tq, tl)
+        return tq / nrm, tl / nrm

@@ -1,0 +1,112 @@
+"""Checkpoints: the full stepper state in one ``.npz``, written atomically.
+
+Every float is stored as float64 in a numpy array (or as JSON text, whose ``repr``-based
+float formatting round-trips exactly), so a stepper restored from a checkpoint continues
+bit for bit like the one that wrote it. No pickle: the file holds only arrays and one
+JSON header, and is safe to load from anywhere.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+
+from peelcont.continuation.counters import Counters
+from peelcont.continuation.options import ContinuationOptions
+from peelcont.continuation.point import Point
+from peelcont.continuation.special_points import SpecialPoint
+from peelcont.continuation.state import ContinuationState, History
+from peelcont.io import atomic_save_npz, load_npz
+
+FORMAT = "peelcont-checkpoint-1"
+
+
+class CheckpointError(ValueError):
+    """The checkpoint does not belong to this problem or these options."""
+
+
+def problem_fingerprint(problem) -> dict:
+    return {"size": int(problem.size), "bandwidth": int(problem.bandwidth),
+            "control_kind": str(problem.control_kind)}
+
+
+def save_checkpoint(path, state: ContinuationState, options: ContinuationOptions,
+                    problem) -> None:
+    """Write ``state`` (and the options and problem fingerprint) to ``path`` atomically."""
+    h = state.history
+    arrays = {}
+    for name in History.SCALARS:
+        arrays[f"h_{name}"] = np.asarray(getattr(h, name), dtype=float)
+    for name in History.INTS:
+        arrays[f"h_{name}"] = np.asarray(getattr(h, name), dtype=np.int64)
+    arrays["h_eigenvalues"] = h.eigenvalue_matrix()
+    arrays["h_eig_counts"] = np.array([e.size for e in h.eigenvalues], dtype=np.int64)
+    for k, v in h.energies.items():
+        arrays[f"h_energy__{k}"] = np.asarray(v, dtype=float)
+    idx = sorted(h.states)
+    arrays["h_state_indices"] = np.array(idx, dtype=np.int64)
+    arrays["h_states"] = (np.array([h.states[i] for i in idx]) if idx
+                          else np.empty((0, int(problem.size))))
+    for i, p in enumerate(state.recent):
+        arrays.update(p.to_arrays(f"r{i}_"))
+    arrays["sp_states"] = (np.array([sp.state for sp in state.special_points])
+                           if state.special_points else np.empty((0, int(problem.size))))
+    arrays["next_step"] = np.array(state.next_step, dtype=float)
+    arrays["mu_max"] = np.array(state.mu_max, dtype=float)
+    arrays["wall_time"] = np.array(state.wall_time, dtype=float)
+    meta = {"format": FORMAT, "options": options.to_dict(),
+            "problem": problem_fingerprint(problem), "counters": state.counters.to_dict(),
+            "status": state.status, "message": state.message,
+            "stop_reason": state.stop_reason, "snap_off_armed": state.snap_off_armed,
+            "initial_stable": state.initial_stable, "n_recent": len(state.recent),
+            "energy_keys": list(h.energies),
+            "special_points": [sp.summary() for sp in state.special_points]}
+    arrays["meta"] = np.array(json.dumps(meta))
+    atomic_save_npz(path, arrays, compressed=False)
+
+
+def load_checkpoint(path, problem=None):
+    """Read a checkpoint. Returns ``(state, options)``.
+
+    Raises
+    ------
+    CheckpointError
+        If the file is not a checkpoint, or ``problem`` does not match its fingerprint.
+    """
+    data = load_npz(path)
+    try:
+        meta = json.loads(str(data["meta"]))
+    except KeyError as exc:
+        raise CheckpointError(f"{path} is not a peelcont checkpoint") from exc
+    if meta.get("format") != FORMAT:
+        raise CheckpointError(f"{path}: unknown checkpoint format {meta.get('format')!r}")
+    if problem is not None and meta["problem"] != problem_fingerprint(problem):
+        raise CheckpointError(f"{path} was written for a problem {meta['problem']}, not "
+                              f"{problem_fingerprint(problem)}")
+    options = ContinuationOptions.from_dict(meta["options"])
+    h = History()
+    for name in History.SCALARS:
+        setattr(h, name, [float(v) for v in data[f"h_{name}"]])
+    for name in History.INTS:
+        setattr(h, name, [int(v) for v in data[f"h_{name}"]])
+    eig = data["h_eigenvalues"]
+    h.eigenvalues = [np.array(eig[i, :c]) for i, c in enumerate(data["h_eig_counts"])]
+    h.energies = {k: [float(v) for v in data[f"h_energy__{k}"]] for k in meta["energy_keys"]}
+    h.states = {int(i): np.array(q) for i, q in zip(data["h_state_indices"], data["h_states"])}
+    recent = [Point.from_arrays(data, f"r{i}_") for i in range(meta["n_recent"])]
+    specials = [SpecialPoint.from_summary(s, data["sp_states"][i])
+                for i, s in enumerate(meta["special_points"])]
+    state = ContinuationState(recent=recent, next_step=float(data["next_step"]), history=h,
+                              special_points=specials,
+                              counters=Counters.from_dict(meta["counters"]),
+                              status=meta["status"], message=meta["message"],
+                              stop_reason=meta["stop_reason"],
+                              snap_off_armed=bool(meta["snap_off_armed"]),
+                              initial_stable=bool(meta["initial_stable"]),
+                              mu_max=float(data["mu_max"]),
+                              wall_time=float(data["wall_time"]))
+    if not math.isfinite(state.next_step):
+        raise CheckpointError(f"{path}: corrupt step length")
+    return state, options

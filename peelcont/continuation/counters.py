@@ -1,0 +1,56 @@
+"""Work counters of a continuation run (what it cost, for reports and benchmarks)."""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+
+@dataclass
+class Counters:
+    """Cumulative counts; the stepper commits a step's counts only when the step is
+    accepted (or fails), so a resumed run counts exactly like an uninterrupted one.
+
+    Attributes
+    ----------
+    steps : int
+        Accepted continuation steps.
+    newton_iterations : int
+        Newton corrections, on accepted and rejected steps and during location.
+    linearizations : int
+        Calls of ``problem.linearize``.
+    factorizations : int
+        Factorizations of K_qq (one per correction plus one per solved point).
+    rejected_steps : int
+        Steps rejected and retried shorter (no convergence, branch-jump guard, Δλ cap,
+        inadmissible state).
+    fallback_solves : int
+        Bordered solves that needed the fold fallback (a deflated pivot or the LU path).
+    lu_factorizations : int
+        Factorizations where the LDLᵀ broke down and banded LU was used.
+    eigen_solves : int
+        Calls of the banded eigensolver.
+    location_solves : int
+        Corrector runs spent locating special points.
+    """
+
+    steps: int = 0
+    newton_iterations: int = 0
+    linearizations: int = 0
+    factorizations: int = 0
+    rejected_steps: int = 0
+    fallback_solves: int = 0
+    lu_factorizations: int = 0
+    eigen_solves: int = 0
+    location_solves: int = 0
+
+    def add(self, other: "Counters") -> None:
+        for f in dataclasses.fields(self):
+            setattr(self, f.name, getattr(self, f.name) + getattr(other, f.name))
+
+    def to_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "Counters":
+        return cls(**{k: int(v) for k, v in d.items()})

@@ -1,0 +1,281 @@
+"""Options of the pseudo-arclength continuation: one frozen, validated dataclass.
+
+Change options with :func:`dataclasses.replace`, which re-runs the validation. Steps and
+tolerances are in the units of the scaled arc length
+
+    ds² = Σ_i (w_i dq_i)² + (w_λ dλ)²,
+
+with w_i from ``problem.norm_weights()`` (1 for lengths, a length for rotations, so that
+a rotation and a displacement of the same geometric size count the same) and
+w_λ = ``lambda_weight``. For the beam (SPEC §2) every length is in nm, so arc lengths
+are nm too.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+
+from peelcont.errors import PeelcontError
+
+#: What ends a branch besides failure and ``max_steps``:
+#: ``"detached"`` — the problem's ``terminal(q, λ)`` (or a λ bound);
+#: ``"snap-off"`` — as soon as the snap-off point (first loss of stability) is located
+#: (or earlier by terminal / λ bounds);
+#: ``"lambda_max"`` — only the λ bounds ``lambda_min``/``lambda_max`` (terminal ignored).
+STOP_CONDITIONS = ("detached", "snap-off", "lambda_max")
+
+#: Bordered solvers of :mod:`peelcont.linalg.bordered` the corrector may use.
+BORDERED_SOLVERS = ("deflated", "elimination")
+
+#: Factorizations of K_qq: "auto" (LDLᵀ, banded LU on breakdown) or "lu" (always LU).
+FACTORIZATIONS = ("auto", "lu")
+
+#: Special points the stepper can locate (SPEC §8); ``locate`` selects a subset.
+SPECIAL_KINDS = ("fold", "branch-point", "reaction-extremum", "snap-off", "near-singular")
+
+
+class OptionsError(PeelcontError, ValueError):
+    """Invalid continuation options; the message names the field and what is allowed."""
+
+
+def _inf_to_str(v):
+    if isinstance(v, float) and not math.isfinite(v):
+        return "nan" if math.isnan(v) else ("inf" if v > 0 else "-inf")
+    return v
+
+
+@dataclass(frozen=True)
+class ContinuationOptions:
+    """Settings of :class:`peelcont.continuation.Stepper`.
+
+    Parameters
+    ----------
+    initial_step : float
+        First arc-length step (clipped to ``max_step``). The step then adapts, so this
+        only matters for the first few points.
+    min_step : float
+        The run fails (status "failed") when the step has to fall below this: a step that
+        small means the corrector cannot follow the branch, and going on would only
+        hide the problem.
+    max_step : float
+        Upper bound on the arc-length step; the main guard for resolution along smooth
+        parts, where Newton would happily take very long steps.
+    max_lambda_step : float
+        Cap on |Δλ| between consecutive points ("dense output": e.g. Δu ≤ 0.25 nm for the
+        paper's curves). The predictor aims at 0.97 of the cap so the corrected point
+        rarely exceeds it; one that does is rejected and retried shorter, so the cap holds
+        strictly.
+    target_iterations : int
+        Newton iterations per step the step control aims at: fewer → the step grows
+        (up to ``max_growth``), more → it shrinks. A handful keeps the predictor inside
+        Newton's quadratic basin with a margin, which is what prevents branch jumps.
+    max_iterations : int
+        Newton iterations before a step is rejected and retried shorter.
+    tolerance : float
+        Newton stops when ``‖R‖∞ <= tolerance · force_scale`` (the problem's typical
+        residual entry, default 1) *and* the last correction is at most ``tolerance``
+        times the step length: the first test asks for equilibrium, the second for a
+        converged state (small residuals can hide a soft direction).
+    max_steps : int
+        Accepted steps before the run stops (status "finished", stop reason
+        "max_steps").
+    lambda_max, lambda_min : float
+        The branch ends where λ leaves [lambda_min, lambda_max]; the crossing point is
+        located and becomes the last point.
+    stop : str
+        One of :data:`STOP_CONDITIONS`.
+    lambda_weight : float
+        w_λ in the arc-length norm. For a kinematic control with λ a length, 1 is
+        natural; a larger weight makes steps shorter in λ relative to q.
+    n_eigenvalues : int
+        Lowest eigenvalues of K_qq reported at every accepted point (0: none). LAPACK's
+        banded eigensolver costs O(n² kd) (6 ms at n = 900), so this is opt-in; the
+        near-singular points need at least 1.
+    max_retries : int
+        Rejections allowed for one step before the run fails.
+    jump_factor : float
+        Branch-jump guard: a converged point farther than ``jump_factor · step`` from its
+        predictor is rejected, because Newton landing far from the tangent line is what
+        a jump to another branch looks like; symmetrically, the previous point must lie
+        within ``jump_factor`` (relative) of the new point's backward tangent line. The
+        ratio is the tangent of the angle between the chord and the tangent, so 0.3
+        allows about 17°. Along a branch of curvature κ it is about κ·step/2, so the guard
+        also bounds κ·step.
+    max_angle : float
+        Second guard [rad]: the tangent may turn at most this much in one step. It keeps
+        tight folds resolved by several points instead of being cut across.
+    max_growth : float
+        Largest factor by which the step may grow from one accepted step to the next.
+    state_stride : int
+        Every ``state_stride``-th state vector is kept in the result (plus the first, the
+        last and those of special points).
+    checkpoint_every : int
+        Write the full stepper state every this many accepted steps (0: never).
+    checkpoint_path : str or None
+        Where the checkpoint goes (required when ``checkpoint_every > 0``).
+    bordered_solver : str
+        ``"deflated"`` (default; accurate at and next to an exact fold) or
+        ``"elimination"`` (plain block elimination, for comparison), see
+        :mod:`peelcont.linalg.bordered`.
+    factorization : str
+        ``"auto"`` (banded LDLᵀ, LU only on breakdown) or ``"lu"`` (always LAPACK's
+        banded LU, with the inertia counted from eigenvalues: slower, for verification).
+    locate : tuple of str
+        Which of :data:`SPECIAL_KINDS` are detected and located.
+    location_tolerance : float
+        Special points are located to this arc-length precision (bracket width); their
+        ``precision`` field reports what was reached.
+    max_location_iterations : int
+        Root-finder iterations before a special point is reported as only "bracketed".
+    near_singular_ratio : float or None
+        A local minimum μ of the lowest eigenvalue on a stable part is reported as a
+        near-singular point when μ <= ratio · (largest lowest-eigenvalue seen so far);
+        None reports every local minimum.
+    work_tolerance : float
+        Relative difference between the peeling work integral and the energy identity
+        above which ``Branch.work_agreement`` is False.
+    initial_direction : int
+        +1: start with dλ/ds > 0; −1: with dλ/ds < 0. (At an exact fold, where dλ/ds = 0,
+        the sign instead makes the largest scaled component of the tangent positive.)
+    """
+
+    initial_step: float = 0.05
+    min_step: float = 1e-10
+    max_step: float = 5.0
+    max_lambda_step: float = math.inf
+    target_iterations: int = 4
+    max_iterations: int = 15
+    tolerance: float = 1e-10
+    max_steps: int = 20000
+    lambda_max: float = math.inf
+    lambda_min: float = -math.inf
+    stop: str = "detached"
+    lambda_weight: float = 1.0
+    n_eigenvalues: int = 0
+    max_retries: int = 12
+    jump_factor: float = 0.3
+    max_angle: float = 0.5
+    max_growth: float = 2.0
+    state_stride: int = 1
+    checkpoint_every: int = 0
+    checkpoint_path: str | None = None
+    bordered_solver: str = "deflated"
+    factorization: str = "auto"
+    locate: tuple = field(default=SPECIAL_KINDS)
+    location_tolerance: float = 1e-10
+    max_location_iterations: int = 60
+    near_singular_ratio: float | None = 0.1
+    work_tolerance: float = 1e-6
+    initial_direction: int = 1
+
+    def __post_init__(self):
+        def fail(name, what):
+            raise OptionsError(f"continuation.{name} = {getattr(self, name)!r}: {what}")
+
+        floats = ("initial_step", "min_step", "max_step", "max_lambda_step", "tolerance",
+                  "lambda_max", "lambda_min", "lambda_weight", "jump_factor", "max_angle",
+                  "max_growth", "location_tolerance", "work_tolerance")
+        for name in floats:
+            v = getattr(self, name)
+            if isinstance(v, str):
+                try:
+                    v = float(v)
+                except ValueError:
+                    fail(name, "must be a number")
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or math.isnan(v):
+                fail(name, "must be a number")
+            object.__setattr__(self, name, float(v))
+        ints = ("target_iterations", "max_iterations", "max_steps", "n_eigenvalues",
+                "max_retries", "state_stride", "checkpoint_every", "max_location_iterations",
+                "initial_direction")
+        for name in ints:
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int):
+                if isinstance(v, float) and v.is_integer():
+                    object.__setattr__(self, name, int(v))
+                else:
+                    fail(name, "must be an integer")
+        positive = ("initial_step", "min_step", "max_step", "max_lambda_step", "tolerance",
+                    "lambda_weight", "jump_factor", "max_angle", "location_tolerance",
+                    "work_tolerance")
+        for name in positive:
+            if not getattr(self, name) > 0:
+                fail(name, "must be > 0")
+        for name in ("initial_step", "min_step", "max_step", "tolerance", "lambda_weight",
+                     "jump_factor", "max_angle", "location_tolerance", "work_tolerance"):
+            if not math.isfinite(getattr(self, name)):
+                fail(name, "must be finite")
+        if not self.min_step <= self.max_step:
+            fail("min_step", f"must be <= max_step = {self.max_step}")
+        if not self.min_step <= self.initial_step:
+            fail("initial_step", f"must be >= min_step = {self.min_step}")
+        if not self.tolerance < 1:
+            fail("tolerance", "must be < 1 (it is relative)")
+        if not self.max_angle < math.pi:
+            fail("max_angle", "must be < pi")
+        if not self.max_growth >= 1.0 or not math.isfinite(self.max_growth):
+            fail("max_growth", "must be a finite number >= 1")
+        if not 1 <= self.target_iterations <= self.max_iterations:
+            fail("target_iterations", "must lie in [1, max_iterations]")
+        for name in ("max_steps", "state_stride", "max_location_iterations"):
+            if getattr(self, name) < 1:
+                fail(name, "must be >= 1")
+        for name in ("n_eigenvalues", "max_retries", "checkpoint_every"):
+            if getattr(self, name) < 0:
+                fail(name, "must be >= 0")
+        if not self.lambda_min < self.lambda_max:
+            fail("lambda_min", f"must be < lambda_max = {self.lambda_max}")
+        if self.stop not in STOP_CONDITIONS:
+            fail("stop", f"must be one of {', '.join(STOP_CONDITIONS)}")
+        if self.bordered_solver not in BORDERED_SOLVERS:
+            fail("bordered_solver", f"must be one of {', '.join(BORDERED_SOLVERS)}")
+        if self.factorization not in FACTORIZATIONS:
+            fail("factorization", f"must be one of {', '.join(FACTORIZATIONS)}")
+        if self.initial_direction not in (1, -1):
+            fail("initial_direction", "must be +1 or -1")
+        if self.checkpoint_every > 0 and not self.checkpoint_path:
+            fail("checkpoint_path", "is required when checkpoint_every > 0")
+        if self.checkpoint_path is not None:
+            object.__setattr__(self, "checkpoint_path", str(self.checkpoint_path))
+        if isinstance(self.locate, str):
+            object.__setattr__(self, "locate", (self.locate,))
+        locate = tuple(self.locate)
+        unknown = [k for k in locate if k not in SPECIAL_KINDS]
+        if unknown:
+            fail("locate", f"unknown kinds {unknown}; allowed: {', '.join(SPECIAL_KINDS)}")
+        object.__setattr__(self, "locate", locate)
+        if self.stop == "snap-off" and "snap-off" not in locate:
+            fail("stop", "'snap-off' needs 'snap-off' in locate")
+        if self.near_singular_ratio is not None:
+            v = self.near_singular_ratio
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0:
+                fail("near_singular_ratio", "must be > 0 or None")
+            object.__setattr__(self, "near_singular_ratio", float(v))
+
+    def to_dict(self) -> dict:
+        """JSON-safe dict (infinities as the strings "inf"/"-inf")."""
+        d = dataclasses.asdict(self)
+        d["locate"] = list(self.locate)
+        return {k: _inf_to_str(v) for k, v in d.items()}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "ContinuationOptions":
+        """Inverse of :meth:`to_dict`; unknown keys raise :class:`OptionsError`."""
+        names = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(d) - names)
+        if unknown:
+            raise OptionsError(f"unknown continuation option(s): {', '.join(unknown)}")
+        d = dict(d)
+        if "locate" in d and isinstance(d["locate"], list):
+            d["locate"] = tuple(d["locate"])
+        return cls(**d)
+
+    def with_changes(self, **changes) -> "ContinuationOptions":
+        """``dataclasses.replace(self, **changes)`` (validated)."""
+        return dataclasses.replace(self, **changes)
+
+    #: Fields that do not change the computed path (they may differ on resume).
+    PATH_NEUTRAL = ("max_steps", "checkpoint_every", "checkpoint_path", "stop",
+                    "lambda_max", "lambda_min")

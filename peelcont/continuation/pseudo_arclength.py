@@ -1,0 +1,301 @@
+r"""Pseudo-arclength (Riks) continuation: tangent predictor and bordered Newton corrector.
+
+Unknowns x = (q, λ). From an accepted point x₀ with unit tangent t₀ a step of arc length
+h predicts x_p = x₀ + h t₀ and corrects by Newton on the extended system (SPEC §8)
+
+.. math::
+
+    F(x) = \begin{bmatrix} R(q, λ) \\ ⟨t_0, x - x_0⟩_W - h \end{bmatrix} = 0,
+    \qquad
+    \begin{bmatrix} K & R_λ \\ (W^2 t_{0,q})^T & w_λ^2 t_{0,λ} \end{bmatrix}
+    \begin{bmatrix} δq \\ δλ \end{bmatrix} = -F,
+
+whose matrix stays nonsingular at folds in λ (where K is singular), so the method passes
+limit points in λ (snap-back) and in the reaction (snap-through) alike. Each correction
+is one banded factorization of K and one bordered solve
+(:func:`peelcont.linalg.solve_bordered`, deflated near folds).
+
+At the converged point the same bordered matrix, with the *previous* tangent as border
+row, gives the new tangent: [[K, R_λ], [t₀ᵀW², w_λ² t₀,λ]] τ = [0; 1]. Because its last
+row says ⟨t₀, τ⟩_W = 1 > 0, the new tangent is oriented by continuity automatically; the
+factorization of that solve also gives the inertia and the sign of the bordered
+determinant at no extra cost.
+
+Nothing here knows about beams; all physics comes through the
+:class:`~peelcont.continuation.problem.Problem` protocol.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from peelcont.continuation.arclength import ArcLengthMetric
+from peelcont.continuation.counters import Counters
+from peelcont.continuation.point import Point
+from peelcont.continuation.problem import force_scale, reaction_rate
+from peelcont.linalg import factor_symmetric_banded, lowest_eigenvalues, solve_bordered
+
+logger = logging.getLogger(__name__)
+
+_EPS = np.finfo(float).eps
+
+#: An increment this many ulps of ‖x‖ counts as converged whatever the residual says:
+#: Newton cannot improve a state below rounding, and insisting would only reject steps.
+ROUNDING_FLOOR = 100.0
+
+
+@dataclass
+class CorrectorResult:
+    """Outcome of one Newton solve.
+
+    ``converged`` with the state (q, λ), the residual and tangent evaluated there (``R``,
+    ``ab``), and the number of corrections; otherwise ``reason`` says why not.
+    """
+
+    converged: bool
+    q: np.ndarray | None = None
+    lam: float = math.nan
+    R: np.ndarray | None = None
+    ab: np.ndarray | None = None
+    iterations: int = 0
+    reason: str = ""
+
+
+class PseudoArclength:
+    """The algorithm: predictor, corrector, and evaluation of solved points.
+
+    Parameters
+    ----------
+    problem : Problem
+    options : ContinuationOptions
+    """
+
+    def __init__(self, problem, options):
+        self.problem = problem
+        self.options = options
+        self.n = int(problem.size)
+        self.metric = ArcLengthMetric(problem.norm_weights(), options.lambda_weight)
+        if self.metric.weights.shape != (self.n,):
+            raise ValueError(f"norm_weights() has shape {self.metric.weights.shape}, "
+                             f"expected ({self.n},)")
+        self.force_scale = force_scale(problem)
+        self._zeros = np.zeros(self.n)
+
+    # --- linear algebra with bookkeeping --------------------------------------------
+
+    def linearize(self, q, lam, counters: Counters):
+        counters.linearizations += 1
+        R, ab = self.problem.linearize(q, lam)
+        return np.asarray(R, dtype=float), np.asarray(ab, dtype=float)
+
+    def factor(self, ab, counters: Counters):
+        counters.factorizations += 1
+        fact = factor_symmetric_banded(ab, method=self.options.factorization)
+        if fact.method == "lu":
+            counters.lu_factorizations += 1
+        return fact
+
+    def bordered(self, fact, b, c, d, f, g, counters: Counters):
+        sol = solve_bordered(fact, b, c, d, f, g, method=self.options.bordered_solver)
+        if sol.deflated or fact.method == "lu":
+            counters.fallback_solves += 1
+        return sol
+
+    # --- predictor / corrector -------------------------------------------------------
+
+    def predict(self, base: Point, h: float):
+        """Tangent predictor x₀ + h t₀."""
+        return base.q + h * base.tq, base.lam + h * base.tl
+
+    def correct(self, base: Point, h: float, h_ref: float, counters: Counters,
+                q=None, lam=None) -> CorrectorResult:
+        """Newton on the pseudo-arclength system of a step of length ``h`` from ``base``.
+
+        Parameters
+        ----------
+        base : Point
+            The point the step starts from (its tangent defines the constraint).
+        h : float
+            Arc-length step.
+        h_ref : float
+            Length scale of the increment test (the step itself, or the bracketing step
+            while locating a special point at a small sub-step).
+        q, lam : optional
+            Start other than the tangent predictor.
+        """
+        opts = self.options
+        problem = self.problem
+        if q is None:
+            q, lam = self.predict(base, h)
+        if not problem.admissible(q, lam):
+            return CorrectorResult(False, reason="predictor outside the problem's domain")
+        c, d = self.metric.border(base.tq, base.tl)
+        rtol = opts.tolerance * self.force_scale
+        itol = opts.tolerance * max(h_ref, opts.min_step)
+        dx_prev = math.inf
+        dx = math.inf
+        for it in range(opts.max_iterations + 1):
+            R, ab = self.linearize(q, lam, counters)
+            if not (np.all(np.isfinite(R)) and np.all(np.isfinite(ab))):
+                return CorrectorResult(False, iterations=it, reason="non-finite residual")
+            rnorm = float(np.max(np.abs(R))) if R.size else 0.0
+            floor = ROUNDING_FLOOR * _EPS * max(1.0, self.metric.norm(q, lam))
+            if rnorm <= rtol and (it == 0 or dx <= itol):
+                return CorrectorResult(True, q, lam, R, ab, it)
+            if it >= 2 and dx <= floor:
+                logger.debug("corrector stopped at rounding level: |R| = %.3g", rnorm)
+                return CorrectorResult(True, q, lam, R, ab, it)
+            if it == opts.max_iterations:
+                break
+            g = (self.metric.inner(base.tq, base.tl, q - base.q, lam - base.lam) - h)
+            fact = self.factor(ab, counters)
+            Rl = np.asarray(problem.dR_dlam(q, lam), dtype=float)
+            sol = self.bordered(fact, Rl, c, d, -R, -g, counters)
+            if not sol.finite:
+                return CorrectorResult(False, iterations=it, reason="singular bordered matrix")
+            dq, dl = sol.x, float(sol.y[0])
+            counters.newton_iterations += 1
+            dx_prev, dx = dx, self.metric.norm(dq, dl)
+            if it >= 1 and dx > dx_prev and dx > itol:
+                return CorrectorResult(False, iterations=it + 1, reason="Newton diverging")
+            q = q + dq
+            lam = lam + dl
+            if not problem.admissible(q, lam):
+                return CorrectorResult(False, iterations=it + 1,
+                                       reason="Newton iterate outside the problem's domain")
+        return CorrectorResult(False, iterations=opts.max_iterations,
+                               reason=f"no convergence in {opts.max_iterations} iterations")
+
+    # --- solved points ----------------------------------------------------------------
+
+    def evaluate(self, q, lam, R, ab, border_q, border_l, counters: Counters, *,
+                 n_eigenvalues: int, iterations: int = 0, step: float = 0.0,
+                 arc_length: float = 0.0, orient=None, strict: bool = False):
+        """Factor K at a converged state and build its :class:`Point`.
+
+        The tangent solves [[K, R_λ], [border_qᵀ, border_l]] τ = [0; 1]. With the border
+        taken from the previous tangent (W²t_q, w_λ² t_λ), τ is oriented by continuity.
+        ``orient`` (a callable on the unit tangent returning ±1) overrides the sign, for
+        the first point. Returns None if the tangent solve is not finite (or, with
+        ``strict``, if the bordered matrix is singular to working precision).
+        """
+        fact = self.factor(ab, counters)
+        Rl = np.asarray(self.problem.dR_dlam(q, lam), dtype=float)
+        sol = self.bordered(fact, Rl, border_q, border_l, self._zeros, 1.0, counters)
+        if not sol.finite or (strict and sol.singular):
+            return None
+        tq, tl = self.metric.normalize(sol.x, float(sol.y[0]))
+        sign = 1 if orient is None else orient(tq, tl)
+        tq, tl = sign * tq, sign * tl
+        # det M = α ⟨border, τ⟩ with α the orientation-relative determinant of [K R_λ]:
+        # sign(α) is the branch-point test function, independent of the border used.
+        along = float(np.dot(border_q, tq) + border_l * tl)
+        det_sign = int(sol.det_sign * (1 if along > 0 else -1))
+        eig = np.empty(0)
+        if n_eigenvalues > 0:
+            counters.eigen_solves += 1
+            eig = lowest_eigenvalues(ab, n_eigenvalues)
+        problem = self.problem
+        energies = {k: float(v) for k, v in problem.energies(q, lam).items()}
+        if "total" not in energies:
+            raise KeyError("problem.energies() must contain 'total'")
+        return Point(q=np.array(q, dtype=float), lam=float(lam), tq=tq, tl=float(tl),
+                     reaction=float(problem.reaction(q, lam)),
+                     reaction_rate=float(reaction_rate(problem, q, lam, tq, tl)),
+                     energies=energies, inertia=int(fact.negative_count), det_sign=det_sign,
+                     eigenvalues=np.asarray(eig, dtype=float), newton_iterations=int(iterations),
+                     step=float(step), arc_length=float(arc_length),
+                     factorization=fact.method, deflated=int(sol.deflated))
+
+    def solve_step(self, base: Point, h: float, h_ref: float, counters: Counters, *,
+                   n_eigenvalues: int):
+        """Corrector plus evaluation: the point at pseudo-arclength ``h`` from ``base``.
+
+        Returns (point or None, CorrectorResult).
+        """
+        res = self.correct(base, h, h_ref, counters)
+        if not res.converged:
+            return None, res
+        c, d = self.metric.border(base.tq, base.tl)
+        point = self.evaluate(res.q, res.lam, res.R, res.ab, c, d, counters,
+                              n_eigenvalues=n_eigenvalues, iterations=res.iterations,
+                              step=h, arc_length=base.arc_length + h)
+        if point is None:
+            res.converged = False
+            res.reason = "singular bordered matrix at the converged point"
+        return point, res
+
+    # --- the first point ----------------------------------------------------------------
+
+    def initial_point(self, counters: Counters, n_eigenvalues: int) -> Point:
+        """The start (q0, λ0) of the problem, polished if needed, with its first tangent.
+
+        The first tangent solves [[K, R_λ], [e_λᵀ]] τ = [0; 1] (i.e. τ ∝ (−K⁻¹R_λ, 1)) and
+        is oriented so that dλ/ds has the sign of ``initial_direction``. If K is singular
+        at the start (a start exactly at a fold), that matrix is singular too; the border
+        row is then the approximate null vector φ of K, (φ, 0), and the tangent is
+        oriented so that its largest scaled component is positive (times
+        ``initial_direction``).
+
+        Raises
+        ------
+        ValueError
+            If the start is not admissible or not an equilibrium Newton can polish.
+        """
+        problem, opts = self.problem, self.options
+        q0, lam0 = problem.initial_state()
+        q = np.array(q0, dtype=float).reshape(-1)
+        lam = float(lam0)
+        if q.shape != (self.n,):
+            raise ValueError(f"initial_state() returned q of shape {q.shape}, expected "
+                             f"({self.n},)")
+        if not problem.admissible(q, lam):
+            raise ValueError("the initial state is outside the problem's domain")
+        R, ab = self.linearize(q, lam, counters)
+        if not float(np.max(np.abs(R))) <= opts.tolerance * self.force_scale:
+            q, R, ab = self._polish(q, lam, R, ab, counters)
+        direction = opts.initial_direction
+        tiny = 1e-12
+
+        def orient(tq, tl):
+            if abs(tl) > tiny:
+                return direction if tl > 0 else -direction
+            scaled = self.metric.weights * tq
+            k = int(np.argmax(np.abs(scaled)))
+            return direction if scaled[k] > 0 else -direction
+
+        e_q = np.zeros(self.n)
+        point = self.evaluate(q, lam, R, ab, e_q, 1.0, counters, n_eigenvalues=n_eigenvalues,
+                              orient=orient, strict=True)
+        if point is None:
+            fact = self.factor(ab, counters)
+            phi = fact.null_vector()
+            point = self.evaluate(q, lam, R, ab, phi, 0.0, counters,
+                                  n_eigenvalues=n_eigenvalues, orient=orient, strict=True)
+        if point is None:
+            raise ValueError("no tangent at the initial state: [K, dR/dlam] is rank deficient")
+        return point
+
+    def _polish(self, q, lam, R, ab, counters):
+        """Newton at fixed λ (the start of a step of length 0 with border e_λ)."""
+        opts = self.options
+        rtol = opts.tolerance * self.force_scale
+        e_q = np.zeros(self.n)
+        for it in range(opts.max_iterations):
+            fact = self.factor(ab, counters)
+            Rl = np.asarray(self.problem.dR_dlam(q, lam), dtype=float)
+            sol = self.bordered(fact, Rl, e_q, 1.0, -R, 0.0, counters)
+            counters.newton_iterations += 1
+            q = q + sol.x
+            if not self.problem.admissible(q, lam):
+                break
+            R, ab = self.linearize(q, lam, counters)
+            if float(np.max(np.abs(R))) <= rtol:
+                logger.info("initial state polished by %d Newton iterations", it + 1)
+                return q, R, ab
+        raise ValueError("the initial state is not an equilibrium and Newton at fixed "
+                         "lambda did not converge")

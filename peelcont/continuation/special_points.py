@@ -1,0 +1,318 @@
+"""Special points: records, and their location on the re-solved branch (SPEC §8).
+
+A sign change of a test function ψ (see :mod:`~peelcont.continuation.events`) between
+accepted points a and b brackets a special point. It is located by root finding in the
+pseudo-arclength σ ∈ (0, h) of the step from a: every evaluation re-runs the corrector
+from a with its tangent and the shorter step σ (the branch itself, not an interpolant
+of it), so the located state is an equilibrium to the corrector's tolerance and ψ is
+the test function of that state. Because the step from a to b *was* the corrector at
+σ = h, ψ(0) = ψ(a) and ψ(h) = ψ(b) exactly: the bracket is consistent. Brent's method
+(:func:`scipy.optimize.brentq`) is used; its bracket always consists of evaluated points,
+and the final bracket width is reported as the point's ``precision`` (arc length).
+
+Near-singular points (local minima of the lowest eigenvalue that stay positive) are
+located the same way by Brent minimization over the two steps around the discrete
+minimum.
+
+A point whose location failed (the corrector did not converge at an intermediate σ,
+two eigenvalues crossing in one step, too many iterations) is still reported, with
+``status = "bracketed"``, at the better end of its bracket and the bracket width as
+precision: the user learns that there is a special point and how well it is known.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.optimize
+
+from peelcont.linalg import eigenvalue_range
+
+logger = logging.getLogger(__name__)
+
+
+@dataclass(eq=False)
+class SpecialPoint:
+    """A located (or bracketed) special point of the branch.
+
+    Attributes
+    ----------
+    kind : str
+        "fold", "branch-point", "reaction-max", "reaction-min", "snap-off",
+        "near-singular", or a user event's kind.
+    status : str
+        "located" (root found to ``location_tolerance``) or "bracketed".
+    index : int
+        Index of the accepted point that starts the step containing it.
+    lam, reaction, arc_length : float
+        Where it is.
+    precision : float
+        Width of the final bracket in arc length.
+    test_value : float
+        The test function at the reported point (≈ 0 when located; for near-singular
+        points the eigenvalue itself).
+    inertia : int
+        Negative eigenvalues of K_qq at the reported point.
+    eigenvalue : float
+        Lowest eigenvalue of K_qq there (nan if not computed).
+    energies : dict
+    state : (n,) ndarray
+        q at the point.
+    work : float
+        Work of the control from the start of the branch to this point (Hermite
+        quadrature along the branch, see :mod:`~peelcont.continuation.work`).
+    detail : str
+        Human-readable detail ("maximum of lambda", "stability lost", why bracketed, …).
+    coincides_with : str or None
+        For the snap-off point: the kind of the fold or branch point at the same place.
+    iterations : int
+        Root-finder iterations.
+    order : float
+        Sort key along the branch: the arc length, or for a snap-off point that of the
+        fold or branch point it coincides with (it is listed right after it).
+    """
+
+    kind: str
+    status: str
+    index: int
+    lam: float
+    reaction: float
+    arc_length: float
+    precision: float
+    test_value: float
+    inertia: int
+    eigenvalue: float
+    energies: dict
+    state: np.ndarray
+    work: float = math.nan
+    detail: str = ""
+    coincides_with: str | None = None
+    iterations: int = 0
+    order: float = math.nan
+    point: object = field(default=None, repr=False)
+    sigma: float = 0.0
+
+    @property
+    def located(self) -> bool:
+        return self.status == "located"
+
+    @property
+    def sort_key(self):
+        return (self.order if math.isfinite(self.order) else self.arc_length,
+                1 if self.kind == "snap-off" else 0)
+
+    def summary(self) -> dict:
+        """JSON-safe dict without the state vector."""
+        def f(x):
+            return None if x is None or (isinstance(x, float) and not math.isfinite(x)) else x
+        return {"kind": self.kind, "status": self.status, "index": int(self.index),
+                "lam": f(float(self.lam)), "reaction": f(float(self.reaction)),
+                "arc_length": f(float(self.arc_length)), "precision": f(float(self.precision)),
+                "test_value": f(float(self.test_value)), "inertia": int(self.inertia),
+                "eigenvalue": f(float(self.eigenvalue)),
+                "energies": {k: f(float(v)) for k, v in self.energies.items()},
+                "work": f(float(self.work)), "detail": self.detail,
+                "coincides_with": self.coincides_with, "iterations": int(self.iterations),
+                "order": f(float(self.order))}
+
+    @classmethod
+    def from_summary(cls, d: dict, state) -> "SpecialPoint":
+        def f(x):
+            return math.nan if x is None else float(x)
+        return cls(kind=d["kind"], status=d["status"], index=int(d["index"]), lam=f(d["lam"]),
+                   reaction=f(d["reaction"]), arc_length=f(d["arc_length"]),
+                   precision=f(d["precision"]), test_value=f(d["test_value"]),
+                   inertia=int(d["inertia"]), eigenvalue=f(d["eigenvalue"]),
+                   energies={k: f(v) for k, v in d["energies"].items()},
+                   state=np.asarray(state, dtype=float), work=f(d["work"]),
+                   detail=d.get("detail", ""), coincides_with=d.get("coincides_with"),
+                   iterations=int(d.get("iterations", 0)), order=f(d.get("order")))
+
+
+class LocationFailed(Exception):
+    """The corrector failed at an intermediate arc length."""
+
+
+class LocationContext:
+    """What location needs from the stepper: re-solving the branch, eigenvalues on demand.
+
+    Parameters
+    ----------
+    algorithm : PseudoArclength
+    counters : Counters
+        The step's counters (location work is counted too).
+    options : ContinuationOptions
+    """
+
+    def __init__(self, algorithm, counters, options):
+        self.algorithm = algorithm
+        self.counters = counters
+        self.options = options
+        self._eig = {}
+        self.n_eigenvalues = options.n_eigenvalues
+
+    def solve(self, base, sigma: float, h_ref: float, n_eigenvalues: int = 0):
+        """The branch point at pseudo-arclength σ from ``base`` (σ = 0: base itself)."""
+        if sigma == 0.0:
+            return base
+        self.counters.location_solves += 1
+        n_eig = max(n_eigenvalues, self.n_eigenvalues)
+        point, res = self.algorithm.solve_step(base, sigma, h_ref, self.counters,
+                                               n_eigenvalues=n_eig)
+        if point is None:
+            raise LocationFailed(res.reason)
+        return point
+
+    def eigenvalue(self, point, m: int) -> float:
+        """Eigenvalue of ascending index m of K_qq at ``point`` (computed if not stored)."""
+        if point.eigenvalues.size > m:
+            return float(point.eigenvalues[m])
+        key = (id(point), m)
+        if key not in self._eig:
+            _, ab = self.algorithm.linearize(point.q, point.lam, self.counters)
+            self.counters.eigen_solves += 1
+            self._eig[key] = (point, float(eigenvalue_range(ab, m, m)[0]))
+        return self._eig[key][1]
+
+
+def _bracket(memo, f0_sign):
+    """(σ_lo, σ_hi) of the tightest sign-change bracket among the evaluated points
+    (zero width if the test function vanished exactly at an evaluated point)."""
+    exact = [s for s, (v, _) in memo.items() if v == 0.0]
+    if exact:
+        return exact[0], exact[0]
+    lo = max((s for s, (v, _) in memo.items() if np.sign(v) == f0_sign), default=0.0)
+    hi = min((s for s, (v, _) in memo.items() if np.sign(v) != f0_sign and s > lo),
+             default=max(memo))
+    return lo, hi
+
+
+def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
+    """Locate the root of ``event``'s test function on the step from a to b.
+
+    ``b`` must be the point the corrector reached from ``a`` with step ``b.step``.
+    """
+    kind, detail = event.classify(a, b)
+    h = b.step
+    tol = ctx.options.location_tolerance
+    if hasattr(event, "locatable") and not event.locatable(a, b):
+        return _bracketed(kind, a, b, "inertia changes by more than one in the step",
+                          detail)
+    psi = event.test_function(a, b, ctx)
+    m = event.eigen_index(a, b)
+    need = 0 if m is None else m + 1
+    memo = {0.0: (psi(a), a), h: (psi(b), b)}
+
+    def f(sigma):
+        if sigma in memo:
+            return memo[sigma][0]
+        p = ctx.solve(a, sigma, h, n_eigenvalues=need)
+        v = psi(p)
+        memo[sigma] = (v, p)
+        return v
+
+    f0 = np.sign(memo[0.0][0])
+    try:
+        if memo[0.0][0] == 0.0 or memo[h][0] == 0.0:
+            raise LocationFailed("test function is zero at an end of the step")
+        root, info = scipy.optimize.brentq(f, 0.0, h, xtol=tol, maxiter=
+                                           ctx.options.max_location_iterations,
+                                           full_output=True, disp=False)
+        if root not in memo:
+            f(root)
+        lo, hi = _bracket(memo, f0)
+        value, point = memo[root]
+        status = "located" if info.converged else "bracketed"
+        why = "" if info.converged else "root finder did not converge"
+        iters = int(info.iterations)
+    except LocationFailed as exc:
+        lo, hi = _bracket(memo, f0)
+        # report the better end of the bracket
+        s_best = lo if abs(memo[lo][0]) <= abs(memo[hi][0]) else hi
+        value, point = memo[s_best]
+        root = s_best
+        status, why, iters = "bracketed", f"location failed: {exc}", 0
+    d = "; ".join(x for x in (detail, why) if x)
+    sp = SpecialPoint(kind=kind, status=status, index=-1, lam=point.lam,
+                      reaction=point.reaction, arc_length=a.arc_length + root,
+                      precision=float(hi - lo), test_value=float(value),
+                      inertia=point.inertia, eigenvalue=point.lowest_eigenvalue,
+                      energies=dict(point.energies), state=point.q.copy(), detail=d,
+                      iterations=iters, point=point, sigma=float(root))
+    logger.debug("%s %s at lambda=%.12g (precision %.2g)", kind, status, sp.lam, sp.precision)
+    return sp
+
+
+def _bracketed(kind, a, b, why, detail=""):
+    d = "; ".join(x for x in (detail, why) if x)
+    return SpecialPoint(kind=kind, status="bracketed", index=-1, lam=b.lam,
+                        reaction=b.reaction, arc_length=b.arc_length, precision=b.step,
+                        test_value=math.nan, inertia=b.inertia,
+                        eigenvalue=b.lowest_eigenvalue, energies=dict(b.energies),
+                        state=b.q.copy(), detail=d, point=b, sigma=b.step)
+
+
+def locate_minimum(p0, p1, p2, ctx: LocationContext) -> SpecialPoint:
+    """Locate the minimum of the lowest eigenvalue around the accepted point p1.
+
+    p0, p1, p2 are consecutive accepted points with μ(p1) < μ(p0), μ(p1) <= μ(p2). The
+    branch is parametrized by σ ∈ [−h1, h2] (h1 = p1.step, h2 = p2.step): σ < 0 re-solves
+    from p0 with step h1 + σ, σ >= 0 from p1 with step σ. Brent's minimization (with the
+    three accepted points as its initial bracket) finds the minimum of μ_0(σ).
+
+    The returned point's ``index`` is relative: −1 for the step before p1, 0 after it.
+    """
+    h1, h2 = p1.step, p2.step
+    tol = ctx.options.location_tolerance
+    memo = {-h1: (ctx.eigenvalue(p0, 0), p0), 0.0: (ctx.eigenvalue(p1, 0), p1),
+            h2: (ctx.eigenvalue(p2, 0), p2)}
+
+    def f(sigma):
+        sigma = float(sigma)
+        if sigma in memo:
+            return memo[sigma][0]
+        if sigma < 0:
+            p = ctx.solve(p0, h1 + sigma, h1, n_eigenvalues=1)
+        else:
+            p = ctx.solve(p1, sigma, h2, n_eigenvalues=1)
+        v = ctx.eigenvalue(p, 0)
+        if p.inertia != 0:
+            v = -abs(v)  # left the stable part: not a near-singular minimum
+        memo[sigma] = (v, p)
+        return v
+
+    status, why, iters = "located", "", 0
+    try:
+        xtol = tol / max(h1, h2)
+        res = scipy.optimize.minimize_scalar(
+            f, bracket=(-h1, 0.0, h2), method="brent",
+            options={"xtol": xtol, "maxiter": ctx.options.max_location_iterations})
+        s_min = float(res.x)
+        if s_min not in memo:
+            f(s_min)
+        iters = int(res.nit)
+        if not res.success:
+            status, why = "bracketed", "minimizer did not converge"
+    except (LocationFailed, ValueError) as exc:
+        s_min = 0.0
+        status, why = "bracketed", f"location failed: {exc}"
+    value, point = memo[s_min]
+    left = max((s for s in memo if s < s_min), default=s_min)
+    right = min((s for s in memo if s > s_min), default=s_min)
+    if point.inertia != 0 or value <= 0:
+        status, why = "bracketed", "the minimum left the stable part"
+        value, point, s_min = memo[0.0][0], p1, 0.0
+    if s_min < 0:
+        index, base_s = -1, p0.arc_length + h1 + s_min
+    else:
+        index, base_s = 0, p1.arc_length + s_min
+    return SpecialPoint(kind="near-singular", status=status, index=index, lam=point.lam,
+                        reaction=point.reaction, arc_length=base_s,
+                        precision=float(right - left), test_value=float(value),
+                        inertia=point.inertia, eigenvalue=float(value),
+                        energies=dict(point.energies), state=point.q.copy(), detail=why,
+                        iterations=iters, point=point,
+                        sigma=float(h1 + s_min if s_min < 0 else s_min))

@@ -1,0 +1,125 @@
+r"""Work of the control along the branch, and the energy identity it must satisfy.
+
+For a kinematic control the work done on the system is W = ∫ P dλ (P the reaction); for
+a dead load it is W = ∫ λ dP (P the displacement along the load). Because the system is
+conservative, W between two equilibria equals the change of the stored energy
+``energies["total"]`` (SPEC §8: W_peel = Π(snap-off) − Π(initial)). The engine computes
+both and compares them; their difference measures the quadrature error of W and the
+consistency of the problem's energy, reaction and residual.
+
+Quadrature: on each step the branch is parametrized by the pseudo-arclength σ ∈ [0, h]
+of that step, σ(x) = ⟨t_a, x − x_a⟩_W. Both f (the integrand) and g (the integrator)
+are represented by cubic Hermite interpolants from their values and σ-derivatives at the
+two ends; the derivatives come from the unit tangents: dλ/dσ = t_λ / ⟨t_a, t⟩_W and
+dP/dσ = (dP/ds) / ⟨t_a, t⟩_W (at the start ⟨t_a, t_a⟩ = 1). The product f g' is a
+polynomial of degree 5, integrated exactly by 3-point Gauss–Legendre. The error is
+O(h⁴) per unit length of branch instead of the trapezoid's O(h²), which is what lets the
+two peeling-work values agree to ~1e-8 at the paper's output density (Δu = 0.25 nm).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+_GX, _GW = np.polynomial.legendre.leggauss(3)
+_T = 0.5 * (_GX + 1.0)  # nodes on [0, 1]
+_W = 0.5 * _GW
+# cubic Hermite basis on [0, 1] and their derivatives at the Gauss nodes
+_H = np.array([2 * _T**3 - 3 * _T**2 + 1, _T**3 - 2 * _T**2 + _T,
+               -2 * _T**3 + 3 * _T**2, _T**3 - _T**2])
+_DH = np.array([6 * _T**2 - 6 * _T, 3 * _T**2 - 4 * _T + 1,
+                -6 * _T**2 + 6 * _T, 3 * _T**2 - 2 * _T])
+
+
+def hermite_work(f0, df0, f1, df1, g0, dg0, g1, dg1, h) -> float:
+    """∫ f dg over one step of length h from end values and σ-derivatives."""
+    if h == 0.0:
+        return 0.0
+    f = _H[0] * f0 + _H[1] * h * df0 + _H[2] * f1 + _H[3] * h * df1
+    dg = (_DH[0] * g0 + _DH[2] * g1) / h + _DH[1] * dg0 + _DH[3] * dg1
+    return float(h * np.dot(_W, f * dg))
+
+
+def segment_work(a, b, sigma: float, metric, control_kind: str) -> float:
+    """Work of the control from point a to point b, b at pseudo-arclength σ from a.
+
+    Parameters
+    ----------
+    a, b : Point
+    sigma : float
+        Pseudo-arclength of b in the step from a (b.step for an accepted step).
+    metric : ArcLengthMetric
+    control_kind : {"kinematic", "load"}
+    """
+    c = metric.inner(a.tq, a.tl, b.tq, b.tl)
+    c = c if c > 0 else 1.0  # cannot happen on an accepted step (|angle| < pi/2)
+    la, dla = a.lam, a.tl
+    lb, dlb = b.lam, b.tl / c
+    pa, dpa = a.reaction, a.reaction_rate
+    pb, dpb = b.reaction, b.reaction_rate / c
+    if control_kind == "kinematic":
+        return hermite_work(pa, dpa, pb, dpb, la, dla, lb, dlb, sigma)
+    return hermite_work(la, dla, lb, dlb, pa, dpa, pb, dpb, sigma)
+
+
+def trapezoid_work(lam, reaction, control_kind: str) -> float:
+    """Trapezoid rule over the accepted points (a cross-check, O(h²))."""
+    lam = np.asarray(lam, dtype=float)
+    P = np.asarray(reaction, dtype=float)
+    if control_kind == "kinematic":
+        return float(np.sum(0.5 * (P[1:] + P[:-1]) * np.diff(lam)))
+    return float(np.sum(0.5 * (lam[1:] + lam[:-1]) * np.diff(P)))
+
+
+def relative_difference(a: float, b: float) -> float:
+    """|a − b| / max(|a|, |b|) (0 if both vanish)."""
+    scale = max(abs(a), abs(b))
+    return 0.0 if scale == 0.0 else abs(a - b) / scale
+
+
+def peeling_work(history, special_points, control_kind: str, tolerance: float) -> dict:
+    """The peeling work up to the snap-off point, both ways (SPEC §8).
+
+    * ``peeling_work``: the Hermite integral of the control's work along the stable branch
+      from the start to the *located* snap-off point (not to the last grid point);
+    * ``peeling_work_energy``: ``energies["total"]`` at the snap-off state minus at the
+      initial state;
+    * ``work_relative_difference`` and ``work_agreement`` (difference <= tolerance).
+
+    Without a snap-off point the stable part from the start ends at the last point before
+    the inertia first becomes positive, or at the end of the branch if it never does
+    (``peeling_work_until`` says which). If the initial state is already unstable there is
+    no stable part and the values are nan.
+    """
+    n = len(history)
+    total = history.energies.get("total", [])
+    out = {"peeling_work": math.nan, "peeling_work_energy": math.nan,
+           "peeling_work_trapezoid": math.nan, "work_relative_difference": math.nan,
+           "work_agreement": False, "peeling_work_until": "none"}
+    if n == 0 or history.inertia[0] != 0:
+        out["peeling_work_until"] = "none (the initial state is unstable)" if n else "none"
+        return out
+    snap = next((sp for sp in special_points if sp.kind == "snap-off"), None)
+    if snap is not None:
+        w = snap.work
+        we = snap.energies["total"] - total[0]
+        last = snap.index
+        until = "snap-off" if snap.located else "snap-off (bracketed)"
+        lam_end, p_end = snap.lam, snap.reaction
+    else:
+        unstable = [i for i in range(n) if history.inertia[i] != 0]
+        last = (unstable[0] - 1) if unstable else n - 1
+        w = history.work[last]
+        we = total[last] - total[0]
+        until = "last stable point" if unstable else "end of branch"
+        lam_end, p_end = history.lam[last], history.reaction[last]
+    lam = list(history.lam[:last + 1]) + ([lam_end] if snap is not None else [])
+    P = list(history.reaction[:last + 1]) + ([p_end] if snap is not None else [])
+    rel = relative_difference(w, we)
+    out.update(peeling_work=float(w), peeling_work_energy=float(we),
+               peeling_work_trapezoid=trapezoid_work(lam, P, control_kind),
+               work_relative_difference=float(rel), work_agreement=bool(rel <= tolerance),
+               peeling_work_until=until)
+    return out

@@ -1,0 +1,106 @@
+"""Atomic file writing: a file is either its old version or its complete new one.
+
+Results and checkpoints are written to a temporary file in the *same folder* (so that the
+final rename never crosses a file system), flushed and fsync'ed, then moved over the
+target with :func:`os.replace`, which is atomic on POSIX and Windows. A crash or Ctrl-C
+in the middle leaves the previous file intact and at most a stray ``.tmp`` file, which
+is removed on the error paths this module sees.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+import math
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+
+@contextlib.contextmanager
+def atomic_open(path, mode: str = "wb", encoding: str | None = None):
+    """Open a temporary sibling of ``path`` for writing; replace ``path`` on success.
+
+    Parameters
+    ----------
+    path : str or Path
+        Final file name. Its folder must exist.
+    mode : {"wb", "w"}
+    encoding : str, optional
+        For text mode (default UTF-8).
+
+    Examples
+    --------
+    >>> with atomic_open("out.txt", "w") as f:   # doctest: +SKIP
+    ...     f.write("all or nothing")
+    """
+    if mode not in ("wb", "w"):
+        raise ValueError("atomic_open writes only ('wb' or 'w')")
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        kwargs = {} if "b" in mode else {"encoding": encoding or "utf-8", "newline": ""}
+        with os.fdopen(fd, mode, **kwargs) as f:
+            yield f
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
+
+
+def atomic_write_bytes(path, data: bytes) -> Path:
+    """Write ``data`` to ``path`` atomically."""
+    with atomic_open(path, "wb") as f:
+        f.write(data)
+    return Path(path)
+
+
+def atomic_write_text(path, text: str) -> Path:
+    """Write ``text`` (UTF-8) to ``path`` atomically."""
+    with atomic_open(path, "w") as f:
+        f.write(text)
+    return Path(path)
+
+
+def atomic_save_npz(path, arrays: dict, compressed: bool = True) -> Path:
+    """``numpy.savez[_compressed]`` to ``path`` atomically (no pickled objects)."""
+    buf = io.BytesIO()
+    (np.savez_compressed if compressed else np.savez)(buf, **arrays)
+    return atomic_write_bytes(path, buf.getvalue())
+
+
+def load_npz(path) -> dict:
+    """Read an ``.npz`` written by :func:`atomic_save_npz` into a dict (no pickle)."""
+    with np.load(path, allow_pickle=False) as data:
+        return {k: data[k] for k in data.files}
+
+
+def jsonable(obj):
+    """A copy of ``obj`` that :func:`json.dumps` writes as standard JSON: numpy scalars
+    and arrays become Python numbers and lists, non-finite floats become None."""
+    if isinstance(obj, dict):
+        return {str(k): jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [jsonable(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return jsonable(obj.tolist())
+    if isinstance(obj, (np.bool_, bool)):
+        return bool(obj)
+    if isinstance(obj, (np.integer,)):
+        return int(obj)
+    if isinstance(obj, (float, np.floating)):
+        v = float(obj)
+        return v if math.isfinite(v) else None
+    return obj
+
+
+def atomic_write_json(path, obj, indent: int | None = 2) -> Path:
+    """Write ``obj`` as standard JSON (see :func:`jsonable`) atomically."""
+    return atomic_write_text(path, json.dumps(jsonable(obj), indent=indent,
+                                              allow_nan=False) + "\n")

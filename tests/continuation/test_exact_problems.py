@@ -1,0 +1,128 @@
+"""The engine against exact solutions, over every algorithm variant (STYLE 12).
+
+For each small problem of ``tests/problems`` and each variant (deflated or plain
+bordered elimination, forced banded LU, deliberately large steps, dense output):
+
+* the run finishes at its λ bound (or the problem's terminal condition);
+* every accepted state is on the exact solution curve;
+* every expected special point is found, located, at its exact λ and reaction, and no
+  unexpected ones are reported;
+* the snap-off point (first loss of stability) is the exact one — with large steps too,
+  i.e. no step jumped across a snap onto another branch;
+* the stability flags agree with the exact inertia pattern, and nothing is NaN.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from peelcont.continuation import ContinuationOptions, continuation
+from tests.problems.catalog import SPECIAL
+
+VARIANTS = {
+    "deflated": {},
+    "elimination": {"bordered_solver": "elimination"},
+    "lu": {"factorization": "lu"},
+    "large-steps": {"max_step": 5.0, "initial_step": 1.0},
+    "dense-output": {"max_lambda_step": 0.05},
+}
+
+#: Located special points must match the exact ones to these absolute errors (the
+#: location tolerance is 1e-10 in arc length; near-singular minima are located by
+#: minimization, whose position is known only to ~sqrt(eps), the eigenvalue to ~eps).
+TOL = {"lam": 1e-9, "reaction": 1e-9}
+TOL_MIN = {"lam": 1e-6, "reaction": 1e-6, "eigenvalue": 1e-10}
+
+
+def run(problem, **changes):
+    base = {"lambda_max": problem.lambda_max, "max_step": 0.2, "n_eigenvalues": 1}
+    opts = ContinuationOptions(**{**base, **changes})
+    return continuation(problem, opts)
+
+
+@pytest.fixture(scope="module")
+def branches():
+    cache = {}
+
+    def get(name, variant):
+        key = (name, variant)
+        if key not in cache:
+            p = SPECIAL[name]()
+            cache[key] = (p, run(p, **VARIANTS[variant]))
+        return cache[key]
+    return get
+
+
+@pytest.mark.parametrize("variant", sorted(VARIANTS))
+@pytest.mark.parametrize("name", sorted(SPECIAL))
+def test_branch_is_complete_and_exact(branches, name, variant):
+    p, b = branches(name, variant)
+    assert b.status == "finished", b.message
+    assert b.stop_reason in ("lambda_max", "detached")
+    for key in ("lam", "reaction", "arc_length", "work", "tangent_lambda", "reaction_rate"):
+        assert np.all(np.isfinite(getattr(b, key))), key
+    assert np.all(np.isfinite(b.energies["total"]))
+    assert np.all(np.isfinite(b.states))
+    assert len(b.state_indices) == len(b)  # state_stride = 1
+    err = max(p.path_error(b.state(i), b.lam[i]) for i in b.state_indices)
+    assert err < 1e-9
+    assert np.all(np.diff(b.arc_length) > 0)
+    if "max_lambda_step" in VARIANTS[variant]:
+        assert np.abs(np.diff(b.lam)).max() <= 0.05 * (1 + 1e-12)
+
+
+@pytest.mark.parametrize("variant", sorted(VARIANTS))
+@pytest.mark.parametrize("name", sorted(SPECIAL))
+def test_special_points_are_the_exact_ones(branches, name, variant):
+    p, b = branches(name, variant)
+    found = [sp for sp in b.special_points if sp.kind != "snap-off"]
+    assert [sp.kind for sp in found] == [e.kind for e in p.expected]
+    for sp, ex in zip(found, p.expected):
+        assert sp.status == "located", (sp.kind, sp.detail)
+        tol = TOL_MIN if sp.kind == "near-singular" else TOL
+        assert abs(sp.lam - ex.lam) <= tol["lam"], (sp.kind, sp.lam, ex.lam)
+        assert abs(sp.reaction - ex.reaction) <= tol["reaction"], (sp.kind, sp.reaction)
+        assert sp.precision <= 10 * b.options["location_tolerance"] or sp.kind == "near-singular"
+        if sp.kind == "near-singular":
+            assert abs(sp.eigenvalue - ex.eigenvalue) <= TOL_MIN["eigenvalue"]
+            assert sp.inertia == 0
+        assert math.isfinite(sp.work)
+
+
+@pytest.mark.parametrize("variant", sorted(VARIANTS))
+@pytest.mark.parametrize("name", sorted(SPECIAL))
+def test_snap_off_point_and_stability(branches, name, variant):
+    p, b = branches(name, variant)
+    ex = p.snap_off
+    so = b.snap_off
+    if ex is None:
+        assert so is None
+        assert np.all(b.stable)
+        return
+    assert so is not None and so.status == "located"
+    assert abs(so.lam - ex.lam) <= TOL["lam"]
+    assert abs(so.reaction - ex.reaction) <= TOL["reaction"]
+    assert so.coincides_with in ("fold", "branch-point")
+    # stable exactly up to the snap-off point, unstable right after it
+    i = so.index
+    assert np.all(b.stable[: i + 1]) and not b.stable[i + 1]
+    # the stability pattern flips at every fold or branch point, nowhere else
+    flips = np.flatnonzero(np.diff(b.stable.astype(int)))
+    singular = [sp.index for sp in b.special_points if sp.kind in ("fold", "branch-point")]
+    assert flips.tolist() == singular
+
+
+@pytest.mark.parametrize("name", sorted(SPECIAL))
+def test_large_steps_do_not_jump_branches(branches, name):
+    p, fine = branches(name, "dense-output")
+    _, coarse = branches(name, "large-steps")
+    if fine.snap_off is None:
+        assert coarse.snap_off is None
+    else:
+        assert coarse.snap_off.lam == pytest.approx(fine.snap_off.lam, abs=1e-9)
+        # the energy identity is exact at the located state whatever the steps were
+        assert coarse.peeling_work_energy == pytest.approx(fine.peeling_work_energy,
+                                                           rel=1e-9, abs=1e-12)
+    assert [sp.kind for sp in coarse.special_points] == [sp.kind for sp in fine.special_points]
+    assert len(coarse) < len(fine)
