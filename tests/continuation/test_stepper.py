@@ -1,0 +1,158 @@
+"""The stepper's state machine, stop conditions, guards, events and interruption."""
+
+import math
+
+import numpy as np
+import pytest
+
+from peelcont.continuation import ContinuationOptions, Stepper, continuation
+from tests.problems.adhesive_spring import AdhesiveSpring
+from tests.problems.domain import Barrier, FoldStart
+from tests.problems.multi_fold import MultiFold
+from tests.problems.pitchfork import Pitchfork
+from tests.problems.snap_through import SnapThrough1D
+
+
+def test_step_iteration_status_and_counters():
+    p = MultiFold(lambda_max=3.0)
+    st = Stepper(p, ContinuationOptions(lambda_max=3.0))
+    assert st.status == "running" and st.n_points == 1
+    pts = list(st)
+    assert st.status == "finished" and st.stop_reason == "lambda_max"
+    assert len(pts) == st.n_points - 1
+    assert pts[-1].lam == pytest.approx(3.0, abs=1e-12)  # ends exactly at the bound
+    c = st.counters
+    assert c.steps == len(pts) and c.newton_iterations > 0
+    assert c.factorizations >= c.newton_iterations + c.steps
+    with pytest.raises(RuntimeError):
+        st.step()
+    b = st.result()
+    assert b.success and b.counters.steps == c.steps and b.wall_time > 0
+
+
+def test_progress_callback_sees_every_point():
+    seen = []
+    b = continuation(MultiFold(lambda_max=5.0), ContinuationOptions(lambda_max=5.0),
+                     progress=seen.append)
+    assert [s.index for s in seen] == list(range(1, len(b)))
+    assert any("snap-off" in s.special_points for s in seen)
+    assert seen[-1].status == "finished"
+
+
+def test_stop_after_snap_off():
+    p = AdhesiveSpring()
+    b = continuation(p, ContinuationOptions(stop="snap-off"))
+    assert b.stop_reason == "snap-off" and b.success
+    assert b.snap_off is not None and b.snap_off.index == len(b) - 2
+    assert b.lam[-1] < p.expected[2].lam + 2  # stopped right after it
+
+
+def test_terminal_ends_branch_unless_stop_lambda_max():
+    p = AdhesiveSpring()
+    b = continuation(p, ContinuationOptions())
+    assert b.stop_reason == "detached" and b.state(len(b) - 1)[0] > 5
+    b2 = continuation(AdhesiveSpring(), ContinuationOptions(stop="lambda_max", lambda_max=8.0))
+    assert b2.stop_reason == "lambda_max" and b2.lam[-1] == pytest.approx(8.0, abs=1e-12)
+
+
+def test_max_steps():
+    b = continuation(MultiFold(), ContinuationOptions(max_steps=5))
+    assert b.stop_reason == "max_steps" and len(b) == 6
+
+
+def test_lambda_cap_is_strict():
+    b = continuation(MultiFold(lambda_max=6.0), ContinuationOptions(lambda_max=6.0,
+                                                                    max_lambda_step=0.1))
+    assert np.abs(np.diff(b.lam)).max() <= 0.1 * (1 + 1e-12)
+    assert b.counters.rejected_steps <= len(b) // 10
+
+
+def test_failure_is_reported_not_raised():
+    # Newton allowed one iteration with a tiny tolerance cannot converge
+    b = continuation(MultiFold(), ContinuationOptions(max_iterations=1, target_iterations=1,
+                                                      tolerance=1e-15, max_retries=3))
+    assert b.status == "failed" and not b.success
+    assert "retries" in b.message or "min_step" in b.message
+    assert len(b) >= 1
+
+
+def test_domain_is_never_left():
+    p = Barrier()
+    b = continuation(p, ContinuationOptions(lambda_max=50.0, max_step=5.0, initial_step=2.0))
+    assert b.success and b.lam[-1] == pytest.approx(50.0)
+    assert b.state(len(b) - 1)[0] == pytest.approx(50 / 51, rel=1e-12)
+    assert b.counters.rejected_steps > 0  # predictors past q = 1 were cut
+
+
+def test_start_exactly_at_a_fold():
+    p = FoldStart()
+    b = continuation(p, ContinuationOptions(lambda_max=4.0, n_eigenvalues=1))
+    assert b.success
+    q = b.states[:, 0]
+    assert np.all(q >= 0) and q[-1] == pytest.approx(2.0, rel=1e-10)
+    assert max(p.path_error(b.state(i), b.lam[i]) for i in b.state_indices) < 1e-12
+    assert b.tangent_lambda[0] == pytest.approx(0.0, abs=1e-15)
+    assert not b.special("fold")  # a start at a fold is not a fold crossing
+
+
+def test_initial_direction():
+    p = MultiFold(lambda_max=13.0)
+    b = continuation(p, ContinuationOptions(initial_direction=-1, lambda_min=-6.0))
+    assert b.stop_reason == "lambda_min" and b.lam[-1] == pytest.approx(-6.0, abs=1e-12)
+    assert b.special("fold") and b.snap_off.lam == pytest.approx(-p.snap_off.lam, abs=1e-9)
+
+
+def test_unstable_start_has_no_snap_off():
+    # past its branch point the pitchfork's primary branch is unstable
+    class Late(Pitchfork):
+        lam0 = 3.0
+        q0 = np.array([0.0, 1.5])
+    b = continuation(Late(), ContinuationOptions(lambda_max=4.0))
+    assert b.snap_off is None and b.inertia[0] == 1
+    assert math.isnan(b.peeling_work) and "unstable" in b.peeling_work_until
+
+
+def test_user_events_are_located():
+    def half(point):
+        return point.lam - 0.5
+    half.kind = "lambda-half"
+
+    def stop_at_q(point):
+        return point.q[0] - 2.2
+    stop_at_q.terminal = True
+    stop_at_q.kind = "q=2.2"
+    b = continuation(SnapThrough1D(), ContinuationOptions(lambda_max=1.0),
+                     events=[half, stop_at_q])
+    # λ = 0.5 is above the first fold (0.385): it is crossed once, after the second fold
+    halves = b.special("lambda-half")
+    assert len(halves) == 1 and halves[0].lam == pytest.approx(0.5, abs=1e-12)
+    assert b.stop_reason == "q=2.2" and b.states[-1][0] == pytest.approx(2.2, abs=1e-10)
+
+
+def test_keyboard_interrupt_returns_partial_branch(tmp_path):
+    class Impatient(MultiFold):
+        calls = 0
+
+        def linearize(self, q, lam):
+            Impatient.calls += 1
+            if Impatient.calls == 60:
+                raise KeyboardInterrupt
+            return super().linearize(q, lam)
+    ck = tmp_path / "ck.npz"
+    b = continuation(Impatient(), ContinuationOptions(checkpoint_every=1000,
+                                                      checkpoint_path=str(ck)))
+    assert b.status == "interrupted" and not b.success and len(b) > 2
+    assert ck.exists()  # the state at interruption was checkpointed
+    assert np.all(np.isfinite(b.lam))
+
+
+def test_invalid_initial_state_gives_failed_branch():
+    class Bad(MultiFold):
+        q0 = np.array([0.3])  # not an equilibrium at λ = 0, but Newton can fix it
+    b = continuation(Bad(), ContinuationOptions(max_steps=3))
+    assert b.success and abs(b.reaction[0]) < 1e-10
+
+    class Outside(Barrier):
+        q0 = np.array([2.0])
+    b = continuation(Outside(), ContinuationOptions())
+    assert b.status == "failed" and "domain" in b.message and len(b) == 0
