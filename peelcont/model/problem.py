@@ -117,8 +117,9 @@ class PeelingProblem:
             col = -self._load_free.copy()
         reaction = (float(self._R[self.control.driven]) if self.control.driven >= 0
                     else float(u @ self.control.load))
+        k_pp = float(self._band[0, self.control.driven]) if self.control.driven >= 0 else 0.0
         self._key = (q.copy(), lam)
-        self._lin = (bool(ok), R, ab, col, reaction)
+        self._lin = (bool(ok), R, ab, col, reaction, k_pp)
         return self._lin
 
     def full_residual(self, q, lam) -> np.ndarray:
@@ -128,7 +129,7 @@ class PeelingProblem:
 
     def linearize(self, q, lam):
         """Residual R(q, λ) and tangent K_qq in lower banded storage (6, n)."""
-        _, R, ab, _, _ = self._assemble(q, lam)
+        _, R, ab = self._assemble(q, lam)[:3]
         return R.copy(), ab.copy()
 
     def residual(self, q, lam) -> np.ndarray:
@@ -142,6 +143,33 @@ class PeelingProblem:
     def reaction(self, q, lam) -> float:
         """Conjugate of λ: P [N/m], M [nN] or δ [nm] (see :mod:`peelcont.model.boundary`)."""
         return self._assemble(q, lam)[4]
+
+    def reaction_rate(self, q, lam, dq, dlam) -> float:
+        """Exact directional derivative of the reaction along (dq, dλ).
+
+        Kinematic control: P = ∂Π/∂λ, so dP = K_{λq}·dq + K_{λλ} dλ (the driven DOF's
+        tangent column and diagonal). Force control: δ = f·u, so dδ = f·dq.
+        """
+        lin = self._assemble(q, lam)
+        if self.control.driven >= 0:
+            return float(lin[3] @ dq + lin[5] * dlam)
+        return float(self._load_free @ dq)
+
+    def force_scale(self) -> float:
+        """Typical nodal force [N/m], so that the Newton tolerance is relative.
+
+        The larger of the adhesive force on one element at the maximum tension,
+        ``ℓ |T_min|`` (SPEC §6), and the round-off floor of the internal forces of a
+        stiff strip: their entries carry an absolute error of about ``ε · max(EA, EI/ℓ²)``
+        (the strains are differences of O(1) numbers), which a tolerance must not ask to
+        beat — with the scene's tolerance, ``64 ε max(EA, EI/ℓ²) / tol``.
+        """
+        a = self.scene.adhesion
+        t_min = math.sqrt(5.0) * a.hamaker / (9.0 * math.pi * a.r0**3)
+        le = self.mesh.element_length
+        stiff = max(self.stiffness[0], self.stiffness[2] / le**2)
+        floor = 8.0 * np.finfo(float).eps * stiff / self.scene.continuation.tolerance
+        return max(le * t_min, floor)
 
     def admissible(self, q, lam) -> bool:
         """False where a quadrature point penetrates (r1 ≤ 0) or a kernel is not finite."""

@@ -115,3 +115,25 @@ def test_a_run_compiles_only_the_kernels_it_uses(flags, compiled, absent):
     assert out.returncode == 0, out.stderr
     used, unused = map(int, out.stdout.split())
     assert used >= 1 and unused == 0
+
+
+@pytest.mark.parametrize("control", ["displacement", "rotation", "force"])
+def test_reaction_rate_is_the_directional_derivative(control):
+    p = problem(control, elements=24)
+    rng = np.random.default_rng(23)
+    q, lam = deformed_state(p, rng)
+    dq, dlam = rng.standard_normal(p.size), 0.7
+    t = 1e-6
+    fd = (p.reaction(q + t * dq, lam + t * dlam) - p.reaction(q - t * dq, lam - t * dlam)) / (2 * t)
+    assert math.isclose(p.reaction_rate(q, lam, dq, dlam), fd, rel_tol=1e-6)
+
+
+def test_force_scale_follows_adhesion_and_the_stiffness_round_off_floor():
+    soft = problem(elements=300)
+    le = 200 / 300
+    t_min = math.sqrt(5) * 0.1 / (9 * math.pi * 0.4**3)  # SPEC §6: 0.123570 GPa
+    assert math.isclose(soft.force_scale(), le * t_min, rel_tol=1e-12)
+    stiff = problem(elements=300, material={"E": 2e6})
+    EI = 2e6 * 1000 / 12
+    floor = 8 * np.finfo(float).eps * EI / le**2 / 1e-9
+    assert math.isclose(stiff.force_scale(), floor, rel_tol=1e-12)
