@@ -12,8 +12,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-from symbolic import adhesion, beam, lennard_jones
-from symbolic.codegen import REPO, render_module
+from symbolic import adhesion, assembly, beam, lennard_jones
+from symbolic.codegen import REPO, header, render_module
 
 GENERATED = REPO / "peelcont" / "_generated"
 SYMBOLIC = REPO / "symbolic"
@@ -23,6 +23,7 @@ MODULES = {
     "lennard_jones": (lennard_jones, ("lennard_jones",)),
     "beam": (beam, ("beam",)),
     "adhesion": (adhesion, ("adhesion", "lennard_jones")),
+    "assembly": (assembly, ("assembly",)),
 }
 
 
@@ -31,7 +32,10 @@ def generate(out_dir: Path) -> list[Path]:
     written = []
     for name, (module, deps) in MODULES.items():
         sources = [SYMBOLIC / f"{d}.py" for d in deps] + [SYMBOLIC / "codegen.py"]
-        text = render_module(name, module.kernels(), sources)
+        if hasattr(module, "render"):
+            text = "\n".join(header(name, sources)) + "\n" + module.render()
+        else:
+            text = render_module(name, module.kernels(), sources)
         path = out_dir / f"{name}.py"
         path.write_text(text, encoding="utf-8")
         written.append(path)

@@ -128,8 +128,8 @@ def source_hash(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def render_module(module_name: str, kernels, sources) -> str:
-    """Whole generated file: header, imports, kernels, ``__all__``."""
+def header(module_name: str, sources) -> list:
+    """The generated-file header: what produced it, from which sources (with hashes)."""
     lines = [
         f"# GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/{module_name}.py.",
     ]
@@ -138,8 +138,15 @@ def render_module(module_name: str, kernels, sources) -> str:
         lines.append(f"# source sha256 {rel}: {source_hash(src)}")
     lines += [
         f"# Edit symbolic/{module_name}.py and regenerate; `python -m symbolic --check` verifies.",
-        f'"""Generated numba kernels of symbolic/{module_name}.py (see its docstring)."""',
+        f'"""Generated numba code of symbolic/{module_name}.py (see its docstring)."""',
         "",
+    ]
+    return lines
+
+
+def render_module(module_name: str, kernels, sources) -> str:
+    """Whole generated file: header, imports, kernels, ``__all__``."""
+    lines = header(module_name, sources) + [
         "import math",
         "",
         "from numba import njit",

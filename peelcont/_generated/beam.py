@@ -1,8 +1,8 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/beam.py.
 # source sha256 symbolic/beam.py: a234d5b085cc0fbd4ffe433dbd53c80e513d10dec659c7aa5da44542eb2a211a
-# source sha256 symbolic/codegen.py: e27f8601c2dbe1ccee653603ede9c8184f3c48310bcc83920a5554a9e102184d
+# source sha256 symbolic/codegen.py: bb25667efe0e419f3d1a7e33155cdc1113c2de2757ff0c6eeaa210ed1264aea9
 # Edit symbolic/beam.py and regenerate; `python -m symbolic --check` verifies.
-"""Generated numba kernels of symbolic/beam.py (see its docstring)."""
+"""Generated numba code of symbolic/beam.py (see its docstring)."""
 
 import math
 

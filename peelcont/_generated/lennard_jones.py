@@ -1,8 +1,8 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/lennard_jones.py.
 # source sha256 symbolic/lennard_jones.py: a85898c86eba2c02c58ef2c4c38ebf6fcddde0f6a89f5b23607dbb052e1138ce
-# source sha256 symbolic/codegen.py: e27f8601c2dbe1ccee653603ede9c8184f3c48310bcc83920a5554a9e102184d
+# source sha256 symbolic/codegen.py: bb25667efe0e419f3d1a7e33155cdc1113c2de2757ff0c6eeaa210ed1264aea9
 # Edit symbolic/lennard_jones.py and regenerate; `python -m symbolic --check` verifies.
-"""Generated numba kernels of symbolic/lennard_jones.py (see its docstring)."""
+"""Generated numba code of symbolic/lennard_jones.py (see its docstring)."""
 
 import math
 

@@ -1,5 +1,10 @@
 """Banded assembly of the strip's residual, tangent and energies (SPEC S2, S7), in numba.
 
+The loops over elements and quadrature points are generated per kernel combination
+(``peelcont._generated.assembly``, from ``symbolic/assembly.py``, chosen by
+:func:`peelcont.model.kernels.assembly_variant`); this module documents what they
+compute and holds the restriction to the free DOFs and the cutoff bound.
+
 The full tangent (all 3·n_nodes DOFs) is assembled in LAPACK lower symmetric banded
 storage, ``band[i − j, j] = K[i, j]`` for ``0 ≤ i − j ≤ 5``; no dense matrix exists
 anywhere. Cost is O(elements): one beam kernel call per element and one adhesion kernel
@@ -24,109 +29,6 @@ import math
 
 import numpy as np
 from numba import njit
-
-
-@njit(cache=True, error_model="numpy")
-def _lower_face_gap(rM, th, h, rotated):
-    c = abs(math.cos(th)) if rotated else 1.0
-    return rM - 0.5 * h * c
-
-
-@njit(cache=True, error_model="numpy")
-def assemble(beam_rt, adh_all, le, y0, u, EA, GA, EI, gauss_xi, gauss_w,
-             hamaker, r0, h, rotated, cutoff, R, band, re, ke):
-    """Full residual ``R`` and banded tangent ``band`` at displacements ``u``.
-
-    Returns ``(admissible, min_gap)``: admissible is False if a quadrature point on the
-    adhesive part has a non-positive lower-face gap (penetration, where T is undefined)
-    or a non-finite kernel value; ``R`` and ``band`` are then not to be used.
-    """
-    R[:] = 0.0
-    band[:, :] = 0.0
-    n_el = u.size // 3 - 1
-    for e in range(n_el):
-        o = 3 * e
-        beam_rt(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
-        for a in range(6):
-            R[o + a] += re[a]
-            for b in range(a + 1):
-                band[a - b, o + b] += ke[6 * a + b]
-    ok = True
-    min_gap = np.inf
-    loc = np.empty(4, np.int64)
-    shp = np.empty(4)
-    grad = np.empty(4)
-    for e in range(gauss_xi.shape[0]):
-        o = 3 * e
-        loc[0], loc[1], loc[2], loc[3] = o + 1, o + 2, o + 4, o + 5
-        for g in range(gauss_xi.shape[1]):
-            xi = gauss_xi[e, g]
-            w = gauss_w[e, g]
-            n1, n2 = 1.0 - xi, xi
-            rM = y0 + n1 * u[o + 1] + n2 * u[o + 4]
-            th = n1 * u[o + 2] + n2 * u[o + 5]
-            gap = _lower_face_gap(rM, th, h, rotated)
-            if gap < min_gap:
-                min_gap = gap
-            if not gap > 0.0:
-                ok = False
-                continue
-            if gap > cutoff:
-                continue
-            W, Wr, Wt, Wrr, Wrt, Wtt = adh_all(rM, th, hamaker, r0, h)
-            if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wtt)
-                    and math.isfinite(Wrt)):
-                ok = False
-                continue
-            shp[0], shp[1], shp[2], shp[3] = n1, n1, n2, n2
-            grad[0], grad[1], grad[2], grad[3] = Wr, Wt, Wr, Wt
-            for a in range(4):
-                R[loc[a]] += w * shp[a] * grad[a]
-                ra = a % 2 == 0
-                for b in range(4):
-                    if loc[b] > loc[a]:
-                        continue
-                    rb = b % 2 == 0
-                    if ra and rb:
-                        hab = Wrr
-                    elif ra or rb:
-                        hab = Wrt
-                    else:
-                        hab = Wtt
-                    band[loc[a] - loc[b], loc[b]] += w * shp[a] * shp[b] * hab
-    return ok, min_gap
-
-
-@njit(cache=True, error_model="numpy")
-def energies(beam_e, adh_e, le, y0, u, EA, GA, EI, gauss_xi, gauss_w,
-             hamaker, r0, h, rotated, cutoff):
-    """(Π_int, Π_c, admissible) of (S2) and (S7) at displacements ``u`` [nJ/m]."""
-    n_el = u.size // 3 - 1
-    pi_int = 0.0
-    for e in range(n_el):
-        o = 3 * e
-        pi_int += beam_e(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
-    pi_c = 0.0
-    ok = True
-    for e in range(gauss_xi.shape[0]):
-        o = 3 * e
-        for g in range(gauss_xi.shape[1]):
-            xi = gauss_xi[e, g]
-            n1, n2 = 1.0 - xi, xi
-            rM = y0 + n1 * u[o + 1] + n2 * u[o + 4]
-            th = n1 * u[o + 2] + n2 * u[o + 5]
-            gap = _lower_face_gap(rM, th, h, rotated)
-            if not gap > 0.0:
-                ok = False
-                continue
-            if gap > cutoff:
-                continue
-            W = adh_e(rM, th, hamaker, r0, h)
-            if not math.isfinite(W):
-                ok = False
-                continue
-            pi_c += gauss_w[e, g] * W
-    return pi_int, pi_c, ok
 
 
 @njit(cache=True)

@@ -14,7 +14,7 @@ import numpy as np
 
 from peelcont.model import assembly
 from peelcont.model.boundary import make_control
-from peelcont.model.kernels import adhesion_kernels, beam_kernels
+from peelcont.model.kernels import assembly_variant
 from peelcont.model.mesh import BANDWIDTH, TH, UX, UY, Mesh
 
 #: A strip is detached when its adhesion energy has fallen below this fraction of the
@@ -53,8 +53,8 @@ class PeelingProblem:
         self.adhesion_params = (a.hamaker, a.r0, g.height)
         self.rotated = bool(a.section_rotation)
         self.cutoff = math.inf if a.cutoff is None else float(a.cutoff)
-        self._beam_rt, self._beam_e = beam_kernels(scene.beam.shear)
-        self._adh_all, self._adh_e = adhesion_kernels(a.section_rotation, a.upper_face)
+        self._assemble_fn, self._energies_fn = assembly_variant(
+            scene.beam.shear, a.section_rotation, a.upper_face)
 
         n = self.mesh.n_dofs
         presc = np.array(sorted(self.control.prescribed), dtype=np.int64)
@@ -97,17 +97,28 @@ class PeelingProblem:
 
     # --- assembly ---------------------------------------------------------------------
 
+    def assemble_full(self, u, R, band, stiffness=None):
+        """Residual and banded tangent over all DOFs at nodal displacements ``u`` into
+        ``R`` and ``band``; returns ``(admissible, min_gap)``. ``stiffness`` overrides
+        (EA, GA_s, EI), e.g. zeros to see the adhesion alone."""
+        return self._assemble_fn(
+            self.mesh.element_length, self.y0, u, *(stiffness or self.stiffness),
+            self.mesh.gauss_xi, self.mesh.gauss_w, *self.adhesion_params, self.cutoff,
+            R, band, self._re, self._ke)
+
+    def energies_full(self, u):
+        """(Π_int, Π_c, admissible) at nodal displacements ``u`` [nJ/m]."""
+        return self._energies_fn(
+            self.mesh.element_length, self.y0, u, *self.stiffness,
+            self.mesh.gauss_xi, self.mesh.gauss_w, *self.adhesion_params, self.cutoff)
+
     def _assemble(self, q, lam):
         q = np.asarray(q, dtype=float)
         key = self._key
         if key is not None and key[1] == lam and np.array_equal(key[0], q):
             return self._lin
         u = self.full_displacement(q, lam)
-        ok, _ = assembly.assemble(
-            self._beam_rt, self._adh_all, self.mesh.element_length, self.y0, u,
-            *self.stiffness, self.mesh.gauss_xi, self.mesh.gauss_w,
-            *self.adhesion_params, self.rotated, self.cutoff,
-            self._R, self._band, self._re, self._ke)
+        ok, _ = self.assemble_full(u, self._R, self._band)
         nf = self.size
         R, ab, col = np.empty(nf), np.empty((BANDWIDTH + 1, nf)), np.empty(nf)
         assembly.extract_free(self._R, self._band, self.free_of, self.free_dofs,
@@ -181,10 +192,7 @@ class PeelingProblem:
         """Π_int (S2), Π_c (S7) and their sum "total" [nJ/m]; for force control also the
         potential of the dead load and the total potential."""
         u = self.full_displacement(q, lam)
-        pi_int, pi_c, _ = assembly.energies(
-            self._beam_e, self._adh_e, self.mesh.element_length, self.y0, u,
-            *self.stiffness, self.mesh.gauss_xi, self.mesh.gauss_w,
-            *self.adhesion_params, self.rotated, self.cutoff)
+        pi_int, pi_c, _ = self.energies_full(u)
         out = {"internal": float(pi_int), "adhesion": float(pi_c),
                "total": float(pi_int + pi_c)}
         if self.control.load is not None:

@@ -83,10 +83,7 @@ def test_adhesion_has_no_horizontal_force():
     q, lam = deformed_state(p, np.random.default_rng(15))
     u = p.full_displacement(q, lam)
     R, band = np.empty(p.mesh.n_dofs), np.empty((6, p.mesh.n_dofs))
-    ok, _ = assembly.assemble(p._beam_rt, p._adh_all, p.mesh.element_length, p.y0, u,
-                              0.0, 0.0, 0.0, p.mesh.gauss_xi, p.mesh.gauss_w,
-                              *p.adhesion_params, p.rotated, p.cutoff, R, band,
-                              np.empty(6), np.empty(36))
+    ok, _ = p.assemble_full(u, R, band, stiffness=(0.0, 0.0, 0.0))
     assert ok
     assert np.all(R[0::3] == 0.0)
     assert np.abs(R[1::3]).max() > 1e-3  # the vertical line force is there
@@ -99,11 +96,8 @@ def test_rigid_horizontal_translation_costs_nothing():
     u = p.full_displacement(q, lam)
     slid = u.copy()
     slid[0::3] += 3.7
-    args = (p._beam_e, p._adh_e, p.mesh.element_length, p.y0)
-    tail = (*p.stiffness, p.mesh.gauss_xi, p.mesh.gauss_w, *p.adhesion_params,
-            p.rotated, p.cutoff)
-    a = assembly.energies(*args, u, *tail)
-    b = assembly.energies(*args, slid, *tail)
+    a = p.energies_full(u)
+    b = p.energies_full(slid)
     assert abs(a[0] - b[0]) <= 1e-12 * abs(a[0]) and abs(a[1] - b[1]) <= 1e-12 * abs(a[1])
 
 

@@ -94,27 +94,26 @@ def test_detached_strip_is_terminal_and_adhered_is_not():
     assert p.terminal(lifted[p.free_dofs], lifted[p.control.driven]) == "detached"
 
 
-@pytest.mark.parametrize("flags,compiled,absent", [
-    ("adhesion.section_rotation=false", "adhesion_flat", "adhesion_full"),
-    ("beam.shear=false", "rigid_residual_tangent", "beam_reissner_residual_tangent"),
+@pytest.mark.parametrize("flags,variant,unused", [
+    ("adhesion.section_rotation=false", "assemble_reissner_adhesion_flat", "adhesion_full"),
+    ("beam.shear=false", "assemble_rigid_adhesion_full", "beam_reissner_residual_tangent"),
 ])
-def test_a_run_compiles_only_the_kernels_it_uses(flags, compiled, absent):
+def test_a_run_compiles_only_the_kernels_it_uses(flags, variant, unused):
     code = (
         "from peelcont.scene import load_scene\n"
         "from peelcont.model import PeelingProblem\n"
-        "from peelcont._generated import adhesion, beam\n"
+        "from peelcont._generated import adhesion, assembly, beam\n"
         f"p = PeelingProblem(load_scene('gecko', ['mesh.elements=10', '{flags}']))\n"
         "p.initial_state()\n"
-        "import peelcont.model.kernels as k\n"
-        "find = lambda n: next(getattr(m, n) for m in (adhesion, beam, k) if hasattr(m, n))\n"
-        f"f, g = find('{compiled}'), find('{absent}')\n"
-        "print(len(f.signatures), len(g.signatures))\n"
-    )
+        "loops = {n: len(getattr(assembly, n).signatures) for n in assembly.__all__}\n"
+        "kern = next(getattr(m, n) for m in (adhesion, beam) for n in [UNUSED] if hasattr(m, n))\n"
+        "print(loops[VARIANT], sum(loops.values()) - loops[VARIANT] - loops[VARIANT.replace('assemble', 'energies')], len(kern.signatures))\n"
+    ).replace("UNUSED", repr(unused)).replace("VARIANT", repr(variant))
     out = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True,
                          text=True, timeout=300)
     assert out.returncode == 0, out.stderr
-    used, unused = map(int, out.stdout.split())
-    assert used >= 1 and unused == 0
+    used, other_loops, unused_kernel = map(int, out.stdout.split())
+    assert used == 1 and other_loops == 0 and unused_kernel == 0
 
 
 @pytest.mark.parametrize("control", ["displacement", "rotation", "force"])
