@@ -29,6 +29,9 @@ STOP_CONDITIONS = ("detached", "snap-off", "lambda_max")
 #: Bordered solvers of :mod:`peelcont.linalg.bordered` the corrector may use.
 BORDERED_SOLVERS = ("deflated", "elimination")
 
+#: Predictors: the tangent line, or the tangent plus the curvature of the last step.
+PREDICTORS = ("quadratic", "tangent")
+
 #: Factorizations of K_qq: "auto" (LDLᵀ, banded LU on breakdown) or "lu" (always LU).
 FACTORIZATIONS = ("auto", "lu")
 
@@ -75,9 +78,10 @@ class ContinuationOptions:
         Newton iterations before a step is rejected and retried shorter.
     tolerance : float
         Newton stops when ``‖R‖∞ <= tolerance · force_scale`` (the problem's typical
-        residual entry, default 1) *and* the last correction is at most ``tolerance``
-        times the step length: the first test asks for equilibrium, the second for a
-        converged state (small residuals can hide a soft direction).
+        residual entry, default 1) *and* the error estimate of the state, the last
+        correction times its contraction factor (Deuflhard's θ·‖δx‖), is at most
+        ``tolerance`` times the step length: the first test asks for equilibrium, the
+        second for a converged state (small residuals can hide a soft direction).
     max_steps : int
         Accepted steps before the run stops (status "finished", stop reason
         "max_steps").
@@ -119,6 +123,12 @@ class ContinuationOptions:
         ``"deflated"`` (default; accurate at and next to an exact fold) or
         ``"elimination"`` (plain block elimination, for comparison), see
         :mod:`peelcont.linalg.bordered`.
+    predictor : str
+        ``"quadratic"`` (default): the tangent predictor plus the branch's curvature
+        estimated from the last two tangents (projected onto the step's constraint),
+        which saves about one Newton iteration per step on smooth parts; ``"tangent"``:
+        the classical Euler predictor. The branch-jump guards always measure from the
+        tangent line, whichever predictor starts Newton.
     factorization : str
         ``"auto"`` (banded LDLᵀ, LU only on breakdown) or ``"lu"`` (always LAPACK's
         banded LU, with the inertia counted from eigenvalues: slower, for verification).
@@ -162,6 +172,7 @@ class ContinuationOptions:
     checkpoint_every: int = 0
     checkpoint_path: str | None = None
     bordered_solver: str = "deflated"
+    predictor: str = "quadratic"
     factorization: str = "auto"
     locate: tuple = field(default=SPECIAL_KINDS)
     location_tolerance: float = 1e-10
@@ -231,6 +242,8 @@ class ContinuationOptions:
             fail("stop", f"must be one of {', '.join(STOP_CONDITIONS)}")
         if self.bordered_solver not in BORDERED_SOLVERS:
             fail("bordered_solver", f"must be one of {', '.join(BORDERED_SOLVERS)}")
+        if self.predictor not in PREDICTORS:
+            fail("predictor", f"must be one of {', '.join(PREDICTORS)}")
         if self.factorization not in FACTORIZATIONS:
             fail("factorization", f"must be one of {', '.join(FACTORIZATIONS)}")
         if self.initial_direction not in (1, -1):

@@ -108,8 +108,27 @@ class PseudoArclength:
     # --- predictor / corrector -------------------------------------------------------
 
     def predict(self, base: Point, h: float):
-        """Tangent predictor x₀ + h t₀."""
+        """Tangent predictor x₀ + h t₀ (the line the branch-jump guards measure from)."""
         return base.q + h * base.tq, base.lam + h * base.tl
+
+    def predict_curved(self, base: Point, h: float, previous: Point | None):
+        """Second-order predictor x₀ + h t₀ + ½ h² κ⊥ (``predictor = "quadratic"``).
+
+        κ ≈ (t₀ − t₋₁)/h₋₁ is the curvature vector from the last two unit tangents; only
+        its part W-orthogonal to t₀ is used, so the prediction still lies on the step's
+        constraint hyperplane ⟨t₀, x − x₀⟩_W = h. Along a smooth branch it removes the
+        O(h²) part of the predictor error, which typically saves one Newton iteration per
+        step at dense output. Falls back to the tangent predictor at the first step.
+        """
+        if (previous is None or self.options.predictor != "quadratic" or base.step <= 0
+                or self.metric.inner(previous.tq, previous.tl, base.tq, base.tl) <= 0):
+            return self.predict(base, h)
+        kq = (base.tq - previous.tq) / base.step
+        kl = (base.tl - previous.tl) / base.step
+        a = self.metric.inner(base.tq, base.tl, kq, kl)
+        kq, kl = kq - a * base.tq, kl - a * base.tl
+        c = 0.5 * h * h
+        return base.q + h * base.tq + c * kq, base.lam + h * base.tl + c * kl
 
     def correct(self, base: Point, h: float, h_ref: float, counters: Counters,
                 q=None, lam=None) -> CorrectorResult:
@@ -140,11 +159,15 @@ class PseudoArclength:
         dx = math.inf
         for it in range(opts.max_iterations + 1):
             R, ab = self.linearize(q, lam, counters)
-            if not (np.all(np.isfinite(R)) and np.all(np.isfinite(ab))):
+            if not np.all(np.isfinite(R)):
                 return CorrectorResult(False, iterations=it, reason="non-finite residual")
             rnorm = float(np.max(np.abs(R))) if R.size else 0.0
             floor = ROUNDING_FLOOR * _EPS * max(1.0, self.metric.norm(q, lam))
-            if rnorm <= rtol and (it == 0 or dx <= itol):
+            # The error left after the last correction is about θ·dx with the contraction
+            # θ = dx/dx_prev (quadratic convergence makes θ tiny): test that estimate,
+            # which saves the one extra iteration a plain "dx <= itol" test costs.
+            err = dx if it < 2 else dx * min(1.0, dx / dx_prev)
+            if rnorm <= rtol and (it == 0 or err <= itol):
                 return CorrectorResult(True, q, lam, R, ab, it)
             if it >= 2 and dx <= floor:
                 logger.debug("corrector stopped at rounding level: |R| = %.3g", rnorm)
@@ -152,7 +175,10 @@ class PseudoArclength:
             if it == opts.max_iterations:
                 break
             g = (self.metric.inner(base.tq, base.tl, q - base.q, lam - base.lam) - h)
-            fact = self.factor(ab, counters)
+            try:
+                fact = self.factor(ab, counters)
+            except FloatingPointError:
+                return CorrectorResult(False, iterations=it, reason="non-finite tangent")
             Rl = np.asarray(problem.dR_dlam(q, lam), dtype=float)
             sol = self.bordered(fact, Rl, c, d, -R, -g, counters)
             if not sol.finite:
@@ -183,7 +209,10 @@ class PseudoArclength:
         the first point. Returns None if the tangent solve is not finite (or, with
         ``strict``, if the bordered matrix is singular to working precision).
         """
-        fact = self.factor(ab, counters)
+        try:
+            fact = self.factor(ab, counters)
+        except FloatingPointError:
+            return None
         Rl = np.asarray(self.problem.dR_dlam(q, lam), dtype=float)
         sol = self.bordered(fact, Rl, border_q, border_l, self._zeros, 1.0, counters)
         if not sol.finite or (strict and sol.singular):
@@ -212,12 +241,14 @@ class PseudoArclength:
                      factorization=fact.method, deflated=int(sol.deflated))
 
     def solve_step(self, base: Point, h: float, h_ref: float, counters: Counters, *,
-                   n_eigenvalues: int):
+                   n_eigenvalues: int, previous: Point | None = None):
         """Corrector plus evaluation: the point at pseudo-arclength ``h`` from ``base``.
 
+        ``previous`` (the point before ``base``) enables the quadratic predictor.
         Returns (point or None, CorrectorResult).
         """
-        res = self.correct(base, h, h_ref, counters)
+        q, lam = self.predict_curved(base, h, previous)
+        res = self.correct(base, h, h_ref, counters, q=q, lam=lam)
         if not res.converged:
             return None, res
         c, d = self.metric.border(base.tq, base.tl)

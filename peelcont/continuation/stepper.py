@@ -25,6 +25,7 @@ stepper yields the accepted points.
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import logging
 import math
 import signal
@@ -253,6 +254,7 @@ class Stepper:
         st, opts, algo = self.state, self.options, self.algorithm
         metric = algo.metric
         cur = st.current
+        prev = st.recent[-2] if len(st.recent) >= 2 else None
         local = Counters()
         h = st.next_step
         reason = ""
@@ -263,7 +265,8 @@ class Stepper:
                 self._fail(local, f"step {h:.3g} below min_step = {opts.min_step:g} at "
                                   f"lambda = {cur.lam:.10g} (last rejection: {reason})")
                 return
-            point, res = algo.solve_step(cur, h, h, local, n_eigenvalues=opts.n_eigenvalues)
+            point, res = algo.solve_step(cur, h, h, local, n_eigenvalues=opts.n_eigenvalues,
+                                         previous=prev)
             if point is None:
                 reason = res.reason
                 local.rejected_steps += 1
@@ -326,13 +329,7 @@ class Stepper:
                 specials.append(locate_root(ev, cur, end, ctx))
         snap = None
         if st.snap_off_armed and self._snap_event.crossed(cur, end):
-            snap = locate_root(self._snap_event, cur, end, ctx)
-            for sp in specials:
-                if sp.kind in ("fold", "branch-point") and abs(sp.arc_length - snap.arc_length) \
-                        <= 1e3 * opts.location_tolerance + sp.precision + snap.precision:
-                    snap.coincides_with = sp.kind
-                    snap.order = sp.arc_length
-                    break
+            snap = self._snap_off(cur, end, specials, ctx)
             specials.append(snap)
         kind = self.problem.control_kind
         w_cur = st.history.work[-1]
@@ -382,6 +379,31 @@ class Stepper:
             st.history.states.setdefault(i_new, np.array(end.q, dtype=float))
             logger.info("continuation finished (%s) after %d points", done, st.n_points)
         self._checkpoint(force=bool(done))
+
+    def _snap_off(self, cur, end, specials, ctx):
+        """The first loss of stability in the step from cur to end.
+
+        On a regular branch K_qq is singular only at folds and branch points (if K φ = 0
+        then φᵀR_λ t_λ = 0: either t_λ = 0, a fold, or φᵀR_λ = 0 and [K R_λ] is rank
+        deficient, a branch point). So when the inertia rises by one in a step that holds
+        exactly one located fold or branch point, the snap-off point *is* that point and
+        is recorded as such (same state, no extra solves). Otherwise it is located on its
+        own as the root of the lowest eigenvalue of K_qq.
+        """
+        partners = [sp for sp in specials if sp.kind in ("fold", "branch-point")]
+        if len(partners) == 1 and partners[0].located and end.inertia == cur.inertia + 1:
+            sp = partners[0]
+            return dataclasses.replace(sp, kind="snap-off", coincides_with=sp.kind,
+                                       order=sp.arc_length, state=sp.state.copy(),
+                                       energies=dict(sp.energies), detail="")
+        snap = locate_root(self._snap_event, cur, end, ctx)
+        tol = self.options.location_tolerance
+        for sp in partners:
+            if abs(sp.arc_length - snap.arc_length) <= 1e3 * tol + sp.precision + snap.precision:
+                snap.coincides_with = sp.kind
+                snap.order = sp.arc_length
+                break
+        return snap
 
     def _near_singular(self, p0, p1, p2, ctx):
         if not (p0.stable and p1.stable and p2.stable):

@@ -59,6 +59,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from peelcont.linalg.banded import banded_matvec
+from peelcont.linalg.ldlt import ldlt_bordered_scalar
 
 #: Pivots with |d_i| <= DEFLATION_THRESHOLD · max|d| are kept in the small dense system.
 #: Block elimination loses about log10(1/τ) digits in the directions of the eliminated
@@ -165,6 +166,12 @@ def _elimination(fact, B, C, E, F, G, p):
 
 
 def _deflated_ldlt(fact, B, C, E, F, G, p, threshold):
+    if p == 1 and fact.pivot_ratio > threshold and not fact.regularized:
+        # the common case, fused in one numba kernel: nothing to deflate
+        x, y, det_sign, rc = ldlt_bordered_scalar(fact.lt, np.ascontiguousarray(B[:, 0]),
+                                                  np.ascontiguousarray(C[:, 0]),
+                                                  float(E[0, 0]), F, float(G[0]))
+        return BorderedSolution(x, np.array([y]), int(det_sign), float(rc), 0, "deflated")
     H = fact.forward(np.column_stack([B, C, F]))
     Bh, Ch, Fh = H[:, :p], H[:, p:2 * p], H[:, 2 * p]
     d = fact.pivots

@@ -18,13 +18,14 @@ Both expose the same small interface: ``n``, ``kd``, ``method``, ``negative_coun
 from __future__ import annotations
 
 import logging
+
 import numpy as np
 from scipy.linalg import lapack
 
-from peelcont.linalg.banded import banded_norm_inf, bandwidth_of, symmetric_to_general_banded
+from peelcont.linalg.banded import bandwidth_of, symmetric_to_general_banded
 from peelcont.linalg.eigen import count_negative_eigenvalues
-from peelcont.linalg.ldlt import (ldlt_backward_inplace, ldlt_factor_inplace,
-                                  ldlt_forward_inplace, ldlt_solve_inplace, pivot_summary)
+from peelcont.linalg.ldlt import (band_norm_inf, ldlt_backward_inplace, ldlt_factor_banded,
+                                  ldlt_forward_inplace, ldlt_solve_inplace)
 
 logger = logging.getLogger(__name__)
 
@@ -51,58 +52,59 @@ class LDLTFactorization:
     ab : (kd + 1, n) ndarray
         The factored matrix (a reference, kept for residuals in iterative refinement;
         it must not be modified while the factorization is in use).
-    ld : (kd + 1, n) ndarray
-        D in row 0, L's sub-diagonals in rows 1..kd.
+    lt : (n, kd + 1) ndarray
+        The factor: ``lt[j, 0] = d_j``, ``lt[j, i] = L[j + i, j]``.
     pivots : (n,) ndarray
-        The diagonal D (a view of ``ld[0]``).
+        The diagonal D (a view of ``lt[:, 0]``).
     negative_count : int
         Number of negative pivots = number of negative eigenvalues of K (Sylvester).
     zero_pivots : ndarray of int
         Indices of exactly zero pivots (K exactly singular, with nothing left to
         eliminate below them); ``regularized`` is their number. They were replaced by
-        ``eps · ‖K‖∞`` (eps if K = 0), as in the LU fallback: the
-        factorization is then exact for a matrix within rounding of K, solves stay
-        finite, and the deflated bordered solvers stay accurate.
+        ``eps · ‖K‖∞`` (eps if K = 0), as in the LU fallback: the factorization is then
+        exact for a matrix within rounding of K, solves stay finite, and the deflated
+        bordered solvers stay accurate (they always deflate these pivots).
     det_sign : int
         Sign of det of the factored matrix, (−1)^negative_count.
     pivot_ratio : float
-        min |d_j| / max |d_j|: a cheap indicator of near-singularity (≈ 1/cond(K) when L
-        is well conditioned); the bordered solver deflates pivots below a threshold.
+        min |d_j| / max |d_j| (0 if a pivot was regularized): a cheap indicator of
+        near-singularity (≈ 1/cond(K) when L is well conditioned); the bordered solver
+        deflates pivots below a threshold.
     """
 
     method = "ldlt"
 
-    def __init__(self, ld: np.ndarray, norm: float, ab: np.ndarray, zero_pivots=()):
+    def __init__(self, lt, norm, ab, negative, zero_pivots, dmin, dmax):
         self.ab = ab
+        self.lt = lt
+        self.n = lt.shape[0]
+        self.kd = lt.shape[1] - 1
+        self.norm = norm
+        self.pivots = lt[:, 0]
         self.zero_pivots = np.asarray(zero_pivots, dtype=np.int64)
         self.regularized = int(self.zero_pivots.size)
-        self.ld = ld
-        self.n = ld.shape[1]
-        self.kd = ld.shape[0] - 1
-        self.norm = norm
-        self.pivots = ld[0]
-        neg, _, dmin, dmax = pivot_summary(self.pivots)
-        self.negative_count = int(neg)
-        self.det_sign = -1 if neg % 2 else 1
-        self.pivot_ratio = float(dmin / dmax) if dmax > 0 and not self.regularized else 0.0
+        self.negative_count = int(negative)
+        self.det_sign = -1 if negative % 2 else 1
+        self.pivot_ratio = (float(dmin / dmax) if dmax > 0 and not self.regularized
+                            else 0.0)
 
     def forward(self, b: np.ndarray) -> np.ndarray:
         """L⁻¹ b for b of shape (n, k) (a new array)."""
         out = np.array(b, dtype=float, copy=True, order="C")
-        ldlt_forward_inplace(self.ld, out)
+        ldlt_forward_inplace(self.lt, out)
         return out
 
     def backward(self, z: np.ndarray) -> np.ndarray:
         """L⁻ᵀ z for z of shape (n, k) (a new array)."""
         out = np.array(z, dtype=float, copy=True, order="C")
-        ldlt_backward_inplace(self.ld, out)
+        ldlt_backward_inplace(self.lt, out)
         return out
 
     def solve(self, b: np.ndarray) -> np.ndarray:
         """K⁻¹ b for b of shape (n,) or (n, k) (huge when K is nearly singular: the
         bordered solver's deflation is what copes with that)."""
         out, vector = _as_rhs(b)
-        ldlt_solve_inplace(self.ld, out)
+        ldlt_solve_inplace(self.lt, out)
         return out[:, 0] if vector else out
 
     def null_vector(self) -> np.ndarray:
@@ -113,7 +115,7 @@ class LDLTFactorization:
         j = int(np.argmin(np.abs(self.pivots)))
         e = np.zeros((self.n, 1))
         e[j, 0] = 1.0
-        ldlt_backward_inplace(self.ld, e)
+        ldlt_backward_inplace(self.lt, e)
         phi = e[:, 0]
         return phi / np.linalg.norm(phi)
 
@@ -199,24 +201,19 @@ def factor_symmetric_banded(ab: np.ndarray, *, growth_limit: float = GROWTH_LIMI
     """
     if method not in ("auto", "lu", "ldlt"):
         raise ValueError(f"unknown factorization method {method!r}")
-    ab = np.asarray(ab, dtype=float)
+    ab = np.ascontiguousarray(ab, dtype=float)
     if ab.ndim != 2:
         raise ValueError("banded storage must be a 2-D array (kd + 1, n)")
-    norm = banded_norm_inf(ab)
     if method != "lu":
-        ld = np.array(ab, dtype=float, copy=True, order="C")
-        kd = ld.shape[0] - 1
-        n = ld.shape[1]
-        for i in range(1, kd + 1):  # ignore the unused bottom-right triangle
-            ld[i, max(n - i, 0):] = 0.0
-        bad = ldlt_factor_inplace(ld, growth_limit * max(norm, np.finfo(float).tiny))
-        if bad < 0:
-            zero = np.flatnonzero(ld[0] == 0.0)
-            if zero.size:  # exactly singular, nothing left to eliminate: regularize
-                ld[0, zero] = np.finfo(float).eps * (norm if norm > 0 else 1.0)
-            return LDLTFactorization(ld, norm, ab, zero)
+        lt, status, norm, neg, zeros, dmin, dmax = ldlt_factor_banded(ab, growth_limit)
+        if status == -1:
+            return LDLTFactorization(lt, norm, ab, neg, zeros, dmin, dmax)
+        if status == -2:
+            raise FloatingPointError("the tangent has non-finite entries")
         if method == "ldlt":
-            raise np.linalg.LinAlgError(f"LDLᵀ breakdown at column {bad}")
-        logger.debug("LDLT breakdown at column %d of %d; falling back to banded LU", bad, n)
+            raise np.linalg.LinAlgError(f"LDLᵀ breakdown at column {status}")
+        logger.debug("LDLT breakdown at column %d of %d; falling back to banded LU", status,
+                     ab.shape[1])
+    norm = float(band_norm_inf(ab))
     return BandedLUFactorization(ab, norm)
 

@@ -17,7 +17,12 @@ breakdown instead of returning garbage (the caller then falls back to banded LU,
 last one, typically, at an exact fold of a structure whose leading sub-blocks are stable)
 is harmless and is kept: the bordered solver deflates it (:mod:`peelcont.linalg.bordered`).
 
-All kernels are ``@njit(cache=True, error_model="numpy")`` and compile on first call, never at import.
+Storage of the factor: ``lt`` of shape (n, kd + 1), ``lt[j, 0] = d_j`` and
+``lt[j, i] = L[j + i, j]`` — the transpose of LAPACK's band layout, so that the column
+being eliminated and the rows it updates are contiguous in memory (about 1.7× faster
+than working in the (kd + 1, n) layout at kd = 5).
+
+All kernels are ``@njit(cache=True)`` and compile on first call, never at import.
 """
 
 from __future__ import annotations
@@ -25,111 +30,208 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+_EPS = 2.220446049250313e-16
+_TINY = 2.2250738585072014e-308
+
 
 @njit(cache=True, error_model="numpy")
-def ldlt_factor_inplace(a, growth_limit):
-    """Overwrite lower banded ``a`` (kd+1, n) by D (row 0) and L (rows 1..kd).
+def band_norm_inf(ab):
+    """‖K‖∞ (largest absolute row sum) of K in lower banded storage (kd + 1, n), O(n kd)."""
+    kd = ab.shape[0] - 1
+    n = ab.shape[1]
+    s = np.zeros(n)
+    for j in range(n):
+        s[j] += abs(ab[0, j])
+        m = min(kd, n - 1 - j)
+        for i in range(1, m + 1):
+            a = abs(ab[i, j])
+            s[j + i] += a
+            s[j] += a
+    out = 0.0
+    for j in range(n):
+        if s[j] > out:
+            out = s[j]
+    return out
+
+
+@njit(cache=True, error_model="numpy")
+def ldlt_factor_banded(ab, growth_rel):
+    """Copy, check and factor K in one pass (the hot path of every Newton iteration).
 
     Parameters
     ----------
-    a : (kd + 1, n) float64 array
-        K in lower banded storage on entry; on exit ``a[0, j] = d_j`` and
-        ``a[i, j] = L[j + i, j]`` for i >= 1.
-    growth_limit : float
-        Absolute bound on the element growth ``w_i² / |d_j|`` of one elimination step.
+    ab : (kd + 1, n) array
+        K in LAPACK lower banded storage (not modified; the unused bottom-right
+        triangle is ignored).
+    growth_rel : float
+        Bound on the element growth ``w² / |d|`` of one elimination step, relative to
+        ‖K‖∞.
 
     Returns
     -------
-    int
-        -1 on success, else the column at which the growth bound was exceeded (the
-        contents of ``a`` are then undefined).
+    lt : (n, kd + 1) array
+        The factor (see the module docstring). Zero pivots with nothing left to
+        eliminate are replaced by eps·‖K‖∞ (eps if K = 0).
+    status : int
+        -1 success, -2 a non-finite entry, else the column where the growth bound was
+        exceeded (``lt`` is then undefined).
+    norm : float
+        ‖K‖∞.
+    negative : int
+        Negative pivots.
+    zeros : int array
+        Indices of the regularized zero pivots.
+    dmin, dmax : float
+        Smallest and largest |pivot| (after regularization).
     """
-    kd = a.shape[0] - 1
-    n = a.shape[1]
+    kd = ab.shape[0] - 1
+    n = ab.shape[1]
+    a = np.zeros((n, kd + 1))
+    zeros = np.empty(n, dtype=np.int64)
     for j in range(n):
-        dj = a[0, j]
+        m = min(kd, n - 1 - j)
+        for i in range(m + 1):
+            v = ab[i, j]
+            if not np.isfinite(v):
+                return a, -2, np.nan, 0, zeros[:0], 0.0, 0.0
+            a[j, i] = v
+    norm = band_norm_inf(ab)
+    limit = growth_rel * max(norm, _TINY)
+    for j in range(n):
+        dj = a[j, 0]
         m = min(kd, n - 1 - j)
         if m <= 0:
             continue
         if dj == 0.0:
             for i in range(1, m + 1):
-                if a[i, j] != 0.0:
-                    return j
+                if a[j, i] != 0.0:
+                    return a, j, norm, 0, zeros[:0], 0.0, 0.0
             continue  # an exactly decoupled zero pivot: nothing to eliminate
+        inv = 1.0 / dj
         for p in range(1, m + 1):
-            wp = a[p, j]
+            wp = a[j, p]
             if wp == 0.0:
                 continue
-            lp = wp / dj
-            g = abs(wp * lp)
-            if not (g <= growth_limit):  # also catches inf and nan
-                return j
+            lp = wp * inv
+            if not (abs(wp * lp) <= limit):  # also catches inf and nan
+                return a, j, norm, 0, zeros[:0], 0.0, 0.0
             for r in range(p, m + 1):
-                a[r - p, j + p] -= a[r, j] * lp
+                a[j + p, r - p] -= a[j, r] * lp
         for i in range(1, m + 1):
-            a[i, j] /= dj
-    return -1
+            a[j, i] *= inv
+    tiny = _EPS * (norm if norm > 0 else 1.0)
+    neg = 0
+    nz = 0
+    dmin = np.inf
+    dmax = 0.0
+    for j in range(n):
+        v = a[j, 0]
+        if v == 0.0:
+            a[j, 0] = tiny
+            v = tiny
+            zeros[nz] = j
+            nz += 1
+        elif v < 0.0:
+            neg += 1
+        av = abs(v)
+        if av < dmin:
+            dmin = av
+        if av > dmax:
+            dmax = av
+    return a, -1, norm, neg, zeros[:nz], dmin, dmax
 
 
 @njit(cache=True, error_model="numpy")
-def ldlt_forward_inplace(ld, b):
-    """Solve L y = b in place (b of shape (n, k)); L unit lower banded from the factor."""
-    kd = ld.shape[0] - 1
-    n = ld.shape[1]
+def ldlt_forward_inplace(lt, b):
+    """Solve L y = b in place (b of shape (n, k))."""
+    n, kd1 = lt.shape
     k = b.shape[1]
     for j in range(n):
-        m = min(kd, n - 1 - j)
+        m = min(kd1 - 1, n - 1 - j)
         for i in range(1, m + 1):
-            lij = ld[i, j]
+            lij = lt[j, i]
             if lij != 0.0:
                 for c in range(k):
                     b[j + i, c] -= lij * b[j, c]
 
 
 @njit(cache=True, error_model="numpy")
-def ldlt_backward_inplace(ld, b):
+def ldlt_backward_inplace(lt, b):
     """Solve Lᵀ x = z in place (b of shape (n, k))."""
-    kd = ld.shape[0] - 1
-    n = ld.shape[1]
+    n, kd1 = lt.shape
     k = b.shape[1]
     for j in range(n - 1, -1, -1):
-        m = min(kd, n - 1 - j)
+        m = min(kd1 - 1, n - 1 - j)
         for i in range(1, m + 1):
-            lij = ld[i, j]
+            lij = lt[j, i]
             if lij != 0.0:
                 for c in range(k):
                     b[j, c] -= lij * b[j + i, c]
 
 
 @njit(cache=True, error_model="numpy")
-def ldlt_solve_inplace(ld, b):
+def ldlt_solve_inplace(lt, b):
     """Solve K x = b in place with K = L D Lᵀ (b of shape (n, k))."""
-    ldlt_forward_inplace(ld, b)
-    n = ld.shape[1]
+    ldlt_forward_inplace(lt, b)
+    n = lt.shape[0]
     k = b.shape[1]
     for j in range(n):
-        dj = ld[0, j]
+        dj = lt[j, 0]
         for c in range(k):
             b[j, c] /= dj
-    ldlt_backward_inplace(ld, b)
+    ldlt_backward_inplace(lt, b)
 
 
 @njit(cache=True, error_model="numpy")
-def pivot_summary(d):
-    """(negative count, zero count, min |d|, max |d|) of the pivots ``d``."""
+def ldlt_bordered_scalar(lt, b, c, e, f, g):
+    """Border width 1, no pivot deflated: block elimination in the LDLᵀ basis, fused.
+
+    Solves [[K, b], [cᵀ, e]] [x; y] = [f; g] with K = L D Lᵀ by one forward sweep of
+    (b, c, f), the Schur complement S = e − Σ ĉ_j b̂_j / d_j and one backward sweep.
+
+    Returns (x, y, det_sign, rcond) with det_sign the sign of det of the bordered matrix
+    and rcond = |S| / Σ|terms of S| (the cancellation in the Schur complement).
+    """
+    n, kd1 = lt.shape
+    kd = kd1 - 1
+    bh = b.copy()
+    ch = c.copy()
+    z = f.copy()
+    for j in range(n):
+        m = min(kd, n - 1 - j)
+        bj = bh[j]
+        cj = ch[j]
+        fj = z[j]
+        for i in range(1, m + 1):
+            lij = lt[j, i]
+            if lij != 0.0:
+                bh[j + i] -= lij * bj
+                ch[j + i] -= lij * cj
+                z[j + i] -= lij * fj
+    S = e
+    sabs = abs(e)
+    r = g
     neg = 0
-    zero = 0
-    dmin = np.inf
-    dmax = 0.0
-    for j in range(d.shape[0]):
-        v = d[j]
-        if v < 0.0:
+    for j in range(n):
+        dj = lt[j, 0]
+        t = ch[j] / dj
+        u = t * bh[j]
+        S -= u
+        sabs += abs(u)
+        r -= t * z[j]
+        if dj < 0.0:
             neg += 1
-        elif v == 0.0:
-            zero += 1
-        av = abs(v)
-        if av < dmin:
-            dmin = av
-        if av > dmax:
-            dmax = av
-    return neg, zero, dmin, dmax
+    y = r / S
+    for j in range(n):
+        z[j] = (z[j] - bh[j] * y) / lt[j, 0]
+    for j in range(n - 1, -1, -1):
+        m = min(kd, n - 1 - j)
+        acc = z[j]
+        for i in range(1, m + 1):
+            acc -= lt[j, i] * z[j + i]
+        z[j] = acc
+    sign = 1 if S > 0 else (-1 if S < 0 else 0)
+    if neg % 2:
+        sign = -sign
+    rcond = abs(S) / sabs if sabs > 0 else (1.0 if S != 0 else 0.0)
+    return z, y, sign, rcond
