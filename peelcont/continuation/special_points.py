@@ -15,7 +15,9 @@ located the same way by Brent minimization over the two steps around the discret
 minimum.
 
 A point whose location failed (the corrector did not converge at an intermediate σ,
-two eigenvalues crossing in one step, too many iterations) is still reported, with
+two eigenvalues crossing in one step, a test function that jumps instead of passing
+through zero, too many iterations) makes the stepper retry the step shorter (a few
+times); if that does not help it is still reported, with
 ``status = "bracketed"``, at the better end of its bracket and the bracket width as
 precision: the user learns that there is a special point and how well it is known.
 """
@@ -132,6 +134,13 @@ class SpecialPoint:
                    iterations=int(d.get("iterations", 0)), order=f(d.get("order")))
 
 
+#: A located root must have a bracket end where |ψ| is below this fraction of |ψ| at the
+#: step's ends. A sign change across a bracket of width ~1e-10 with both values O(1) is a
+#: discontinuity, not a root: the re-solved branch switched between two solutions of the
+#: same constraint (a fold or turn inside the step that the step did not resolve).
+JUMP_FRACTION = 1e-3
+
+
 class LocationFailed(Exception):
     """The corrector failed at an intermediate arc length."""
 
@@ -228,6 +237,11 @@ def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
         status = "located" if info.converged else "bracketed"
         why = "" if info.converged else "root finder did not converge"
         iters = int(info.iterations)
+        scale = max(abs(memo[0.0][0]), abs(memo[h][0]))
+        if status == "located" and lo != hi and \
+                min(abs(memo[lo][0]), abs(memo[hi][0])) > JUMP_FRACTION * scale:
+            # a sign change without a small value: the re-solved branch jumps there
+            status, why = "bracketed", "test function jumps across the final bracket"
     except LocationFailed as exc:
         lo, hi = _bracket(memo, f0)
         # report the better end of the bracket

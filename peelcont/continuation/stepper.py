@@ -53,6 +53,10 @@ logger = logging.getLogger(__name__)
 
 STATUSES = ("running", "finished", "failed", "interrupted")
 
+#: A step whose special point could not be located is retried shorter this many times
+#: before the point is accepted as only "bracketed".
+MAX_REFINEMENTS = 4
+
 
 @dataclass(frozen=True)
 class Progress:
@@ -259,6 +263,7 @@ class Stepper:
         h = st.next_step
         reason = ""
         accepted = None
+        refinements = 0
         for attempt in range(opts.max_retries + 1):
             h = capped_step(h, cur.tl, opts)
             if h < opts.min_step:
@@ -294,18 +299,33 @@ class Stepper:
                 local.rejected_steps += 1
                 h *= min(REJECT_FACTOR * 1.9, 0.97 * opts.max_lambda_step / dlam)
                 continue
+            found = self._special_points(cur, point, local)
+            unresolved = [sp for sp in found[0] if not sp.located]
+            if unresolved and refinements < MAX_REFINEMENTS and h * REJECT_FACTOR >= \
+                    16 * opts.min_step:
+                # a special point that cannot be located in this step (two crossings,
+                # a jump of the test function: an unresolved fold) → resolve it better
+                refinements += 1
+                reason = f"refining: {unresolved[0].kind} {unresolved[0].detail}"
+                local.rejected_steps += 1
+                h *= REJECT_FACTOR
+                continue
             accepted = point
             break
         if accepted is None:
             self._fail(local, f"no acceptable step after {opts.max_retries} retries at "
                               f"lambda = {cur.lam:.10g}: {reason}")
             return
-        self._accept(cur, accepted, h, dist, angle, local)
+        self._accept(cur, accepted, h, dist, angle, local, found)
 
-    def _accept(self, cur, new, h, dist, angle, local: Counters):
-        st, opts, algo = self.state, self.options, self.algorithm
-        index = st.n_points - 1  # of cur
-        ctx = LocationContext(algo, local, opts)
+    def _special_points(self, cur, new, local: Counters):
+        """Detect and locate the special points of the step cur → new.
+
+        Returns (specials, end, end_reason, snap): ``end`` is ``new`` or the located root
+        of a terminal event (a λ bound) that ends the branch inside the step.
+        """
+        st, opts = self.state, self.options
+        ctx = LocationContext(self.algorithm, local, opts)
         specials = []
         end_reason = ""
         # 1. terminal events (λ bounds, terminal user events): the earliest ends the branch
@@ -331,6 +351,13 @@ class Stepper:
         if st.snap_off_armed and self._snap_event.crossed(cur, end):
             snap = self._snap_off(cur, end, specials, ctx)
             specials.append(snap)
+        return specials, end, end_reason, snap
+
+    def _accept(self, cur, new, h, dist, angle, local: Counters, found):
+        st, opts, algo = self.state, self.options, self.algorithm
+        index = st.n_points - 1  # of cur
+        specials, end, end_reason, snap = found
+        ctx = LocationContext(algo, local, opts)
         kind = self.problem.control_kind
         w_cur = st.history.work[-1]
         for sp in specials:
