@@ -55,6 +55,7 @@ def save_checkpoint(path, state: ContinuationState, options: ContinuationOptions
                            if state.special_points else np.empty((0, int(problem.size))))
     arrays["next_step"] = np.array(state.next_step, dtype=float)
     arrays["mu_max"] = np.array(state.mu_max, dtype=float)
+    arrays["reaction_scale"] = np.array(state.reaction_scale, dtype=float)
     arrays["wall_time"] = np.array(state.wall_time, dtype=float)
     meta = {"format": FORMAT, "options": options.to_dict(),
             "problem": problem_fingerprint(problem), "counters": state.counters.to_dict(),
@@ -106,6 +107,7 @@ def load_checkpoint(path, problem=None):
                               snap_off_armed=bool(meta["snap_off_armed"]),
                               initial_stable=bool(meta["initial_stable"]),
                               mu_max=float(data["mu_max"]),
+                              reaction_scale=float(data["reaction_scale"]),
                               wall_time=float(data["wall_time"]))
     if not math.isfinite(state.next_step):
         raise CheckpointError(f"{path}: corrupt step length")

@@ -146,6 +146,15 @@ class ContinuationOptions:
     work_tolerance : float
         Relative difference between the peeling work integral and the energy identity
         above which ``Branch.work_agreement`` is False.
+    reaction_tolerance : float
+        Resolution of the reaction curve: a step is rejected (and the next one limited)
+        when the reaction is not represented by its end values and slopes, i.e. when
+        ``|ΔP − h (P'_a + P'_b)/2| > reaction_tolerance · max(|P_a|, |P_b|, max |P|)`` (the
+        trapezoid-rule error of ∫ P' dσ, of order h³ P‴). The arc-length norm measures
+        the state, not the reaction: on a stiff strip the state turns slowly while P
+        halves within 0.5 nm, and without this guard those steps are too long for the
+        work integral (the energy identity then fails at ~1e-5). The default 3e-5 keeps
+        the identity below 1e-6 from E = E0/10 to 1e6 E0, at a few per cent more points.
     initial_direction : int
         +1: start with dλ/ds > 0; −1: with dλ/ds < 0. (At an exact fold, where dλ/ds = 0,
         the sign instead makes the largest scaled component of the tangent positive.)
@@ -179,6 +188,7 @@ class ContinuationOptions:
     max_location_iterations: int = 60
     near_singular_ratio: float | None = 0.1
     work_tolerance: float = 1e-6
+    reaction_tolerance: float = 3e-5
     initial_direction: int = 1
 
     def __post_init__(self):
@@ -187,7 +197,7 @@ class ContinuationOptions:
 
         floats = ("initial_step", "min_step", "max_step", "max_lambda_step", "tolerance",
                   "lambda_max", "lambda_min", "lambda_weight", "jump_factor", "max_angle",
-                  "max_growth", "location_tolerance", "work_tolerance")
+                  "max_growth", "location_tolerance", "work_tolerance", "reaction_tolerance")
         for name in floats:
             v = getattr(self, name)
             if isinstance(v, str):
@@ -210,7 +220,7 @@ class ContinuationOptions:
                     fail(name, "must be an integer")
         positive = ("initial_step", "min_step", "max_step", "max_lambda_step", "tolerance",
                     "lambda_weight", "jump_factor", "max_angle", "location_tolerance",
-                    "work_tolerance")
+                    "work_tolerance", "reaction_tolerance")
         for name in positive:
             if not getattr(self, name) > 0:
                 fail(name, "must be > 0")

@@ -96,6 +96,8 @@ class ContinuationState:
     initial_stable : bool
     mu_max : float
         Largest lowest-eigenvalue seen on a stable point (near-singular criterion).
+    reaction_scale : float
+        Largest |reaction| seen so far (the scale of ``reaction_tolerance``).
     wall_time : float
         Seconds spent in ``step()`` (summed over resumed sessions).
     """
@@ -111,6 +113,7 @@ class ContinuationState:
     snap_off_armed: bool = True
     initial_stable: bool = True
     mu_max: float = -math.inf
+    reaction_scale: float = 0.0
     wall_time: float = 0.0
 
     @property

@@ -151,6 +151,7 @@ class Stepper:
         st.snap_off_armed = p0.stable and "snap-off" in opts.locate
         if p0.stable and p0.eigenvalues.size:
             st.mu_max = float(p0.eigenvalues[0])
+        st.reaction_scale = abs(float(p0.reaction))
         if not p0.stable:
             logger.info("the initial state is unstable (inertia %d): no snap-off point",
                         p0.inertia)
@@ -294,6 +295,12 @@ class Stepper:
                 local.rejected_steps += 1
                 h *= REJECT_FACTOR
                 continue
+            r_err = _reaction_resolution(metric, cur, point, h, st.reaction_scale)
+            if r_err > opts.reaction_tolerance:
+                reason = f"reaction unresolved: relative error {r_err:.3g} in one step"
+                local.rejected_steps += 1
+                h *= max(REJECT_FACTOR, 0.9 * (opts.reaction_tolerance / r_err) ** (1 / 3))
+                continue
             if dlam > opts.max_lambda_step * (1.0 + 1e-12):
                 reason = f"|dlambda| = {dlam:.6g} above max_lambda_step"
                 local.rejected_steps += 1
@@ -377,6 +384,10 @@ class Stepper:
         i_new = st.n_points
         keep = (i_new % opts.state_stride == 0) or end_reason != ""
         next_h = next_step(h, end.newton_iterations, dist, angle, opts)
+        r_err = _reaction_resolution(algo.metric, cur, end, end.step, st.reaction_scale)
+        if r_err > 0:
+            # the O(h³) error estimate: aim at half the tolerance next time
+            next_h = min(next_h, h * max(0.5, (0.5 * opts.reaction_tolerance / r_err) ** (1 / 3)))
         local.steps += 1
         with _interrupts_deferred():
             st.history.append(end, work_end, keep_state=keep)
@@ -385,6 +396,7 @@ class Stepper:
             if end.stable and end.eigenvalues.size:
                 st.mu_max = max(st.mu_max, float(end.eigenvalues[0]))
             st.next_step = next_h
+            st.reaction_scale = max(st.reaction_scale, abs(float(end.reaction)))
             st.counters.add(local)
             if snap is not None:
                 st.snap_off_armed = False
@@ -509,6 +521,20 @@ def _backward_ratio(metric, a, b) -> float:
         return math.inf
     rq, rl = dq - hb * b.tq, dl - hb * b.tl
     return metric.norm(rq, rl) / hb
+
+
+def _reaction_resolution(metric, a, b, h: float, scale: float = 0.0) -> float:
+    """Relative trapezoid error of ∫ P' dσ over the step a → b of pseudo-arclength h (see
+    ``ContinuationOptions.reaction_tolerance``), relative to the larger of |P| at the ends
+    and ``scale`` (the largest |P| so far, so that a reaction crossing zero is not asked
+    for relative accuracy); 0 when the slopes are unknown."""
+    if h <= 0 or not (math.isfinite(a.reaction_rate) and math.isfinite(b.reaction_rate)):
+        return 0.0
+    c = metric.inner(a.tq, a.tl, b.tq, b.tl)
+    c = c if c > 0 else 1.0
+    err = abs(b.reaction - a.reaction - 0.5 * h * (a.reaction_rate + b.reaction_rate / c))
+    scale = max(abs(a.reaction), abs(b.reaction), scale)
+    return err / scale if scale > 0 else 0.0
 
 
 @contextlib.contextmanager

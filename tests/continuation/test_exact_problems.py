@@ -24,7 +24,8 @@ VARIANTS = {
     "deflated": {},
     "elimination": {"bordered_solver": "elimination"},
     "lu": {"factorization": "lu"},
-    "large-steps": {"max_step": 5.0, "initial_step": 1.0},
+    # deliberately large steps: no resolution guard on the reaction either
+    "large-steps": {"max_step": 5.0, "initial_step": 1.0, "reaction_tolerance": 1.0},
     "dense-output": {"max_lambda_step": 0.05},
 }
 

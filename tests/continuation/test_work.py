@@ -53,8 +53,10 @@ def test_energy_identity_along_whole_branch_converges_at_fourth_order(make):
     errs = []
     for ms in (0.1, 0.05):
         p = make()
+        # steps set by max_step alone (no reaction guard): the quadrature's order shows
         b = continuation(p, ContinuationOptions(lambda_max=min(p.lambda_max, 6.0),
-                                                max_step=ms, max_angle=0.2))
+                                                max_step=ms, max_angle=0.2,
+                                                reaction_tolerance=1.0))
         E = b.energies["total"]
         errs.append(np.abs(b.work - (E - E[0])).max())
     assert errs[1] < 2e-6
