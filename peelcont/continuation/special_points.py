@@ -227,6 +227,10 @@ def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
     try:
         if memo[0.0][0] == 0.0 or memo[h][0] == 0.0:
             raise LocationFailed("test function is zero at an end of the step")
+        if np.sign(memo[0.0][0]) == np.sign(memo[h][0]):
+            # detected from the points' stored signs, but the re-evaluated test function
+            # does not change sign (a start exactly at its root, e.g. at a fold)
+            raise LocationFailed("the re-evaluated test function keeps its sign")
         root, info = scipy.optimize.brentq(f, 0.0, h, xtol=tol, maxiter=
                                            ctx.options.max_location_iterations,
                                            full_output=True, disp=False)

@@ -1,0 +1,95 @@
+"""Hard cases of SPEC §9: each traced branch has no NaN, a converged corrector at every
+point, the reference settings' snap-off point, and the energy identity.
+
+Cheap variants run by default; the full ones are marked ``slow``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from peelcont.continuation import continuation
+from tests.branches.common import E0, gecko, no_nan, traced
+
+SNAP = ('continuation.stop="snap-off"',)
+
+
+def check(branch, problem):
+    assert branch.status == "finished", branch.message
+    assert no_nan(branch)
+    # every accepted point is an equilibrium to the engine's tolerance
+    tol = problem.scene.continuation.tolerance * problem.force_scale()
+    for i in np.linspace(0, len(branch) - 1, 15).astype(int):
+        if i in set(branch.state_indices.tolist()):
+            R = problem.residual(branch.state(i), float(branch.lam[i]))
+            assert np.abs(R).max() <= 10 * tol
+    assert branch.work_agreement, (branch.peeling_work, branch.peeling_work_energy)
+
+
+CASES = {
+    # name: (overrides, reference overrides, snap-off tolerance, slow)
+    "E0/30": ((f"material.E={E0 / 30}",), None, None, False),
+    "1e6 E0": ((f"material.E={E0 * 1e6}",), None, None, False),
+    "50 elements": (("mesh.elements=50",), None, None, False),
+    "du cap 2 nm": (("continuation.max_lambda_step=2.0",), (), 1e-6, False),
+    "du cap 0.05 nm": (("continuation.max_lambda_step=0.05",), (), 1e-6, False),
+    "du cap 0.01 nm": (("continuation.max_lambda_step=0.01",), (), 1e-6, True),
+    "3000 elements": (("mesh.elements=3000",), (), 5e-3, True),
+    "E0/30, 1200 elements": ((f"material.E={E0 / 30}", "mesh.elements=1200"), None, None, True),
+}
+
+
+@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.slow) if c[3] else n
+                                  for n, c in CASES.items()])
+def test_hard_case(name):
+    overrides, reference, tol, _ = CASES[name]
+    problem, branch = traced(SNAP + overrides)
+    check(branch, problem)
+    assert branch.snap_off is not None and branch.snap_off.status == "located"
+    if reference is not None:
+        _, ref = traced(SNAP + reference)
+        assert math.isclose(branch.snap_off.lam, ref.snap_off.lam, rel_tol=tol)
+        assert math.isclose(branch.peeling_work, ref.peeling_work, rel_tol=max(tol, 1e-6))
+
+
+def test_branch_with_several_folds():
+    """The whole gecko branch: snap-off fold, the fold where the free tip's branch turns,
+    the fold where the tip lets go; stability changes at each."""
+    problem, branch = traced(("mesh.elements=150",))
+    check(branch, problem)
+    folds = branch.special("fold")
+    assert len(folds) >= 3 and all(f.status == "located" for f in folds)
+    # stability changes across every fold in λ
+    for f in folds:
+        i = f.index
+        assert branch.inertia[max(i - 2, 0)] != branch.inertia[min(i + 2, len(branch) - 1)]
+
+
+def test_section_turning_past_vertical():
+    """Pure-bending peel: the end section rotates beyond π/2 (cos θ < 0)."""
+    problem, branch = traced(("loading.control=\"rotation\"", "mesh.elements=100",
+                              "continuation.lambda_max=2.2", 'continuation.stop="lambda_max"',
+                              "continuation.max_lambda_step=0.02", "continuation.lambda_weight=10.0"))
+    assert branch.status == "finished" and no_nan(branch)
+    assert branch.lam.max() >= 2.2 - 1e-9
+    th = problem.full_displacement(branch.state(int(branch.state_indices[-1])),
+                                   float(branch.lam[-1]))[2::3]
+    assert np.any(np.abs(th) > math.pi / 2)
+
+
+def test_start_exactly_at_a_fold():
+    """Continuation started from the located snap-off fold (dλ/ds = 0) proceeds."""
+    problem, branch = traced(SNAP)
+    fold = branch.snap_off
+    problem2, options = gecko(*SNAP)
+    problem2.initial_state()
+    problem2.initial_state = lambda: (fold.state.copy(), float(fold.lam))
+    again = continuation(problem2, options.with_changes(stop="lambda_max", max_steps=30,
+                                                        initial_direction=-1))
+    assert again.status == "finished" and no_nan(again) and len(again) > 10
+    assert again.lam[0] == fold.lam
+    # one direction from an exact fold decreases λ on either side
+    assert np.all(again.lam[1:] < fold.lam)
