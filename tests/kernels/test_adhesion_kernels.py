@@ -132,7 +132,8 @@ def test_gradient_and_hessian_against_finite_differences(stem, x):
     energy = lambda *a: getattr(gen, f"{stem}_energy")(*a)  # noqa: E731
     gradient = lambda *a: getattr(gen, f"{stem}_gradient")(*a)  # noqa: E731
     gap = g * r0
-    steps = (1e-6 * gap, 1e-6)
+    # a rotation dθ moves the lower face by up to (h/2) dθ: keep that below 1e-6 gap too
+    steps = (1e-6 * gap, 1e-6 * min(1.0, gap / (0.5 * h)))
     # Near the equilibrium gap the line force vanishes by cancellation of the repulsive
     # and attractive terms; measure errors against the attractive term's size there.
     force_scale = hamaker / (2 * math.pi * r0**3) * (r0 / gap) ** 3 * (1 + rM)
