@@ -4,14 +4,22 @@ The inertia decides stability and comes free with the LDLᵀ; the eigenvalues te
 stable a state is (how close the path comes to a fold: the near-singular points of SPEC
 §8). LAPACK's banded path (``dsbevx`` behind :func:`scipy.linalg.eig_banded` with
 ``select='i'``) first reduces the band to tridiagonal form, which costs O(n² kd) — about
-6 ms at n = 900, kd = 5 — so the engine computes eigenvalues only when asked
-(``ContinuationOptions.n_eigenvalues``) and during the location of special points.
+6 ms at n = 900, kd = 5 — so the few lowest eigenvalues come from shift-invert Lanczos on
+the LDLᵀ (:mod:`peelcont.linalg.lanczos`, about 0.4 ms at n = 900), with LAPACK as the
+fallback where Lanczos does not converge and for small matrices.
 """
 
 from __future__ import annotations
 
 import numpy as np
 import scipy.linalg
+
+from peelcont.linalg.lanczos import lowest_eigenvalues_lanczos
+
+#: Below this size LAPACK is as fast and Lanczos has too little room.
+LANCZOS_MIN_SIZE = 60
+#: Lanczos is used for at most this many lowest eigenvalues.
+LANCZOS_MAX_COUNT = 10
 
 
 def lowest_eigenvalues(ab: np.ndarray, k: int) -> np.ndarray:
@@ -27,6 +35,10 @@ def lowest_eigenvalues(ab: np.ndarray, k: int) -> np.ndarray:
     k = min(int(k), n)
     if k <= 0:
         return np.empty(0)
+    if n >= LANCZOS_MIN_SIZE and k <= LANCZOS_MAX_COUNT and ab.shape[0] > 1:
+        vals = lowest_eigenvalues_lanczos(ab, k)
+        if vals is not None:
+            return vals
     return eigenvalue_range(ab, 0, k - 1)
 
 
@@ -41,6 +53,8 @@ def eigenvalue_range(ab: np.ndarray, first: int, last: int) -> np.ndarray:
 
 def eigenvalue(ab: np.ndarray, index: int) -> float:
     """The eigenvalue of ascending index ``index`` (0 = lowest)."""
+    if index < LANCZOS_MAX_COUNT:
+        return float(lowest_eigenvalues(ab, index + 1)[index])
     return float(eigenvalue_range(ab, index, index)[0])
 
 

@@ -1,0 +1,170 @@
+"""Lowest eigenvalues of a banded symmetric K by shift-invert Lanczos on its LDLᵀ.
+
+LAPACK's banded eigensolver (``dsbevx``) first reduces the whole band to tridiagonal
+form, O(n² kd): 6 ms at n = 900, more than everything else one continuation point
+costs. The few lowest eigenvalues need much less: with a shift σ below the spectrum
+(certified by the inertia of K − σI: no negative pivot), the lowest eigenvalues of K are
+the largest of A = (K − σI)⁻¹, which Lanczos finds in a few dozen products with A — each
+one banded solve with the LDLᵀ of K − σI, O(n kd). With full reorthogonalization and a
+fixed start vector the result is deterministic (a resumed run reproduces it bit for
+bit).
+
+Accuracy: a Ritz pair (θ, y) of A with residual ‖A y − θ y‖ = r gives an eigenvalue of K
+within (r/θ²)... better, the eigenvalue error of A is at most r²/gap for an isolated
+eigenvalue; the iteration stops when r ≤ ``tol`` θ for the k wanted Ritz values, which
+puts λ = σ + 1/θ within about tol² relative of an eigenvalue. Anything that does not
+converge (clustered eigenvalues, a shift that cannot be certified) falls back to LAPACK.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from peelcont.linalg.ldlt import band_norm_inf, ldlt_factor_banded, ldlt_solve_inplace
+
+#: Krylov dimension at most; beyond it the LAPACK fallback is cheaper.
+MAX_DIMENSION = 60
+#: Relative Ritz residual at which a wanted eigenvalue counts as converged.
+TOLERANCE = 1e-7
+#: Growth bound of the LDLᵀ of K − σI (it is positive definite, so no growth at all).
+_GROWTH = 1e8
+
+
+@njit(cache=True, error_model="numpy")
+def _shifted(ab, sigma):
+    out = ab.copy()
+    for j in range(ab.shape[1]):
+        out[0, j] -= sigma
+    return out
+
+
+@njit(cache=True, error_model="numpy")
+def _start_vector(n):
+    """A fixed vector with no special structure (deterministic, never orthogonal to a
+    smooth mode)."""
+    v = np.empty(n)
+    x = 0.5
+    for i in range(n):
+        x = (x * 3.9 * (1.0 - x)) % 1.0  # logistic map: aperiodic, reproducible
+        v[i] = x - 0.47 + 0.1 * np.sin(0.37 * i)
+    return v / np.sqrt(np.dot(v, v))
+
+
+@njit(cache=True, error_model="numpy")
+def _lanczos(lt, n, k, tol, m_max):
+    """Largest k eigenvalues θ of A = (LDLᵀ)⁻¹ (descending); converged flag."""
+    V = np.zeros((m_max + 1, n))
+    alpha = np.zeros(m_max)
+    beta = np.zeros(m_max + 1)
+    V[0] = _start_vector(n)
+    x = np.empty(n)
+    w = x.reshape((n, 1))  # the same memory, as the solver's (n, 1) right-hand side
+    theta = np.zeros(k)
+    for m in range(m_max):
+        x[:] = V[m]
+        ldlt_solve_inplace(lt, w)
+        vm = V[m]
+        a = 0.0
+        for i in range(n):
+            a += vm[i] * x[i]
+        alpha[m] = a
+        if m > 0:
+            bm = beta[m]
+            vp = V[m - 1]
+            for i in range(n):
+                x[i] -= a * vm[i] + bm * vp[i]
+        else:
+            for i in range(n):
+                x[i] -= a * vm[i]
+        for _ in range(2):  # full reorthogonalization, twice is enough
+            for j in range(m + 1):
+                vj = V[j]
+                c = 0.0
+                for i in range(n):
+                    c += vj[i] * x[i]
+                for i in range(n):
+                    x[i] -= c * vj[i]
+        b = 0.0
+        for i in range(n):
+            b += x[i] * x[i]
+        b = np.sqrt(b)
+        beta[m + 1] = b
+        dim = m + 1
+        if dim >= k + 2 and (dim % 4 == 0 or b == 0.0 or dim == m_max or dim == n):
+            T = np.zeros((dim, dim))
+            for i in range(dim):
+                T[i, i] = alpha[i]
+                if i + 1 < dim:
+                    T[i, i + 1] = beta[i + 1]
+                    T[i + 1, i] = beta[i + 1]
+            vals, vecs = np.linalg.eigh(T)
+            ok = True
+            for j in range(k):
+                th = vals[dim - 1 - j]
+                theta[j] = th
+                if not (th > 0.0 and abs(b * vecs[dim - 1, dim - 1 - j]) <= tol * th):
+                    ok = False
+            if ok or b == 0.0:
+                return theta, True
+        if b == 0.0 or dim == n:
+            break
+        for i in range(n):
+            V[m + 1, i] = x[i] / b
+    return theta, False
+
+
+@njit(cache=True, error_model="numpy")
+def lowest_eigenvalues_lanczos_core(ab, k, tol, m_max):
+    """(eigenvalues ascending, converged) of K in lower banded storage."""
+    n = ab.shape[1]
+    norm = band_norm_inf(ab)
+    scale = norm if norm > 0 else 1.0
+    # The shift: just below zero if K is positive definite (then the θ = 1/(λ − σ) are
+    # as well separated as the spectrum itself); otherwise lowered by factors of 4 until
+    # K − σI has no negative pivot, then bisected three times towards the lowest
+    # eigenvalue (each try is one O(n kd) factorization).
+    step = 1e-10 * scale
+    lo = 0.0  # a shift known to be above the lowest eigenvalue (none yet)
+    lt = np.zeros((0, 0))
+    found = False
+    for _ in range(64):
+        lt, status, _, neg, zeros, _, _ = ldlt_factor_banded(_shifted(ab, -step), _GROWTH)
+        if status == -1 and neg == 0 and zeros.size == 0:
+            found = True
+            break
+        lo = -step
+        step *= 4.0
+    if not found:
+        return np.zeros(k), False
+    sigma = -step
+    if lo < 0.0:
+        hi = sigma  # below the spectrum
+        for _ in range(3):
+            mid = 0.5 * (lo + hi)
+            lt2, status, _, neg, zeros, _, _ = ldlt_factor_banded(_shifted(ab, mid), _GROWTH)
+            if status == -1 and neg == 0 and zeros.size == 0:
+                hi, lt = mid, lt2
+            else:
+                lo = mid
+        sigma = hi
+    theta, ok = _lanczos(lt, n, k, tol, min(m_max, n))
+    out = np.empty(k)
+    for j in range(k):
+        out[j] = sigma + 1.0 / theta[j]
+    return out, ok
+
+
+def lowest_eigenvalues_lanczos(ab, k: int, tol: float = TOLERANCE):
+    """The ``k`` lowest eigenvalues (ascending) of K, or None if Lanczos did not converge.
+
+    Parameters
+    ----------
+    ab : (kd + 1, n) ndarray
+        K in lower banded storage.
+    k : int
+        How many; must be well below n (the caller falls back to LAPACK otherwise).
+    """
+    ab = np.ascontiguousarray(ab, dtype=float)
+    vals, ok = lowest_eigenvalues_lanczos_core(ab, int(k), float(tol), MAX_DIMENSION)
+    return vals if ok else None
