@@ -68,11 +68,33 @@ def summarize(branch, problem) -> dict:
         "rejected_steps": branch.counters.rejected_steps,
         "wall_time": branch.wall_time,
         "initial_gap": problem.initial.gap,
+        "final_u": float(branch.lam[-1]) if len(branch) else None,
+        # how much of the initial adhesion energy is left where the branch ends, and at
+        # its last fold (where the last adhered part lets go)
+        "adhesion_left_at_end": _adhesion_fraction(branch, -1),
+        "last_fold_u": _last_fold(branch)[0],
+        "adhesion_left_at_last_fold": _last_fold(branch)[1],
         "special_points": [(sp.kind, sp.status, sp.lam, sp.reaction)
                            for sp in branch.special_points],
     }
     return {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
             for k, v in out.items()}
+
+
+def _adhesion_fraction(branch, i):
+    e = branch.energies.get("adhesion")
+    if e is None or len(e) == 0 or e[0] == 0:
+        return None
+    return float(e[i] / e[0])
+
+
+def _last_fold(branch):
+    folds = branch.special("fold")
+    e = branch.energies.get("adhesion")
+    if not folds or e is None or not len(e) or e[0] == 0 or not folds[-1].energies:
+        return None, None
+    f = folds[-1]
+    return float(f.lam), float(f.energies["adhesion"] / e[0])
 
 
 def format_summary(s: dict, problem) -> str:
@@ -94,13 +116,23 @@ def format_summary(s: dict, problem) -> str:
         agree = "agree" if s["work_agreement"] else "DISAGREE"
         lines.append(f"peeling work: {num(s['peeling_work'], '.7g')} nJ/m (integral), "
                      f"{num(s['peeling_work_energy'], '.7g')} nJ/m (energy identity): {agree}")
+    if s["last_fold_u"] is not None:
+        lines.append(f"last fold at {c.lambda_name} = {s['last_fold_u']:.6g} {c.lambda_unit}, "
+                     f"adhesion energy left there: {100 * s['adhesion_left_at_last_fold']:.3g}% "
+                     f"of the initial")
+    if s["adhesion_left_at_end"] is not None:
+        lines.append(f"branch ends at {c.lambda_name} = {s['final_u']:.6g} {c.lambda_unit} "
+                     f"({s['stop_reason']}), adhesion energy left: "
+                     f"{100 * s['adhesion_left_at_end']:.3g}% of the initial")
     lines.append(f"{s['points']} points, {s['newton_iterations']} Newton iterations, "
                  f"{s['rejected_steps']} rejected steps, {s['wall_time']:.3f} s")
     kinds = {}
     for kind, status, lam, _ in s["special_points"]:
         kinds.setdefault(kind, []).append(f"{lam:.4g}" + ("" if status == "located" else "?"))
     for kind, lams in kinds.items():
-        lines.append(f"  {kind}: {c.lambda_name} = {', '.join(lams)}")
+        shown = lams if len(lams) <= 8 else lams[:4] + ["…"] + lams[-2:]
+        count = "" if len(lams) <= 8 else f" ({len(lams)} in all)"
+        lines.append(f"  {kind}: {c.lambda_name} = {', '.join(shown)}{count}")
     return "\n".join(lines)
 
 

@@ -86,3 +86,23 @@ def test_ctrl_c_keeps_a_partial_branch(cwd, capsys, monkeypatch):
     assert saved["status"] == "interrupted" and saved["points"] == summary["points"] >= 15
     with np.load(cwd / "part" / "gecko.npz") as z:
         assert np.all(np.isfinite(z["lam"])) and z["lam"].size == summary["points"]
+
+
+def test_resume_after_ctrl_c_gives_the_same_branch_bit_for_bit(cwd, capsys, monkeypatch):
+    assert main(["run", "gecko", *QUICK, "--out", "whole", "--no-plot"]) == 0
+    calls = {"n": 0}
+    original = runner._ProgressBar.__call__
+
+    def interrupting(self, p):
+        calls["n"] += 1
+        if calls["n"] == 20:
+            raise KeyboardInterrupt
+        return original(self, p)
+
+    monkeypatch.setattr(runner._ProgressBar, "__call__", interrupting)
+    assert main(["run", "gecko", *QUICK, "--out", "split", "--no-plot"]) == 130
+    monkeypatch.setattr(runner._ProgressBar, "__call__", original)
+    assert main(["run", "gecko", *QUICK, "--out", "split", "--no-plot", "--resume"]) == 0
+    with np.load(cwd / "whole" / "gecko.npz") as a, np.load(cwd / "split" / "gecko.npz") as b:
+        for key in ("lam", "reaction", "arc_length", "states", "energy__total"):
+            assert np.array_equal(a[key], b[key]), key
