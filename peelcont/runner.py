@@ -197,9 +197,11 @@ def run_scene(scene, out=None, *, plot=True, progress=None, resume=False):
     if out is not None:
         out = Path(out)
         ckpt = out / f"{scene.name}.checkpoint"
+    if resume and (ckpt is None or not ckpt.exists()):
+        raise OutputError(f"--resume: no checkpoint {ckpt} to resume from (a finished run "
+                          "removes its checkpoint)")
     options = options_from_scene(scene, ckpt)
-    branch = continuation(problem, options, progress=progress,
-                          resume=ckpt if resume and ckpt is not None and ckpt.exists() else None)
+    branch = continuation(problem, options, progress=progress, resume=ckpt if resume else None)
     summary = summarize(branch, problem)
     if out is not None:
         from peelcont.io import atomic_write_text
@@ -208,6 +210,8 @@ def run_scene(scene, out=None, *, plot=True, progress=None, resume=False):
         atomic_write_text(out / f"{scene.name}.scene.toml", scene_to_toml(scene))
         if plot and len(branch) > 1:
             write_plot(branch, problem, out / f"{scene.name}.png")
+        if branch.status == "finished" and ckpt.exists():
+            ckpt.unlink()  # the branch files hold everything; keep checkpoints to resume only
     return branch, problem, summary
 
 

@@ -106,3 +106,8 @@ def test_resume_after_ctrl_c_gives_the_same_branch_bit_for_bit(cwd, capsys, monk
     with np.load(cwd / "whole" / "gecko.npz") as a, np.load(cwd / "split" / "gecko.npz") as b:
         for key in ("lam", "reaction", "arc_length", "states", "energy__total"):
             assert np.array_equal(a[key], b[key]), key
+
+
+def test_resume_without_checkpoint_is_an_error(cwd, capsys):
+    assert main(["run", "gecko", *QUICK, "--out", "fresh", "--resume"]) == 2
+    assert "no checkpoint" in capsys.readouterr().err
