@@ -242,6 +242,9 @@ def run_command(args) -> int:
 
     scene = load_scene(args.scene, args.overrides)
     out = Path(args.out) if args.out else Path(scene.name)
+    if args.resume and not (out / f"{scene.name}.checkpoint").exists():
+        raise OutputError(f"--resume: no checkpoint {out / (scene.name + '.checkpoint')} to "
+                          "resume from (a finished run removes its checkpoint)")
     _prepare_output(out)
     bar = _ProgressBar()
     t0 = time.perf_counter()

@@ -111,3 +111,4 @@ def test_resume_after_ctrl_c_gives_the_same_branch_bit_for_bit(cwd, capsys, monk
 def test_resume_without_checkpoint_is_an_error(cwd, capsys):
     assert main(["run", "gecko", *QUICK, "--out", "fresh", "--resume"]) == 2
     assert "no checkpoint" in capsys.readouterr().err
+    assert list(cwd.iterdir()) == []
