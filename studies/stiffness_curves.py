@@ -1,0 +1,168 @@
+"""Fig 8a: peeling force P(u) of the gecko strip for E/E0 = 0.1, 0.3, 1, 3, 10, 100, 1e3, 1e4.
+
+The gecko scene (SPEC §3: L = 200 nm, h = 10 nm, L_c = 150 nm, E0 = 2 GPa,
+A_H = A_H0 = 0.1 GPa·nm³, r0 = 0.4 nm, 300 elements, Δu ≤ 0.25 nm) with E = ratio · E0,
+its right end lifted by u under displacement control (SPEC §8). Stable branch solid,
+unstable dashed, snap-off point (first loss of stability) starred.
+
+Each branch is traced from u = 0 to a little past its snap-off point: on along the
+unstable branch for 10 % of the snap-off u in arc length, which shows the fold turning
+back. The whole branch (through every later fold, back to u = 0 or to where the strip
+stands on its free end) is what ``snap-energy`` traces; drawn here it would overlay
+eight loops back to u = 0 on the stable curves this figure is about, at 2 to 6 times the
+cost.
+
+Axes are logarithmic, as in the paper: P spans two decades across the family and u
+three. Forces ≤ 0 do not show on them: the right panel repeats the curves with a linear
+symmetric-logarithmic P axis (linear for |P| < 1e-3 N/m), where the stiffest strip's
+snap-off (standing on its free end, P < 0) shows too.
+
+What to read off (the checks of ``tests/studies/test_fe_studies.py``): as E → 0 the
+peak tends to Kendall's 90° force (SPEC §6, 30.641 mN/m; 1.02 times it at E0/10); as
+E → ∞ it rises towards the free rigid strip's P∞,free = 5.529 N/m (S8b) and its u
+shrinks towards that limit's 0.133 nm. Strips with E ≥ 1e3 E0 also trace the lowest
+eigenvalue of K_qq, so that a near-singular point (SPEC §8) before the snap-off is
+reported: at 1e4 E0 the path passes a near-fold at u ≈ 1.7 nm without snapping, and the
+first loss of stability is only where the strip, pivoting on its free corner, stands up
+on its free end (u ≈ 195 nm).
+
+Soft strips need fine meshes (SPEC §8): with 150 elements E0/10 snaps early, element by
+element, at u ≈ 42 nm, right at its peak; 300 elements resolve it (600 elements move its
+peak by −0.2 % and its snap-off u by −0.005 %).
+
+Quick mode: E/E0 = 0.1 (300 elements, traced only to u = 60 nm, past its peak at 47 nm:
+its snap-off costs 5 s more), 1 and 1e4 (150 elements), about 2.5 s. Full mode: about
+15 s (18 s with start-up) on the shared 2-core machine.
+
+Run: ``peelcont study stiffness-curves [--quick]`` or
+``python studies/stiffness_curves.py [--quick] [--out DIR]``; writes
+``stiffness-curves.csv`` (one row per strip), ``.json`` (key numbers) and ``.png``.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from dataclasses import asdict
+
+from _branches import (A_H0, E0, FIG8A_RATIOS, branch_numbers, cell, fig8a_strip, rounded,
+                       stability_pieces, stable_part, trace_to_snap_off)
+from _common import figure, study_main, write_study
+from peelcont.analytic import kendall_force, rigid_free_strip, work_of_adhesion
+
+NAME = "stiffness-curves"
+
+#: Strip geometry (SPEC §3), nm: for the analytic limits.
+LENGTH, HEIGHT, ADHESIVE_LENGTH = 200.0, 10.0, 150.0
+
+#: The strips: Fig 8a's E/E0 on the reference mesh.
+STRIPS = tuple(fig8a_strip(r) for r in FIG8A_RATIOS)
+QUICK_STRIPS = (fig8a_strip(0.1, 300, lambda_max=60.0), fig8a_strip(1.0, 150),
+                fig8a_strip(1e4, 150))
+
+#: Lower end of the logarithmic u axis, nm.
+U_MIN = 0.01
+
+#: The right panel's P axis is logarithmic beyond ± this force and linear inside [N/m].
+SYMLOG_LINEAR = 1e-3
+
+
+def limits() -> dict:
+    """The analytic limits of the family (SPEC §6): Kendall at 90° and P∞,free."""
+    free = rigid_free_strip(length=LENGTH, adhesive_length=ADHESIVE_LENGTH, hamaker=A_H0)
+    return {"kendall_force_90": float(kendall_force(E0, HEIGHT, work_of_adhesion(A_H0),
+                                                    math.pi / 2)),
+            "P_inf_free": free.force, "P_inf_free_u": free.u}
+
+
+def run(quick: bool = False) -> dict:
+    """Trace every strip to a little past its snap-off (module docstring)."""
+    strips = QUICK_STRIPS if quick else STRIPS
+    traces = [trace_to_snap_off(s) for s in strips]
+    ref = limits()
+    numbers = {f"E/E0={s.E_ratio:g}": branch_numbers(t) for s, t in zip(strips, traces)}
+    softest, stiffest = numbers[f"E/E0={strips[0].E_ratio:g}"], \
+        numbers[f"E/E0={strips[-1].E_ratio:g}"]
+    key = {
+        **ref,
+        "softest_peak_over_kendall": softest["peak_force"] / ref["kendall_force_90"],
+        "stiffest_peak_over_rigid": stiffest["peak_force"] / ref["P_inf_free"],
+        "strips": numbers,
+    }
+    curves = {}
+    for s, t in zip(strips, traces):
+        b = t.branch
+        curves[f"E/E0={s.E_ratio:g}"] = [{"u": rounded(lam), "P": rounded(P), "stable": st}
+                                         for lam, P, st in stability_pieces(b)]
+    table = {"E_over_E0": [s.E_ratio for s in strips], "elements": [s.elements for s in strips]}
+    for column in ("peak_force", "peak_u", "snap_off_u", "snap_off_force", "snap_off_kind",
+                   "peeling_work", "wall_time"):
+        table[column] = [cell(numbers[f"E/E0={s.E_ratio:g}"][column]) for s in strips]
+    table["near_singular_u"] = [cell(n["near_singular"][0]["u"] if n["near_singular"]
+                                     else None) for n in numbers.values()]
+    table["near_singular_eigenvalue"] = [
+        cell(n["near_singular"][0]["eigenvalue"] if n["near_singular"] else None)
+        for n in numbers.values()]
+    parameters = {"E0": E0, "A_H": A_H0, "strips": [asdict(s) for s in strips],
+                  "trace": "to 10 % of the snap-off u past it (arc length)",
+                  "stable_points": [stable_part(t.branch) + 1 for t in traces]}
+    return {"name": NAME, "quick": quick, "parameters": parameters, "key": key,
+            "curves": curves, "table": table}
+
+
+def plot(result):
+    """Fig 8a: log–log P(u) (left) and the same on a symmetric-log P axis (right)."""
+    fig, (left, right) = figure(2, width=6.0, height=4.8)
+    strips = result["key"]["strips"]
+    colors = {}
+    for i, (label, pieces) in enumerate(result["curves"].items()):
+        color = colors.setdefault(label, f"C{i % 10}")
+        numbers = strips[label]
+        for piece in pieces:
+            u, P = piece["u"], piece["P"]
+            style = "-" if piece["stable"] else "--"
+            left.plot(u, P, style, color=color, lw=1.3,
+                      label=label if piece is pieces[0] else None)
+            right.plot(u, P, style, color=color, lw=1.3,
+                       label=label if piece is pieces[0] else None)
+        if numbers["snap_off_u"] is not None:
+            u_s, P_s = numbers["snap_off_u"], numbers["snap_off_force"]
+            if P_s > 0:
+                left.plot([u_s], [P_s], "*", ms=11, color=color, mec="k", mew=0.5)
+            right.plot([u_s], [P_s], "*", ms=11, color=color, mec="k", mew=0.5)
+        for near in numbers["near_singular"]:
+            for ax in (left, right):
+                ax.plot([near["u"]], [near["force"]], "D", ms=6, color=color, mec="k",
+                        mew=0.5)
+    key = result["key"]
+    left.axhline(key["kendall_force_90"], color="k", ls=":", lw=1.0,
+                 label="Kendall 90° (E → 0)")
+    left.axhline(key["P_inf_free"], color="k", ls="-.", lw=1.0,
+                 label="P∞,free (rigid, S8b)")
+    left.set(xscale="log", yscale="log", xlim=(U_MIN, 300.0), ylim=(1e-3, 10.0),
+             xlabel="u (nm)", ylabel="P (N/m)",
+             title="Fig 8a: P(u); solid stable, dashed unstable, ★ snap-off, "
+                   "◆ near-fold")
+    right.axhline(0.0, color="k", lw=0.6)
+    right.set_yscale("symlog", linthresh=SYMLOG_LINEAR)
+    right.set(xscale="log", xlim=(U_MIN, 300.0), ylim=(-10.0, 10.0), xlabel="u (nm)",
+              ylabel="P (N/m)",
+              title=f"same, P symmetric-log (linear for |P| < {SYMLOG_LINEAR:g} N/m)")
+    for ax in (left, right):
+        ax.grid(alpha=0.3, which="both")
+    left.legend(fontsize="small", loc="lower left")
+    right.legend(fontsize="small", loc="lower left")
+    return fig
+
+
+def write(result, out_dir=None):
+    """Write stiffness-curves.csv, .json and .png into ``out_dir``."""
+    return write_study(NAME, result, out_dir, plot)
+
+
+def main(argv=None):
+    return study_main(__doc__, run, write, argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
