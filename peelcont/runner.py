@@ -201,7 +201,8 @@ def run_scene(scene, out=None, *, plot=True, progress=None, resume=False):
         raise OutputError(f"--resume: no checkpoint {ckpt} to resume from (a finished run "
                           "removes its checkpoint)")
     options = options_from_scene(scene, ckpt)
-    branch = continuation(problem, options, progress=progress, resume=ckpt if resume else None)
+    branch = continuation(problem, options, progress=progress, events=problem.terminal_events(),
+                          resume=ckpt if resume else None)
     summary = summarize(branch, problem)
     if out is not None:
         from peelcont.io import atomic_write_text

@@ -222,6 +222,28 @@ class PeelingProblem:
         self.initial_state()
         return self._initial
 
+    def terminal_events(self):
+        """Located events that end a branch (passed to the engine by the runner).
+
+        Under displacement control: ``standing_on_end``, the horizontal offset
+        x(L) − x(0) of the axis falling to half the strip height: the strip then stands
+        (within 1.5° for the gecko strip) vertically on its free end, below the pulled
+        end. There every section is near θ = π/2, the end face bears on the substrate —
+        contact the beam model does not represent (adhesion acts on the bottom face over
+        X ∈ [0, L_c] only) — and stiff strips meet the exactly vertical state, a
+        symmetric bifurcation whose mirror branch only retraces states already passed;
+        the corrector then stalls there (SPEC §9's vertical sections)."""
+        if self.control.name != "displacement":
+            return []
+
+        def standing_on_end(point):
+            u = self.full_displacement(point.q, point.lam)
+            return float(self.mesh.X[-1] + u[self.mesh.dof(-1, UX)] - u[UX] - 0.5 * self.h)
+
+        standing_on_end.terminal = True
+        standing_on_end.direction = -1
+        return [standing_on_end]
+
     def terminal(self, q, lam):
         """"detached" once the adhesion energy is below DETACHED_FRACTION of its initial
         value and the reaction is below that fraction of the work of adhesion's scale."""

@@ -25,7 +25,7 @@ def gecko(*overrides, eigenvalues=0, **changes):
 def traced(overrides: tuple = (), eigenvalues: int = 0, **changes):
     problem, options = gecko(*overrides, eigenvalues=eigenvalues, **changes)
     problem.initial_state()
-    return problem, continuation(problem, options)
+    return problem, continuation(problem, options, events=problem.terminal_events())
 
 
 def march(problem, u_values):

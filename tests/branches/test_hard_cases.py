@@ -93,3 +93,17 @@ def test_start_exactly_at_a_fold():
     assert again.lam[0] == fold.lam
     # one direction from an exact fold decreases λ on either side
     assert np.all(again.lam[1:] < fold.lam)
+
+
+def test_stiff_whole_branch_ends_standing_on_its_free_end():
+    """E = 1e3 E0, whole branch: past the snap-off the strip turns vertical with its free
+    end on the substrate (every section near θ = π/2); the branch ends there as a located
+    terminal event instead of stalling at the exactly vertical state."""
+    problem, branch = traced((f"material.E={E0 * 1e3}",))
+    assert branch.status == "finished" and branch.stop_reason == "standing_on_end"
+    assert no_nan(branch)
+    x, _, th = problem.deformed_axis(branch.state(int(branch.state_indices[-1])),
+                                     float(branch.lam[-1]))
+    assert abs((x[-1] - x[0]) - 0.5 * problem.h) <= 1e-6
+    assert np.all(np.abs(th - math.pi / 2) < 0.1)
+    assert branch.work_agreement
