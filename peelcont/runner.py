@@ -16,6 +16,8 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
+
 from peelcont.errors import PeelcontError
 
 log = logging.getLogger(__name__)
@@ -50,13 +52,18 @@ def options_from_scene(scene, checkpoint_path=None):
 def summarize(branch, problem) -> dict:
     """The run's key numbers (names of SPEC §8, with λ = u for displacement control)."""
     so = branch.snap_off
+    peak_force, peak_u = branch.peak_reaction, branch.peak_lambda
+    if problem.control.kind == "load" and len(branch):
+        # under a dead load the force is λ itself; its maximum and the displacement there
+        i = int(np.argmax(branch.lam))
+        peak_force, peak_u = float(branch.lam[i]), float(branch.reaction[i])
     out = {
         "status": branch.status,
         "stop_reason": branch.stop_reason,
         "message": branch.message,
         "control": problem.control.name,
-        "peak_force": branch.peak_reaction,
-        "peak_u": branch.peak_lambda,
+        "peak_force": peak_force,
+        "peak_u": peak_u,
         "snap_off_u": None if so is None else so.lam,
         "snap_off_force": None if so is None else so.reaction,
         "snap_off_status": None if so is None else so.status,
@@ -105,8 +112,12 @@ def format_summary(s: dict, problem) -> str:
     def num(v, fmt):
         return "—" if v is None else format(v, fmt)
 
-    lines.append(f"peak {c.reaction_name} = {num(s['peak_force'], '.6g')} {c.reaction_unit} "
-                 f"at {c.lambda_name} = {num(s['peak_u'], '.6g')} {c.lambda_unit}")
+    if c.kind == "load":
+        lines.append(f"peak {c.lambda_name} = {num(s['peak_force'], '.6g')} {c.lambda_unit} "
+                     f"at {c.reaction_name} = {num(s['peak_u'], '.6g')} {c.reaction_unit}")
+    else:
+        lines.append(f"peak {c.reaction_name} = {num(s['peak_force'], '.6g')} {c.reaction_unit} "
+                     f"at {c.lambda_name} = {num(s['peak_u'], '.6g')} {c.lambda_unit}")
     if s["snap_off_u"] is None:
         lines.append("snap-off: none on the traced branch")
     else:

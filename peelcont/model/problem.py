@@ -246,12 +246,14 @@ class PeelingProblem:
 
     def terminal(self, q, lam):
         """"detached" once the adhesion energy is below DETACHED_FRACTION of its initial
-        value and the reaction is below that fraction of the work of adhesion's scale."""
-        if self.control.kind != "kinematic":
-            return None
+        value and (kinematic control) the reaction is below that fraction of the work of
+        adhesion's scale. Under force control a detached strip is a free body whose load
+        has nothing left to pull against, so the adhesion energy alone decides."""
         self.initial_state()
         pi_c = self.energies(q, lam)["adhesion"]
         scale = abs(self._pi_c0)
+        if self.control.kind != "kinematic":
+            return "detached" if abs(pi_c) <= DETACHED_FRACTION * scale else None
         force_scale = scale / self.scene.geometry.adhesive_length
         if abs(pi_c) <= DETACHED_FRACTION * scale and \
                 abs(self.reaction(q, lam)) <= 10 * DETACHED_FRACTION * force_scale * \

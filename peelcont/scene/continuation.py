@@ -69,7 +69,8 @@ class Continuation(Section):
         ``lambda_weight > 0``. Default 1.0.
     eigenvalues : int
         How many of the lowest eigenvalues of K_qq to report per point,
-        ``1 <= eigenvalues <= 10``. Default 3.
+        ``0 <= eigenvalues <= 10``. Default 3. Stability comes from the inertia of the
+        LDLᵀ whatever this is; 0 saves the eigensolver (no near-singular points then).
 
     Raises
     ------
@@ -101,7 +102,7 @@ class Continuation(Section):
                                          "nm", gt=0, optional=True,
                                          absent="the strip height")
     lambda_weight: float = real(1.0, "weight of d lambda in the norm", gt=0)
-    eigenvalues: int = integer(3, "lowest eigenvalues reported per point", ge=1, le=10)
+    eigenvalues: int = integer(3, "lowest eigenvalues reported per point", ge=0, le=10)
 
     def _check_relations(self) -> None:
         if self.max_step < self.min_step:

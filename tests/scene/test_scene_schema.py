@@ -146,8 +146,8 @@ BAD_VALUES = [
     (Continuation, {"rotation_length": 0}, "continuation.rotation_length",
      "rotation_length > 0"),
     (Continuation, {"lambda_weight": -1}, "continuation.lambda_weight", "lambda_weight > 0"),
-    (Continuation, {"eigenvalues": 0}, "continuation.eigenvalues", "1 <= eigenvalues <= 10"),
-    (Continuation, {"eigenvalues": 11}, "continuation.eigenvalues", "1 <= eigenvalues <= 10"),
+    (Continuation, {"eigenvalues": -1}, "continuation.eigenvalues", "0 <= eigenvalues <= 10"),
+    (Continuation, {"eigenvalues": 11}, "continuation.eigenvalues", "0 <= eigenvalues <= 10"),
     (Output, {"state_stride": -1}, "output.state_stride", "state_stride >= 0"),
     (Output, {"checkpoint_every": -500}, "output.checkpoint_every", "checkpoint_every >= 0"),
 ]
