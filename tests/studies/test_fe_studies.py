@@ -24,6 +24,7 @@ from peelcont.analytic import (equilibrium_gap, equilibrium_gap_finite_h,
                                traction_potential, work_of_adhesion_finite_h)
 
 from ..analytic.spec_values import SPEC_TABLE, assert_matches_spec
+from tests.studies.contract import assert_follows_contract
 
 FE = ("shapes", "stiffness-curves", "adhesion-curves", "soft-stiff-shapes", "peeling-work",
       "snap-energy")
@@ -60,16 +61,7 @@ def branches():
 
 @pytest.mark.parametrize("name", FE)
 def test_study_follows_the_contract(name):
-    info = studies_cli.discover()[name]
-    assert info.path.name == name.replace("-", "_") + ".py"
-    module = studies_cli.load_study(name)
-    assert module.NAME == name
-    assert info.summary and info.summary == module.__doc__.strip().splitlines()[0]
-    for attribute in ("run", "write", "main"):
-        assert callable(getattr(module, attribute))
-    result = quick(name)
-    assert result["quick"] is True and isinstance(result["key"], dict)
-    json.dumps(result, allow_nan=False)
+    assert_follows_contract(name, quick(name))
 
 
 @pytest.mark.parametrize("name", FE)

@@ -23,6 +23,7 @@ from peelcont import studies_cli
 from peelcont.cli import main
 
 from ..analytic.spec_values import SPEC_TABLE, assert_matches_spec
+from tests.studies.contract import assert_follows_contract
 
 FE = ("max-force", "kendall-angle", "pure-bending", "accuracy-cost")
 
@@ -75,16 +76,7 @@ def finite_h_work():
 
 @pytest.mark.parametrize("name", FE)
 def test_study_follows_the_contract(name):
-    info = studies_cli.discover()[name]
-    assert info.path.name == name.replace("-", "_") + ".py"
-    module = studies_cli.load_study(name)
-    assert module.NAME == name
-    assert info.summary and info.summary == module.__doc__.strip().splitlines()[0]
-    for attribute in ("run", "write", "main"):
-        assert callable(getattr(module, attribute))
-    result = quick(name)
-    assert result["quick"] is True and isinstance(result["key"], dict)
-    json.dumps(result, allow_nan=False)
+    assert_follows_contract(name, quick(name))
 
 
 @pytest.mark.parametrize("name", FE)
