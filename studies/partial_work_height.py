@@ -25,7 +25,8 @@ import sys
 import numpy as np
 from scipy.optimize import brentq
 
-from _common import figure, study_main, write_study
+from _common import study_main, write_study
+from _partial_work import plot_partial_works
 from peelcont.analytic import partial_work, work_of_adhesion
 
 NAME = "partial-work-height"
@@ -101,19 +102,7 @@ def run(quick: bool = False) -> dict:
 
 def plot(result):
     """Fig 5: w_T/w∞ (left) and w_M/w∞ (right) against h, one line per R0."""
-    table, check = result["table"], result["key"]["check"]
-    fig, axes = figure(2)
-    for radius in result["parameters"]["radii"]:
-        for ax, part in zip(axes, ("w_T", "w_M")):
-            ax.semilogx(table["h"], table[f"{part}_over_w_inf_{_label(radius)}"],
-                        label=f"R0 = {radius:g} nm")
-    for ax, part in zip(axes, ("w_T", "w_M")):
-        ax.plot(check["h"], check[f"{part}_over_w_inf"], "k*", ms=9,
-                label=f"h = {check['h']:g}, R0 = {check['R0']:g} (SPEC check)")
-        ax.set(xlabel="thickness h (nm)", ylabel=f"{part} / w∞", title=f"{part}, α_d = 90°")
-        ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize="small")
-    return fig
+    return plot_partial_works(result, "h", "thickness h (nm)", result["parameters"]["radii"], _label)
 
 
 def write(result, out_dir=None):

@@ -23,7 +23,8 @@ import sys
 import numpy as np
 from scipy.optimize import brentq
 
-from _common import figure, study_main, write_study
+from _common import study_main, write_study
+from _partial_work import plot_partial_works
 from peelcont.analytic import partial_work, work_of_adhesion
 
 NAME = "partial-work-radius"
@@ -102,20 +103,7 @@ def run(quick: bool = False) -> dict:
 
 def plot(result):
     """Fig 4: w_T/w∞ (left) and w_M/w∞ (right) against R0, one line per h."""
-    table, check = result["table"], result["key"]["check"]
-    fig, axes = figure(2)
-    for h in result["parameters"]["heights"]:
-        for ax, part in zip(axes, ("w_T", "w_M")):
-            ax.semilogx(table["R0"], table[f"{part}_over_w_inf_{_label(h)}"],
-                        label=f"h = {h:g} nm")
-    for ax, part in zip(axes, ("w_T", "w_M")):
-        ax.plot(check["R0"], check[f"{part}_over_w_inf"], "k*", ms=9,
-                label=f"h = {check['h']:g}, R0 = {check['R0']:g} (SPEC check)")
-        ax.set(xlabel="peeling radius R0 (nm)", ylabel=f"{part} / w∞",
-               title=f"{part}, α_d = 90°")
-        ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize="small")
-    return fig
+    return plot_partial_works(result, "R0", "peeling radius R0 (nm)", result["parameters"]["heights"], _label)
 
 
 def write(result, out_dir=None):
