@@ -52,6 +52,7 @@ def options_from_scene(scene, checkpoint_path=None):
 def summarize(branch, problem) -> dict:
     """The run's key numbers (names of SPEC §8, with λ = u for displacement control)."""
     so = branch.snap_off
+    last_fold_u, last_fold_adhesion = _last_fold(branch)
     peak_force, peak_u = branch.peak_reaction, branch.peak_lambda
     if problem.control.kind == "load" and len(branch):
         # under a dead load the force is λ itself; its maximum and the displacement there
@@ -79,8 +80,8 @@ def summarize(branch, problem) -> dict:
         # how much of the initial adhesion energy is left where the branch ends, and at
         # its last fold (where the last adhered part lets go)
         "adhesion_left_at_end": _adhesion_fraction(branch, -1),
-        "last_fold_u": _last_fold(branch)[0],
-        "adhesion_left_at_last_fold": _last_fold(branch)[1],
+        "last_fold_u": last_fold_u,
+        "adhesion_left_at_last_fold": last_fold_adhesion,
         "special_points": [(sp.kind, sp.status, sp.lam, sp.reaction)
                            for sp in branch.special_points],
     }
