@@ -266,6 +266,8 @@ class Stepper:
         accepted = None
         refinements = 0
         for attempt in range(opts.max_retries + 1):
+            if attempt:
+                logger.debug("step rejected at lambda = %.10g: %s", cur.lam, reason)
             h = capped_step(h, cur.tl, opts)
             if h < opts.min_step:
                 self._fail(local, f"step {h:.3g} below min_step = {opts.min_step:g} at "

@@ -31,7 +31,11 @@ class Continuation(Section):
         Smallest arc-length step before the run fails, ``min_step > 0``.
         Default 1e-7.
     max_step : float
-        Largest arc-length step, ``max_step >= min_step``. Default 2.0.
+        Largest arc-length step, ``max_step >= min_step``. Default 50. The arc length
+        is the scaled 2-norm over every DOF, so one step of the gecko strip at
+        Δu = 0.25 nm already measures about 3: the ``max_lambda_step`` cap, not this
+        one, sets the output density (a bound of 2 cost the default branch 50 % more
+        points).
     max_lambda_step : float
         Cap on |Δλ| per step, for dense output of the curve, ``> 0``; in nm for
         displacement control, rad for rotation, N/m for force. Default 0.25
@@ -85,7 +89,7 @@ class Continuation(Section):
     initial_step: float = real(0.05, "first arc-length step (scaled norm)", "nm", gt=0,
                                relation="min_step <= initial_step <= max_step")
     min_step: float = real(1e-7, "smallest arc-length step", "nm", gt=0)
-    max_step: float = real(2.0, "largest arc-length step", "nm", gt=0,
+    max_step: float = real(50.0, "largest arc-length step", "nm", gt=0,
                            relation="max_step >= min_step")
     max_lambda_step: float = real(0.25, "cap on |d lambda| per step, in the unit of lambda",
                                   gt=0)

@@ -120,7 +120,7 @@ BAD_FILES = [
                                            "got a date"]),
     ("[geometry]\nlength = 100\n", ["geometry.adhesive_length = 150.0",
                                     "adhesive_length <= geometry.length = 100.0"]),
-    ("[continuation]\ninitial_step = 5.0\n", ["continuation.initial_step = 5.0",
+    ("[continuation]\ninitial_step = 60.0\n", ["continuation.initial_step = 60.0",
                                               "min_step <= initial_step <= max_step"]),
     ("[continuation]\nmax_step = 1e-9\n", ["continuation.max_step = 1e-09",
                                            "max_step >= min_step"]),

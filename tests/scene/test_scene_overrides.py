@@ -135,7 +135,7 @@ def test_override_of_a_section_that_is_not_a_table():
     ("loading.control=forse", 'did you mean "force"?'),
     ("beam.shear=yes", "must be true or false, got a string"),
     ("continuation.tolerance=inf", "must be finite"),
-    ("continuation.initial_step=10", "min_step <= initial_step <= max_step"),
+    ("continuation.initial_step=60", "min_step <= initial_step <= max_step"),
     ("name=../x", "must be a non-empty string"),
 ])
 def test_a_bad_value_is_blamed_on_its_override(override, fragment):
