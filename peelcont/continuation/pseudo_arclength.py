@@ -38,6 +38,7 @@ from peelcont.continuation.counters import Counters
 from peelcont.continuation.point import Point
 from peelcont.continuation.problem import force_scale, reaction_rate
 from peelcont.linalg import factor_symmetric_banded, lowest_eigenvalues, solve_bordered
+from peelcont.linalg.bordered import factor_solve_bordered
 
 logger = logging.getLogger(__name__)
 
@@ -98,6 +99,18 @@ class PseudoArclength:
         if fact.method == "lu":
             counters.lu_factorizations += 1
         return fact
+
+    def factor_bordered(self, ab, b, c, d, f, g, counters: Counters):
+        """:meth:`factor` then :meth:`bordered` (one numba call in the common case)."""
+        counters.factorizations += 1
+        fact, sol = factor_solve_bordered(ab, b, c, d, f, g,
+                                          method=self.options.bordered_solver,
+                                          factorization=self.options.factorization)
+        if fact.method == "lu":
+            counters.lu_factorizations += 1
+        if sol.deflated or fact.method == "lu":
+            counters.fallback_solves += 1
+        return fact, sol
 
     def bordered(self, fact, b, c, d, f, g, counters: Counters):
         sol = solve_bordered(fact, b, c, d, f, g, method=self.options.bordered_solver)
@@ -162,25 +175,23 @@ class PseudoArclength:
             if not np.all(np.isfinite(R)):
                 return CorrectorResult(False, iterations=it, reason="non-finite residual")
             rnorm = float(np.max(np.abs(R))) if R.size else 0.0
-            floor = ROUNDING_FLOOR * _EPS * max(1.0, self.metric.norm(q, lam))
             # The error left after the last correction is about θ·dx with the contraction
             # θ = dx/dx_prev (quadratic convergence makes θ tiny): test that estimate,
             # which saves the one extra iteration a plain "dx <= itol" test costs.
             err = dx if it < 2 else dx * min(1.0, dx / dx_prev)
             if rnorm <= rtol and (it == 0 or err <= itol):
                 return CorrectorResult(True, q, lam, R, ab, it)
-            if it >= 2 and dx <= floor:
+            if it >= 2 and dx <= ROUNDING_FLOOR * _EPS * max(1.0, self.metric.norm(q, lam)):
                 logger.debug("corrector stopped at rounding level: |R| = %.3g", rnorm)
                 return CorrectorResult(True, q, lam, R, ab, it)
             if it == opts.max_iterations:
                 break
             g = (self.metric.inner(base.tq, base.tl, q - base.q, lam - base.lam) - h)
+            Rl = np.asarray(problem.dR_dlam(q, lam), dtype=float)
             try:
-                fact = self.factor(ab, counters)
+                _, sol = self.factor_bordered(ab, Rl, c, d, -R, -g, counters)
             except FloatingPointError:
                 return CorrectorResult(False, iterations=it, reason="non-finite tangent")
-            Rl = np.asarray(problem.dR_dlam(q, lam), dtype=float)
-            sol = self.bordered(fact, Rl, c, d, -R, -g, counters)
             if not sol.finite:
                 return CorrectorResult(False, iterations=it, reason="singular bordered matrix")
             dq, dl = sol.x, float(sol.y[0])
@@ -209,12 +220,12 @@ class PseudoArclength:
         the first point. Returns None if the tangent solve is not finite (or, with
         ``strict``, if the bordered matrix is singular to working precision).
         """
+        Rl = np.asarray(self.problem.dR_dlam(q, lam), dtype=float)
         try:
-            fact = self.factor(ab, counters)
+            fact, sol = self.factor_bordered(ab, Rl, border_q, border_l, self._zeros, 1.0,
+                                             counters)
         except FloatingPointError:
             return None
-        Rl = np.asarray(self.problem.dR_dlam(q, lam), dtype=float)
-        sol = self.bordered(fact, Rl, border_q, border_l, self._zeros, 1.0, counters)
         if not sol.finite or (strict and sol.singular):
             return None
         tq, tl = self.metric.normalize(sol.x, float(sol.y[0]))

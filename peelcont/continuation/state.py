@@ -67,6 +67,17 @@ class History:
         if keep_state:
             self.states[i] = np.array(point.q, dtype=float)
 
+    def truncate(self, n: int) -> None:
+        """Drop every point from index ``n`` on (undoes :meth:`append`)."""
+        for name in self.SCALARS + self.INTS + ("eigenvalues",):
+            del getattr(self, name)[n:]
+        for k in list(self.energies):
+            del self.energies[k][n:]
+            if n == 0:
+                del self.energies[k]
+        for i in [i for i in self.states if i >= n]:
+            del self.states[i]
+
     def eigenvalue_matrix(self) -> np.ndarray:
         """(n_points, k) lowest eigenvalues, nan-padded where fewer were computed."""
         k = max((e.size for e in self.eigenvalues), default=0)

@@ -24,12 +24,9 @@ stepper yields the accepted points.
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import logging
 import math
-import signal
-import threading
 import time
 from dataclasses import dataclass
 
@@ -391,7 +388,13 @@ class Stepper:
             # the O(h³) error estimate: aim at half the tolerance next time
             next_h = min(next_h, h * max(0.5, (0.5 * opts.reaction_tolerance / r_err) ** (1 / 3)))
         local.steps += 1
-        with _interrupts_deferred():
+        # Commit the point. A Ctrl-C (KeyboardInterrupt) arriving inside the commit is
+        # undone before it propagates, so the state is never half-committed (cheaper
+        # than swapping the SIGINT handler at every point).
+        n_before = len(st.history)
+        saved = (st.special_points, st.recent, st.mu_max, st.next_step, st.reaction_scale,
+                 dataclasses.replace(st.counters), st.snap_off_armed)
+        try:
             st.history.append(end, work_end, keep_state=keep)
             st.special_points = sorted(st.special_points + specials, key=lambda s: s.sort_key)
             st.recent = (st.recent + [end])[-RECENT:]
@@ -402,6 +405,11 @@ class Stepper:
             st.counters.add(local)
             if snap is not None:
                 st.snap_off_armed = False
+        except KeyboardInterrupt:
+            st.history.truncate(n_before)
+            (st.special_points, st.recent, st.mu_max, st.next_step, st.reaction_scale,
+             st.counters, st.snap_off_armed) = saved
+            raise
         # 5. stop conditions
         done = ""
         if end_reason:
@@ -537,31 +545,6 @@ def _reaction_resolution(metric, a, b, h: float, scale: float = 0.0) -> float:
     err = abs(b.reaction - a.reaction - 0.5 * h * (a.reaction_rate + b.reaction_rate / c))
     scale = max(abs(a.reaction), abs(b.reaction), scale)
     return err / scale if scale > 0 else 0.0
-
-
-@contextlib.contextmanager
-def _interrupts_deferred():
-    """Hold a Ctrl-C that arrives inside the block until the block is done, so that the
-    state is never half-committed (main thread only; elsewhere a no-op)."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    caught = []
-
-    def handler(signum, frame):
-        caught.append(signum)
-
-    try:
-        previous = signal.signal(signal.SIGINT, handler)
-    except ValueError:  # pragma: no cover - not the main interpreter
-        yield
-        return
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGINT, previous)
-        if caught:
-            raise KeyboardInterrupt
 
 
 _STOP_MESSAGES = {

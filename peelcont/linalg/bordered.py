@@ -59,7 +59,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from peelcont.linalg.banded import banded_matvec
-from peelcont.linalg.ldlt import ldlt_bordered_scalar
+from peelcont.linalg.factorization import (GROWTH_LIMIT, LDLTFactorization,
+                                           factor_symmetric_banded)
+from peelcont.linalg.ldlt import ldlt_bordered_scalar, ldlt_factor_bordered_scalar
 
 #: Pivots with |d_i| <= DEFLATION_THRESHOLD · max|d| are kept in the small dense system.
 #: Block elimination loses about log10(1/τ) digits in the directions of the eliminated
@@ -279,3 +281,36 @@ def solve_bordered(fact, B, C, E, F, G, *, method: str = "deflated",
                 sol = replace(sol, x=sol.x + corr.x, y=sol.y + corr.y)
             return sol
     raise ValueError(f"unknown bordered method {method!r}")
+
+
+def factor_solve_bordered(ab, b, c, e: float, f, g: float, *, method: str = "deflated",
+                          factorization: str = "auto"):
+    """Factor K and solve one bordered system with it: ``(fact, solution)``.
+
+    The same result as :func:`~peelcont.linalg.factor_symmetric_banded` followed by
+    :func:`solve_bordered` with a border of width 1 — bit for bit — but the common case
+    (an LDLᵀ with no pivot below ``REFINE_BELOW`` of the largest, so nothing to deflate or
+    refine) is a single numba call: this is the hot path of every Newton iteration.
+
+    Parameters
+    ----------
+    ab : (kd + 1, n) ndarray
+        K in lower banded storage, C-contiguous float64 (not modified).
+    b, c : (n,) ndarray
+        Border column and row (C-contiguous float64).
+    e, g : float
+        Corner and last right-hand side entry.
+    f : (n,) ndarray
+    method, factorization : str
+        As for :func:`solve_bordered` and :func:`~peelcont.linalg.factor_symmetric_banded`.
+    """
+    if method == "deflated" and factorization == "auto":
+        (lt, status, norm, neg, zeros, dmin, dmax, solved, x, y, sign, rc,
+         finite) = ldlt_factor_bordered_scalar(ab, GROWTH_LIMIT, b, c, float(e), f, float(g),
+                                               REFINE_BELOW)
+        if solved:
+            fact = LDLTFactorization(lt, norm, ab, neg, zeros, dmin, dmax)
+            return fact, BorderedSolution(x, np.array([y]), int(sign), float(rc), 0,
+                                          "deflated")
+    fact = factor_symmetric_banded(ab, method=factorization)
+    return fact, solve_bordered(fact, b, c, e, f, g, method=method)

@@ -235,3 +235,31 @@ def ldlt_bordered_scalar(lt, b, c, e, f, g):
         sign = -sign
     rcond = abs(S) / sabs if sabs > 0 else (1.0 if S != 0 else 0.0)
     return z, y, sign, rcond
+
+
+@njit(cache=True, error_model="numpy")
+def ldlt_factor_bordered_scalar(ab, growth_rel, b, c, e, f, g, min_pivot_ratio):
+    """:func:`ldlt_factor_banded` and, where nothing needs deflating, the fused bordered
+    solve :func:`ldlt_bordered_scalar` — one call per Newton iteration.
+
+    The solve is done only when the factorization succeeded with no regularized pivot
+    and ``min |d| / max |d| >= min_pivot_ratio`` (the caller's condition for the plain
+    fused solve); otherwise ``solved`` is False and the caller takes its general path.
+
+    Returns
+    -------
+    (lt, status, norm, negative, zeros, dmin, dmax, solved, x, y, det_sign, rcond,
+    finite) with the first seven as in :func:`ldlt_factor_banded`, the next five as in
+    :func:`ldlt_bordered_scalar` and ``finite`` whether x and y are finite.
+    """
+    lt, status, norm, neg, zeros, dmin, dmax = ldlt_factor_banded(ab, growth_rel)
+    if status != -1 or zeros.size > 0 or not (dmax > 0.0 and dmin >= min_pivot_ratio * dmax):
+        return (lt, status, norm, neg, zeros, dmin, dmax, False, np.empty(0), 0.0, 0, 0.0,
+                False)
+    x, y, sign, rc = ldlt_bordered_scalar(lt, b, c, e, f, g)
+    finite = np.isfinite(y)
+    for i in range(x.size):
+        if not np.isfinite(x[i]):
+            finite = False
+            break
+    return lt, status, norm, neg, zeros, dmin, dmax, True, x, y, sign, rc, finite

@@ -71,6 +71,8 @@ class PeelingProblem:
         self._ke = np.empty(36)
         self._key = None
         self._lin = None
+        self._energy_key = None
+        self._energy_value = None
         self._initial = None
         self._pi_c0 = None
 
@@ -115,7 +117,8 @@ class PeelingProblem:
     def _assemble(self, q, lam):
         q = np.asarray(q, dtype=float)
         key = self._key
-        if key is not None and key[1] == lam and np.array_equal(key[0], q):
+        if (key is not None and key[1] == lam and q.ndim == 1
+                and assembly.same_values(key[0], q)):
             return self._lin
         u = self.full_displacement(q, lam)
         ok, _ = self.assemble_full(u, self._R, self._band)
@@ -191,6 +194,11 @@ class PeelingProblem:
     def energies(self, q, lam) -> dict:
         """Π_int (S2), Π_c (S7) and their sum "total" [nJ/m]; for force control also the
         potential of the dead load and the total potential."""
+        q = np.asarray(q, dtype=float)
+        key = self._energy_key
+        if (key is not None and key[1] == lam and q.ndim == 1
+                and assembly.same_values(key[0], q)):
+            return dict(self._energy_value)  # the engine asks twice per point
         u = self.full_displacement(q, lam)
         pi_int, pi_c, _ = self.energies_full(u)
         out = {"internal": float(pi_int), "adhesion": float(pi_c),
@@ -198,6 +206,7 @@ class PeelingProblem:
         if self.control.load is not None:
             out["load"] = -float(lam * (u @ self.control.load))
             out["potential"] = out["total"] + out["load"]
+        self._energy_key, self._energy_value = (q.copy(), lam), dict(out)
         return out
 
     def norm_weights(self) -> np.ndarray:

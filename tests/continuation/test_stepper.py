@@ -146,6 +146,34 @@ def test_keyboard_interrupt_returns_partial_branch(tmp_path):
     assert np.all(np.isfinite(b.lam))
 
 
+def test_interrupt_inside_the_commit_leaves_no_half_committed_point(monkeypatch):
+    from peelcont.continuation import state as state_module
+
+    stepper = Stepper(MultiFold(), ContinuationOptions())
+    for _ in range(5):
+        stepper.step()
+    st = stepper.state
+    before = (len(st.history), st.history.lam[:], st.recent[-1], st.next_step,
+              st.counters.steps)
+    real_append = state_module.History.append
+
+    def append_then_interrupt(self, *args, **kwargs):
+        real_append(self, *args, **kwargs)  # the point is half in ...
+        raise KeyboardInterrupt              # ... when Ctrl-C arrives
+
+    monkeypatch.setattr(state_module.History, "append", append_then_interrupt)
+    with pytest.raises(KeyboardInterrupt):
+        stepper.step()
+    monkeypatch.undo()
+    h = st.history
+    assert (len(h), h.lam, st.recent[-1], st.next_step, st.counters.steps) == before
+    assert all(len(getattr(h, k)) == len(h) for k in h.SCALARS + h.INTS + ("eigenvalues",))
+    assert all(len(v) == len(h) for v in h.energies.values())
+    assert max(h.states) < len(h)
+    stepper.step()  # and it goes on from there
+    assert len(st.history) == before[0] + 1
+
+
 def test_invalid_initial_state_gives_failed_branch():
     class Bad(MultiFold):
         q0 = np.array([0.3])  # not an equilibrium at λ = 0, but Newton can fix it
