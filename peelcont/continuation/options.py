@@ -139,6 +139,13 @@ class ContinuationOptions:
         ``precision`` field reports what was reached.
     max_location_iterations : int
         Root-finder iterations before a special point is reported as only "bracketed".
+    minimum_tolerance : float
+        Near-singular points (local minima of the lowest eigenvalue μ) are located to
+        this fraction of the two steps around them. μ is flat at its minimum, so the
+        reported eigenvalue is off by about ½ μ'' δ² — relative to μ's variation over the
+        steps, about the square of this fraction (1e-10 at the default). Asking for
+        ``location_tolerance`` instead takes dozens of solves per minimum, and a soft
+        strip has one minimum per element its peel front crosses.
     near_singular_ratio : float or None
         A local minimum μ of the lowest eigenvalue on a stable part is reported as a
         near-singular point when μ <= ratio · (largest lowest-eigenvalue seen so far);
@@ -186,6 +193,7 @@ class ContinuationOptions:
     locate: tuple = field(default=SPECIAL_KINDS)
     location_tolerance: float = 1e-10
     max_location_iterations: int = 60
+    minimum_tolerance: float = 1e-5
     near_singular_ratio: float | None = 0.1
     work_tolerance: float = 1e-6
     reaction_tolerance: float = 3e-5
@@ -197,7 +205,8 @@ class ContinuationOptions:
 
         floats = ("initial_step", "min_step", "max_step", "max_lambda_step", "tolerance",
                   "lambda_max", "lambda_min", "lambda_weight", "jump_factor", "max_angle",
-                  "max_growth", "location_tolerance", "work_tolerance", "reaction_tolerance")
+                  "max_growth", "location_tolerance", "work_tolerance", "reaction_tolerance",
+                  "minimum_tolerance")
         for name in floats:
             v = getattr(self, name)
             if isinstance(v, str):
@@ -220,7 +229,7 @@ class ContinuationOptions:
                     fail(name, "must be an integer")
         positive = ("initial_step", "min_step", "max_step", "max_lambda_step", "tolerance",
                     "lambda_weight", "jump_factor", "max_angle", "location_tolerance",
-                    "work_tolerance", "reaction_tolerance")
+                    "work_tolerance", "reaction_tolerance", "minimum_tolerance")
         for name in positive:
             if not getattr(self, name) > 0:
                 fail(name, "must be > 0")
@@ -234,6 +243,8 @@ class ContinuationOptions:
             fail("initial_step", f"must be >= min_step = {self.min_step}")
         if not self.tolerance < 1:
             fail("tolerance", "must be < 1 (it is relative)")
+        if not self.minimum_tolerance < 1:
+            fail("minimum_tolerance", "must be < 1 (it is relative)")
         if not self.max_angle < math.pi:
             fail("max_angle", "must be < pi")
         if not self.max_growth >= 1.0 or not math.isfinite(self.max_growth):

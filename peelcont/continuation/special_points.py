@@ -35,6 +35,8 @@ from peelcont.linalg import eigenvalue_range
 
 logger = logging.getLogger(__name__)
 
+_EPS = np.finfo(float).eps
+
 
 @dataclass(eq=False)
 class SpecialPoint:
@@ -284,7 +286,6 @@ def locate_minimum(p0, p1, p2, ctx: LocationContext) -> SpecialPoint:
     The returned point's ``index`` is relative: −1 for the step before p1, 0 after it.
     """
     h1, h2 = p1.step, p2.step
-    tol = ctx.options.location_tolerance
     memo = {-h1: (ctx.eigenvalue(p0, 0), p0), 0.0: (ctx.eigenvalue(p1, 0), p1),
             h2: (ctx.eigenvalue(p2, 0), p2)}
 
@@ -303,12 +304,24 @@ def locate_minimum(p0, p1, p2, ctx: LocationContext) -> SpecialPoint:
         return v
 
     status, why, iters = "located", "", 0
+    # Brent's tolerance is relative to |x| (plus 1e-11 absolute): minimize over
+    # x = σ + c with c the bracket's width, so that it is a fraction of the bracket
+    # rather than of σ, which sits at 0 in the middle of the bracket.
+    c = h1 + h2
+
+    def unshift(x):
+        sigma = float(x) - c
+        for s in (-h1, 0.0, h2):  # the bracket's points, up to the shift's rounding
+            if abs(sigma - s) <= 4 * _EPS * c:
+                return s
+        return sigma
+
     try:
-        xtol = tol / max(h1, h2)
         res = scipy.optimize.minimize_scalar(
-            f, bracket=(-h1, 0.0, h2), method="brent",
-            options={"xtol": xtol, "maxiter": ctx.options.max_location_iterations})
-        s_min = float(res.x)
+            lambda x: f(unshift(x)), bracket=(c - h1, c, c + h2), method="brent",
+            options={"xtol": ctx.options.minimum_tolerance,
+                     "maxiter": ctx.options.max_location_iterations})
+        s_min = unshift(res.x)
         if s_min not in memo:
             f(s_min)
         iters = int(res.nit)
