@@ -86,8 +86,10 @@ def ldlt_factor_banded(ab, growth_rel):
     """
     kd = ab.shape[0] - 1
     n = ab.shape[1]
-    a = np.zeros((n, kd + 1))
+    a = np.empty((n, kd + 1))
     zeros = np.empty(n, dtype=np.int64)
+    # copy, finiteness check and absolute row sums (‖K‖∞, as band_norm_inf) in one pass
+    s = np.zeros(n)
     for j in range(n):
         m = min(kd, n - 1 - j)
         for i in range(m + 1):
@@ -95,7 +97,16 @@ def ldlt_factor_banded(ab, growth_rel):
             if not np.isfinite(v):
                 return a, -2, np.nan, 0, zeros[:0], 0.0, 0.0
             a[j, i] = v
-    norm = band_norm_inf(ab)
+            av = abs(v)
+            s[j] += av
+            if i > 0:
+                s[j + i] += av
+        for i in range(m + 1, kd + 1):
+            a[j, i] = 0.0
+    norm = 0.0
+    for j in range(n):
+        if s[j] > norm:
+            norm = s[j]
     limit = growth_rel * max(norm, _TINY)
     for j in range(n):
         dj = a[j, 0]
@@ -115,8 +126,9 @@ def ldlt_factor_banded(ab, growth_rel):
             lp = wp * inv
             if not (abs(wp * lp) <= limit):  # also catches inf and nan
                 return a, j, norm, 0, zeros[:0], 0.0, 0.0
+            row = a[j + p]
             for r in range(p, m + 1):
-                a[j + p, r - p] -= a[j, r] * lp
+                row[r - p] -= a[j, r] * lp
         for i in range(1, m + 1):
             a[j, i] *= inv
     tiny = _EPS * (norm if norm > 0 else 1.0)
