@@ -127,3 +127,24 @@ def test_large_steps_do_not_jump_branches(branches, name):
                                                            rel=1e-9, abs=1e-12)
     assert [sp.kind for sp in coarse.special_points] == [sp.kind for sp in fine.special_points]
     assert len(coarse) < len(fine)
+
+
+WITH_MINIMA = sorted(n for n in SPECIAL
+                     if any(e.kind == "near-singular" for e in SPECIAL[n]().expected))
+
+
+@pytest.mark.parametrize("name", WITH_MINIMA)
+def test_near_singular_minima_cost_few_solves_and_tightening_changes_nothing(branches, name):
+    """A minimum of the lowest eigenvalue is flat: located to ``minimum_tolerance`` of its
+    bracket, the eigenvalue is already exact to the test tolerance, so a far tighter
+    location gives the same value, for a handful of solves per minimum."""
+    p, b = branches(name, "deflated")
+    minima = [sp for sp in b.special_points if sp.kind == "near-singular"]
+    assert minima
+    tight = run(SPECIAL[name](), minimum_tolerance=1e-9)
+    tight_minima = [sp for sp in tight.special_points if sp.kind == "near-singular"]
+    assert len(tight_minima) == len(minima)
+    for sp, st in zip(minima, tight_minima):
+        assert abs(sp.eigenvalue - st.eigenvalue) <= TOL_MIN["eigenvalue"]
+        assert sp.iterations <= 20
+    assert b.counters.location_solves < tight.counters.location_solves

@@ -38,6 +38,8 @@ def test_defaults_are_valid_and_frozen():
     ({"locate": ("fold", "cusp")}, "locate"),
     ({"stop": "snap-off", "locate": ("fold",)}, "stop"),
     ({"near_singular_ratio": 0.0}, "near_singular_ratio"),
+    ({"minimum_tolerance": 0.0}, "minimum_tolerance"),
+    ({"minimum_tolerance": 1.0}, "minimum_tolerance"),
     ({"initial_direction": 0}, "initial_direction"),
     ({"max_step": "big"}, "max_step"),
 ])
