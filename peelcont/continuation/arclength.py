@@ -18,6 +18,31 @@ system, is ``(W² t_q, w_λ² t_λ)``.
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
+
+
+@njit(cache=True)
+def _weighted_dot(w2, a, b):
+    """Σ w2_i a_i b_i without temporaries (the metric is evaluated several times per
+    Newton iteration; numpy's version costs a few µs in allocation and dispatch)."""
+    s = 0.0
+    for i in range(a.size):
+        s += w2[i] * a[i] * b[i]
+    return s
+
+
+@njit(cache=True)
+def max_abs_or_nan(x):
+    """max |x_i|, or nan if an entry is not finite (0 for an empty x)."""
+    m = 0.0
+    for i in range(x.size):
+        v = x[i]
+        if not np.isfinite(v):
+            return np.nan
+        v = abs(v)
+        if v > m:
+            m = v
+    return m
 
 
 class ArcLengthMetric:
@@ -33,7 +58,7 @@ class ArcLengthMetric:
         self.wl2 = self.lambda_weight ** 2
 
     def inner(self, aq, al, bq, bl) -> float:
-        return float(np.dot(self.w2 * aq, bq) + self.wl2 * al * bl)
+        return float(_weighted_dot(self.w2, aq, bq) + self.wl2 * al * bl)
 
     def norm(self, q, lam) -> float:
         return float(np.sqrt(self.inner(q, lam, q, lam)))

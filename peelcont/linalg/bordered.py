@@ -54,7 +54,7 @@ for the LU fallback and as an independent cross-check in the tests.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -108,10 +108,13 @@ class BorderedSolution:
     rcond: float
     deflated: int
     method: str
+    known_finite: bool | None = field(default=None, repr=False, compare=False)
 
     @property
     def finite(self) -> bool:
-        """True if the solution is finite."""
+        """True if the solution is finite (``known_finite`` if the solver checked)."""
+        if self.known_finite is not None:
+            return self.known_finite
         return bool(np.all(np.isfinite(self.x)) and np.all(np.isfinite(self.y)))
 
     @property
@@ -311,6 +314,6 @@ def factor_solve_bordered(ab, b, c, e: float, f, g: float, *, method: str = "def
         if solved:
             fact = LDLTFactorization(lt, norm, ab, neg, zeros, dmin, dmax)
             return fact, BorderedSolution(x, np.array([y]), int(sign), float(rc), 0,
-                                          "deflated")
+                                          "deflated", known_finite=bool(finite))
     fact = factor_symmetric_banded(ab, method=factorization)
     return fact, solve_bordered(fact, b, c, e, f, g, method=method)
