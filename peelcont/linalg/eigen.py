@@ -1,29 +1,265 @@
-"""Lowest eigenvalues of a symmetric banded matrix (stability diagnostics, SPEC §8).
+"""Lowest eigenpairs of a symmetric banded matrix (stability diagnostics, SPEC §8).
 
 The inertia decides stability and comes free with the LDLᵀ; the eigenvalues tell *how*
 stable a state is (how close the path comes to a fold: the near-singular points of SPEC
 §8). LAPACK's banded path (``dsbevx`` behind :func:`scipy.linalg.eig_banded` with
 ``select='i'``) first reduces the band to tridiagonal form, which costs O(n² kd) — about
-6 ms at n = 900, kd = 5 — so the few lowest eigenvalues come from shift-invert Lanczos on
-the LDLᵀ (:mod:`peelcont.linalg.lanczos`, about 0.4 ms at n = 900), with LAPACK as the
-fallback where Lanczos does not converge and for small matrices.
+6 ms at n = 900, kd = 5 — so the few lowest eigenpairs come from
+
+1. block inverse iteration from a warm start, the previous point's eigenvectors
+   (:mod:`peelcont.linalg.subspace`), on the factorization of K the engine already has;
+2. else shift-invert Lanczos from a fixed start vector (:mod:`peelcont.linalg.lanczos`);
+3. else, and for small matrices, LAPACK.
+
+Each iterative result is *certified* before it is returned: Ritz pairs (θ_i, y_i) with
+orthonormal y_i and residuals r_i = ‖K y_i − θ_i y_i‖₂ lie within ρ = (Σ r_i²)^½ of k
+eigenvalues of K (Kahan's theorem for Rayleigh–Ritz: sorted θ_i and sorted eigenvalues
+pair up within ρ), and one more LDLᵀ, of K − τI with τ above θ_{k−1} + ρ, counts the
+eigenvalues below τ (Sylvester). If that count is k, those k eigenvalues are the lowest
+ones and |θ_i − λ_i| ≤ ρ; anything else (a guess without any component along the
+lowest eigenvector, a multiple eigenvalue that Lanczos saw once) moves on to the next
+method.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import scipy.linalg
+from numba import njit
 
-from peelcont.linalg.lanczos import lowest_eigenvalues_lanczos
+from peelcont.linalg.lanczos import TOLERANCE, certified_shift, lanczos_eigenpairs
+from peelcont.linalg.ldlt import band_norm_inf, ldlt_factor_banded
+from peelcont.linalg.subspace import matvec_into, shifted_ldlt, warm_eigenpairs
 
 #: Below this size LAPACK is as fast and Lanczos has too little room.
 LANCZOS_MIN_SIZE = 60
 #: Lanczos is used for at most this many lowest eigenvalues.
 LANCZOS_MAX_COUNT = 10
+#: The factorization of K + 1e-10 ‖K‖∞ I stands for K's own when none is given (the
+#: first shift the Lanczos search tries).
+_ORIGIN_SHIFT = -1e-10
+#: Growth bound of the factorization of K + 1e-10 ‖K‖∞ I (that of the Lanczos search).
+_GROWTH = 1e8
+_EPS = 2.220446049250313e-16
+
+
+@njit(cache=True, error_model="numpy")
+def residual_norms(ab, values, vectors):
+    """‖K y_i − θ_i y_i‖₂ for the rows y_i of ``vectors`` and θ_i of ``values``."""
+    k, n = vectors.shape
+    out = np.empty(k)
+    r = np.empty(n)
+    for i in range(k):
+        y = vectors[i]
+        matvec_into(ab, y, r)
+        s = 0.0
+        for t in range(n):
+            d = r[t] - values[i] * y[t]
+            s += d * d
+        out[i] = np.sqrt(s)
+    return out
+
+
+def certify_lowest(ab, values, residuals, next_value, norm, tau=np.nan, tau_count=-1,
+                   tau_growth=np.inf) -> bool:
+    """Whether the Ritz values ``values`` (ascending; orthonormal Ritz vectors with
+    residual norms ``residuals``) approximate the k *lowest* eigenvalues of K.
+
+    With ρ² the sum of the squared residuals, k eigenvalues lie below θ_{k−1} + ρ; if
+    K − τI has exactly k negative pivots for a τ above that (by more than the count's
+    backward error), they are the lowest. A count already made (``tau``, ``tau_count``,
+    ``tau_growth``, as :func:`~peelcont.linalg.subspace.shifted_ldlt` returns them) is
+    used if its τ qualifies; otherwise one is made halfway between θ_{k−1} + ρ and
+    ``next_value``, an upper bound of the (k+1)-th eigenvalue.
+    """
+    k = values.size
+    kd = ab.shape[0] - 1
+    rho = math.sqrt(math.fsum(float(r) * float(r) for r in residuals))
+    lo = float(values[-1]) + rho
+    if not math.isfinite(lo):
+        return False
+
+    def margin(t, growth):  # backward error of a count at t
+        return (kd + 1) ** 2 * _EPS * growth * (norm + abs(t))
+
+    if tau_count == k and tau - lo > margin(tau, tau_growth):
+        return True
+    hi = float(next_value)
+    if not hi > lo:
+        return False
+    tau = lo + 0.5 * (hi - lo)
+    count, growth = shifted_ldlt(ab, tau, norm, np.zeros((0, kd + 1)))
+    return count == k and tau - lo > margin(tau, growth)
+
+
+def _origin(ab, lt, negative, norm):
+    """(lt, σ, negative) for K − σI with σ at or just below zero, or None."""
+    if lt is not None:
+        return lt, 0.0, negative
+    sigma = _ORIGIN_SHIFT * (norm if norm > 0 else 1.0)
+    shifted = ab.copy()
+    shifted[0] -= sigma
+    lt0, status, _, neg, zeros, _, _ = ldlt_factor_banded(shifted, _GROWTH)
+    if status != -1:
+        return None
+    return lt0, sigma, int(neg) + int(zeros.size)
+
+
+def _cold(ab, k, origin, given, norm):
+    """Certified (values, vectors) by shift-invert Lanczos, or None.
+
+    ``given``: whether ``origin`` is the caller's factor of K (else it is the one of
+    K + 1e-10 ‖K‖∞ I, or None if that broke down: the first shift of the search, which
+    is then known to fail unless it is positive definite).
+    """
+    if origin is not None and origin[2] == 0:
+        lt, sigma = origin[0], origin[1]
+    else:
+        lt, sigma, found = certified_shift(ab, not given)
+        if not found:
+            return None
+    values, vectors, next_value, ok = lanczos_eigenpairs(lt, sigma, k, TOLERANCE)
+    if not ok:
+        return None
+    res = residual_norms(ab, values, vectors)
+    if not certify_lowest(ab, values, res, next_value, norm):
+        return None
+    return values, vectors
+
+
+def _lapack(ab, k, vectors):
+    """The k lowest eigenvalues (and eigenvectors as rows) by LAPACK."""
+    n = ab.shape[1]
+    if ab.shape[0] == 1:  # diagonal matrix
+        order = np.argsort(ab[0], kind="stable")[:k]
+        vecs = np.zeros((k, n))
+        vecs[np.arange(k), order] = 1.0
+        return ab[0][order].copy(), vecs
+    if not vectors:
+        return eigenvalue_range(ab, 0, k - 1), None
+    w, v = scipy.linalg.eig_banded(ab, lower=True, select="i", select_range=(0, k - 1),
+                                   check_finite=False)
+    return w, np.ascontiguousarray(v.T)
+
+
+def _check_inputs(ab, k, lt, negative, guess):
+    ab = np.ascontiguousarray(ab, dtype=float)
+    if ab.ndim != 2 or ab.shape[0] < 1:
+        raise ValueError(f"ab must be lower banded storage of shape (kd + 1, n), got "
+                         f"shape {ab.shape}")
+    kd1, n = ab.shape
+    k = min(int(k), n)
+    if lt is not None:
+        lt = np.ascontiguousarray(lt, dtype=float)
+        if lt.shape != (n, kd1):
+            raise ValueError(f"lt must be the (n, kd + 1) = ({n}, {kd1}) LDLᵀ factor of "
+                             f"ab, got shape {lt.shape}")
+        count = int(np.count_nonzero(lt[:, 0] < 0.0))
+        if negative is None:
+            negative = count
+        elif int(negative) != count:
+            raise ValueError(f"negative = {negative} but lt has {count} negative pivots")
+        negative = int(negative)
+    elif negative is not None:
+        raise ValueError("negative is the negative pivot count of lt: give lt as well")
+    if guess is not None:
+        guess = np.ascontiguousarray(guess, dtype=float)
+        if guess.ndim != 2 or guess.shape[1] != n:
+            raise ValueError(f"guess must have shape (m, {n}), got shape {guess.shape}")
+        if guess.shape[0] == 0:
+            guess = None
+        elif not np.all(np.isfinite(guess)):
+            raise ValueError("guess has non-finite entries")
+    return ab, k, lt, negative, guess
+
+
+def _iterative(ab, k) -> bool:
+    n = ab.shape[1]
+    return n >= LANCZOS_MIN_SIZE and 0 < k <= LANCZOS_MAX_COUNT and ab.shape[0] > 1
+
+
+def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=None):
+    """The ``k`` lowest eigenvalues of K and orthonormal eigenvectors.
+
+    Parameters
+    ----------
+    ab : (kd + 1, n) ndarray
+        K in lower banded storage.
+    k : int
+        Number of eigenpairs; clipped to n. ``k = 0`` returns empty arrays.
+    lt : (n, kd + 1) ndarray, optional
+        The LDLᵀ factor of K itself, as returned by
+        :func:`~peelcont.linalg.ldlt.ldlt_factor_banded` (``LDLTFactorization.lt``).
+        If K is positive definite (``negative == 0``) it is the shift-invert operator
+        and no factorization of a shifted K is needed, except the one that certifies
+        the result.
+    negative : int, optional
+        Its negative pivot count (counted from ``lt`` if omitted; must agree with it).
+    guess : (m, n) ndarray, optional
+        Approximate eigenvectors as rows (m ≥ k for a good start), typically the
+        ``vectors`` this function returned at the previous point. Its first k + 2 rows,
+        completed by fixed vectors (see :mod:`peelcont.linalg.subspace`), start a block
+        inverse iteration; without a guess (or an empty one), or if that fails,
+        shift-invert Lanczos runs from a fixed start vector, and LAPACK after it.
+
+    Returns
+    -------
+    values : (k,) ndarray
+        Ascending eigenvalues.
+    vectors : (k, n) ndarray
+        Orthonormal eigenvectors as rows (for a multiple eigenvalue, an orthonormal
+        basis of its invariant subspace).
+
+    Notes
+    -----
+    Accuracy. Iterative results are certified (module docstring): |θ_i − λ_i| ≤ ρ,
+    ρ² = Σ r_j² the sum of the squared residuals r_j = ‖K y_j − θ_j y_j‖₂. The warm path
+    stops when every r_i ≤ ``TOLERANCE`` · max(|θ_i − σ|, 1e-5 ‖K‖∞), σ the shift at the
+    origin (or the low shift, if nearer; :mod:`peelcont.linalg.subspace`), so
+    ρ ≤ √k · 1e-7 · max(|θ − σ|, 1e-5 ‖K‖∞) — on the gecko tangent, whose lowest
+    eigenvalues are below 1e-5 ‖K‖∞, ρ ≤ √k · 1e-12 ‖K‖∞. For an eigenvalue isolated
+    by a gap g from the rest of the spectrum the error is at most r_i² / g (Kato–Temple),
+    below LAPACK's own (ε ‖K‖) for g > 5e-9 ‖K‖∞, and the eigenvector is within an
+    angle r_i / g. Along the gecko branch warm and LAPACK eigenvalues differ by at most
+    1e-15 ‖K‖∞. The Lanczos path stops on the relative residual ``TOLERANCE`` of the
+    inverted operator (:mod:`peelcont.linalg.lanczos`), to about the same eigenvalues.
+
+    Determinism. Fixed start vectors and a fixed order of operations: the same inputs
+    give bit-identical outputs (on one machine: numba compiles for its CPU).
+
+    Raises
+    ------
+    ValueError
+        For arrays of the wrong shape, a ``negative`` that disagrees with ``lt`` or a
+        non-finite guess.
+    """
+    ab, k, lt, negative, guess = _check_inputs(ab, k, lt, negative, guess)
+    n = ab.shape[1]
+    if k <= 0:
+        return np.empty(0), np.empty((0, n))
+    if not _iterative(ab, k):
+        return _lapack(ab, k, vectors=True)
+    norm = float(band_norm_inf(ab))
+    origin = _origin(ab, lt, negative, norm)
+    if guess is not None:
+        warm = warm_eigenpairs(ab, k, guess, origin, norm, TOLERANCE)
+        if warm is not None and certify_lowest(ab, warm.values, warm.residuals,
+                                               warm.next_value, norm, warm.tau,
+                                               warm.tau_count, warm.tau_growth):
+            return warm.values, warm.vectors
+    cold = _cold(ab, k, origin, lt is not None, norm)
+    if cold is not None:
+        return cold
+    return _lapack(ab, k, vectors=True)
 
 
 def lowest_eigenvalues(ab: np.ndarray, k: int) -> np.ndarray:
     """The ``k`` lowest eigenvalues (ascending) of K in lower banded storage.
+
+    Shift-invert Lanczos, certified, else LAPACK (see :func:`lowest_eigenpairs`, which
+    also gives the eigenvectors and can start from the previous point's).
 
     Parameters
     ----------
@@ -31,15 +267,15 @@ def lowest_eigenvalues(ab: np.ndarray, k: int) -> np.ndarray:
     k : int
         Number of eigenvalues; clipped to n. ``k = 0`` returns an empty array.
     """
-    n = ab.shape[1]
-    k = min(int(k), n)
+    ab, k, _, _, _ = _check_inputs(ab, k, None, None, None)
     if k <= 0:
         return np.empty(0)
-    if n >= LANCZOS_MIN_SIZE and k <= LANCZOS_MAX_COUNT and ab.shape[0] > 1:
-        vals = lowest_eigenvalues_lanczos(ab, k)
-        if vals is not None:
-            return vals
-    return eigenvalue_range(ab, 0, k - 1)
+    if _iterative(ab, k):
+        norm = float(band_norm_inf(ab))
+        cold = _cold(ab, k, _origin(ab, None, None, norm), False, norm)
+        if cold is not None:
+            return cold[0]
+    return _lapack(ab, k, vectors=False)[0]
 
 
 def eigenvalue_range(ab: np.ndarray, first: int, last: int) -> np.ndarray:

@@ -1,4 +1,4 @@
-"""Lowest eigenvalues of a banded symmetric K by shift-invert Lanczos on its LDLᵀ.
+"""Lowest eigenpairs of a banded symmetric K by shift-invert Lanczos on its LDLᵀ.
 
 LAPACK's banded eigensolver (``dsbevx``) first reduces the whole band to tridiagonal
 form, O(n² kd): 6 ms at n = 900, more than everything else one continuation point
@@ -7,13 +7,17 @@ costs. The few lowest eigenvalues need much less: with a shift σ below the spec
 the largest of A = (K − σI)⁻¹, which Lanczos finds in a few dozen products with A — each
 one banded solve with the LDLᵀ of K − σI, O(n kd). With full reorthogonalization and a
 fixed start vector the result is deterministic (a resumed run reproduces it bit for
-bit).
+bit). This is the *cold* path, used without a warm start; from the previous point's
+eigenvectors, :mod:`peelcont.linalg.subspace` is several times cheaper.
 
-Accuracy: a Ritz pair (θ, y) of A with residual ‖A y − θ y‖ = r gives an eigenvalue of K
-within (r/θ²)... better, the eigenvalue error of A is at most r²/gap for an isolated
-eigenvalue; the iteration stops when r ≤ ``tol`` θ for the k wanted Ritz values, which
-puts λ = σ + 1/θ within about tol² relative of an eigenvalue. Anything that does not
-converge (clustered eigenvalues, a shift that cannot be certified) falls back to LAPACK.
+Accuracy: the iteration stops when the wanted Ritz pairs (μ, y) of A have residuals
+‖A y − μ y‖₂ ≤ ``tol`` · μ; the eigenvalue error of A is then at most that residual
+squared over the gap to the rest of A's spectrum (Kato–Temple), which puts λ = σ + 1/μ
+within about tol² relative of an eigenvalue of K for an isolated one. Lanczos from one
+start vector sees one copy of a multiple eigenvalue, and a Ritz value can converge to an
+eigenvalue above a missed one: :func:`peelcont.linalg.eigen.lowest_eigenpairs` certifies
+the result by an inertia count, and falls back to LAPACK where Lanczos did not converge
+(clustered eigenvalues, a shift that cannot be certified) or the count disagrees.
 """
 
 from __future__ import annotations
@@ -53,7 +57,11 @@ def _start_vector(n):
 
 @njit(cache=True, error_model="numpy")
 def _lanczos(lt, n, k, tol, m_max):
-    """Largest k eigenvalues θ of A = (LDLᵀ)⁻¹ (descending); converged flag."""
+    """Largest k eigenvalues θ of A = (LDLᵀ)⁻¹ (descending) and their Ritz vectors.
+
+    Returns (θ, vectors (k, n), next θ or 0, converged) with "next θ" the (k+1)-th
+    largest Ritz value, a lower bound of A's (k+1)-th largest eigenvalue (interlacing).
+    """
     V = np.zeros((m_max + 1, n))
     alpha = np.zeros(m_max)
     beta = np.zeros(m_max + 1)
@@ -61,6 +69,7 @@ def _lanczos(lt, n, k, tol, m_max):
     x = np.empty(n)
     w = x.reshape((n, 1))  # the same memory, as the solver's (n, 1) right-hand side
     theta = np.zeros(k)
+    Y = np.zeros((k, n))
     for m in range(m_max):
         x[:] = V[m]
         ldlt_solve_inplace(lt, w)
@@ -106,26 +115,42 @@ def _lanczos(lt, n, k, tol, m_max):
                 if not (th > 0.0 and abs(b * vecs[dim - 1, dim - 1 - j]) <= tol * th):
                     ok = False
             if ok or b == 0.0:
-                return theta, True
+                for j in range(k):
+                    yj = Y[j]
+                    for i in range(dim):
+                        c = vecs[i, dim - 1 - j]
+                        vi = V[i]
+                        for t in range(n):
+                            yj[t] += c * vi[t]
+                    nrm = np.sqrt(np.dot(yj, yj))
+                    for t in range(n):
+                        yj[t] /= nrm
+                nxt = vals[dim - 1 - k] if dim > k else 0.0
+                return theta, Y, nxt, True
         if b == 0.0 or dim == n:
             break
         for i in range(n):
             V[m + 1, i] = x[i] / b
-    return theta, False
+    return theta, Y, 0.0, False
 
 
 @njit(cache=True, error_model="numpy")
-def lowest_eigenvalues_lanczos_core(ab, k, tol, m_max):
-    """(eigenvalues ascending, converged) of K in lower banded storage."""
-    n = ab.shape[1]
+def certified_shift(ab, skip_first):
+    """A shift σ below the spectrum of K, with the LDLᵀ of K − σI that certifies it.
+
+    Just below zero if K is positive definite (then the θ = 1/(λ − σ) are as well
+    separated as the spectrum itself); otherwise lowered by factors of 4 until K − σI
+    has no negative pivot, then bisected three times towards the lowest eigenvalue
+    (each try is one O(n kd) factorization). ``skip_first`` skips the first try,
+    σ = −1e-10 ‖K‖∞, when the caller already knows it fails. Returns (lt, σ, found).
+    """
     norm = band_norm_inf(ab)
     scale = norm if norm > 0 else 1.0
-    # The shift: just below zero if K is positive definite (then the θ = 1/(λ − σ) are
-    # as well separated as the spectrum itself); otherwise lowered by factors of 4 until
-    # K − σI has no negative pivot, then bisected three times towards the lowest
-    # eigenvalue (each try is one O(n kd) factorization).
     step = 1e-10 * scale
     lo = 0.0  # a shift known to be above the lowest eigenvalue (none yet)
+    if skip_first:
+        lo = -step
+        step *= 4.0
     lt = np.zeros((0, 0))
     found = False
     for _ in range(64):
@@ -136,7 +161,7 @@ def lowest_eigenvalues_lanczos_core(ab, k, tol, m_max):
         lo = -step
         step *= 4.0
     if not found:
-        return np.zeros(k), False
+        return lt, 0.0, False
     sigma = -step
     if lo < 0.0:
         hi = sigma  # below the spectrum
@@ -148,11 +173,31 @@ def lowest_eigenvalues_lanczos_core(ab, k, tol, m_max):
             else:
                 lo = mid
         sigma = hi
-    theta, ok = _lanczos(lt, n, k, tol, min(m_max, n))
-    out = np.empty(k)
-    for j in range(k):
-        out[j] = sigma + 1.0 / theta[j]
-    return out, ok
+    return lt, sigma, True
+
+
+def lanczos_eigenpairs(lt, sigma: float, k: int, tol: float = TOLERANCE):
+    """The k lowest eigenpairs of K from the LDLᵀ ``lt`` of K − σI, σ below the spectrum.
+
+    Returns
+    -------
+    values : (k,) ndarray
+        σ + 1/θ for the k largest Ritz values θ of (K − σI)⁻¹, ascending.
+    vectors : (k, n) ndarray
+        Their Ritz vectors (orthonormal rows).
+    next_value : float
+        σ + 1/θ for the next Ritz value: an upper bound of K's (k+1)-th eigenvalue
+        (inf if there is none).
+    converged : bool
+        False if Lanczos did not converge within ``MAX_DIMENSION`` (then the other
+        outputs are meaningless).
+    """
+    lt = np.ascontiguousarray(lt, dtype=float)
+    n = lt.shape[0]
+    theta, Y, nxt, ok = _lanczos(lt, n, int(k), float(tol), min(MAX_DIMENSION, n))
+    values = sigma + 1.0 / theta
+    next_value = sigma + 1.0 / nxt if nxt > 0.0 else np.inf
+    return values, Y, next_value, bool(ok)
 
 
 def lowest_eigenvalues_lanczos(ab, k: int, tol: float = TOLERANCE):
@@ -166,5 +211,8 @@ def lowest_eigenvalues_lanczos(ab, k: int, tol: float = TOLERANCE):
         How many; must be well below n (the caller falls back to LAPACK otherwise).
     """
     ab = np.ascontiguousarray(ab, dtype=float)
-    vals, ok = lowest_eigenvalues_lanczos_core(ab, int(k), float(tol), MAX_DIMENSION)
+    lt, sigma, found = certified_shift(ab, False)
+    if not found:
+        return None
+    vals, _, _, ok = lanczos_eigenpairs(lt, sigma, int(k), float(tol))
     return vals if ok else None

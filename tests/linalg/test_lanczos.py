@@ -3,8 +3,10 @@
 import numpy as np
 import pytest
 
+from peelcont.linalg import banded_matvec
 from peelcont.linalg.eigen import eigenvalue_range, lowest_eigenvalues
-from peelcont.linalg.lanczos import lowest_eigenvalues_lanczos
+from peelcont.linalg.lanczos import (certified_shift, lanczos_eigenpairs,
+                                     lowest_eigenvalues_lanczos)
 
 
 def random_banded(rng, n, kd, shift):
@@ -45,3 +47,28 @@ def test_gecko_tangent_eigenvalues():
     got = lowest_eigenvalues_lanczos(ab, 3)
     assert got is not None
     assert np.abs(got - ref).max() <= 1e-12 * np.abs(ab).max()
+
+
+@pytest.mark.parametrize("shift", [2.0, -1.5])
+def test_lanczos_eigenpairs_vectors_and_bound(shift):
+    rng = np.random.default_rng(3)
+    ab = random_banded(rng, 300, 5, shift)
+    lt, sigma, found = certified_shift(ab, False)
+    assert found
+    values, vectors, next_value, ok = lanczos_eigenpairs(lt, sigma, 3)
+    if not ok:
+        pytest.skip("Lanczos did not converge on this random spectrum")
+    ref = eigenvalue_range(ab, 0, 3)
+    np.testing.assert_allclose(values, ref[:3], rtol=0, atol=1e-10 * np.abs(ab).max())
+    np.testing.assert_allclose(vectors @ vectors.T, np.eye(3), rtol=0, atol=1e-12)
+    assert next_value >= ref[3] - 1e-10 * np.abs(ab).max()  # interlacing: an upper bound
+    res = np.linalg.norm(banded_matvec(ab, vectors.T).T - values[:, None] * vectors, axis=1)
+    assert np.all(res <= 1e-4 * np.abs(ab).max())
+
+
+def test_certified_shift_can_skip_a_known_failure():
+    ab = random_banded(np.random.default_rng(4), 200, 5, -1.0)  # indefinite
+    a = certified_shift(ab, False)
+    b = certified_shift(ab, True)
+    assert a[2] and b[2] and a[1] == b[1] and np.array_equal(a[0], b[0])
+    assert a[1] < eigenvalue_range(ab, 0, 0)[0]
