@@ -45,8 +45,14 @@ class Counters:
     location_solves: int = 0
 
     def add(self, other: "Counters") -> None:
-        for f in dataclasses.fields(self):
-            setattr(self, f.name, getattr(self, f.name) + getattr(other, f.name))
+        mine, theirs = self.__dict__, other.__dict__
+        for name in _FIELDS:
+            mine[name] += theirs[name]
+
+    def copy(self) -> "Counters":
+        new = Counters.__new__(Counters)
+        new.__dict__.update(self.__dict__)
+        return new
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -54,3 +60,6 @@ class Counters:
     @classmethod
     def from_dict(cls, d: dict) -> "Counters":
         return cls(**{k: int(v) for k, v in d.items()})
+
+
+_FIELDS = tuple(f.name for f in dataclasses.fields(Counters))

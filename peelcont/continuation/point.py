@@ -39,6 +39,9 @@ class Point:
         the tangent orientation of the branch: the branch-point test function.
     eigenvalues : (k,) ndarray
         Lowest eigenvalues of K_qq (k may be 0).
+    eigenvectors : (k, n) ndarray
+        Their eigenvectors as rows (empty if none were computed): the start of the
+        next point's eigensolver, which is why a checkpoint keeps them.
     newton_iterations : int
         Corrections Newton needed to reach this point.
     step : float
@@ -61,6 +64,7 @@ class Point:
     inertia: int
     det_sign: int
     eigenvalues: np.ndarray = field(default_factory=lambda: np.empty(0))
+    eigenvectors: np.ndarray = field(default_factory=lambda: np.empty((0, 0)))
     newton_iterations: int = 0
     step: float = 0.0
     arc_length: float = 0.0
@@ -84,6 +88,7 @@ class Point:
         out = {f"{prefix}q": np.asarray(self.q, dtype=float),
                f"{prefix}tq": np.asarray(self.tq, dtype=float),
                f"{prefix}eigenvalues": np.asarray(self.eigenvalues, dtype=float),
+               f"{prefix}eigenvectors": np.asarray(self.eigenvectors, dtype=float),
                f"{prefix}scalars": np.array([getattr(self, k) for k in self._SCALARS],
                                             dtype=float),
                f"{prefix}ints": np.array([getattr(self, k) for k in self._INTS],
@@ -103,5 +108,7 @@ class Point:
         kw.update({k: int(v) for k, v in zip(cls._INTS, ints)})
         return cls(q=np.array(data[f"{prefix}q"]), tq=np.array(data[f"{prefix}tq"]),
                    eigenvalues=np.array(data[f"{prefix}eigenvalues"]),
+                   eigenvectors=(np.array(data[f"{prefix}eigenvectors"])
+                                 if f"{prefix}eigenvectors" in data else np.empty((0, 0))),
                    energies={k: float(v) for k, v in zip(keys, vals)},
                    factorization=str(data[f"{prefix}factorization"]), **kw)

@@ -33,12 +33,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from peelcont.continuation.arclength import ArcLengthMetric
+from peelcont.continuation.arclength import ArcLengthMetric, max_abs_or_nan
 from peelcont.continuation.counters import Counters
 from peelcont.continuation.point import Point
 from peelcont.continuation.problem import force_scale, reaction_rate
-from peelcont.linalg import factor_symmetric_banded, lowest_eigenvalues, solve_bordered
+from peelcont.linalg import factor_symmetric_banded, solve_bordered
 from peelcont.linalg.bordered import factor_solve_bordered
+from peelcont.linalg.eigen import lowest_eigenpairs
 
 logger = logging.getLogger(__name__)
 
@@ -144,7 +145,7 @@ class PseudoArclength:
         return base.q + h * base.tq + c * kq, base.lam + h * base.tl + c * kl
 
     def correct(self, base: Point, h: float, h_ref: float, counters: Counters,
-                q=None, lam=None) -> CorrectorResult:
+                q=None, lam=None, min_corrections: int = 0) -> CorrectorResult:
         """Newton on the pseudo-arclength system of a step of length ``h`` from ``base``.
 
         Parameters
@@ -158,6 +159,11 @@ class PseudoArclength:
             while locating a special point at a small sub-step).
         q, lam : optional
             Start other than the tangent predictor.
+        min_corrections : int
+            Newton corrections to make before the convergence test may pass. A start
+            from an interpolant can have a residual below the tolerance while K is
+            nearly singular (next to a fold), where a small residual does not mean a
+            small error: one correction then measures the error itself.
         """
         opts = self.options
         problem = self.problem
@@ -172,14 +178,14 @@ class PseudoArclength:
         dx = math.inf
         for it in range(opts.max_iterations + 1):
             R, ab = self.linearize(q, lam, counters)
-            if not np.all(np.isfinite(R)):
+            rnorm = float(max_abs_or_nan(R))
+            if not math.isfinite(rnorm):
                 return CorrectorResult(False, iterations=it, reason="non-finite residual")
-            rnorm = float(np.max(np.abs(R))) if R.size else 0.0
             # The error left after the last correction is about θ·dx with the contraction
             # θ = dx/dx_prev (quadratic convergence makes θ tiny): test that estimate,
             # which saves the one extra iteration a plain "dx <= itol" test costs.
             err = dx if it < 2 else dx * min(1.0, dx / dx_prev)
-            if rnorm <= rtol and (it == 0 or err <= itol):
+            if rnorm <= rtol and it >= min_corrections and (it == 0 or err <= itol):
                 return CorrectorResult(True, q, lam, R, ab, it)
             if it >= 2 and dx <= ROUNDING_FLOOR * _EPS * max(1.0, self.metric.norm(q, lam)):
                 logger.debug("corrector stopped at rounding level: |R| = %.3g", rnorm)
@@ -211,7 +217,8 @@ class PseudoArclength:
 
     def evaluate(self, q, lam, R, ab, border_q, border_l, counters: Counters, *,
                  n_eigenvalues: int, iterations: int = 0, step: float = 0.0,
-                 arc_length: float = 0.0, orient=None, strict: bool = False):
+                 arc_length: float = 0.0, orient=None, strict: bool = False,
+                 guess: np.ndarray | None = None):
         """Factor K at a converged state and build its :class:`Point`.
 
         The tangent solves [[K, R_λ], [border_qᵀ, border_l]] τ = [0; 1]. With the border
@@ -235,10 +242,15 @@ class PseudoArclength:
         # sign(α) is the branch-point test function, independent of the border used.
         along = float(np.dot(border_q, tq) + border_l * tl)
         det_sign = int(sol.det_sign * (1 if along > 0 else -1))
-        eig = np.empty(0)
+        eig, vecs = np.empty(0), np.empty((0, 0))
         if n_eigenvalues > 0:
             counters.eigen_solves += 1
-            eig = lowest_eigenvalues(ab, n_eigenvalues)
+            ldlt = fact.method == "ldlt"
+            usable = guess is not None and guess.ndim == 2 and guess.shape[0] > 0 \
+                and guess.shape[1] == self.n
+            eig, vecs = lowest_eigenpairs(ab, n_eigenvalues, lt=fact.lt if ldlt else None,
+                                          negative=fact.negative_count if ldlt else None,
+                                          guess=guess if usable else None)
         problem = self.problem
         energies = {k: float(v) for k, v in problem.energies(q, lam).items()}
         if "total" not in energies:
@@ -247,25 +259,52 @@ class PseudoArclength:
                      reaction=float(problem.reaction(q, lam)),
                      reaction_rate=float(reaction_rate(problem, q, lam, tq, tl)),
                      energies=energies, inertia=int(fact.negative_count), det_sign=det_sign,
-                     eigenvalues=np.asarray(eig, dtype=float), newton_iterations=int(iterations),
+                     eigenvalues=np.asarray(eig, dtype=float),
+                     eigenvectors=np.asarray(vecs, dtype=float), newton_iterations=int(iterations),
                      step=float(step), arc_length=float(arc_length),
                      factorization=fact.method, deflated=int(sol.deflated))
 
+    def interpolate(self, a: Point, b: Point, sigma: float):
+        """Start for re-solving the branch at pseudo-arclength σ ∈ (0, h) inside a solved
+        step a → b (h = ``b.step``): the cubic Hermite interpolant of the two points and
+        their tangents, moved along t_a onto the constraint ⟨t_a, x − x_a⟩_W = σ.
+
+        With s the pseudo-arclength along t_a, dx/ds is t_a at a and t_b / ⟨t_a, t_b⟩_W
+        at b. Inside the step the interpolant is O(h⁴) from the branch (the
+        extrapolating predictor is O(h²) or O(h³)), so locating a special point costs
+        about one Newton iteration less per evaluation.
+        """
+        h = b.step
+        c = self.metric.inner(a.tq, a.tl, b.tq, b.tl)
+        if not (h > 0 and 0 < sigma < h and c > 0):
+            return self.predict(a, sigma)
+        t = sigma / h
+        t2, t3 = t * t, t * t * t
+        wa, wta = 2 * t3 - 3 * t2 + 1, (t3 - 2 * t2 + t) * h
+        wb, wtb = -2 * t3 + 3 * t2, (t3 - t2) * h / c
+        q = wa * a.q + wta * a.tq + wb * b.q + wtb * b.tq
+        lam = wa * a.lam + wta * a.tl + wb * b.lam + wtb * b.tl
+        g = self.metric.inner(a.tq, a.tl, q - a.q, lam - a.lam) - sigma
+        return q - g * a.tq, lam - g * a.tl
+
     def solve_step(self, base: Point, h: float, h_ref: float, counters: Counters, *,
-                   n_eigenvalues: int, previous: Point | None = None):
+                   n_eigenvalues: int, previous: Point | None = None, start=None):
         """Corrector plus evaluation: the point at pseudo-arclength ``h`` from ``base``.
 
-        ``previous`` (the point before ``base``) enables the quadratic predictor.
+        ``previous`` (the point before ``base``) enables the quadratic predictor;
+        ``start`` = (q, λ) replaces the predictor (see :meth:`interpolate`).
         Returns (point or None, CorrectorResult).
         """
-        q, lam = self.predict_curved(base, h, previous)
-        res = self.correct(base, h, h_ref, counters, q=q, lam=lam)
+        q, lam = start if start is not None else self.predict_curved(base, h, previous)
+        res = self.correct(base, h, h_ref, counters, q=q, lam=lam,
+                           min_corrections=0 if start is None else 1)
         if not res.converged:
             return None, res
         c, d = self.metric.border(base.tq, base.tl)
         point = self.evaluate(res.q, res.lam, res.R, res.ab, c, d, counters,
                               n_eigenvalues=n_eigenvalues, iterations=res.iterations,
-                              step=h, arc_length=base.arc_length + h)
+                              step=h, arc_length=base.arc_length + h,
+                              guess=base.eigenvectors if base.eigenvectors.size else None)
         if point is None:
             res.converged = False
             res.reason = "singular bordered matrix at the converged point"

@@ -378,6 +378,8 @@ class Stepper:
                     base, sp.point, sp.sigma, algo.metric, kind)
                 sp.index = index + sp.index
                 specials.append(sp)
+        for sp in specials:
+            sp.point = None  # done with it: a branch may have hundreds of special points
         # 4. commit (all or nothing with respect to Ctrl-C)
         work_end = w_cur + segment_work(cur, end, end.step, algo.metric, kind)
         i_new = st.n_points
@@ -393,7 +395,7 @@ class Stepper:
         # than swapping the SIGINT handler at every point).
         n_before = len(st.history)
         saved = (st.special_points, st.recent, st.mu_max, st.next_step, st.reaction_scale,
-                 dataclasses.replace(st.counters), st.snap_off_armed)
+                 st.counters.copy(), st.snap_off_armed)
         try:
             st.history.append(end, work_end, keep_state=keep)
             st.special_points = sorted(st.special_points + specials, key=lambda s: s.sort_key)
