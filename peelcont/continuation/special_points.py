@@ -165,14 +165,19 @@ class LocationContext:
         self._eig = {}
         self.n_eigenvalues = options.n_eigenvalues
 
-    def solve(self, base, sigma: float, h_ref: float, n_eigenvalues: int = 0):
-        """The branch point at pseudo-arclength σ from ``base`` (σ = 0: base itself)."""
+    def solve(self, base, sigma: float, h_ref: float, n_eigenvalues: int = 0, end=None):
+        """The branch point at pseudo-arclength σ from ``base`` (σ = 0: base itself).
+
+        ``end``: the solved point at the end of the step from ``base`` that σ lies in;
+        Newton then starts from the interpolant of the step instead of the tangent line.
+        """
         if sigma == 0.0:
             return base
         self.counters.location_solves += 1
         n_eig = max(n_eigenvalues, self.n_eigenvalues)
+        start = None if end is None else self.algorithm.interpolate(base, end, sigma)
         point, res = self.algorithm.solve_step(base, sigma, h_ref, self.counters,
-                                               n_eigenvalues=n_eig)
+                                               n_eigenvalues=n_eig, start=start)
         if point is None:
             raise LocationFailed(res.reason)
         return point
@@ -220,7 +225,7 @@ def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
     def f(sigma):
         if sigma in memo:
             return memo[sigma][0]
-        p = ctx.solve(a, sigma, h, n_eigenvalues=need)
+        p = ctx.solve(a, sigma, h, n_eigenvalues=need, end=b)
         v = psi(p)
         memo[sigma] = (v, p)
         return v
@@ -294,9 +299,9 @@ def locate_minimum(p0, p1, p2, ctx: LocationContext) -> SpecialPoint:
         if sigma in memo:
             return memo[sigma][0]
         if sigma < 0:
-            p = ctx.solve(p0, h1 + sigma, h1, n_eigenvalues=1)
+            p = ctx.solve(p0, h1 + sigma, h1, n_eigenvalues=1, end=p1)
         else:
-            p = ctx.solve(p1, sigma, h2, n_eigenvalues=1)
+            p = ctx.solve(p1, sigma, h2, n_eigenvalues=1, end=p2)
         v = ctx.eigenvalue(p, 0)
         if p.inertia != 0:
             v = -abs(v)  # left the stable part: not a near-singular minimum
