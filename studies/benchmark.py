@@ -671,8 +671,9 @@ def _why(parts: dict) -> dict:
         "cold_start": f"compiling: set-up {cold['setup']:.1f} s + first branch "
                       f"{cold['branch']:.1f} s; import {cold['import']:.1f} s",
         "memory_3000": f"{mem['rss_import'] / 1e6:.0f} MB after importing numpy, scipy, "
-                       f"numba alone; stored states {mem['states_bytes'] / 1e6:.0f} MB, "
-                       f"held twice while the branch is built",
+                       f"numba, {mem['rss_setup'] / 1e6:.0f} MB once the kernels are "
+                       f"loaded, before any step; the branch's states "
+                       f"{mem['states_bytes'] / 1e6:.0f} MB",
     }
 
 
@@ -773,8 +774,8 @@ def memory_rows(mem: dict) -> list:
                          "MB", f"VmHWM of the process: {r['rss_start'] / 1e6:.0f} MB bare "
                          f"interpreter, {r['rss_import'] / 1e6:.0f} MB after import (numpy, "
                          f"scipy, numba), {r['rss_setup'] / 1e6:.0f} MB after set-up; stored "
-                         f"states {r['states_bytes'] / 1e6:.1f} MB ({r['points']} points), "
-                         f"held twice while the branch is built"))
+                         f"states {r['states_bytes'] / 1e6:.1f} MB ({r['points']} points; "
+                         f"the history's and the branch's copy coexist at the end)"))
     return rows
 
 
