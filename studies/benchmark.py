@@ -707,12 +707,14 @@ def iteration_rows(split: dict) -> list:
              "0 extra in the engine: negative pivots counted by the LDLᵀ (Sylvester); "
              "this is an independent LAPACK bisection count"),
         _row(sec, "eigenvalues, 3 lowest, Lanczos (per call)", us * split["eigenvalues_lanczos"],
-             "µs", "shift-invert on an LDLᵀ of K − σI: what the engine uses"),
+             "µs", "shift-invert on an LDLᵀ of K − σI from a fixed start: the engine's first "
+             "point and its fallback"),
         _row(sec, "eigenvalues, 3 lowest, LAPACK (per call)", us * split["eigenvalues_lapack"],
              "µs", "dsbevx: banded reduction to tridiagonal"),
         _row(sec, "eigenvalues in the default branch (per point)",
              us * split["eigenvalues_in_engine"], "µs",
-             f"(wall 3 eigenvalues − wall none) / eigen solves; "
+             f"warm: block inverse iteration from the previous point's eigenvectors, "
+             f"certified by one count; (wall 3 eigenvalues − wall none) / eigen solves; "
              f"{us * split['eigenvalues_per_iteration']:.1f} µs per iteration"),
     ]
     return rows
