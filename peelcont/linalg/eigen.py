@@ -27,16 +27,21 @@ import math
 
 import numpy as np
 import scipy.linalg
-from numba import njit
 
 from peelcont.linalg.lanczos import TOLERANCE, certified_shift, lanczos_eigenpairs
 from peelcont.linalg.ldlt import band_norm_inf, ldlt_factor_banded
-from peelcont.linalg.subspace import matvec_into, shifted_ldlt, warm_eigenpairs
+from peelcont.linalg.subspace import (matvec_rows, residual_rows, shifted_ldlt,
+                                      warm_eigenpairs)
 
 #: Below this size LAPACK is as fast and Lanczos has too little room.
 LANCZOS_MIN_SIZE = 60
 #: Lanczos is used for at most this many lowest eigenvalues.
 LANCZOS_MAX_COUNT = 10
+#: Above this size the LAPACK fallback returns no eigenvectors: ``dsbevx`` forms the
+#: n × n orthogonal matrix of its tridiagonal reduction to compute them (650 MB at
+#: n = 9000). The engine uses eigenvectors only as the next point's warm start, and
+#: starts cold without them.
+LAPACK_VECTORS_MAX_SIZE = 2000
 #: The factorization of K + 1e-10 ‖K‖∞ I stands for K's own when none is given (the
 #: first shift the Lanczos search tries).
 _ORIGIN_SHIFT = -1e-10
@@ -45,21 +50,12 @@ _GROWTH = 1e8
 _EPS = 2.220446049250313e-16
 
 
-@njit(cache=True, error_model="numpy")
 def residual_norms(ab, values, vectors):
     """‖K y_i − θ_i y_i‖₂ for the rows y_i of ``vectors`` and θ_i of ``values``."""
-    k, n = vectors.shape
-    out = np.empty(k)
-    r = np.empty(n)
-    for i in range(k):
-        y = vectors[i]
-        matvec_into(ab, y, r)
-        s = 0.0
-        for t in range(n):
-            d = r[t] - values[i] * y[t]
-            s += d * d
-        out[i] = np.sqrt(s)
-    return out
+    vectors = np.ascontiguousarray(vectors, dtype=float)
+    KY = np.empty_like(vectors)
+    matvec_rows(ab, vectors, KY)
+    return residual_rows(vectors, KY, np.array(values, dtype=float), False)
 
 
 def certify_lowest(ab, values, residuals, next_value, norm, tau=np.nan, tau_count=-1,
@@ -130,7 +126,8 @@ def _cold(ab, k, origin, given, norm):
 
 
 def _lapack(ab, k, vectors):
-    """The k lowest eigenvalues (and eigenvectors as rows) by LAPACK."""
+    """The k lowest eigenvalues (and eigenvectors as rows) by LAPACK; above
+    ``LAPACK_VECTORS_MAX_SIZE`` the vectors are an empty (0, n) array."""
     n = ab.shape[1]
     if ab.shape[0] == 1:  # diagonal matrix
         order = np.argsort(ab[0], kind="stable")[:k]
@@ -139,6 +136,8 @@ def _lapack(ab, k, vectors):
         return ab[0][order].copy(), vecs
     if not vectors:
         return eigenvalue_range(ab, 0, k - 1), None
+    if n > LAPACK_VECTORS_MAX_SIZE:
+        return eigenvalue_range(ab, 0, k - 1), np.empty((0, n))
     w, v = scipy.linalg.eig_banded(ab, lower=True, select="i", select_range=(0, k - 1),
                                    check_finite=False)
     return w, np.ascontiguousarray(v.T)
@@ -210,7 +209,9 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
         Ascending eigenvalues.
     vectors : (k, n) ndarray
         Orthonormal eigenvectors as rows (for a multiple eigenvalue, an orthonormal
-        basis of its invariant subspace).
+        basis of its invariant subspace) — or, where the iterative paths fail on a
+        matrix larger than ``LAPACK_VECTORS_MAX_SIZE``, an empty (0, n) array: LAPACK
+        would build an n × n matrix for them (a guess with no rows is a cold start).
 
     Notes
     -----

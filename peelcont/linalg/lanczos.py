@@ -18,14 +18,24 @@ start vector sees one copy of a multiple eigenvalue, and a Ritz value can conver
 eigenvalue above a missed one: :func:`peelcont.linalg.eigen.lowest_eigenpairs` certifies
 the result by an inertia count, and falls back to LAPACK where Lanczos did not converge
 (clustered eigenvalues, a shift that cannot be certified) or the count disagrees.
+
+Compile cost: numba compiles only the step that loops along the vectors — one banded
+solve (:func:`~peelcont.linalg.subspace.invert_rows`) and the full reorthogonalization
+(:func:`_orthogonalize`); the loop over the Krylov dimension, the tridiagonal
+eigenproblem (LAPACK's ``dstev``) and the Ritz vectors (BLAS) are numpy.
 """
 
 from __future__ import annotations
 
+import functools
+import math
+
 import numpy as np
 from numba import njit
+from scipy.linalg.lapack import dstev
 
-from peelcont.linalg.ldlt import band_norm_inf, ldlt_factor_banded, ldlt_solve_inplace
+from peelcont.linalg.ldlt import band_norm_inf, ldlt_factor_banded
+from peelcont.linalg.subspace import invert_rows
 
 #: Krylov dimension at most; beyond it the LAPACK fallback is cheaper.
 MAX_DIMENSION = 60
@@ -33,108 +43,104 @@ MAX_DIMENSION = 60
 TOLERANCE = 1e-7
 #: Growth bound of the LDLᵀ of K − σI (it is positive definite, so no growth at all).
 _GROWTH = 1e8
+#: The convergence test runs at every CHECK_EVERY-th Krylov dimension (and at the last).
+CHECK_EVERY = 4
 
 
-@njit(cache=True, error_model="numpy")
 def _shifted(ab, sigma):
     out = ab.copy()
-    for j in range(ab.shape[1]):
-        out[0, j] -= sigma
+    out[0] -= sigma
     return out
 
 
-@njit(cache=True, error_model="numpy")
+@functools.lru_cache(maxsize=8)
 def _start_vector(n):
     """A fixed vector with no special structure (deterministic, never orthogonal to a
-    smooth mode)."""
-    v = np.empty(n)
+    smooth mode); read-only, cached per size."""
     x = 0.5
+    chaos = np.empty(n)
     for i in range(n):
         x = (x * 3.9 * (1.0 - x)) % 1.0  # logistic map: aperiodic, reproducible
-        v[i] = x - 0.47 + 0.1 * np.sin(0.37 * i)
-    return v / np.sqrt(np.dot(v, v))
+        chaos[i] = x
+    v = chaos - 0.47 + 0.1 * np.sin(0.37 * np.arange(n))
+    v /= math.sqrt(float(v @ v))
+    v.flags.writeable = False
+    return v
 
 
 @njit(cache=True, error_model="numpy")
-def _lanczos(lt, n, k, tol, m_max):
+def _orthogonalize(V, m, beta, x):
+    """One Lanczos step after the solve x = A v_m: α = v_m · x, x ← x − α v_m − β_m v_{m−1},
+    full reorthogonalization against v_0..v_m (twice is enough), β_{m+1} = ‖x‖ and
+    v_{m+1} = x / β_{m+1} (if it is not zero). Returns (α, β_{m+1})."""
+    n = x.size
+    vm = V[m]
+    a = 0.0
+    for i in range(n):
+        a += vm[i] * x[i]
+    if m > 0:
+        bm = beta[m]
+        vp = V[m - 1]
+        for i in range(n):
+            x[i] -= a * vm[i] + bm * vp[i]
+    else:
+        for i in range(n):
+            x[i] -= a * vm[i]
+    for _ in range(2):
+        for j in range(m + 1):
+            vj = V[j]
+            c = 0.0
+            for i in range(n):
+                c += vj[i] * x[i]
+            for i in range(n):
+                x[i] -= c * vj[i]
+    b = 0.0
+    for i in range(n):
+        b += x[i] * x[i]
+    b = np.sqrt(b)
+    if b > 0.0 and m + 1 < V.shape[0]:
+        out = V[m + 1]
+        for i in range(n):
+            out[i] = x[i] / b
+    return a, b
+
+
+def _lanczos(lt, k, tol, m_max):
     """Largest k eigenvalues θ of A = (LDLᵀ)⁻¹ (descending) and their Ritz vectors.
 
     Returns (θ, vectors (k, n), next θ or 0, converged) with "next θ" the (k+1)-th
     largest Ritz value, a lower bound of A's (k+1)-th largest eigenvalue (interlacing).
     """
+    n = lt.shape[0]
     V = np.zeros((m_max + 1, n))
     alpha = np.zeros(m_max)
     beta = np.zeros(m_max + 1)
     V[0] = _start_vector(n)
-    x = np.empty(n)
-    w = x.reshape((n, 1))  # the same memory, as the solver's (n, 1) right-hand side
-    theta = np.zeros(k)
-    Y = np.zeros((k, n))
+    XW = np.empty((2, n))
+    factors, zero = lt[None], np.zeros(1)
     for m in range(m_max):
-        x[:] = V[m]
-        ldlt_solve_inplace(lt, w)
-        vm = V[m]
-        a = 0.0
-        for i in range(n):
-            a += vm[i] * x[i]
+        invert_rows(lt, factors, zero, zero, V[m:m + 1], XW, 0)  # XW[0] = A v_m
+        a, b = _orthogonalize(V, m, beta, XW[0])
         alpha[m] = a
-        if m > 0:
-            bm = beta[m]
-            vp = V[m - 1]
-            for i in range(n):
-                x[i] -= a * vm[i] + bm * vp[i]
-        else:
-            for i in range(n):
-                x[i] -= a * vm[i]
-        for _ in range(2):  # full reorthogonalization, twice is enough
-            for j in range(m + 1):
-                vj = V[j]
-                c = 0.0
-                for i in range(n):
-                    c += vj[i] * x[i]
-                for i in range(n):
-                    x[i] -= c * vj[i]
-        b = 0.0
-        for i in range(n):
-            b += x[i] * x[i]
-        b = np.sqrt(b)
         beta[m + 1] = b
         dim = m + 1
-        if dim >= k + 2 and (dim % 4 == 0 or b == 0.0 or dim == m_max or dim == n):
-            T = np.zeros((dim, dim))
-            for i in range(dim):
-                T[i, i] = alpha[i]
-                if i + 1 < dim:
-                    T[i, i + 1] = beta[i + 1]
-                    T[i + 1, i] = beta[i + 1]
-            vals, vecs = np.linalg.eigh(T)
-            ok = True
-            for j in range(k):
-                th = vals[dim - 1 - j]
-                theta[j] = th
-                if not (th > 0.0 and abs(b * vecs[dim - 1, dim - 1 - j]) <= tol * th):
-                    ok = False
-            if ok or b == 0.0:
-                for j in range(k):
-                    yj = Y[j]
-                    for i in range(dim):
-                        c = vecs[i, dim - 1 - j]
-                        vi = V[i]
-                        for t in range(n):
-                            yj[t] += c * vi[t]
-                    nrm = np.sqrt(np.dot(yj, yj))
-                    for t in range(n):
-                        yj[t] /= nrm
-                nxt = vals[dim - 1 - k] if dim > k else 0.0
-                return theta, Y, nxt, True
+        if dim >= k + 2 and (dim % CHECK_EVERY == 0 or b == 0.0 or dim == m_max
+                             or dim == n):
+            vals, vecs, info = dstev(alpha[:dim], beta[1:dim])
+            if info == 0:
+                top = vals[::-1][:k]  # descending
+                bound = np.abs(b * vecs[dim - 1, ::-1][:k])
+                if (np.all(top > 0.0) and np.all(bound <= tol * top)) or b == 0.0:
+                    C = vecs[:, ::-1][:, :k]
+                    Y = C.T @ V[:dim]
+                    Y /= np.sqrt(np.einsum("ij,ij->i", Y, Y))[:, None]
+                    nxt = float(vals[dim - 1 - k]) if dim > k else 0.0
+                    return top.copy(), Y, nxt, True
         if b == 0.0 or dim == n:
             break
-        for i in range(n):
-            V[m + 1, i] = x[i] / b
-    return theta, Y, 0.0, False
+    return np.zeros(k), np.zeros((k, n)), 0.0, False
 
 
-@njit(cache=True, error_model="numpy")
 def certified_shift(ab, skip_first):
     """A shift σ below the spectrum of K, with the LDLᵀ of K − σI that certifies it.
 
@@ -144,19 +150,24 @@ def certified_shift(ab, skip_first):
     (each try is one O(n kd) factorization). ``skip_first`` skips the first try,
     σ = −1e-10 ‖K‖∞, when the caller already knows it fails. Returns (lt, σ, found).
     """
-    norm = band_norm_inf(ab)
+    ab = np.ascontiguousarray(ab, dtype=float)
+    norm = float(band_norm_inf(ab))
     scale = norm if norm > 0 else 1.0
     step = 1e-10 * scale
     lo = 0.0  # a shift known to be above the lowest eigenvalue (none yet)
     if skip_first:
         lo = -step
         step *= 4.0
+
+    def definite(sigma):
+        lt, status, _, neg, zeros, _, _ = ldlt_factor_banded(_shifted(ab, sigma), _GROWTH)
+        return lt, status == -1 and neg == 0 and zeros.size == 0
+
     lt = np.zeros((0, 0))
     found = False
     for _ in range(64):
-        lt, status, _, neg, zeros, _, _ = ldlt_factor_banded(_shifted(ab, -step), _GROWTH)
-        if status == -1 and neg == 0 and zeros.size == 0:
-            found = True
+        lt, found = definite(-step)
+        if found:
             break
         lo = -step
         step *= 4.0
@@ -167,8 +178,8 @@ def certified_shift(ab, skip_first):
         hi = sigma  # below the spectrum
         for _ in range(3):
             mid = 0.5 * (lo + hi)
-            lt2, status, _, neg, zeros, _, _ = ldlt_factor_banded(_shifted(ab, mid), _GROWTH)
-            if status == -1 and neg == 0 and zeros.size == 0:
+            lt2, ok = definite(mid)
+            if ok:
                 hi, lt = mid, lt2
             else:
                 lo = mid
@@ -194,8 +205,9 @@ def lanczos_eigenpairs(lt, sigma: float, k: int, tol: float = TOLERANCE):
     """
     lt = np.ascontiguousarray(lt, dtype=float)
     n = lt.shape[0]
-    theta, Y, nxt, ok = _lanczos(lt, n, int(k), float(tol), min(MAX_DIMENSION, n))
-    values = sigma + 1.0 / theta
+    theta, Y, nxt, ok = _lanczos(lt, int(k), float(tol), min(MAX_DIMENSION, n))
+    with np.errstate(divide="ignore"):
+        values = sigma + 1.0 / theta
     next_value = sigma + 1.0 / nxt if nxt > 0.0 else np.inf
     return values, Y, next_value, bool(ok)
 

@@ -59,16 +59,29 @@ an explicit product with K, and the values returned are the Rayleigh quotients o
 returned vectors. After ``MAX_ITERATIONS`` steps the iteration gives up (the caller
 falls back to Lanczos, then LAPACK).
 
-All kernels are ``@njit(cache=True)``; everything is deterministic (fixed vectors, a
-fixed order of operations), so the same inputs give bit-identical outputs on a machine.
+Compile cost. Numba compiles on first use, and a jitted function that calls others
+compiles them all again, inlined: the iteration itself is therefore plain numpy and
+LAPACK on the p × n block (a few µs per call, BLAS on the block and ``dsygv`` for the
+p × p Rayleigh–Ritz problem), and numba is kept for a few leaf kernels that loop along the
+band or the vectors: the solves of a run of block rows (:func:`solve_rows`), the banded
+product (:func:`matvec_rows`), the shifted factorization with its count
+(:func:`shifted_ldlt`), the products K X = V + σ X and the residual norms; each is
+compiled only for the half-bandwidth it meets.
+
+Everything is deterministic (fixed vectors, a fixed order of operations, BLAS and
+LAPACK calls whose shapes depend on the inputs only), so the same inputs give
+bit-identical outputs on a machine.
 """
 
 from __future__ import annotations
 
+import functools
+import math
 from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
+from scipy.linalg.lapack import dpotrf, dsygv, dtrtri
 
 #: Block vectors beyond the k wanted ones (see the module docstring).
 GUARD_VECTORS = 2
@@ -95,6 +108,13 @@ ROW_SHIFT_RATE = 0.01
 #: A guess row whose part orthogonal to the previous rows is below this fraction of its
 #: norm is replaced by a fixed vector (a rank-deficient guess).
 DEFLATION = 1e-8
+#: Below this smallest relative orthogonal part of a row, the orthonormalization of a
+#: block goes row by row (Gram–Schmidt) instead of by two Cholesky QR passes, which
+#: lose orthogonality as ε κ² for a block of condition κ.
+CHOLESKY_QR_LIMIT = 1e-4
+#: A Rayleigh–Ritz basis of unit rows whose Gram matrix has a squared Cholesky pivot
+#: below this is numerically rank deficient.
+RANK_TOLERANCE = 1e-12
 #: Trial factorizations of K − σI while looking for a low shift below the spectrum.
 LOW_SHIFT_TRIALS = 6
 #: The low shift is used when the lowest Ritz value is negative and farther from zero
@@ -109,212 +129,108 @@ _GROWTH = 1e8
 #: residual floor. The final test on explicit products catches any excess.
 EXACT_GROWTH = 100.0
 _EPS = 2.220446049250313e-16
+#: Knuth's MMIX linear congruential generator (:func:`fixed_vectors`).
+_LCG_A = np.uint64(6364136223846793005)
+_LCG_C = np.uint64(1442695040888963407)
+_SEED = np.uint64(0x9E3779B97F4A7C15)
 
 
-# --- vector kernels -----------------------------------------------------------------------
+# --- fixed vectors and orthonormalization ---------------------------------------------------
 
-@njit(cache=True, error_model="numpy", fastmath={"reassoc"})
-def _dot(a, b):
-    """a · b, vectorized: the partial sums are grouped as the compiled loop dictates,
-    which is fixed for a given machine (bit-identical results there, whatever the
-    alignment of the arrays)."""
-    s = 0.0
-    for i in range(a.size):
-        s += a[i] * b[i]
-    return s
+@functools.lru_cache(maxsize=8)
+def _lcg_powers(n):
+    """(a^i, c (1 + a + … + a^{i−1})) mod 2⁶⁴ for i = 1..n: x_i = a^i x_0 + that."""
+    a = np.full(n, _LCG_A, dtype=np.uint64)
+    powers = np.cumprod(a, dtype=np.uint64)
+    sums = np.empty(n, dtype=np.uint64)
+    sums[0] = 1
+    sums[1:] = powers[:-1]
+    sums = np.cumsum(sums, dtype=np.uint64) * _LCG_C
+    powers.flags.writeable = False
+    sums.flags.writeable = False
+    return powers, sums
 
 
-@njit(cache=True, error_model="numpy")
 def fixed_vectors(n, first, count):
     """Rows ``first .. first + count − 1`` of a fixed family of unit vectors.
 
     Deterministic and without special structure (never orthogonal to a smooth mode):
     entries uniform in [−½, ½) from a 64-bit linear congruential generator (Knuth's
-    MMIX constants) seeded by the row number.
+    MMIX constants) seeded by the row number, x_i = a x_{i−1} + c mod 2⁶⁴, evaluated for
+    all i at once from the powers of a (the same integers as the sequential recurrence).
+    The warm path asks for the same few at every point: they are cached.
     """
+    return _fixed_vectors(int(n), int(first), int(count)).copy()
+
+
+@functools.lru_cache(maxsize=32)
+def _fixed_vectors(n, first, count):
+    powers, sums = _lcg_powers(n)
     out = np.empty((count, n))
-    scale = 1.0 / 18446744073709551616.0
-    for r in range(count):
-        x = np.uint64(0x9E3779B97F4A7C15) * np.uint64(first + r + 1)
-        for i in range(n):
-            x = x * np.uint64(6364136223846793005) + np.uint64(1442695040888963407)
-            out[r, i] = float(x >> np.uint64(11)) * (scale * 2048.0) - 0.5
-        out[r] /= np.sqrt(_dot(out[r], out[r]))
+    with np.errstate(over="ignore"):
+        for r in range(count):
+            seed = _SEED * np.uint64(first + r + 1)
+            x = powers * seed + sums
+            out[r] = (x >> np.uint64(11)).astype(float) * 2.0 ** -53 - 0.5
+    out /= np.sqrt(np.einsum("ij,ij->i", out, out))[:, None]
+    out.flags.writeable = False
     return out
 
 
-@njit(cache=True, error_model="numpy")
-def _solve5(lt, v):
-    """v ← K⁻¹ v in place for K = L D Lᵀ of half-bandwidth 5 (n > 5).
-
-    The rows of the triangular sweeps are written as dot products with the five previous
-    unknowns held in registers, the one just computed entering last: the chain from one
-    row to the next is a single multiply-add, about 5× faster than the generic sweep.
-    """
-    n = lt.shape[0]
-    for j in range(1, 5):  # L y = b, first rows
-        s = v[j]
-        for i in range(1, j + 1):
-            s -= lt[j - i, i] * v[j - i]
-        v[j] = s
-    w1, w2, w3, w4, w5 = v[4], v[3], v[2], v[1], v[0]
-    for j in range(5, n):
-        y = (v[j] - (lt[j - 5, 5] * w5 + lt[j - 4, 4] * w4 + lt[j - 3, 3] * w3
-                     + lt[j - 2, 2] * w2)) - lt[j - 1, 1] * w1
-        v[j] = y
-        w5, w4, w3, w2, w1 = w4, w3, w2, w1, y
-    for j in range(n - 1, n - 6, -1):  # D Lᵀ x = y, last rows
-        s = v[j] / lt[j, 0]
-        for i in range(1, n - j):
-            s -= lt[j, i] * v[j + i]
-        v[j] = s
-    w1, w2, w3, w4, w5 = v[n - 5], v[n - 4], v[n - 3], v[n - 2], v[n - 1]
-    for j in range(n - 6, -1, -1):
-        y = (v[j] / lt[j, 0] - (lt[j, 5] * w5 + lt[j, 4] * w4 + lt[j, 3] * w3
-                                + lt[j, 2] * w2)) - lt[j, 1] * w1
-        v[j] = y
-        w5, w4, w3, w2, w1 = w4, w3, w2, w1, y
-
-
-@njit(cache=True, error_model="numpy")
-def _solve5_pair(lt, u, v):
-    """:func:`_solve5` on two vectors at once: two independent chains share the loads
-    of the factor (about 1.4× faster than one after the other). Same arithmetic, so the
-    same bits as two single solves."""
-    n = lt.shape[0]
-    for j in range(1, 5):
-        s = u[j]
-        t = v[j]
-        for i in range(1, j + 1):
-            c = lt[j - i, i]
-            s -= c * u[j - i]
-            t -= c * v[j - i]
-        u[j] = s
-        v[j] = t
-    a1, a2, a3, a4, a5 = u[4], u[3], u[2], u[1], u[0]
-    b1, b2, b3, b4, b5 = v[4], v[3], v[2], v[1], v[0]
-    for j in range(5, n):
-        c5 = lt[j - 5, 5]
-        c4 = lt[j - 4, 4]
-        c3 = lt[j - 3, 3]
-        c2 = lt[j - 2, 2]
-        c1 = lt[j - 1, 1]
-        y = (u[j] - (c5 * a5 + c4 * a4 + c3 * a3 + c2 * a2)) - c1 * a1
-        z = (v[j] - (c5 * b5 + c4 * b4 + c3 * b3 + c2 * b2)) - c1 * b1
-        u[j] = y
-        v[j] = z
-        a5, a4, a3, a2, a1 = a4, a3, a2, a1, y
-        b5, b4, b3, b2, b1 = b4, b3, b2, b1, z
-    for j in range(n - 1, n - 6, -1):
-        d = lt[j, 0]
-        s = u[j] / d
-        t = v[j] / d
-        for i in range(1, n - j):
-            c = lt[j, i]
-            s -= c * u[j + i]
-            t -= c * v[j + i]
-        u[j] = s
-        v[j] = t
-    a1, a2, a3, a4, a5 = u[n - 5], u[n - 4], u[n - 3], u[n - 2], u[n - 1]
-    b1, b2, b3, b4, b5 = v[n - 5], v[n - 4], v[n - 3], v[n - 2], v[n - 1]
-    for j in range(n - 6, -1, -1):
-        d = lt[j, 0]
-        c5 = lt[j, 5]
-        c4 = lt[j, 4]
-        c3 = lt[j, 3]
-        c2 = lt[j, 2]
-        c1 = lt[j, 1]
-        y = (u[j] / d - (c5 * a5 + c4 * a4 + c3 * a3 + c2 * a2)) - c1 * a1
-        z = (v[j] / d - (c5 * b5 + c4 * b4 + c3 * b3 + c2 * b2)) - c1 * b1
-        u[j] = y
-        v[j] = z
-        a5, a4, a3, a2, a1 = a4, a3, a2, a1, y
-        b5, b4, b3, b2, b1 = b4, b3, b2, b1, z
-
-
-@njit(cache=True, error_model="numpy")
-def solve_pair(lt, u, v):
-    """u ← K⁻¹ u and v ← K⁻¹ v in place (bit-identical to two :func:`solve_vector`)."""
-    if lt.shape[1] == 6 and lt.shape[0] > 5:
-        _solve5_pair(lt, u, v)
-    else:
-        solve_vector(lt, u)
-        solve_vector(lt, v)
-
-
-@njit(cache=True, error_model="numpy")
-def solve_vector(lt, v):
-    """v ← K⁻¹ v in place, K = L D Lᵀ in the layout of :mod:`peelcont.linalg.ldlt`."""
-    n, kd1 = lt.shape
-    kd = kd1 - 1
-    if kd == 5 and n > 5:
-        _solve5(lt, v)
-        return
-    for j in range(1, n):
-        m = min(kd, j)
-        s = 0.0
-        for i in range(m, 1, -1):
-            s += lt[j - i, i] * v[j - i]
-        if m >= 1:
-            v[j] = (v[j] - s) - lt[j - 1, 1] * v[j - 1]
-    v[n - 1] /= lt[n - 1, 0]
-    for j in range(n - 2, -1, -1):
-        m = min(kd, n - 1 - j)
-        s = 0.0
-        for i in range(m, 1, -1):
-            s += lt[j, i] * v[j + i]
-        if m >= 1:
-            v[j] = (v[j] / lt[j, 0] - s) - lt[j, 1] * v[j + 1]
-        else:
-            v[j] /= lt[j, 0]
-
-
-@njit(cache=True, error_model="numpy")
-def matvec_into(ab, x, out):
-    """out ← K x for K in lower banded storage (kd + 1, n); one pass per diagonal and
-    direction, so that each loop vectorizes."""
-    kd = ab.shape[0] - 1
-    n = ab.shape[1]
-    d = ab[0]
-    for j in range(n):
-        out[j] = d[j] * x[j]
-    for i in range(1, min(kd, n - 1) + 1):
-        a = ab[i]
-        for j in range(n - i):
-            out[j + i] += a[j] * x[j]
-        for j in range(n - i):
-            out[j] += a[j] * x[j + i]
-
-
-@njit(cache=True, error_model="numpy")
 def orthonormalize_rows(V, first_fixed):
-    """Orthonormalize the rows of V in place (modified Gram–Schmidt, twice).
+    """Orthonormalize the rows of V in place.
 
     A row whose part orthogonal to the previous ones is below ``DEFLATION`` of its norm
     (a rank-deficient or non-finite block) is replaced by the next of
-    :func:`fixed_vectors`, numbered from ``first_fixed``. Returns the number of rows
-    replaced, or −1 if that did not give an orthonormal block.
+    :func:`fixed_vectors`, numbered from ``first_fixed``. A well-conditioned block (every
+    relative orthogonal part above ``CHOLESKY_QR_LIMIT``, the usual warm start) takes
+    Cholesky QR — a second pass unless every relative orthogonal part was above ½ —,
+    others modified Gram–Schmidt twice, row by row. Returns the number of rows replaced,
+    or −1 if that did not give an orthonormal block.
     """
+    worst = _cholesky_qr(V, CHOLESKY_QR_LIMIT)
+    if worst > 0.5 or (worst > 0.0 and _cholesky_qr(V, 0.5) > 0.0):
+        return 0
+    return _gram_schmidt(V, first_fixed)
+
+
+def _cholesky_qr(V, limit):
+    """V ← L⁻¹ V with L Lᵀ = V Vᵀ if every pivot L_jj exceeds ``limit`` times the norm
+    of row j: returns the smallest such ratio, or 0 (V unchanged). One pass loses
+    orthogonality as ε κ(V)², hence the limit."""
+    G = V @ V.copy().T  # a general product: BLAS's syrk is slower at this shape
+    if not math.isfinite(float(G.sum())):
+        return 0.0
+    L, info = dpotrf(G, lower=1)
+    if info != 0:
+        return 0.0
+    worst = min(l / math.sqrt(g) for l, g in zip(L.diagonal().tolist(),
+                                                 G.diagonal().tolist()))
+    if not worst > limit:
+        return 0.0
+    Linv, info = dtrtri(L, lower=1)
+    if info != 0:
+        return 0.0
+    V[:] = Linv @ V
+    return worst
+
+
+def _gram_schmidt(V, first_fixed):
     p, n = V.shape
     replaced = 0
     for i in range(p):
         for attempt in range(4):
             v = V[i]
-            before = np.sqrt(_dot(v, v))
-            ok = np.isfinite(before) and before > 0.0
+            before = math.sqrt(float(v @ v))
+            ok = math.isfinite(before) and before > 0.0
             if ok:
                 for _ in range(2):
                     for j in range(i):
-                        c = _dot(V[j], v)
-                        vj = V[j]
-                        for t in range(n):
-                            v[t] -= c * vj[t]
-                after = np.sqrt(_dot(v, v))
-                ok = np.isfinite(after) and after > DEFLATION * before
+                        v -= float(V[j] @ v) * V[j]
+                after = math.sqrt(float(v @ v))
+                ok = math.isfinite(after) and after > DEFLATION * before
             if ok:
-                inv = 1.0 / after
-                for t in range(n):
-                    v[t] *= inv
+                v *= 1.0 / after
                 break
             if attempt == 3:
                 return -1
@@ -323,67 +239,187 @@ def orthonormalize_rows(V, first_fixed):
     return replaced
 
 
-# --- small dense kernels ------------------------------------------------------------------
+# --- banded kernels -----------------------------------------------------------------------
+
+def invert_rows(first, lts, sigmas, theta, V, XW, lo):
+    """XW = [X; W] with X[r] = (K − σ_o I)⁻¹ V[r] and W[r] = K X[r] = V[r] + σ_o X[r] for
+    the rows r ≥ ``lo`` (X[r] = V[r] for the others, W[r] left alone).
+
+    Row r uses the factorization whose shift σ_o (``sigmas[o]``) is nearest its Ritz value
+    θ_r (the first of equals): ``first`` for o = 0, else ``lts[o]``, factors in the
+    layout of :mod:`peelcont.linalg.ldlt`. Consecutive rows with the same factor share a
+    sweep; each row gets the same arithmetic whatever the others are (bit-identical to
+    solving it alone). Returns the factor index of each row.
+    """
+    n, kd1 = first.shape
+    if kd1 == 6 and n > 5:
+        return _invert_rows5(first, lts, sigmas, theta, V, XW, lo)
+    return _invert_rows_generic(first, lts, sigmas, theta, V, XW, lo)
+
+
+def solve_rows(lt, X):
+    """X ← K⁻¹ X row by row, in place, with K = L D Lᵀ (``lt``)."""
+    p = X.shape[0]
+    XW = np.empty((2 * p, X.shape[1]))
+    invert_rows(lt, lt[None], np.zeros(1), np.zeros(p), X, XW, 0)
+    X[:] = XW[:p]
+
 
 @njit(cache=True, error_model="numpy")
-def _cholesky(M):
-    """Lower Cholesky factor of the small SPD matrix M, or an empty array if a pivot is
-    not safely positive (relative to a unit diagonal)."""
-    p = M.shape[0]
-    L = np.zeros((p, p))
-    for j in range(p):
-        s = M[j, j]
-        for t in range(j):
-            s -= L[j, t] * L[j, t]
-        if not (s > 1e-12):
-            return np.zeros((0, 0))
-        d = np.sqrt(s)
-        L[j, j] = d
-        for i in range(j + 1, p):
-            s = M[i, j]
-            for t in range(j):
-                s -= L[i, t] * L[j, t]
-            L[i, j] = s / d
-    return L
+def _nearest(theta, sigmas):
+    o = 0
+    for j in range(1, sigmas.size):
+        if abs(theta - sigmas[j]) < abs(theta - sigmas[o]):
+            o = j
+    return o
 
 
 @njit(cache=True, error_model="numpy")
-def _generalized_eigh(H, M):
-    """Eigenvalues (ascending) and M-orthonormal eigenvectors (columns) of H c = θ M c,
-    M symmetric positive definite with a unit diagonal; empty arrays if M is not."""
-    p = H.shape[0]
-    L = _cholesky(M)
-    if L.shape[0] == 0:
-        return np.zeros(0), np.zeros((0, 0))
-    # B = L⁻¹ H L⁻ᵀ: T = L⁻¹ H, then B = L⁻¹ Tᵀ
-    T = H.copy()
-    for c in range(p):
-        for i in range(p):
-            s = T[i, c]
-            for t in range(i):
-                s -= L[i, t] * T[t, c]
-            T[i, c] = s / L[i, i]
-    B = T.T.copy()
-    for c in range(p):
-        for i in range(p):
-            s = B[i, c]
-            for t in range(i):
-                s -= L[i, t] * B[t, c]
-            B[i, c] = s / L[i, i]
-    for i in range(p):
-        for j in range(i + 1, p):
-            a = 0.5 * (B[i, j] + B[j, i])
-            B[i, j] = a
-            B[j, i] = a
-    w, Z = np.linalg.eigh(B)
-    C = Z.copy()  # C = L⁻ᵀ Z
-    for c in range(p):
-        for i in range(p - 1, -1, -1):
-            s = C[i, c]
-            for t in range(i + 1, p):
-                s -= L[t, i] * C[t, c]
-            C[i, c] = s / L[i, i]
-    return w, C
+def _invert_rows5(first, lts, sigmas, theta, V, XW, lo):
+    """:func:`invert_rows` for half-bandwidth 5, two rows at a time.
+
+    The rows of the triangular sweeps are written as dot products with the five previous
+    unknowns held in registers, the one just computed entering last: the chain from one
+    row to the next is a single multiply-add, about 5× faster than the generic sweep,
+    and two independent chains share the loads of the factor (a row without a partner is
+    paired with a scratch row).
+    """
+    p, n = V.shape
+    op = np.zeros(p, dtype=np.int64)
+    for r in range(p):  # (explicit loops: array assignments compile slowly)
+        op[r] = _nearest(theta[r], sigmas)
+        x = XW[r]
+        v = V[r]
+        for q in range(n):
+            x[q] = v[q]
+    scratch = np.zeros(n)
+    r = lo
+    while r < p:
+        o = op[r]
+        lt = first if o == 0 else lts[o]
+        u = XW[r]
+        pair = r + 1 < p and op[r + 1] == o
+        v = XW[r + 1] if pair else scratch
+        r += 2 if pair else 1
+        for j in range(1, 5):
+            s = u[j]
+            t = v[j]
+            for i in range(1, j + 1):
+                c = lt[j - i, i]
+                s -= c * u[j - i]
+                t -= c * v[j - i]
+            u[j] = s
+            v[j] = t
+        a1, a2, a3, a4, a5 = u[4], u[3], u[2], u[1], u[0]
+        b1, b2, b3, b4, b5 = v[4], v[3], v[2], v[1], v[0]
+        for j in range(5, n):
+            c5 = lt[j - 5, 5]
+            c4 = lt[j - 4, 4]
+            c3 = lt[j - 3, 3]
+            c2 = lt[j - 2, 2]
+            c1 = lt[j - 1, 1]
+            y = (u[j] - (c5 * a5 + c4 * a4 + c3 * a3 + c2 * a2)) - c1 * a1
+            z = (v[j] - (c5 * b5 + c4 * b4 + c3 * b3 + c2 * b2)) - c1 * b1
+            u[j] = y
+            v[j] = z
+            a5, a4, a3, a2, a1 = a4, a3, a2, a1, y
+            b5, b4, b3, b2, b1 = b4, b3, b2, b1, z
+        for j in range(n - 1, n - 6, -1):
+            d = lt[j, 0]
+            s = u[j] / d
+            t = v[j] / d
+            for i in range(1, n - j):
+                c = lt[j, i]
+                s -= c * u[j + i]
+                t -= c * v[j + i]
+            u[j] = s
+            v[j] = t
+        a1, a2, a3, a4, a5 = u[n - 5], u[n - 4], u[n - 3], u[n - 2], u[n - 1]
+        b1, b2, b3, b4, b5 = v[n - 5], v[n - 4], v[n - 3], v[n - 2], v[n - 1]
+        for j in range(n - 6, -1, -1):
+            d = lt[j, 0]
+            c5 = lt[j, 5]
+            c4 = lt[j, 4]
+            c3 = lt[j, 3]
+            c2 = lt[j, 2]
+            c1 = lt[j, 1]
+            y = (u[j] / d - (c5 * a5 + c4 * a4 + c3 * a3 + c2 * a2)) - c1 * a1
+            z = (v[j] / d - (c5 * b5 + c4 * b4 + c3 * b3 + c2 * b2)) - c1 * b1
+            u[j] = y
+            v[j] = z
+            a5, a4, a3, a2, a1 = a4, a3, a2, a1, y
+            b5, b4, b3, b2, b1 = b4, b3, b2, b1, z
+    for r in range(lo, p):
+        x = XW[r]
+        w = XW[p + r]
+        v = V[r]
+        sr = sigmas[op[r]]
+        for q in range(n):
+            w[q] = v[q] + sr * x[q]
+    return op
+
+
+@njit(cache=True, error_model="numpy")
+def _invert_rows_generic(first, lts, sigmas, theta, V, XW, lo):
+    """:func:`invert_rows` for any half-bandwidth, one row at a time."""
+    p, n = V.shape
+    op = np.zeros(p, dtype=np.int64)
+    for r in range(p):  # (explicit loops: array assignments compile slowly)
+        op[r] = _nearest(theta[r], sigmas)
+        x = XW[r]
+        v = V[r]
+        for q in range(n):
+            x[q] = v[q]
+    for r in range(lo, p):
+        o = op[r]
+        lt = first if o == 0 else lts[o]
+        kd = lt.shape[1] - 1
+        v = XW[r]
+        for j in range(1, n):
+            m = min(kd, j)
+            s = 0.0
+            for i in range(m, 1, -1):
+                s += lt[j - i, i] * v[j - i]
+            if m >= 1:
+                v[j] = (v[j] - s) - lt[j - 1, 1] * v[j - 1]
+        v[n - 1] /= lt[n - 1, 0]
+        for j in range(n - 2, -1, -1):
+            m = min(kd, n - 1 - j)
+            s = 0.0
+            for i in range(m, 1, -1):
+                s += lt[j, i] * v[j + i]
+            if m >= 1:
+                v[j] = (v[j] / lt[j, 0] - s) - lt[j, 1] * v[j + 1]
+            else:
+                v[j] /= lt[j, 0]
+    for r in range(lo, p):
+        x = XW[r]
+        w = XW[p + r]
+        v = V[r]
+        sr = sigmas[op[r]]
+        for q in range(n):
+            w[q] = v[q] + sr * x[q]
+    return op
+
+
+@njit(cache=True, error_model="numpy")
+def matvec_rows(ab, X, out):
+    """out[i] ← K X[i] for the rows of X, K in lower banded storage (kd + 1, n); one pass
+    per diagonal and direction, so that each loop vectorizes."""
+    kd = ab.shape[0] - 1
+    n = ab.shape[1]
+    d = ab[0]
+    for r in range(X.shape[0]):
+        x = X[r]
+        o = out[r]
+        for j in range(n):
+            o[j] = d[j] * x[j]
+        for i in range(1, min(kd, n - 1) + 1):
+            a = ab[i]
+            for j in range(n - i):
+                o[j + i] += a[j] * x[j]
+            for j in range(n - i):
+                o[j] += a[j] * x[j + i]
 
 
 # --- factorizations of K − σI --------------------------------------------------------
@@ -505,7 +541,6 @@ def _eliminate5(ab, sigma, limit, lt):
     return neg, growth
 
 
-@njit(cache=True, error_model="numpy")
 def shifted_ldlt(ab, sigma, norm, lt):
     """LDLᵀ of K − σI without pivoting, its negative pivot count and element growth.
 
@@ -533,7 +568,8 @@ def shifted_ldlt(ab, sigma, norm, lt):
         The largest w² / |d| relative to s (at least 1): the count is exact for a matrix
         within about (kd + 1)² ε · growth · s of K.
     """
-    scale = norm + abs(sigma)
+    sigma = float(sigma)
+    scale = float(norm) + abs(sigma)
     if not scale > 0.0:
         scale = 1.0
     limit = _GROWTH * scale
@@ -541,25 +577,18 @@ def shifted_ldlt(ab, sigma, norm, lt):
         neg, growth = _eliminate5(ab, sigma, limit, lt)
     else:
         neg, growth = _eliminate_generic(ab, sigma, limit, lt)
-    return neg, max(growth / scale, 1.0)
+    return int(neg), max(growth / scale, 1.0)
 
 
-@njit(cache=True, error_model="numpy")
 def factor_growth(lt, scale):
     """The element growth max w² / |d| = l² |d| of the LDLᵀ factor ``lt``, relative to
     ``scale`` (at least 1), as :func:`shifted_ldlt` measures it."""
-    n, kd1 = lt.shape
-    g = 0.0
-    for j in range(n):
-        d = abs(lt[j, 0])
-        for i in range(1, min(kd1 - 1, n - 1 - j) + 1):
-            v = lt[j, i] * lt[j, i] * d
-            if v > g:
-                g = v
-    return max(g / scale, 1.0) if scale > 0.0 else np.inf
+    if not scale > 0.0:
+        return np.inf
+    g = float(np.max(lt[:, 1:] * lt[:, 1:] * np.abs(lt[:, :1]), initial=0.0))
+    return max(g / scale, 1.0)
 
 
-@njit(cache=True, error_model="numpy")
 def _low_shift(ab, norm, theta0, gap, lt):
     """σ < λ_min(K) with the LDLᵀ of K − σI (into ``lt``) certifying it; NaN if not found.
 
@@ -577,104 +606,82 @@ def _low_shift(ab, norm, theta0, gap, lt):
         if neg == 0:
             return sigma
         delta *= 10.0
-    return np.nan
+    return math.nan
+
+
+# --- Rayleigh–Ritz ------------------------------------------------------------------------
+
+def ritz(XW, k):
+    """Rayleigh–Ritz of K on span X given W = K X, the rows of XW = [X; W] (2p × n).
+
+    Returns (θ ascending (p,), Y (p, n) the Ritz vectors, K Y[:k]), or None if X is
+    numerically rank deficient (a squared Cholesky pivot of the Gram matrix of the unit
+    rows below ``RANK_TOLERANCE``) or not finite. The p × p problem H c = θ M c is
+    solved by LAPACK's ``dsygv`` (Cholesky of M, equivariant under the scaling of the
+    rows); [M H] = X [X; W]ᵀ is one product.
+    """
+    p = XW.shape[0] // 2
+    X, W = XW[:p], XW[p:]
+    G = X @ XW.T
+    M = G[:, :p]
+    L, info = dpotrf(M, lower=1)  # its pivots scale with the rows: L_jj / ‖x_j‖ is that
+    if info != 0:                 # of the unit rows
+        return None
+    pivot = min(l * l / g for l, g in zip(L.diagonal().tolist(), M.diagonal().tolist()))
+    if not pivot > RANK_TOLERANCE:
+        return None
+    theta, C, info = dsygv(G[:, p:], M, uplo="U")  # H[i, j] = x_i · K x_j, i ≤ j
+    if info != 0:
+        return None
+    return theta, C.T @ X, C[:, :k].T @ W
+
+
+def rayleigh_ritz(ab, V, theta):
+    """Rayleigh–Ritz of K on the rows of V, in place: V ← Ritz vectors, theta ← Ritz
+    values (ascending). Returns the residual norms (all rows), or None if the block is
+    numerically rank deficient."""
+    p = V.shape[0]
+    XW = np.empty((2 * p, V.shape[1]))
+    XW[:p] = V
+    matvec_rows(ab, V, XW[p:])
+    out = ritz(XW, p)
+    if out is None:
+        return None
+    theta[:], V[:], KY = out
+    return residual_rows(V, KY, theta, False)
+
+
+@njit(cache=True, error_model="numpy")
+def residual_rows(Y, KY, theta, rayleigh):
+    """‖K y_i − θ_i y_i‖₂ for the rows i < len(θ) of Y, given KY = K Y.
+
+    With ``rayleigh``, θ_i is first replaced (in place) by the Rayleigh quotient
+    y_i · K y_i / y_i · y_i and the residual is divided by ‖y_i‖₂."""
+    k = theta.size
+    n = Y.shape[1]
+    out = np.empty(k)
+    for i in range(k):
+        y = Y[i]
+        ky = KY[i]
+        yy = 1.0
+        if rayleigh:
+            yy = 0.0
+            yky = 0.0
+            for t in range(n):
+                yy += y[t] * y[t]
+                yky += y[t] * ky[t]
+            theta[i] = yky / yy
+        th = theta[i]
+        s = 0.0
+        for t in range(n):
+            r = ky[t] - th * y[t]
+            s += r * r
+        out[i] = np.sqrt(s / yy)
+    return out
 
 
 # --- the iteration ------------------------------------------------------------------------
 
-@njit(cache=True, error_model="numpy")
-def _nearest(theta, sigmas, count):
-    o = 0
-    for j in range(1, count):
-        if abs(theta - sigmas[j]) < abs(theta - sigmas[o]):
-            o = j
-    return o
-
-
-@njit(cache=True, error_model="numpy")
-def _apply_inverse(ab, first, lts, sigmas, exact, V, KV, op, locked, X, W):
-    """X ← (K − σ_o I)⁻¹ V row by row (row i with factor op[i]: ``first`` for o = 0,
-    else ``lts[o]``) and W ← K X, both then scaled so that the rows of X have unit norm.
-    Locked rows are copied (X = V, W = K V from the previous step). Returns False on a
-    zero or non-finite row."""
-    p, n = V.shape
-    for i in range(p):
-        X[i] = V[i]
-    i = locked
-    while i < p:  # consecutive rows with the same factor share a sweep
-        o = op[i]
-        lt = first if o == 0 else lts[o]
-        if i + 1 < p and op[i + 1] == o:
-            solve_pair(lt, X[i], X[i + 1])
-            i += 2
-        else:
-            solve_vector(lt, X[i])
-            i += 1
-    for i in range(p):
-        x = X[i]
-        w = W[i]
-        if i < locked:
-            w[:] = KV[i]
-        elif exact[op[i]]:
-            s = sigmas[op[i]]
-            v = V[i]
-            for t in range(n):
-                w[t] = v[t] + s * x[t]
-        else:
-            matvec_into(ab, x, w)
-        nx = np.sqrt(_dot(x, x))
-        if not (np.isfinite(nx) and nx > 0.0):
-            return False
-        inv = 1.0 / nx
-        for t in range(n):
-            x[t] *= inv
-            w[t] *= inv
-    return True
-
-
-@njit(cache=True, error_model="numpy")
-def _ritz(X, W, M, H, Y, KY, k):
-    """Rayleigh–Ritz of K on span X given W = K X: Y ← the Ritz vectors, KY[:k] ← K
-    times the k first. Returns the Ritz values (ascending), or an empty array if X is
-    numerically rank deficient."""
-    p, n = X.shape
-    for i in range(p):
-        for j in range(i, p):
-            M[i, j] = _dot(X[i], X[j])
-            M[j, i] = M[i, j]
-            H[i, j] = _dot(X[i], W[j])
-            H[j, i] = H[i, j]
-    w, C = _generalized_eigh(H, M)
-    if w.size == 0:
-        return w
-    for a in range(p):
-        y = Y[a]
-        y[:] = 0.0
-        for i in range(p):
-            c = C[i, a]
-            xi = X[i]
-            for t in range(n):
-                y[t] += c * xi[t]
-        if a < k:
-            ky = KY[a]
-            ky[:] = 0.0
-            for i in range(p):
-                c = C[i, a]
-                wi = W[i]
-                for t in range(n):
-                    ky[t] += c * wi[t]
-    return w
-
-
-@njit(cache=True, error_model="numpy")
-def _residual(y, ky, theta, r):
-    """‖K y − θ y‖₂ with ky = K y (r is workspace)."""
-    for t in range(y.size):
-        r[t] = ky[t] - theta * y[t]
-    return np.sqrt(_dot(r, r))
-
-
-@njit(cache=True, error_model="numpy")
 def _scale_shift(theta, sigmas, low):
     """The shift that measures θ in the convergence test: the origin's (slot 0), or the
     low shift's (slot ``low``, −1 for none) if that is nearer; τ only accelerates."""
@@ -683,169 +690,167 @@ def _scale_shift(theta, sigmas, low):
     return sigmas[0]
 
 
-@njit(cache=True, error_model="numpy")
-def _add_row_shifts(ab, norm, theta, k, lts, sigmas, exact, count, shift_fraction):
+def _converged(theta, residual, k, sigmas, low, tol, floor):
+    """Whether each of the k first pairs passes the test of the module docstring."""
+    return [r <= tol * max(abs(t - _scale_shift(t, sigmas, low)), floor)
+            for t, r in zip(theta[:k].tolist(), residual[:k].tolist())]
+
+
+class _Shifts:
+    """The factorizations of K − σI in use, at most ``slots``: their σ, whether
+    K x = v + σ x may stand in for the product with K (growth at most
+    ``EXACT_GROWTH``), and the factors — ``first`` for slot 0 (the caller's, or
+    ``lts[0]``), ``lts[i]`` for the others."""
+
+    def __init__(self, n, kd1, slots):
+        self.lts = np.empty((slots, n, kd1))
+        self.first = self.lts[0]
+        self.sigmas, self.exact = [], []
+        self.array = np.zeros(0)
+
+    def next_factor(self):
+        """Where the factor of the next shift goes."""
+        return self.lts[len(self.sigmas)]
+
+    def add(self, sigma, exact, lt=None):
+        """Add a shift whose factor is in :meth:`next_factor` (or is ``lt``, slot 0)."""
+        if lt is not None:
+            self.first = lt
+        self.sigmas.append(float(sigma))
+        self.exact.append(bool(exact))
+        self.array = np.array(self.sigmas)
+
+
+def _closest(theta, sigmas):
+    best = 0
+    for j in range(1, len(sigmas)):
+        if abs(theta - sigmas[j]) < abs(theta - sigmas[best]):
+            best = j
+    return best
+
+
+def _add_row_shifts(ab, norm, theta, k, shifts, shift_fraction):
     """Factor K − σ_i I just above the wanted Ritz values θ_i that the existing shifts
     serve slowly (always for i = k − 1: that σ is τ), unless θ_{i+1} − θ_i is at the
-    rounding level. Returns (count, τ, its negative count or −1, its growth)."""
-    p = theta.size
-    tau, tau_count, tau_growth = np.nan, -1, np.inf
+    rounding level. Returns (τ, its negative count or −1, its growth)."""
+    theta = theta.tolist()
+    tau, tau_count, tau_growth = math.nan, -1, math.inf
     tiny = 1e3 * _EPS * norm
     for i in range(k):
         gap = theta[i + 1] - theta[i]
         if not gap > tiny:
             continue
-        near = sigmas[_nearest(theta[i], sigmas, count)]
-        rate = abs(theta[i] - near) / max(abs(theta[p - 1] - near), tiny)
+        near = shifts.sigmas[_closest(theta[i], shifts.sigmas)]
+        rate = abs(theta[i] - near) / max(abs(theta[-1] - near), tiny)
         if i < k - 1 and rate <= ROW_SHIFT_RATE:
             continue
         s = theta[i] + shift_fraction * gap
-        neg, growth = shifted_ldlt(ab, s, norm, lts[count])
+        neg, growth = shifted_ldlt(ab, s, norm, shifts.next_factor())
         if i == k - 1:
             tau, tau_count, tau_growth = s, neg, growth
         if neg >= 0:
-            sigmas[count] = s
-            exact[count] = growth <= EXACT_GROWTH
-            count += 1
-    return count, tau, tau_count, tau_growth
+            shifts.add(s, growth <= EXACT_GROWTH)
+    return tau, tau_count, tau_growth
 
 
-@njit(cache=True, error_model="numpy")
-def block_inverse_iteration(ab, norm, lt_origin, sigma_origin, negative_origin, guess, k,
-                            tol, floor, max_iter, shift_fraction):
+def _apply_inverse(ab, shifts, V, theta, KV, locked):
+    """X ← (K − σ_o I)⁻¹ V row by row (row i with the factorization whose shift is
+    nearest its Ritz value θ_i) and W ← K X, as XW = [X; W]; locked rows are copied
+    (X = V, W = K V from the previous step)."""
+    p, n = V.shape
+    XW = np.empty((2 * p, n))
+    op = invert_rows(shifts.first, shifts.lts, shifts.array, theta, V, XW, locked)
+    if locked:
+        XW[p:p + locked] = KV[:locked]
+    if not all(shifts.exact):
+        for r in range(locked, p):
+            if not shifts.exact[op[r]]:
+                matvec_rows(ab, XW[r:r + 1], XW[p + r:p + r + 1])
+    return XW
+
+
+def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
+                            shift_fraction):
     """The k lowest Ritz pairs of K refined from ``guess``; see :func:`warm_eigenpairs`.
 
-    ``negative_origin < 0`` means there is no factorization at the origin
-    (``lt_origin`` is then ignored). Returns (status, theta (p,), V (p, n),
-    residual (p,), iterations, tau, tau_count, tau_growth, shifts, count):
-    status 0 converged, 1 not converged, 2 no low shift found, 3 unusable block;
-    ``tau_count`` is the number of eigenvalues below τ (−1 if K − τI was not
-    factored or broke down); ``shifts[:count]`` are the shifts used.
+    ``origin`` is (lt, σ, negative) or None. Returns (status, theta (p,), V (p, n),
+    residual (p,), iterations, tau, tau_count, tau_growth, shifts): status 0 converged,
+    1 not converged, 2 no low shift found, 3 unusable block; ``tau_count`` is the number
+    of eigenvalues below τ (−1 if K − τI was not factored or broke down); ``shifts`` are
+    the shifts used.
     """
-    n = ab.shape[1]
-    kd1 = ab.shape[0]
+    kd1, n = ab.shape
     p = k + GUARD_VECTORS
-    V = np.empty((p, n))
     m = min(guess.shape[0], p)
-    for i in range(m):
-        V[i] = guess[i]
+    V = np.empty((p, n))
+    V[:m] = guess[:m]
     if m < p:
-        V[m:] = fixed_vectors(n, 0, p - m)
+        V[m:] = _fixed_vectors(n, 0, p - m)
     theta = np.zeros(p)
     residual = np.full(p, np.inf)
+    shifts = _Shifts(n, kd1, k + 2)
+    tau, tau_count, tau_growth = math.nan, -1, math.inf
+
+    def result(status, it):
+        return (status, theta, V, residual, it, tau, tau_count, tau_growth,
+                tuple(shifts.sigmas))
+
+    if not _cholesky_qr(V, CHOLESKY_QR_LIMIT) > 0.0 and orthonormalize_rows(V, p - m) < 0:
+        return result(3, 0)
     # slot 0: the origin (or the low shift without one), the scale of the test; then the
     # low shift next to the origin; then the shifts of single rows, τ among them
-    slots = k + 2
-    sigmas = np.zeros(slots)
-    exact = np.zeros(slots, dtype=np.bool_)
-    lts = np.empty((slots, n, kd1))
-    first = lts[0]
-    tau, tau_count, tau_growth = np.nan, -1, np.inf
-    if orthonormalize_rows(V, p - m) < 0:
-        return 3, theta, V, residual, 0, tau, tau_count, tau_growth, sigmas, 0
-    count = 0
     low_slot = -1
-    if negative_origin == 0:
-        first = lt_origin
-        sigmas[0] = sigma_origin
-        exact[0] = True
-        count = 1
+    negative = -1 if origin is None else int(origin[2])
+    if negative == 0:
+        shifts.add(origin[1], True, origin[0])
     else:
-        res = rayleigh_ritz(ab, V, theta)
-        if res.size == 0:
-            return 3, theta, V, residual, 0, tau, tau_count, tau_growth, sigmas, 0
-        need_low = negative_origin < 0 or (
+        if rayleigh_ritz(ab, V, theta) is None:
+            return result(3, 0)
+        need_low = negative < 0 or (
             theta[0] < 0.0 and abs(theta[0]) > LOW_SHIFT_RATIO * abs(theta[k - 1]))
-        if negative_origin > 0:
-            first = lt_origin
-            sigmas[0] = sigma_origin
-            exact[0] = factor_growth(lt_origin, norm + abs(sigma_origin)) <= EXACT_GROWTH
-            count = 1
+        if negative > 0:
+            lt, sigma = origin[0], float(origin[1])
+            shifts.add(sigma, factor_growth(lt, norm + abs(sigma)) <= EXACT_GROWTH, lt)
         if need_low:
-            s = _low_shift(ab, norm, theta[0], max(theta[1] - theta[0], floor), lts[count])
-            if not np.isfinite(s):
-                return 2, theta, V, residual, 0, tau, tau_count, tau_growth, sigmas, count
-            if count == 1:
+            s = _low_shift(ab, norm, theta[0], max(theta[1] - theta[0], floor),
+                           shifts.next_factor())
+            if not math.isfinite(s):
+                return result(2, 0)
+            if shifts.sigmas:
                 low_slot = 1
-            sigmas[count] = s
-            exact[count] = True
-            count += 1
-    X = np.empty((p, n))
-    W = np.empty((p, n))
-    KV = np.zeros((p, n))
-    r = np.empty(n)
-    M = np.empty((p, p))
-    H = np.empty((p, p))
-    op = np.zeros(p, dtype=np.int64)
+            shifts.add(s, True)
+    KV = np.zeros((k, n))
     locked = 0
     for it in range(1, max_iter + 1):
-        for i in range(p):
-            op[i] = _nearest(theta[i], sigmas, count) if count > 1 else 0
-        if not _apply_inverse(ab, first, lts, sigmas, exact, V, KV, op, locked, X, W):
-            return 3, theta, V, residual, it, tau, tau_count, tau_growth, sigmas, count
-        w = _ritz(X, W, M, H, V, KV, k)
-        if w.size == 0:  # X numerically rank deficient: re-orthonormalize and go on
-            V[:] = X
+        XW = _apply_inverse(ab, shifts, V, theta, KV, locked)
+        out = ritz(XW, k)
+        if out is None:  # X numerically rank deficient: re-orthonormalize and go on
+            V = XW[:p].copy()
             locked = 0
             if orthonormalize_rows(V, p) < 0:
-                return 3, theta, V, residual, it, tau, tau_count, tau_growth, sigmas, count
+                return result(3, it)
             continue
-        for a in range(p):
-            theta[a] = w[a]
-        done = True
+        theta, V, KV = out
+        residual = np.full(p, np.inf)
+        residual[:k] = residual_rows(V, KV, theta[:k], False)
+        passed = _converged(theta, residual, k, shifts.sigmas, low_slot, tol, floor)
         locked = 0
-        for a in range(k):
-            residual[a] = _residual(V[a], KV[a], w[a], r)
-            if residual[a] <= tol * max(abs(w[a] - _scale_shift(w[a], sigmas, low_slot)),
-                                        floor):
-                if locked == a:
-                    locked = a + 1
-            else:
-                done = False
-        if locked == k:
-            locked = k - 1  # the k-th pair keeps iterating with the guards
-        if done:
+        while locked < k - 1 and passed[locked]:  # the k-th pair iterates on, with the
+            locked += 1                            # guards
+        if all(passed):
             # the test again, on explicit products with K and the Rayleigh quotients
-            for a in range(k):
-                y = V[a]
-                matvec_into(ab, y, r)
-                yy = _dot(y, y)
-                th = _dot(y, r) / yy
-                theta[a] = th
-                for t in range(n):
-                    r[t] -= th * y[t]
-                residual[a] = np.sqrt(_dot(r, r) / yy)
-                scale = abs(th - _scale_shift(th, sigmas, low_slot))
-                if not (residual[a] <= tol * max(scale, floor)):
-                    done = False
-            if done:
-                return 0, theta, V, residual, it, tau, tau_count, tau_growth, sigmas, count
+            KY = np.empty((k, n))
+            matvec_rows(ab, V[:k], KY)
+            th = theta[:k].copy()
+            residual[:k] = residual_rows(V, KY, th, True)
+            theta[:k] = th
+            if all(_converged(theta, residual, k, shifts.sigmas, low_slot, tol, floor)):
+                return result(0, it)
             locked = 0
         if it == 1:
-            count, tau, tau_count, tau_growth = _add_row_shifts(
-                ab, norm, theta, k, lts, sigmas, exact, count, shift_fraction)
-    return 1, theta, V, residual, max_iter, tau, tau_count, tau_growth, sigmas, count
-
-
-@njit(cache=True, error_model="numpy")
-def rayleigh_ritz(ab, V, theta):
-    """Rayleigh–Ritz of K on the orthonormal rows of V, in place: V ← Ritz vectors,
-    theta ← Ritz values (ascending). Returns the residual norms (all rows), or an empty
-    array if the block is not orthonormal enough."""
-    p, n = V.shape
-    W = np.empty((p, n))
-    for i in range(p):
-        matvec_into(ab, V[i], W[i])
-    KY = np.empty((p, n))
-    w = _ritz(V.copy(), W, np.empty((p, p)), np.empty((p, p)), V, KY, p)
-    if w.size == 0:
-        return w
-    r = np.empty(n)
-    residual = np.empty(p)
-    for a in range(p):
-        theta[a] = w[a]
-        residual[a] = _residual(V[a], KY[a], w[a], r)
-    return residual
+            tau, tau_count, tau_growth = _add_row_shifts(ab, norm, theta, k, shifts,
+                                                         shift_fraction)
+    return result(1, max_iter)
 
 
 # --- the driver -------------------------------------------------------------------------
@@ -909,22 +914,16 @@ def warm_eigenpairs(ab, k, guess, origin, norm, tol, max_iter=MAX_ITERATIONS):
     max_iter : int
         Steps at most.
     """
-    kd1 = ab.shape[0]
-    if origin is None:
-        lt, sigma, negative = np.zeros((0, kd1)), 0.0, -1
-    else:
-        lt, sigma, negative = origin
-    (status, theta, V, residual, iterations, tau, tau_count, tau_growth, sigmas,
-     count) = block_inverse_iteration(ab, float(norm), lt, float(sigma), int(negative),
-                                      guess, int(k), float(tol),
-                                      RESIDUAL_FLOOR * float(norm), int(max_iter),
-                                      ROW_SHIFT_FRACTION)
+    ab = np.ascontiguousarray(ab, dtype=float)
+    guess = np.ascontiguousarray(guess, dtype=float)
+    (status, theta, V, residual, iterations, tau, tau_count, tau_growth,
+     shifts) = block_inverse_iteration(ab, float(norm), origin, guess, int(k), float(tol),
+                                       RESIDUAL_FLOOR * float(norm), int(max_iter),
+                                       ROW_SHIFT_FRACTION)
     if status != 0:
         return None
     order = np.argsort(theta[:k], kind="stable")
     return SubspaceResult(values=theta[:k][order], vectors=V[:k][order],
                           residuals=residual[:k][order], next_value=float(theta[k]),
-                          iterations=int(iterations),
-                          shifts=tuple(float(s) for s in sigmas[:count]),
-                          tau=float(tau), tau_count=int(tau_count),
-                          tau_growth=float(tau_growth))
+                          iterations=int(iterations), shifts=shifts, tau=float(tau),
+                          tau_count=int(tau_count), tau_growth=float(tau_growth))

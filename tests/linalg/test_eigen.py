@@ -251,3 +251,20 @@ def test_gecko_tangent_warm_matches_cold():
     values, vectors = lowest_eigenpairs(ab1, 3, lt=lt, negative=neg, guess=guess)
     check_pairs(ab1, values, vectors, 3, 1e-14 * band_norm_inf(ab1))
     assert np.array_equal(lowest_eigenvalues(ab1, 3), lowest_eigenpairs(ab1, 3)[0])
+
+
+def test_lapack_fallback_of_a_large_matrix_gives_no_vectors(monkeypatch):
+    """Above LAPACK_VECTORS_MAX_SIZE the LAPACK fallback returns the values only (its
+    vectors would need an n × n matrix); an empty result as the next guess starts cold."""
+    import peelcont.linalg.eigen as eigen
+
+    monkeypatch.setattr(eigen, "LAPACK_VECTORS_MAX_SIZE", 100)
+    ab = banded(beam_like(120, seed=23), 5)
+    k = eigen.LANCZOS_MAX_COUNT + 1  # beyond Lanczos: LAPACK directly
+    values, vectors = lowest_eigenpairs(ab, k)
+    assert vectors.shape == (0, 120)
+    np.testing.assert_allclose(values, truth(ab, k)[0], rtol=0, atol=1e-14 * band_norm_inf(ab))
+    values3, vectors3 = lowest_eigenpairs(ab, 3, guess=vectors)
+    check_pairs(ab, values3, vectors3, 3, 1e-14 * band_norm_inf(ab))
+    small = banded(beam_like(90, seed=24), 5)
+    assert lowest_eigenpairs(small, k)[1].shape == (k, 90)

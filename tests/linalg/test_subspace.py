@@ -7,8 +7,8 @@ from peelcont.linalg import banded_matvec, banded_to_dense
 from peelcont.linalg.lanczos import TOLERANCE
 from peelcont.linalg.ldlt import band_norm_inf, ldlt_factor_banded
 from peelcont.linalg.subspace import (MAX_ITERATIONS, RESIDUAL_FLOOR, factor_growth,
-                                      fixed_vectors, matvec_into, orthonormalize_rows,
-                                      shifted_ldlt, solve_pair, solve_vector,
+                                      fixed_vectors, invert_rows, matvec_rows,
+                                      orthonormalize_rows, shifted_ldlt, solve_rows,
                                       warm_eigenpairs)
 from tests.linalg.matrices import banded, free_free_laplacian, random_banded
 
@@ -28,23 +28,37 @@ def test_solves_match_dense(n, kd):
     ab = banded(A, kd)
     lt = ldlt_factor_banded(ab, 1e8)[0]
     rng = np.random.default_rng(n)
-    b, c = rng.standard_normal(n), rng.standard_normal(n)
-    x, y = b.copy(), c.copy()
-    solve_vector(lt, x)
-    np.testing.assert_allclose(x, np.linalg.solve(A, b), rtol=1e-12, atol=1e-14)
-    u, v = b.copy(), c.copy()
-    solve_pair(lt, u, v)
-    solve_vector(lt, y)
-    assert np.array_equal(u, x) and np.array_equal(v, y)  # the pair is two single solves
+    B = rng.standard_normal((4, n))
+    X = B.copy()
+    solve_rows(lt, X)  # four rows: two pairs
+    np.testing.assert_allclose(X, np.linalg.solve(A, B.T).T, rtol=1e-12, atol=1e-14)
+    for i in range(4):  # each row gets the same bits as when solved alone
+        y = B[i:i + 1].copy()
+        solve_rows(lt, y)
+        assert np.array_equal(y[0], X[i])
+    # the shift nearest each row's Ritz value picks its factor; locked rows are copied
+    shifted = ab.copy()
+    shifted[0] -= 0.5
+    lt2 = ldlt_factor_banded(shifted, 1e8)[0]
+    XW = np.empty((8, n))
+    op = invert_rows(lt, np.array([lt, lt2]), np.array([0.0, 0.5]),
+                     np.array([9.0, 0.1, 0.4, 0.2]), B, XW, 1)
+    assert list(op) == [1, 0, 1, 0]
+    assert np.array_equal(XW[0], B[0])
+    for r in (1, 2, 3):
+        sigma = 0.5 if op[r] else 0.0
+        Ar = A - sigma * np.eye(n)
+        np.testing.assert_allclose(XW[r], np.linalg.solve(Ar, B[r]), rtol=1e-12, atol=1e-14)
+        np.testing.assert_allclose(XW[4 + r], A @ XW[r], rtol=1e-12, atol=1e-12)
 
 
 @pytest.mark.parametrize("kd", [0, 1, 5])
 def test_matvec_matches_banded_matvec(kd):
     ab = banded(random_banded(33, kd, seed=4), kd)
-    x = np.sin(np.arange(33.0))
-    out = np.empty(33)
-    matvec_into(ab, x, out)
-    np.testing.assert_allclose(out, banded_matvec(ab, x), rtol=1e-14, atol=1e-14)
+    X = np.array([np.sin(np.arange(33.0)), np.cos(np.arange(33.0))])
+    out = np.empty_like(X)
+    matvec_rows(ab, X, out)
+    np.testing.assert_allclose(out, banded_matvec(ab, X.T).T, rtol=1e-14, atol=1e-14)
 
 
 @pytest.mark.parametrize("n,kd", [(60, 5), (11, 5), (8, 5), (40, 3), (25, 1)])
@@ -73,6 +87,19 @@ def test_shifted_ldlt_fails_on_a_zero_pivot():
     assert shifted_ldlt(ab, 0.0, 4.0, np.zeros((0, 2)))[0] == -1
 
 
+def test_fixed_vectors_are_the_sequential_generator():
+    """The vectorized recurrence against the plain 64-bit LCG, step by step."""
+    n, first = 40, 2
+    x = (0x9E3779B97F4A7C15 * (first + 1)) % 2**64
+    ref = []
+    for _ in range(n):
+        x = (x * 6364136223846793005 + 1442695040888963407) % 2**64
+        ref.append((x >> 11) * 2.0 ** -53 - 0.5)
+    ref = np.array(ref)
+    np.testing.assert_allclose(fixed_vectors(n, first, 1)[0], ref / np.linalg.norm(ref),
+                               rtol=1e-15, atol=0)
+
+
 def test_fixed_vectors_are_deterministic_unit_and_distinct():
     a = fixed_vectors(500, 0, 3)
     assert np.array_equal(a, fixed_vectors(500, 0, 3))
@@ -92,6 +119,21 @@ def test_orthonormalize_replaces_dependent_rows():
     replaced = orthonormalize_rows(V, 0)
     assert replaced == 2
     np.testing.assert_allclose(V @ V.T, np.eye(4), atol=1e-14)
+
+
+@pytest.mark.parametrize("tilt", [1e-2, 1e-6])
+def test_orthonormalize_keeps_the_span(tilt):
+    """A well-conditioned block (Cholesky QR) and an ill-conditioned one (Gram–Schmidt):
+    orthonormal rows spanning the same space, the first row's direction kept."""
+    n = 60
+    V = fixed_vectors(n, 3, 4)
+    V[2] = V[1] + tilt * V[2]
+    V0 = V.copy()
+    assert orthonormalize_rows(V, 0) == 0
+    np.testing.assert_allclose(V @ V.T, np.eye(4), atol=1e-14)
+    np.testing.assert_allclose(V[0], V0[0] / np.linalg.norm(V0[0]), rtol=0, atol=1e-14)
+    P = V.T @ V  # projector on the new span: it reproduces the old rows
+    np.testing.assert_allclose(V0 @ P, V0, rtol=0, atol=1e-12)
 
 
 @pytest.mark.parametrize("n", [80, 200])
