@@ -169,7 +169,7 @@ def _check_inputs(ab, k, lt, negative, guess):
             raise ValueError(f"guess must have shape (m, {n}), got shape {guess.shape}")
         if guess.shape[0] == 0:
             guess = None
-        elif not np.all(np.isfinite(guess)):
+        elif not np.isfinite(guess).all():
             raise ValueError("guess has non-finite entries")
     return ab, k, lt, negative, guess
 

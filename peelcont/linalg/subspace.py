@@ -266,15 +266,6 @@ def solve_rows(lt, X):
 
 
 @njit(cache=True, error_model="numpy")
-def _nearest(theta, sigmas):
-    o = 0
-    for j in range(1, sigmas.size):
-        if abs(theta - sigmas[j]) < abs(theta - sigmas[o]):
-            o = j
-    return o
-
-
-@njit(cache=True, error_model="numpy")
 def _invert_rows5(first, lts, sigmas, theta, V, XW, lo):
     """:func:`invert_rows` for half-bandwidth 5, two rows at a time.
 
@@ -287,7 +278,11 @@ def _invert_rows5(first, lts, sigmas, theta, V, XW, lo):
     p, n = V.shape
     op = np.zeros(p, dtype=np.int64)
     for r in range(p):  # (explicit loops: array assignments compile slowly)
-        op[r] = _nearest(theta[r], sigmas)
+        o = 0
+        for j in range(1, sigmas.size):
+            if abs(theta[r] - sigmas[j]) < abs(theta[r] - sigmas[o]):
+                o = j
+        op[r] = o
         x = XW[r]
         v = V[r]
         for q in range(n):
@@ -365,7 +360,11 @@ def _invert_rows_generic(first, lts, sigmas, theta, V, XW, lo):
     p, n = V.shape
     op = np.zeros(p, dtype=np.int64)
     for r in range(p):  # (explicit loops: array assignments compile slowly)
-        op[r] = _nearest(theta[r], sigmas)
+        o = 0
+        for j in range(1, sigmas.size):
+            if abs(theta[r] - sigmas[j]) < abs(theta[r] - sigmas[o]):
+                o = j
+        op[r] = o
         x = XW[r]
         v = V[r]
         for q in range(n):
@@ -617,21 +616,19 @@ def ritz(XW, k):
     Returns (θ ascending (p,), Y (p, n) the Ritz vectors, K Y[:k]), or None if X is
     numerically rank deficient (a squared Cholesky pivot of the Gram matrix of the unit
     rows below ``RANK_TOLERANCE``) or not finite. The p × p problem H c = θ M c is
-    solved by LAPACK's ``dsygv`` (Cholesky of M, equivariant under the scaling of the
-    rows); [M H] = X [X; W]ᵀ is one product.
+    solved by LAPACK's ``dsygv`` (by the Cholesky factor of M, equivariant under the
+    scaling of the rows); [M H] = X [X; W]ᵀ is one product.
     """
     p = XW.shape[0] // 2
     X, W = XW[:p], XW[p:]
     G = X @ XW.T
-    M = G[:, :p]
-    L, info = dpotrf(M, lower=1)  # its pivots scale with the rows: L_jj / ‖x_j‖ is that
-    if info != 0:                 # of the unit rows
+    M = np.asfortranarray(G[:, :p])  # dsygv leaves M = UᵀU's U in it
+    theta, C, info = dsygv(G[:, p:], M, uplo="U", overwrite_b=1)  # H_ij = x_i · K x_j
+    if info != 0:                                                  # for i ≤ j
         return None
-    pivot = min(l * l / g for l, g in zip(L.diagonal().tolist(), M.diagonal().tolist()))
+    # the pivots scale with the rows: U_jj / ‖x_j‖ are those of the unit rows
+    pivot = min(u * u / g for u, g in zip(M.diagonal().tolist(), G.diagonal().tolist()))
     if not pivot > RANK_TOLERANCE:
-        return None
-    theta, C, info = dsygv(G[:, p:], M, uplo="U")  # H[i, j] = x_i · K x_j, i ≤ j
-    if info != 0:
         return None
     return theta, C.T @ X, C[:, :k].T @ W
 
@@ -795,15 +792,18 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
         return (status, theta, V, residual, it, tau, tau_count, tau_growth,
                 tuple(shifts.sigmas))
 
-    if not _cholesky_qr(V, CHOLESKY_QR_LIMIT) > 0.0 and orthonormalize_rows(V, p - m) < 0:
-        return result(3, 0)
     # slot 0: the origin (or the low shift without one), the scale of the test; then the
     # low shift next to the origin; then the shifts of single rows, τ among them
     low_slot = -1
     negative = -1 if origin is None else int(origin[2])
     if negative == 0:
+        # inverse iteration needs only a basis: a rank-deficient V gives a rank-deficient
+        # X = (K − σI)⁻¹ V, which the Rayleigh–Ritz step detects and repairs
         shifts.add(origin[1], True, origin[0])
     else:
+        if (not _cholesky_qr(V, CHOLESKY_QR_LIMIT) > 0.0
+                and orthonormalize_rows(V, p - m) < 0):
+            return result(3, 0)
         if rayleigh_ritz(ab, V, theta) is None:
             return result(3, 0)
         need_low = negative < 0 or (
@@ -831,7 +831,6 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
                 return result(3, it)
             continue
         theta, V, KV = out
-        residual = np.full(p, np.inf)
         residual[:k] = residual_rows(V, KV, theta[:k], False)
         passed = _converged(theta, residual, k, shifts.sigmas, low_slot, tol, floor)
         locked = 0

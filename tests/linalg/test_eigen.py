@@ -263,7 +263,8 @@ def test_lapack_fallback_of_a_large_matrix_gives_no_vectors(monkeypatch):
     k = eigen.LANCZOS_MAX_COUNT + 1  # beyond Lanczos: LAPACK directly
     values, vectors = lowest_eigenpairs(ab, k)
     assert vectors.shape == (0, 120)
-    np.testing.assert_allclose(values, truth(ab, k)[0], rtol=0, atol=1e-14 * band_norm_inf(ab))
+    np.testing.assert_allclose(values, truth(ab, k)[0], rtol=0,
+                               atol=1e-14 * band_norm_inf(ab))
     values3, vectors3 = lowest_eigenpairs(ab, 3, guess=vectors)
     check_pairs(ab, values3, vectors3, 3, 1e-14 * band_norm_inf(ab))
     small = banded(beam_like(90, seed=24), 5)
