@@ -107,7 +107,7 @@ def _variants():
             yield pytest.param(name, label, id=f"{name}-{label}")
 
 
-@pytest.mark.parametrize("name, variant", _variants())
+@pytest.mark.parametrize("name, variant", list(_variants()))
 def test_written_scene_loads_back_equal(name, variant, tmp_path):
     scene = load_scene(name)
     if variant is not None:
