@@ -424,16 +424,12 @@ def matvec_rows(ab, X, out):
 # --- factorizations of K − σI --------------------------------------------------------
 
 @njit(cache=True, error_model="numpy")
-def _eliminate_generic(ab, sigma, limit, lt):
-    kd = ab.shape[0] - 1
-    n = ab.shape[1]
-    store = lt.shape[0] == n
-    a = lt if store else np.empty((n, kd + 1))
-    for j in range(n):
-        m = min(kd, n - 1 - j)
-        a[j, 0] = ab[0, j] - sigma
-        for i in range(1, kd + 1):
-            a[j, i] = ab[i, j] if i <= m else 0.0
+def _eliminate_in_place(a, limit, store):
+    """Eliminate the rows of ``a`` (the factor's layout, ``a[j, i]`` = S[j + i, j]) in
+    place; ``(negative pivots, largest element growth)``, or ``(-1, inf)`` on a zero or
+    non-finite pivot or growth above ``limit``. ``store`` scales the columns into L."""
+    n, kd1 = a.shape
+    kd = kd1 - 1
     growth = 0.0
     neg = 0
     for j in range(n):
@@ -458,6 +454,20 @@ def _eliminate_generic(ab, sigma, limit, lt):
             for p in range(1, m + 1):
                 a[j, p] *= inv
     return neg, growth
+
+
+@njit(cache=True, error_model="numpy")
+def _eliminate_generic(ab, sigma, limit, lt):
+    kd = ab.shape[0] - 1
+    n = ab.shape[1]
+    store = lt.shape[0] == n
+    a = lt if store else np.empty((n, kd + 1))
+    for j in range(n):
+        m = min(kd, n - 1 - j)
+        a[j, 0] = ab[0, j] - sigma
+        for i in range(1, kd + 1):
+            a[j, i] = ab[i, j] if i <= m else 0.0
+    return _eliminate_in_place(a, limit, store)
 
 
 @njit(cache=True, error_model="numpy")
@@ -514,30 +524,14 @@ def _eliminate5(ab, sigma, limit, lt):
     a[2, 0], a[2, 1], a[2, 2] = s22, s23, s24
     a[3, 0], a[3, 1] = s33, s34
     a[4, 0] = s44
-    for j in range(5):
-        dj = a[j, 0]
-        if dj < 0.0:
-            neg += 1
-        elif not (dj > 0.0):
-            return -1, np.inf
-        m = 4 - j
-        inv = 1.0 / dj
-        for p in range(1, m + 1):
-            wp = a[j, p]
-            lp = wp * inv
-            g = abs(wp * lp)
-            if not (g <= limit):
-                return -1, np.inf
-            if g > growth:
-                growth = g
-            for r in range(p, m + 1):
-                a[j + p, r - p] -= a[j, r] * lp
-        if store:
-            for p in range(1, m + 1):
-                a[j, p] *= inv
+    tail_neg, tail_growth = _eliminate_in_place(a, limit, store)
+    if tail_neg < 0:
+        return -1, np.inf
+    if store:
+        for j in range(5):
             for p in range(6):
                 lt[n - 5 + j, p] = a[j, p]
-    return neg, growth
+    return neg + tail_neg, max(growth, tail_growth)
 
 
 def shifted_ldlt(ab, sigma, norm, lt):
