@@ -55,7 +55,9 @@ class CorrectorResult:
     """Outcome of one Newton solve.
 
     ``converged`` with the state (q, λ), the residual and tangent evaluated there (``R``,
-    ``ab``), and the number of corrections; otherwise ``reason`` says why not.
+    ``ab``), the factorization of that tangent with the bordered system it solved
+    (``fact``, ``Rl`` = ∂R/∂λ there), and the number of corrections; otherwise ``reason``
+    says why not.
     """
 
     converged: bool
@@ -65,6 +67,8 @@ class CorrectorResult:
     ab: np.ndarray | None = None
     iterations: int = 0
     reason: str = ""
+    fact: object = None
+    Rl: np.ndarray | None = None
 
 
 class PseudoArclength:
@@ -174,37 +178,37 @@ class PseudoArclength:
         c, d = self.metric.border(base.tq, base.tl)
         rtol = opts.tolerance * self.force_scale
         itol = opts.tolerance * max(h_ref, opts.min_step)
-        dx_prev = math.inf
         dx = math.inf
         for it in range(opts.max_iterations + 1):
             R, ab = self.linearize(q, lam, counters)
             rnorm = float(max_abs_or_nan(R))
             if not math.isfinite(rnorm):
                 return CorrectorResult(False, iterations=it, reason="non-finite residual")
-            # The error left after the last correction is about θ·dx with the contraction
-            # θ = dx/dx_prev (quadratic convergence makes θ tiny): test that estimate,
-            # which saves the one extra iteration a plain "dx <= itol" test costs.
-            err = dx if it < 2 else dx * min(1.0, dx / dx_prev)
-            if rnorm <= rtol and it >= min_corrections and (it == 0 or err <= itol):
-                return CorrectorResult(True, q, lam, R, ab, it)
-            if it >= 2 and dx <= ROUNDING_FLOOR * _EPS * max(1.0, self.metric.norm(q, lam)):
-                logger.debug("corrector stopped at rounding level: |R| = %.3g", rnorm)
-                return CorrectorResult(True, q, lam, R, ab, it)
-            if it == opts.max_iterations:
-                break
             g = (self.metric.inner(base.tq, base.tl, q - base.q, lam - base.lam) - h)
             Rl = np.asarray(problem.dR_dlam(q, lam), dtype=float)
             try:
-                _, sol = self.factor_bordered(ab, Rl, c, d, -R, -g, counters)
+                fact, sol = self.factor_bordered(ab, Rl, c, d, -R, -g, counters)
             except FloatingPointError:
                 return CorrectorResult(False, iterations=it, reason="non-finite tangent")
             if not sol.finite:
                 return CorrectorResult(False, iterations=it, reason="singular bordered matrix")
             dq, dl = sol.x, float(sol.y[0])
-            counters.newton_iterations += 1
             dx_prev, dx = dx, self.metric.norm(dq, dl)
+            # The Newton correction from this iterate estimates its error (the next
+            # iterate's error is O(dx²)): the iterate is accepted when its residual and
+            # its own correction are both within tolerance, so that state, residual,
+            # factorization and tangent all belong to one point and the step costs no
+            # linearization beyond the one that certifies it.
+            if it >= min_corrections and ((rnorm <= rtol and dx <= itol) or (
+                    it >= 2 and dx <= ROUNDING_FLOOR * _EPS * max(1.0, self.metric.norm(q, lam)))):
+                if not rnorm <= rtol:
+                    logger.debug("corrector stopped at rounding level: |R| = %.3g", rnorm)
+                return CorrectorResult(True, q, lam, R, ab, it, fact=fact, Rl=Rl)
+            if it == opts.max_iterations:
+                break
             if it >= 1 and dx > dx_prev and dx > itol:
                 return CorrectorResult(False, iterations=it + 1, reason="Newton diverging")
+            counters.newton_iterations += 1
             q = q + dq
             lam = lam + dl
             if not problem.admissible(q, lam):
@@ -218,19 +222,24 @@ class PseudoArclength:
     def evaluate(self, q, lam, R, ab, border_q, border_l, counters: Counters, *,
                  n_eigenvalues: int, iterations: int = 0, step: float = 0.0,
                  arc_length: float = 0.0, orient=None, strict: bool = False,
-                 guess: np.ndarray | None = None):
+                 guess: np.ndarray | None = None, fact=None, Rl=None):
         """Factor K at a converged state and build its :class:`Point`.
 
         The tangent solves [[K, R_λ], [border_qᵀ, border_l]] τ = [0; 1]. With the border
         taken from the previous tangent (W²t_q, w_λ² t_λ), τ is oriented by continuity.
         ``orient`` (a callable on the unit tangent returning ±1) overrides the sign, for
-        the first point. Returns None if the tangent solve is not finite (or, with
-        ``strict``, if the bordered matrix is singular to working precision).
+        the first point. ``fact`` (with ``Rl``), the corrector's factorization of K at
+        this state, saves factoring it again. Returns None if the tangent solve is not
+        finite (or, with ``strict``, if the bordered matrix is singular to working
+        precision).
         """
-        Rl = np.asarray(self.problem.dR_dlam(q, lam), dtype=float)
         try:
-            fact, sol = self.factor_bordered(ab, Rl, border_q, border_l, self._zeros, 1.0,
-                                             counters)
+            if fact is None:
+                Rl = np.asarray(self.problem.dR_dlam(q, lam), dtype=float)
+                fact, sol = self.factor_bordered(ab, Rl, border_q, border_l, self._zeros,
+                                                 1.0, counters)
+            else:
+                sol = self.bordered(fact, Rl, border_q, border_l, self._zeros, 1.0, counters)
         except FloatingPointError:
             return None
         if not sol.finite or (strict and sol.singular):
@@ -304,7 +313,8 @@ class PseudoArclength:
         point = self.evaluate(res.q, res.lam, res.R, res.ab, c, d, counters,
                               n_eigenvalues=n_eigenvalues, iterations=res.iterations,
                               step=h, arc_length=base.arc_length + h,
-                              guess=base.eigenvectors if base.eigenvectors.size else None)
+                              guess=base.eigenvectors if base.eigenvectors.size else None,
+                              fact=res.fact, Rl=res.Rl)
         if point is None:
             res.converged = False
             res.reason = "singular bordered matrix at the converged point"
