@@ -4,7 +4,7 @@ The reference problem (scene ``gecko``, E = E0, SPEC §3) traced from u = 0 to i
 snap-off point (``stop = "snap-off"``), with three results: the peak force, the snap-off
 displacement u_s and the peeling work W_peel = ∫ P du up to u_s (SPEC §8). One knob is
 varied at a time from the scene's settings (300 elements, 4 adhesion Gauss points,
-max_step = 2, max_lambda_step = 0.25 nm, tolerance = 1e-9), with the eigenvalue report
+max_step = 50, max_lambda_step = 0.25 nm, tolerance = 1e-8), with the eigenvalue report
 off (stability and the snap-off point come from the inertia of the LDLᵀ factorization):
 
 - elements: 50 … 2400 (:data:`ELEMENTS`);
@@ -66,8 +66,8 @@ QUANTITIES = ("peak_force", "snap_off_u", "peeling_work")
 
 #: The scene's settings (the knobs varied here), with the eigenvalue report off, and the
 #: engine's own defaults of the two tolerances a scene does not set.
-BASE = {"elements": 300, "gauss_points": 4, "max_step": 2.0, "max_lambda_step": 0.25,
-        "tolerance": 1e-9, "eigenvalues": 0, "location_tolerance": 1e-10,
+BASE = {"elements": 300, "gauss_points": 4, "max_step": 50.0, "max_lambda_step": 0.25,
+        "tolerance": 1e-8, "eigenvalues": 0, "location_tolerance": 1e-10,
         "reaction_tolerance": 3e-5}
 #: Long steps: no Δu cap (λ_max = 400 nm) and arc-length steps up to 20 nm.
 LONG_STEPS = {"max_step": 20.0, "max_lambda_step": 400.0}

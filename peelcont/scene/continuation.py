@@ -47,8 +47,11 @@ class Continuation(Section):
         Newton iterations after which a step is rejected and shortened,
         ``max_iterations >= 2``. Default 15.
     tolerance : float
-        Newton tolerance on the relative residual, ``0 < tolerance < 1``.
-        Default 1e-9.
+        Newton tolerance on the relative residual and on the corrector's last
+        increment relative to the step, ``0 < tolerance < 1``. Default 1e-8: on the
+        gecko branches (E/E0 = 0.1, 1, 1e4) it changes the peak force, snap-off point
+        and peeling work by less than 2e-9 relative against 1e-10, far below their
+        discretization error (2.5e-4 at 300 elements, ``studies/accuracy_cost.py``).
     max_steps : int
         Continuation steps after which the run stops, ``max_steps >= 1``.
         Default 100000.
@@ -96,7 +99,7 @@ class Continuation(Section):
     target_iterations: int = integer(4, "Newton iterations the step control aims at", ge=1,
                                      relation="target_iterations <= max_iterations")
     max_iterations: int = integer(15, "Newton iterations before a step is rejected", ge=2)
-    tolerance: float = real(1e-9, "Newton tolerance, relative residual", gt=0, lt=1)
+    tolerance: float = real(1e-8, "Newton tolerance, relative residual", gt=0, lt=1)
     max_steps: int = integer(100000, "continuation steps at most", ge=1)
     lambda_max: float = real(400.0, "stop when lambda exceeds it, in the unit of lambda", gt=0)
     lambda_min: float = real(0.0, "stop when lambda falls below it, in the unit of lambda",

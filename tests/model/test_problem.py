@@ -134,5 +134,5 @@ def test_force_scale_follows_adhesion_and_the_stiffness_round_off_floor():
     assert math.isclose(soft.force_scale(), le * t_min, rel_tol=1e-12)
     stiff = problem(elements=300, material={"E": 2e6})
     EI = 2e6 * 1000 / 12
-    floor = 8 * np.finfo(float).eps * EI / le**2 / 1e-9
+    floor = 8 * np.finfo(float).eps * EI / le**2 / stiff.scene.continuation.tolerance
     assert math.isclose(stiff.force_scale(), floor, rel_tol=1e-12)

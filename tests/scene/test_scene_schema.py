@@ -24,7 +24,7 @@ DEFAULTS = {
     "loading": {"control": "displacement", "angle": 90.0},
     "continuation": {"initial_step": 0.05, "min_step": 1e-7, "max_step": 50.0,
                      "max_lambda_step": 0.25, "target_iterations": 4, "max_iterations": 15,
-                     "tolerance": 1e-9, "max_steps": 100000, "lambda_max": 400.0, "lambda_min": 0.0,
+                     "tolerance": 1e-8, "max_steps": 100000, "lambda_max": 400.0, "lambda_min": 0.0,
                      "stop": "detached", "rotation_length": None, "lambda_weight": 1.0,
                      "eigenvalues": 3},
     "output": {"state_stride": 1, "checkpoint_every": 500, "plot": True},
