@@ -32,6 +32,15 @@ def _weighted_dot(w2, a, b):
 
 
 @njit(cache=True)
+def _border_dot(c, q, q0):
+    """Σ c_i (q_i − q0_i) without the temporary q − q0 (the constraint of a step)."""
+    s = 0.0
+    for i in range(q.size):
+        s += c[i] * (q[i] - q0[i])
+    return s
+
+
+@njit(cache=True)
 def max_abs_or_nan(x):
     """max |x_i|, or nan if an entry is not finite (0 for an empty x)."""
     m = 0.0
@@ -62,6 +71,11 @@ class ArcLengthMetric:
 
     def norm(self, q, lam) -> float:
         return float(np.sqrt(self.inner(q, lam, q, lam)))
+
+    def constraint(self, c, d, q0, lam0, q, lam, h) -> float:
+        """⟨t0, x − x0⟩_W − h with (c, d) = :meth:`border` of t0: the residual of the
+        step's constraint (the same arithmetic as :meth:`inner`, without temporaries)."""
+        return float(_border_dot(c, q, q0) + d * (lam - lam0)) - h
 
     def border(self, tq, tl):
         """Gradient of ⟨t, x⟩_W: the row (W² t_q, w_λ² t_λ) of the bordered system."""

@@ -25,6 +25,10 @@ Optional hooks (looked up with ``getattr``; a problem may omit them)
     relative accuracy, two extra reaction evaluations per point). For a kinematic
     control P = ∂Π/∂λ, so the exact rate is ``dR_dlam(q, λ) · dq + ∂²Π/∂λ² dλ``, which a
     model can usually return at no cost.
+``linearize_all(q, λ) -> (admissible, R, ab, ∂R/∂λ, max|R|)``
+    Everything one Newton iteration needs from one call (``max|R|`` nan if R is not
+    finite); the arrays may be the problem's own, which the engine does not modify.
+    Default: ``admissible``, then ``linearize`` and ``dR_dlam``.
 ``force_scale() -> float``
     A typical magnitude of the residual entries (a nodal force of the problem), so that
     ``ContinuationOptions.tolerance`` is relative: Newton stops when

@@ -171,21 +171,30 @@ class PseudoArclength:
         """
         opts = self.options
         problem = self.problem
+        fast = getattr(problem, "linearize_all", None)
         if q is None:
             q, lam = self.predict(base, h)
-        if not problem.admissible(q, lam):
-            return CorrectorResult(False, reason="predictor outside the problem's domain")
         c, d = self.metric.border(base.tq, base.tl)
         rtol = opts.tolerance * self.force_scale
         itol = opts.tolerance * max(h_ref, opts.min_step)
         dx = math.inf
         for it in range(opts.max_iterations + 1):
-            R, ab = self.linearize(q, lam, counters)
-            rnorm = float(max_abs_or_nan(R))
+            if fast is not None:
+                counters.linearizations += 1
+                ok, R, ab, Rl, rnorm = fast(q, lam)
+            else:
+                ok = problem.admissible(q, lam)
+                if ok:
+                    R, ab = self.linearize(q, lam, counters)
+                    Rl = np.asarray(problem.dR_dlam(q, lam), dtype=float)
+                    rnorm = float(max_abs_or_nan(R))
+            if not ok:
+                return CorrectorResult(False, iterations=it, reason=(
+                    "predictor outside the problem's domain" if it == 0
+                    else "Newton iterate outside the problem's domain"))
             if not math.isfinite(rnorm):
                 return CorrectorResult(False, iterations=it, reason="non-finite residual")
-            g = (self.metric.inner(base.tq, base.tl, q - base.q, lam - base.lam) - h)
-            Rl = np.asarray(problem.dR_dlam(q, lam), dtype=float)
+            g = self.metric.constraint(c, d, base.q, base.lam, q, lam, h)
             try:
                 fact, sol = self.factor_bordered(ab, Rl, c, d, -R, -g, counters)
             except FloatingPointError:
@@ -211,9 +220,6 @@ class PseudoArclength:
             counters.newton_iterations += 1
             q = q + dq
             lam = lam + dl
-            if not problem.admissible(q, lam):
-                return CorrectorResult(False, iterations=it + 1,
-                                       reason="Newton iterate outside the problem's domain")
         return CorrectorResult(False, iterations=opts.max_iterations,
                                reason=f"no convergence in {opts.max_iterations} iterations")
 

@@ -44,32 +44,74 @@ def same_values(a, b):
 
 
 @njit(cache=True)
-def extract_free(R, band, free_of, free_dofs, p, R_out, ab_out, col_out):
+def scatter_state(q, lam, free_dofs, driven, u):
+    """All nodal DOFs ``u`` from the unknowns q and λ (zeros where prescribed, λ at the
+    driven DOF ``driven`` if ``driven >= 0``); returns whether q and λ are finite."""
+    u[:] = 0.0
+    finite = np.isfinite(lam)
+    for jf in range(free_dofs.size):
+        v = q[jf]
+        if not np.isfinite(v):
+            finite = False
+        u[free_dofs[jf]] = v
+    if driven >= 0:
+        u[driven] = lam
+    return finite
+
+
+def regular_columns(free_dofs, free_of, kd):
+    """Free columns whose band window maps unchanged: every DOF j … j + kd below the
+    diagonal of column j = ``free_dofs[jf]`` is free with free index jf … jf + kd, or
+    past the end of the system. :func:`extract_free` copies those columns whole."""
+    n = free_of.size
+    out = np.zeros(free_dofs.size, dtype=np.bool_)
+    for jf, j in enumerate(free_dofs):
+        out[jf] = all(j + d >= n or free_of[j + d] == jf + d for d in range(kd + 1))
+    return out
+
+
+@njit(cache=True)
+def extract_free(R, band, free_of, free_dofs, regular, p, R_out, ab_out, col_out):
     """Restrict the full system to the free DOFs.
 
     ``free_of[i]`` is the free index of global DOF i (−1 if prescribed), ``free_dofs``
-    its inverse. Writes the free residual, the free banded tangent, and the column
-    ``K[free, p]`` of the DOF ``p`` that λ prescribes (zeros when ``p < 0``).
+    its inverse, ``regular`` marks the columns copied whole (:func:`regular_columns`).
+    Writes the free residual, the free banded tangent, and the column ``K[free, p]`` of
+    the DOF ``p`` that λ prescribes (zeros when ``p < 0``). Returns ``max |R_out|``, or
+    nan if an entry of ``R_out`` is not finite.
     """
     n = R.size
     kd = band.shape[0] - 1
-    ab_out[:, :] = 0.0
-    for jf in range(free_dofs.size):
+    nf = free_dofs.size
+    rmax = 0.0
+    for jf in range(nf):
         j = free_dofs[jf]
-        R_out[jf] = R[j]
-        for d in range(kd + 1):
-            i = j + d
-            if i >= n:
-                break
-            fi = free_of[i]
-            if fi >= 0:
-                ab_out[fi - jf, jf] = band[d, j]
+        v = R[j]
+        R_out[jf] = v
+        if not np.isfinite(v):
+            rmax = np.nan
+        elif abs(v) > rmax:
+            rmax = abs(v)
+        if regular[jf]:
+            for d in range(kd + 1):
+                ab_out[d, jf] = band[d, j] if j + d < n else 0.0
+        else:
+            for d in range(kd + 1):
+                ab_out[d, jf] = 0.0
+            for d in range(kd + 1):
+                i = j + d
+                if i >= n:
+                    break
+                fi = free_of[i]
+                if fi >= 0:
+                    ab_out[fi - jf, jf] = band[d, j]
         col_out[jf] = 0.0
         if p >= 0:
             if j >= p and j - p <= kd:
                 col_out[jf] = band[j - p, p]
             elif p > j and p - j <= kd:
                 col_out[jf] = band[p - j, j]
+    return rmax
 
 
 def cutoff_energy_bound(adhesive_length: float, height: float, hamaker: float,

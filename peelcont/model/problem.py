@@ -64,7 +64,9 @@ class PeelingProblem:
         self.size = int(self.free_dofs.size)
         self._load_free = (None if self.control.load is None
                            else self.control.load[self.free_dofs].copy())
+        self._regular = assembly.regular_columns(self.free_dofs, self.free_of, BANDWIDTH)
         # preallocated buffers of the assembly
+        self._u = np.empty(n)
         self._R = np.empty(n)
         self._band = np.empty((BANDWIDTH + 1, n))
         self._re = np.empty(6)
@@ -80,10 +82,9 @@ class PeelingProblem:
 
     def full_displacement(self, q, lam) -> np.ndarray:
         """All nodal DOFs (u_x, u_y, θ node by node) from the unknowns and λ."""
-        u = np.zeros(self.mesh.n_dofs)
-        u[self.free_dofs] = q
-        if self.control.driven >= 0:
-            u[self.control.driven] = lam
+        u = np.empty(self.mesh.n_dofs)
+        assembly.scatter_state(np.asarray(q, dtype=float), float(lam), self.free_dofs,
+                               self.control.driven, u)
         return u
 
     def deformed_axis(self, q, lam):
@@ -115,26 +116,42 @@ class PeelingProblem:
             self.mesh.gauss_xi, self.mesh.gauss_w, *self.adhesion_params, self.cutoff)
 
     def _assemble(self, q, lam):
+        """(admissible, R, ab, ∂R/∂λ, reaction, K_λλ, max|R|) at (q, λ), cached for the
+        last state: the engine asks for the parts of one state in several calls."""
         q = np.asarray(q, dtype=float)
+        lam = float(lam)
+        if q.shape != (self.size,):
+            raise ValueError(f"q has shape {q.shape}, expected ({self.size},)")
         key = self._key
         if (key is not None and key[1] == lam and q.ndim == 1
                 and assembly.same_values(key[0], q)):
             return self._lin
-        u = self.full_displacement(q, lam)
+        u = self._u
+        finite = assembly.scatter_state(q, lam, self.free_dofs, self.control.driven, u)
         ok, _ = self.assemble_full(u, self._R, self._band)
         nf = self.size
         R, ab, col = np.empty(nf), np.empty((BANDWIDTH + 1, nf)), np.empty(nf)
-        assembly.extract_free(self._R, self._band, self.free_of, self.free_dofs,
-                              self.control.driven, R, ab, col)
+        rmax = assembly.extract_free(self._R, self._band, self.free_of, self.free_dofs,
+                                     self._regular, self.control.driven, R, ab, col)
         if self._load_free is not None:
             R -= lam * self._load_free
             col = -self._load_free.copy()
+            rmax = float(np.max(np.abs(R))) if np.all(np.isfinite(R)) else math.nan
         reaction = (float(self._R[self.control.driven]) if self.control.driven >= 0
                     else float(u @ self.control.load))
         k_pp = float(self._band[0, self.control.driven]) if self.control.driven >= 0 else 0.0
         self._key = (q.copy(), lam)
-        self._lin = (bool(ok), R, ab, col, reaction, k_pp)
+        self._lin = (bool(ok and finite), R, ab, col, reaction, k_pp, float(rmax))
         return self._lin
+
+    def linearize_all(self, q, lam):
+        """(admissible, R, ab, ∂R/∂λ, max|R|) in one assembly, the engine's fast path.
+
+        The arrays are the cache's own (no copies): the caller must not modify them.
+        ``max|R|`` is nan if an entry of R is not finite.
+        """
+        ok, R, ab, col, _, _, rmax = self._assemble(q, lam)
+        return ok, R, ab, col, rmax
 
     def full_residual(self, q, lam) -> np.ndarray:
         """∂(Π_int + Π_c)/∂u over all nodal DOFs, prescribed ones included [N/m, nN]."""
@@ -187,8 +204,6 @@ class PeelingProblem:
 
     def admissible(self, q, lam) -> bool:
         """False where a quadrature point penetrates (r1 ≤ 0) or a kernel is not finite."""
-        if not np.all(np.isfinite(q)) or not math.isfinite(lam):
-            return False
         return self._assemble(q, lam)[0]
 
     def energies(self, q, lam) -> dict:
