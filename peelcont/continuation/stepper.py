@@ -24,6 +24,7 @@ stepper yields the accepted points.
 
 from __future__ import annotations
 
+import bisect
 import dataclasses
 import logging
 import math
@@ -398,7 +399,7 @@ class Stepper:
                  st.counters.copy(), st.snap_off_armed)
         try:
             st.history.append(end, work_end, keep_state=keep)
-            st.special_points = sorted(st.special_points + specials, key=lambda s: s.sort_key)
+            st.special_points = _merged(st.special_points, specials)
             st.recent = (st.recent + [end])[-RECENT:]
             if end.stable and end.eigenvalues.size:
                 st.mu_max = max(st.mu_max, float(end.eigenvalues[0]))
@@ -516,6 +517,25 @@ class Stepper:
                       stop_reason=st.stop_reason, counters=Counters(**st.counters.to_dict()),
                       wall_time=st.wall_time, control_kind=self.problem.control_kind,
                       options=self.options.to_dict(), **pw)
+
+
+def _merged(points: list, new: list) -> list:
+    """``sorted(points + new, key=sort_key)`` for ``points`` already sorted: a new list
+    (the commit must leave the old one intact to undo it), with the new points inserted
+    by bisection. Re-sorting the whole list at every accepted point cost O(n) key calls
+    per point, O(n²) along a branch with hundreds of special points (E0/10: 0.86 million
+    calls, 7 % of the run). Inserting to the right of equal keys, in the order of
+    ``new``, gives the stable sort's order."""
+    if not new:
+        return points
+    out = list(points)
+    for sp in new:
+        bisect.insort_right(out, sp, key=_sort_key)
+    return out
+
+
+def _sort_key(sp):
+    return sp.sort_key
 
 
 def _backward_ratio(metric, a, b) -> float:
