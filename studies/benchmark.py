@@ -7,9 +7,10 @@ and the kernels loaded) unless the row says otherwise, as the median over
 
 *Per Newton iteration* (gecko scene, :attr:`Settings.elements`, states sampled along the
 stable part of the E0 branch). The engine's unit of work is one linearize–factor–solve
-cycle: every call of ``problem.linearize`` is followed by one LDLᵀ of K_qq and one
-bordered solve (a Newton correction, or the tangent at a converged point), so the
-engine's time per iteration is its wall time over ``counters.linearizations`` of the
+cycle: every call of ``problem.linearize_all`` is followed by one LDLᵀ of K_qq and one
+bordered solve (a Newton correction; at the accepted iterate also the tangent, from the
+same factor), so the engine's time per iteration is its wall time over
+``counters.linearizations`` of the
 snap-off branch without eigenvalues. The parts are timed call by call with the
 production functions, in rounds interleaved with those traces (so that the load of a
 shared machine falls on all alike; differences are taken round by round):
@@ -18,8 +19,8 @@ shared machine falls on all alike; differences are taken round by round):
   (:data:`NO_ADHESION_CUTOFF`) that no quadrature point is evaluated (each point's gap
   is still computed, so that little stays in this row); adhesion: the full assembly
   minus that;
-- extraction: ``linearize`` minus ``assemble_full`` (restriction to the free DOFs, the
-  column ∂R/∂λ, the copies the engine gets);
+- extraction: ``linearize_all`` minus ``assemble_full`` (the state scattered to all
+  DOFs, restriction to the free DOFs, the column ∂R/∂λ and max|R|);
 - factorization: ``factor_symmetric_banded``, the numba LDLᵀ. The inertia comes with it
   (Sylvester: the negative pivots are counted while factoring), so it costs nothing
   extra; the row *inertia* shows what an independent count (LAPACK bisection,
@@ -374,7 +375,7 @@ def iteration_split(s: Settings, snap: dict) -> dict:
     parts = {
         "assembly": lambda x: problem.assemble_full(x["u"], full_R, full_band),
         "beam": lambda x: beam_only.assemble_full(x["u"], full_R, full_band),
-        "linearize": lambda x: problem.linearize(x["q"], x["lam"]),
+        "linearize": lambda x: problem.linearize_all(x["q"], x["lam"]),
         "factorization": lambda x: factor_symmetric_banded(x["ab"]),
         "bordered_solve": lambda x: solve_bordered(x["fact"], x["Rl"], x["c"], x["d"],
                                                    -x["R"], 0.0,
@@ -695,7 +696,8 @@ def iteration_rows(split: dict) -> list:
     for key, name, note in (
             ("beam", "assembly: beam", "adhesion skipped by a tiny cutoff (gaps still computed)"),
             ("adhesion", "assembly: adhesion", "full assembly minus the beam-only one"),
-            ("extraction", "free-DOF extraction and copies", "linearize() minus the assembly"),
+            ("extraction", "state scatter and free-DOF extraction",
+             "linearize_all() minus the assembly"),
             ("factorization", "factorization (banded LDLᵀ, numba)", "inertia included"),
             ("bordered_solve", "bordered solve (R and ∂R/∂λ in one sweep)", ""),
             ("energies", "energies (once per point, per iteration)", ""),
