@@ -139,6 +139,12 @@ def _borders(B, C, E, G):
     return B, C, E, G, p
 
 
+def _plain_vector(a) -> bool:
+    """A 1-D C-contiguous float64 ndarray (what the fused kernels take as is)."""
+    return (type(a) is np.ndarray and a.ndim == 1 and a.dtype == np.float64
+            and a.flags.c_contiguous)
+
+
 def _small_solve(S, rhs, scale):
     """Solve the small dense system; sign of its det and a relative rcond."""
     m = S.shape[0]
@@ -266,6 +272,13 @@ def solve_bordered(fact, B, C, E, F, G, *, method: str = "deflated",
     -------
     BorderedSolution
     """
+    if (method == "deflated" and fact.method == "ldlt" and not fact.regularized
+            and fact.pivot_ratio >= REFINE_BELOW and _plain_vector(B) and _plain_vector(C)
+            and _plain_vector(F) and np.ndim(E) == 0 and np.ndim(G) == 0):
+        # the common case without the generic wrapper: border width 1, nothing to
+        # deflate or refine (the same kernel _deflated_ldlt calls; e.g. every tangent)
+        x, y, det_sign, rc = ldlt_bordered_scalar(fact.lt, B, C, float(E), F, float(G))
+        return BorderedSolution(x, np.array([y]), int(det_sign), float(rc), 0, "deflated")
     B, C, E, G, p = _borders(B, C, E, G)
     F = np.asarray(F, dtype=float).reshape(-1)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
