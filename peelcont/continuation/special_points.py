@@ -9,6 +9,10 @@ the test function of that state. Because the step from a to b *was* the correcto
 σ = h, ψ(0) = ψ(a) and ψ(h) = ψ(b) exactly: the bracket is consistent. Brent's method
 (:func:`scipy.optimize.brentq`) is used; its bracket always consists of evaluated points,
 and the final bracket width is reported as the point's ``precision`` (arc length).
+Its intermediate evaluations skip the eigensolver unless ψ is an eigenvalue (an
+eigensolve costs about two linearizations, a root about six evaluations); the reported
+state is re-solved from the same start, so it is the same state, with the lowest
+eigenvalues of an accepted point.
 
 Near-singular points (local minima of the lowest eigenvalue that stay positive) are
 located the same way by Brent minimization over the two steps around the discrete
@@ -165,16 +169,22 @@ class LocationContext:
         self._eig = {}
         self.n_eigenvalues = options.n_eigenvalues
 
-    def solve(self, base, sigma: float, h_ref: float, n_eigenvalues: int = 0, end=None):
+    def solve(self, base, sigma: float, h_ref: float, n_eigenvalues: int = 0, end=None,
+              reported: bool = True):
         """The branch point at pseudo-arclength σ from ``base`` (σ = 0: base itself).
 
         ``end``: the solved point at the end of the step from ``base`` that σ lies in;
         Newton then starts from the interpolant of the step instead of the tangent line.
+        ``reported``: the point may become a special point (or the end of the branch), so
+        it gets the lowest eigenvalues every accepted point has; otherwise (an
+        intermediate root-finder evaluation) only the ``n_eigenvalues`` its test function
+        needs, none for most test functions. The state does not depend on it: the same
+        (base, σ, end) is re-solved bit for bit, with the eigenvalues, if it is reported.
         """
         if sigma == 0.0:
             return base
         self.counters.location_solves += 1
-        n_eig = max(n_eigenvalues, self.n_eigenvalues)
+        n_eig = max(n_eigenvalues, self.n_eigenvalues) if reported or n_eigenvalues else 0
         start = None if end is None else self.algorithm.interpolate(base, end, sigma)
         point, res = self.algorithm.solve_step(base, sigma, h_ref, self.counters,
                                                n_eigenvalues=n_eig, start=start)
@@ -225,7 +235,7 @@ def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
     def f(sigma):
         if sigma in memo:
             return memo[sigma][0]
-        p = ctx.solve(a, sigma, h, n_eigenvalues=need, end=b)
+        p = ctx.solve(a, sigma, h, n_eigenvalues=need, end=b, reported=False)
         v = psi(p)
         memo[sigma] = (v, p)
         return v
@@ -260,6 +270,13 @@ def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
         value, point = memo[s_best]
         root = s_best
         status, why, iters = "bracketed", f"location failed: {exc}", 0
+    if point.eigenvalues.size < ctx.n_eigenvalues and 0.0 < root < h:
+        # the reported state, re-solved with the eigenvalues its intermediate evaluation
+        # skipped (~5 evaluations per root; an eigensolve costs about two linearizations)
+        try:
+            point = ctx.solve(a, root, h, n_eigenvalues=need, end=b)
+        except LocationFailed as exc:  # it converged before: only a changed problem fails
+            logger.warning("re-solving the %s at lambda=%.12g failed: %s", kind, point.lam, exc)
     d = "; ".join(x for x in (detail, why) if x)
     sp = SpecialPoint(kind=kind, status=status, index=-1, lam=point.lam,
                       reaction=point.reaction, arc_length=a.arc_length + root,

@@ -1,0 +1,78 @@
+"""Root location computes eigenvalues only where they are reported.
+
+MultiFold (tests/problems/multi_fold.py): K = k + α cos q, and the reaction P = α sin q
+has its extrema at cos q = 0, where K = k exactly. Its folds and reaction extrema are
+located by test functions that need no eigenvalue (dλ/ds, dP/ds), so the eigensolver
+runs once per accepted or rejected step and once per reported special point — not at
+every root-finder evaluation — and the reported eigenvalues are those of the state.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from peelcont.continuation import ContinuationOptions, continuation
+from peelcont.continuation import special_points as spm
+from tests.problems.multi_fold import Embedded, MultiFold
+
+
+def _run(problem, **kw):
+    opts = ContinuationOptions(lambda_max=problem.lambda_max, max_step=0.2, **kw)
+    return continuation(problem, opts)
+
+
+def test_reaction_extrema_report_the_exact_eigenvalue():
+    p = MultiFold(lambda_max=13.0)
+    b = _run(p, n_eigenvalues=1)
+    ext = [sp for sp in b.special_points if sp.kind.startswith("reaction-")]
+    assert len(ext) >= 4
+    for sp in ext:
+        assert sp.status == "located"
+        assert sp.eigenvalue == pytest.approx(p.k, abs=1e-9)  # cos q = 0 there
+        assert sp.eigenvalue == pytest.approx(p.k + p.alpha * math.cos(sp.state[0]), abs=1e-13)
+        assert sp.inertia == 0
+
+
+def test_eigensolves_are_one_per_solved_step_and_reported_point():
+    p = MultiFold(lambda_max=13.0)
+    b = _run(p, n_eigenvalues=1)
+    c = b.counters
+    roots = [sp for sp in b.special_points if sp.kind != "snap-off"]  # snap-off: the fold's
+    assert c.location_solves > 3 * len(roots)  # root finding took several evaluations
+    # initial point, every corrector run of a step, one per located point, one for the
+    # located lambda bound that ends the branch
+    assert c.eigen_solves <= 1 + c.steps + c.rejected_steps + len(roots) + 1
+
+
+def test_branch_end_at_a_located_bound_has_its_eigenvalues():
+    p = MultiFold(lambda_max=6.0)
+    b = _run(p, n_eigenvalues=1)
+    assert b.stop_reason == "lambda_max" and b.lam[-1] == pytest.approx(6.0, abs=1e-12)
+    q_end = b.state(len(b) - 1)[0]
+    assert b.lowest_eigenvalues[-1, 0] == pytest.approx(p.k + p.alpha * math.cos(q_end),
+                                                        abs=1e-13)
+
+
+def test_reported_state_is_the_root_finders_state(monkeypatch):
+    """The re-solve with eigenvalues reproduces the evaluation's state bit for bit."""
+    seen = []
+    orig = spm.LocationContext.solve
+
+    def solve(self, base, sigma, h_ref, n_eigenvalues=0, end=None, reported=True):
+        point = orig(self, base, sigma, h_ref, n_eigenvalues, end, reported)
+        seen.append((id(base), sigma, reported, point))
+        return point
+
+    monkeypatch.setattr(spm.LocationContext, "solve", solve)
+    b = _run(Embedded(MultiFold(lambda_max=8.0)), n_eigenvalues=3)
+    reported = [s for s in seen if s[2]]
+    assert reported
+    for base, sigma, _, point in reported:
+        twin = [s[3] for s in seen if s[0] == base and s[1] == sigma and not s[2]]
+        assert twin, "a reported state that the root finder never evaluated"
+        assert np.array_equal(twin[-1].q, point.q) and twin[-1].lam == point.lam
+        assert twin[-1].eigenvalues.size == 0 and point.eigenvalues.size == 3
+    kinds = {sp.kind for sp in b.special_points}
+    assert {"fold", "reaction-max", "reaction-min"} <= kinds
+    assert all(np.isfinite(sp.eigenvalue) for sp in b.special_points)
