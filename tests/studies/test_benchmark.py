@@ -28,7 +28,7 @@ GECKO_ROWS = ("time (set-up + continuation)", "points", "Newton iterations")
 EXPECTED = {
     "iteration": (
         "engine, per linearize-factor-solve cycle", "engine, per counted Newton correction",
-        "assembly: beam", "assembly: adhesion", "free-DOF extraction and copies",
+        "assembly: beam", "assembly: adhesion", "state scatter and free-DOF extraction",
         "factorization (banded LDLᵀ, numba)", "bordered solve (R and ∂R/∂λ in one sweep)",
         "energies (once per point, per iteration)", "Python overhead", "inertia",
         "eigenvalues, 3 lowest, Lanczos (per call)", "eigenvalues, 3 lowest, LAPACK (per call)",
