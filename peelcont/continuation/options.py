@@ -145,7 +145,11 @@ class ContinuationOptions:
         reported eigenvalue is off by about ½ μ'' δ² — relative to μ's variation over the
         steps, about the square of this fraction (1e-10 at the default). Asking for
         ``location_tolerance`` instead takes dozens of solves per minimum, and a soft
-        strip has one minimum per element its peel front crosses.
+        strip has one minimum per element its peel front crosses. The computed μ itself
+        scatters by ~1e-11 relative (the eigensolver, not the Newton tolerance), which in
+        the flattest minima of the E0/10 branch is the variation of μ over ~1e-4 of the
+        bracket: there the minimizer's last evaluations, and the position it reports, are
+        decided by that scatter, while the eigenvalue stays exact to it.
     near_singular_ratio : float or None
         A local minimum μ of the lowest eigenvalue on a stable part is reported as a
         near-singular point when μ <= ratio · (largest lowest-eigenvalue seen so far);
@@ -161,7 +165,12 @@ class ContinuationOptions:
         the state, not the reaction: on a stiff strip the state turns slowly while P
         halves within 0.5 nm, and without this guard those steps are too long for the
         work integral (the energy identity then fails at ~1e-5). The default 3e-5 keeps
-        the identity below 1e-6 from E = E0/10 to 1e6 E0, at a few per cent more points.
+        the identity below 1e-6 from E = E0/10 to 1e6 E0. On most gecko branches it adds
+        a few per cent of points; on the soft strip (E0/10), whose reaction ripples by
+        ~0.4 % each time the peel front crosses an element, it sets the output density:
+        2625 of the 2947 steps to snap-off, Δu ≈ 0.05 nm in the peeling zone against the
+        0.25 nm cap. It also keeps each ripple resolved by enough points that every
+        reaction extremum is detected: at 3e-4 the E0/10 branch loses two of its 411.
     initial_direction : int
         +1: start with dλ/ds > 0; −1: with dλ/ds < 0. (At an exact fold, where dλ/ds = 0,
         the sign instead makes the largest scaled component of the tangent positive.)
