@@ -257,15 +257,7 @@ class PseudoArclength:
         # sign(α) is the branch-point test function, independent of the border used.
         along = float(np.dot(border_q, tq) + border_l * tl)
         det_sign = int(sol.det_sign * (1 if along > 0 else -1))
-        eig, vecs = np.empty(0), np.empty((0, 0))
-        if n_eigenvalues > 0:
-            counters.eigen_solves += 1
-            ldlt = fact.method == "ldlt"
-            usable = guess is not None and guess.ndim == 2 and guess.shape[0] > 0 \
-                and guess.shape[1] == self.n
-            eig, vecs = lowest_eigenpairs(ab, n_eigenvalues, lt=fact.lt if ldlt else None,
-                                          negative=fact.negative_count if ldlt else None,
-                                          guess=guess if usable else None)
+        eig, vecs = self.eigenpairs(ab, fact, n_eigenvalues, guess, counters)
         problem = self.problem
         energies = {k: float(v) for k, v in problem.energies(q, lam).items()}
         if "total" not in energies:
@@ -274,10 +266,33 @@ class PseudoArclength:
                      reaction=float(problem.reaction(q, lam)),
                      reaction_rate=float(reaction_rate(problem, q, lam, tq, tl)),
                      energies=energies, inertia=int(fact.negative_count), det_sign=det_sign,
-                     eigenvalues=np.asarray(eig, dtype=float),
-                     eigenvectors=np.asarray(vecs, dtype=float), newton_iterations=int(iterations),
+                     eigenvalues=eig, eigenvectors=vecs, newton_iterations=int(iterations),
                      step=float(step), arc_length=float(arc_length),
                      factorization=fact.method, deflated=int(sol.deflated))
+
+    def eigenpairs(self, ab, fact, n_eigenvalues: int, guess, counters: Counters):
+        """The ``n_eigenvalues`` lowest eigenpairs of K (banded ``ab``) with the LDLᵀ
+        ``fact`` of it, warm-started from ``guess`` (rows: the previous point's vectors)
+        where its shape fits; empty arrays for ``n_eigenvalues = 0``."""
+        if n_eigenvalues <= 0:
+            return np.empty(0), np.empty((0, 0))
+        counters.eigen_solves += 1
+        ldlt = fact.method == "ldlt"
+        usable = guess is not None and guess.ndim == 2 and guess.shape[0] > 0 \
+            and guess.shape[1] == self.n
+        eig, vecs = lowest_eigenpairs(ab, n_eigenvalues, lt=fact.lt if ldlt else None,
+                                      negative=fact.negative_count if ldlt else None,
+                                      guess=guess if usable else None)
+        return np.asarray(eig, dtype=float), np.asarray(vecs, dtype=float)
+
+    def add_eigenpairs(self, point: Point, res: CorrectorResult, n_eigenvalues: int,
+                       guess, counters: Counters) -> Point:
+        """``point`` (solved by :meth:`solve_step` without eigenvalues) with its lowest
+        eigenpairs, from the corrector's factorization kept in ``res``: the stepper asks
+        only once a step has passed its guards, so a rejected step costs no eigensolve."""
+        point.eigenvalues, point.eigenvectors = self.eigenpairs(res.ab, res.fact,
+                                                                n_eigenvalues, guess, counters)
+        return point
 
     def interpolate(self, a: Point, b: Point, sigma: float):
         """Start for re-solving the branch at pseudo-arclength σ ∈ (0, h) inside a solved

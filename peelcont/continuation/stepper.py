@@ -271,8 +271,8 @@ class Stepper:
                 self._fail(local, f"step {h:.3g} below min_step = {opts.min_step:g} at "
                                   f"lambda = {cur.lam:.10g} (last rejection: {reason})")
                 return
-            point, res = algo.solve_step(cur, h, h, local, n_eigenvalues=opts.n_eigenvalues,
-                                         previous=prev)
+            # eigenpairs only once the step has passed the guards below
+            point, res = algo.solve_step(cur, h, h, local, n_eigenvalues=0, previous=prev)
             if point is None:
                 reason = res.reason
                 local.rejected_steps += 1
@@ -306,6 +306,10 @@ class Stepper:
                 local.rejected_steps += 1
                 h *= min(REJECT_FACTOR * 1.9, 0.97 * opts.max_lambda_step / dlam)
                 continue
+            if opts.n_eigenvalues > 0:
+                point = algo.add_eigenpairs(point, res, opts.n_eigenvalues,
+                                            cur.eigenvectors if cur.eigenvectors.size
+                                            else None, local)
             found = self._special_points(cur, point, local)
             unresolved = [sp for sp in found[0] if not sp.located]
             if unresolved and refinements < MAX_REFINEMENTS and h * REJECT_FACTOR >= \
