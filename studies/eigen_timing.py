@@ -18,7 +18,8 @@ Per matrix, with the engine's LDLᵀ of K already at hand:
 
 Each call is timed ``REPEATS`` times (the same inputs: the same bits every time) and the
 table gives the median over all calls, the block-inverse-iteration steps of the warm
-calls, and the largest difference between the two results relative to ‖K‖∞.
+calls and their mean number of shifted factorizations (row shifts, τ among them), and
+the largest difference between the two results relative to ‖K‖∞.
 
 Run: ``python studies/eigen_timing.py [--quick]``; prints the table.
 """
@@ -80,7 +81,7 @@ def _median_call(f, repeats: int) -> tuple[float, object]:
 def time_sequence(sequence, k: int = K_EIGEN, repeats: int = REPEATS) -> dict:
     """Median µs per call, cold and warm, along one sequence (the first matrix, which
     has no guess, is not timed), with the warm path's steps and the differences."""
-    cold_t, warm_t, steps, diff = [], [], [], []
+    cold_t, warm_t, steps, factors, diff = [], [], [], [], []
     fallbacks = 0
     ab0, fact0 = sequence[0]
     _, guess = lowest_eigenpairs(ab0, k, lt=fact0.lt, negative=fact0.negative_count)
@@ -95,6 +96,7 @@ def time_sequence(sequence, k: int = K_EIGEN, repeats: int = REPEATS) -> dict:
             fallbacks += 1
         else:
             steps.append(res.iterations)
+            factors.append(len(res.shifts) - 1)  # the origin is the caller's
         cold_t.append(t_cold)
         warm_t.append(t_warm)
         diff.append(float(np.max(np.abs(values - cold)) / norm))
@@ -104,6 +106,7 @@ def time_sequence(sequence, k: int = K_EIGEN, repeats: int = REPEATS) -> dict:
             "warm_us": 1e6 * float(np.median(warm_t)),
             "steps_median": float(np.median(steps)) if steps else float("nan"),
             "steps_max": int(max(steps)) if steps else 0,
+            "factorizations_mean": float(np.mean(factors)) if factors else float("nan"),
             "fallbacks": fallbacks, "max_diff_rel": float(max(diff))}
 
 
@@ -123,11 +126,12 @@ def main(argv=None) -> int:
     print(f"k = {K_EIGEN} lowest eigenpairs of the gecko tangent, {LIFT} nm apart; "
           "median µs per call")
     print(f"{'n':>6s} {'calls':>6s} {'cold [µs]':>10s} {'warm [µs]':>10s} {'speed-up':>9s} "
-          f"{'steps':>6s} {'max':>4s} {'fallbacks':>9s} {'|Δλ|/‖K‖':>9s}")
+          f"{'steps':>6s} {'max':>4s} {'LDLᵀs':>6s} {'fallbacks':>9s} {'|Δλ|/‖K‖':>9s}")
     for r in res.values():
         print(f"{r['n']:6d} {r['calls']:6d} {r['cold_us']:10.0f} {r['warm_us']:10.0f} "
               f"{r['cold_us'] / r['warm_us']:9.1f} {r['steps_median']:6.1f} "
-              f"{r['steps_max']:4d} {r['fallbacks']:9d} {r['max_diff_rel']:9.1e}")
+              f"{r['steps_max']:4d} {r['factorizations_mean']:6.1f} {r['fallbacks']:9d} "
+              f"{r['max_diff_rel']:9.1e}")
     return 0
 
 

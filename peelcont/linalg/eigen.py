@@ -27,11 +27,11 @@ import math
 
 import numpy as np
 import scipy.linalg
+from numba import njit
 
 from peelcont.linalg.lanczos import TOLERANCE, certified_shift, lanczos_eigenpairs
-from peelcont.linalg.ldlt import band_norm_inf, ldlt_factor_banded
-from peelcont.linalg.subspace import (matvec_rows, residual_rows, shifted_ldlt,
-                                      warm_eigenpairs)
+from peelcont.linalg.ldlt import ldlt_factor_banded
+from peelcont.linalg.subspace import _matvec5, matvec_rows, shifted_ldlt, warm_eigenpairs
 
 #: Below this size LAPACK is as fast and Lanczos has too little room.
 LANCZOS_MIN_SIZE = 60
@@ -48,14 +48,20 @@ _ORIGIN_SHIFT = -1e-10
 #: Growth bound of the factorization of K + 1e-10 ‖K‖∞ I (that of the Lanczos search).
 _GROWTH = 1e8
 _EPS = 2.220446049250313e-16
+_EMPTY_ROWS = np.zeros((0, 1))
 
 
 def residual_norms(ab, values, vectors):
     """‖K y_i − θ_i y_i‖₂ for the rows y_i of ``vectors`` and θ_i of ``values``."""
     vectors = np.ascontiguousarray(vectors, dtype=float)
     KY = np.empty_like(vectors)
-    matvec_rows(ab, vectors, KY)
-    return residual_rows(vectors, KY, np.array(values, dtype=float), False)
+    if ab.shape[0] == 6 and ab.shape[1] > 10:  # the warm path's product
+        for y, ky in zip(vectors, KY):
+            _matvec5(ab, y, ky)
+    else:
+        matvec_rows(ab, vectors, KY)
+    R = KY - np.asarray(values, dtype=float)[:, None] * vectors
+    return np.sqrt(np.einsum("ij,ij->i", R, R))
 
 
 def certify_lowest(ab, values, residuals, next_value, norm, tau=np.nan, tau_count=-1,
@@ -72,7 +78,8 @@ def certify_lowest(ab, values, residuals, next_value, norm, tau=np.nan, tau_coun
     """
     k = values.size
     kd = ab.shape[0] - 1
-    rho = math.sqrt(math.fsum(float(r) * float(r) for r in residuals))
+    residuals = np.asarray(residuals, dtype=float)
+    rho = math.sqrt(math.fsum((residuals * residuals).tolist()))
     lo = float(values[-1]) + rho
     if not math.isfinite(lo):
         return False
@@ -143,7 +150,45 @@ def _lapack(ab, k, vectors):
     return w, np.ascontiguousarray(v.T)
 
 
+@njit(cache=True, error_model="numpy")
+def _inspect(ab, lt, guess):
+    """(‖K‖∞, the negative pivots of ``lt``, whether ``guess`` is finite) in one pass
+    each; ‖K‖∞ with the additions of :func:`~peelcont.linalg.ldlt.band_norm_inf` in the
+    same order (the same bits), one diagonal at a time."""
+    kd = ab.shape[0] - 1
+    n = ab.shape[1]
+    s = np.zeros(n)
+    for i in range(min(kd, n - 1), 0, -1):  # row j: the columns j − kd .. j − 1 first
+        a = ab[i]
+        t = s[i:]  # (an offset view: indices the compiler sees non-negative vectorize)
+        for j in range(n - i):
+            t[j] += abs(a[j])
+    d = ab[0]
+    for j in range(n):
+        s[j] += abs(d[j])
+    for i in range(1, min(kd, n - 1) + 1):  # then its own column
+        a = ab[i]
+        for j in range(n - i):
+            s[j] += abs(a[j])
+    norm = 0.0
+    for j in range(n):
+        if s[j] > norm:
+            norm = s[j]
+    negative = 0
+    for j in range(lt.shape[0]):
+        if lt[j, 0] < 0.0:
+            negative += 1
+    finite = True
+    for r in range(guess.shape[0]):
+        g = guess[r]
+        for j in range(g.size):
+            if not abs(g[j]) < np.inf:
+                finite = False
+    return norm, negative, finite
+
+
 def _check_inputs(ab, k, lt, negative, guess):
+    """The checked inputs and ‖K‖∞: (ab, k, lt, negative, guess, norm)."""
     ab = np.ascontiguousarray(ab, dtype=float)
     if ab.ndim != 2 or ab.shape[0] < 1:
         raise ValueError(f"ab must be lower banded storage of shape (kd + 1, n), got "
@@ -155,12 +200,6 @@ def _check_inputs(ab, k, lt, negative, guess):
         if lt.shape != (n, kd1):
             raise ValueError(f"lt must be the (n, kd + 1) = ({n}, {kd1}) LDLᵀ factor of "
                              f"ab, got shape {lt.shape}")
-        count = int(np.count_nonzero(lt[:, 0] < 0.0))
-        if negative is None:
-            negative = count
-        elif int(negative) != count:
-            raise ValueError(f"negative = {negative} but lt has {count} negative pivots")
-        negative = int(negative)
     elif negative is not None:
         raise ValueError("negative is the negative pivot count of lt: give lt as well")
     if guess is not None:
@@ -169,9 +208,17 @@ def _check_inputs(ab, k, lt, negative, guess):
             raise ValueError(f"guess must have shape (m, {n}), got shape {guess.shape}")
         if guess.shape[0] == 0:
             guess = None
-        elif not np.isfinite(guess).all():
-            raise ValueError("guess has non-finite entries")
-    return ab, k, lt, negative, guess
+    norm, count, finite = _inspect(ab, _EMPTY_ROWS if lt is None else lt,
+                                   _EMPTY_ROWS if guess is None else guess)
+    if lt is not None:
+        if negative is None:
+            negative = count
+        elif int(negative) != count:
+            raise ValueError(f"negative = {negative} but lt has {count} negative pivots")
+        negative = int(negative)
+    if not finite:
+        raise ValueError("guess has non-finite entries")
+    return ab, k, lt, negative, guess, float(norm)
 
 
 def _iterative(ab, k) -> bool:
@@ -200,8 +247,9 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
         Approximate eigenvectors as rows (m ≥ k for a good start), typically the
         ``vectors`` this function returned at the previous point. Its first k + 2 rows,
         completed by fixed vectors (see :mod:`peelcont.linalg.subspace`), start a block
-        inverse iteration; without a guess (or an empty one), or if that fails,
-        shift-invert Lanczos runs from a fixed start vector, and LAPACK after it.
+        inverse iteration (for a half-bandwidth up to 5, the strip's); without a guess
+        (or an empty one), or if that fails, shift-invert Lanczos runs from a fixed
+        start vector, and LAPACK after it.
 
     Returns
     -------
@@ -223,9 +271,10 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
     eigenvalues are below 1e-5 ‖K‖∞, ρ ≤ √k · 1e-12 ‖K‖∞. For an eigenvalue isolated
     by a gap g from the rest of the spectrum the error is at most r_i² / g (Kato–Temple),
     below LAPACK's own (ε ‖K‖) for g > 5e-9 ‖K‖∞, and the eigenvector is within an
-    angle r_i / g. Along the gecko branch warm and LAPACK eigenvalues differ by at most
-    1e-15 ‖K‖∞. The Lanczos path stops on the relative residual ``TOLERANCE`` of the
-    inverted operator (:mod:`peelcont.linalg.lanczos`), to about the same eigenvalues.
+    angle r_i / g. Along the gecko branch to snap-off warm and LAPACK eigenvalues differ
+    by at most 1.3e-15 ‖K‖∞. The Lanczos path stops on the relative residual
+    ``TOLERANCE`` of the inverted operator (:mod:`peelcont.linalg.lanczos`), to about the
+    same eigenvalues.
 
     Determinism. Fixed start vectors and a fixed order of operations: the same inputs
     give bit-identical outputs (on one machine: numba compiles for its CPU).
@@ -236,13 +285,12 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
         For arrays of the wrong shape, a ``negative`` that disagrees with ``lt`` or a
         non-finite guess.
     """
-    ab, k, lt, negative, guess = _check_inputs(ab, k, lt, negative, guess)
+    ab, k, lt, negative, guess, norm = _check_inputs(ab, k, lt, negative, guess)
     n = ab.shape[1]
     if k <= 0:
         return np.empty(0), np.empty((0, n))
     if not _iterative(ab, k):
         return _lapack(ab, k, vectors=True)
-    norm = float(band_norm_inf(ab))
     origin = _origin(ab, lt, negative, norm)
     if guess is not None:
         warm = warm_eigenpairs(ab, k, guess, origin, norm, TOLERANCE)
@@ -268,11 +316,10 @@ def lowest_eigenvalues(ab: np.ndarray, k: int) -> np.ndarray:
     k : int
         Number of eigenvalues; clipped to n. ``k = 0`` returns an empty array.
     """
-    ab, k, _, _, _ = _check_inputs(ab, k, None, None, None)
+    ab, k, _, _, _, norm = _check_inputs(ab, k, None, None, None)
     if k <= 0:
         return np.empty(0)
     if _iterative(ab, k):
-        norm = float(band_norm_inf(ab))
         cold = _cold(ab, k, _origin(ab, None, None, norm), False, norm)
         if cold is not None:
             return cold[0]

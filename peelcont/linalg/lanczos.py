@@ -19,10 +19,11 @@ eigenvalue above a missed one: :func:`peelcont.linalg.eigen.lowest_eigenpairs` c
 the result by an inertia count, and falls back to LAPACK where Lanczos did not converge
 (clustered eigenvalues, a shift that cannot be certified) or the count disagrees.
 
-Compile cost: numba compiles only the step that loops along the vectors — one banded
-solve (:func:`~peelcont.linalg.subspace.invert_rows`) and the full reorthogonalization
-(:func:`_orthogonalize`); the loop over the Krylov dimension, the tridiagonal
-eigenproblem (LAPACK's ``dstev``) and the Ritz vectors (BLAS) are numpy.
+Compile cost: numba compiles only the banded solve (at half-bandwidth 5 the sweeps of
+the warm path, :func:`~peelcont.linalg.subspace._sweeps`; else
+:func:`~peelcont.linalg.subspace.invert_rows`); the loop over the Krylov dimension, the
+full reorthogonalization (:func:`_orthogonalize`), the tridiagonal eigenproblem
+(LAPACK's ``dstev``) and the Ritz vectors are numpy, BLAS and LAPACK.
 """
 
 from __future__ import annotations
@@ -31,11 +32,10 @@ import functools
 import math
 
 import numpy as np
-from numba import njit
 from scipy.linalg.lapack import dstev
 
 from peelcont.linalg.ldlt import band_norm_inf, ldlt_factor_banded
-from peelcont.linalg.subspace import invert_rows
+from peelcont.linalg.subspace import _sweeps, invert_rows
 
 #: Krylov dimension at most; beyond it the LAPACK fallback is cheaper.
 MAX_DIMENSION = 60
@@ -68,40 +68,24 @@ def _start_vector(n):
     return v
 
 
-@njit(cache=True, error_model="numpy")
 def _orthogonalize(V, m, beta, x):
     """One Lanczos step after the solve x = A v_m: α = v_m · x, x ← x − α v_m − β_m v_{m−1},
-    full reorthogonalization against v_0..v_m (twice is enough), β_{m+1} = ‖x‖ and
-    v_{m+1} = x / β_{m+1} (if it is not zero). Returns (α, β_{m+1})."""
-    n = x.size
+    full reorthogonalization against v_0..v_m (classical Gram–Schmidt on the block, twice:
+    twice is enough), β_{m+1} = ‖x‖ and v_{m+1} = x / β_{m+1} (if it is not zero).
+    Returns (α, β_{m+1}). (BLAS on the block: no compile, and faster than a jitted loop
+    beyond a few vectors.)"""
     vm = V[m]
-    a = 0.0
-    for i in range(n):
-        a += vm[i] * x[i]
+    a = float(vm @ x)
     if m > 0:
-        bm = beta[m]
-        vp = V[m - 1]
-        for i in range(n):
-            x[i] -= a * vm[i] + bm * vp[i]
+        x -= a * vm + beta[m] * V[m - 1]
     else:
-        for i in range(n):
-            x[i] -= a * vm[i]
+        x -= a * vm
+    Vm = V[:m + 1]
     for _ in range(2):
-        for j in range(m + 1):
-            vj = V[j]
-            c = 0.0
-            for i in range(n):
-                c += vj[i] * x[i]
-            for i in range(n):
-                x[i] -= c * vj[i]
-    b = 0.0
-    for i in range(n):
-        b += x[i] * x[i]
-    b = np.sqrt(b)
+        x -= (Vm @ x) @ Vm
+    b = math.sqrt(float(x @ x))
     if b > 0.0 and m + 1 < V.shape[0]:
-        out = V[m + 1]
-        for i in range(n):
-            out[i] = x[i] / b
+        np.divide(x, b, out=V[m + 1])
     return a, b
 
 
@@ -118,8 +102,14 @@ def _lanczos(lt, k, tol, m_max):
     V[0] = _start_vector(n)
     XW = np.empty((2, n))
     factors, zero = lt[None], np.zeros(1)
+    band5 = lt.shape[1] == 6 and n > 10  # the sweeps of the warm path
+    op, scratch = np.zeros(1, dtype=np.int64), np.zeros(n)
     for m in range(m_max):
-        invert_rows(lt, factors, zero, zero, V[m:m + 1], XW, 0)  # XW[0] = A v_m
+        if band5:  # XW[0] = A v_m
+            XW[0] = V[m]
+            _sweeps(lt, factors, op, XW, 0, 1, scratch)
+        else:
+            invert_rows(lt, factors, zero, zero, V[m:m + 1], XW, 0)
         a, b = _orthogonalize(V, m, beta, XW[0])
         alpha[m] = a
         beta[m + 1] = b

@@ -33,15 +33,18 @@ its Ritz value, among at most k + 2 of three kinds:
   others (past a snap the lowest one is about −0.2 while the next ones are ~1e-4: seen
   from any single shift below the spectrum those would all look alike).
 
-A factorization costs about a quarter of a step (the fast kernel of
-:func:`shifted_ldlt`). On the gecko branch a warm start then takes 2–4 steps, mostly 3,
-of about 30 µs each at n = 901 (five solves and the Rayleigh–Ritz). Pairs that have
-converged are *locked*: no longer inverted, they stay in the Rayleigh–Ritz basis.
+A factorization costs about half the solves of a five-row block (the fast kernel of
+:func:`shifted_ldlt`). On the gecko branch a warm start then takes 3 steps, sometimes 4
+or 5, and one or two factorizations: about 0.12 ms per call at n = 901, 0.7 ms at
+n = 9001. Pairs that have converged are *locked*: no longer inverted, they stay in the
+Rayleigh–Ritz basis.
 
 Rayleigh–Ritz. For a row x = (K − σI)⁻¹ v, K x = v + σ x holds to the solve's
 backward error, O(ε ‖K‖ ‖x‖) times the element growth of the
 factorization, and replaces the product with K; rows inverted with a factorization of
-large growth (``EXACT_GROWTH``) get an explicit banded product.
+large growth (``EXACT_GROWTH``) get an explicit banded product. The p × p problem
+H c = θ M c, M = X Xᵀ, H = X Wᵀ with W = K X, is reduced as LAPACK's ``dsygv`` reduces
+it, after scaling the rows of X to unit norm (:func:`_reduce`).
 
 Convergence. A wanted Ritz pair (θ, y), ‖y‖₂ = 1, is converged when
 
@@ -59,16 +62,19 @@ an explicit product with K, and the values returned are the Rayleigh quotients o
 returned vectors. After ``MAX_ITERATIONS`` steps the iteration gives up (the caller
 falls back to Lanczos, then LAPACK).
 
-Compile cost. Numba compiles on first use, and a jitted function that calls others
-compiles them all again, inlined: the iteration itself is therefore plain numpy and
-LAPACK on the p × n block (a few µs per call, BLAS on the block and ``dsygv`` for the
-p × p Rayleigh–Ritz problem), and numba is kept for a few leaf kernels that loop along the
-band or the vectors: the solves of a run of block rows (:func:`solve_rows`), the banded
-product (:func:`matvec_rows`), the shifted factorization with its count
-(:func:`shifted_ldlt`), the products K X = V + σ X and the residual norms; each is
-compiled only for the half-bandwidth it meets.
+Kernels and compile cost. The warm path runs on half-bandwidth 5, the strip's (a
+narrower band is padded with zero diagonals, a wider one left to the other methods):
+per step, one numba call for the solves, the products and the Gram matrices
+(:func:`_products`, with the two-row sweeps of :func:`_sweeps`), one for the p × p
+problem (:func:`_reduce`, Jacobi rotations) and one for the Ritz vectors and residuals
+(:func:`_update`); the control (shift choice, tests, locking, row shifts, repairs) is
+Python on a few scalars. Numba's compile time grows faster than a function's size and a
+jitted function recompiles every jitted function it calls, inlined, so the kernels are
+of moderate size, each called from one place; the sweeps and the product also serve the
+Lanczos path, and no kernel is compiled for other half-bandwidths unless one is met.
 
-Everything is deterministic (fixed vectors, a fixed order of operations, BLAS and
+Everything is deterministic (fixed vectors, a fixed order of operations — the
+reductions are reassociated to vectorize, in an order fixed by the length —, BLAS and
 LAPACK calls whose shapes depend on the inputs only), so the same inputs give
 bit-identical outputs on a machine.
 """
@@ -77,12 +83,16 @@ from __future__ import annotations
 
 import functools
 import math
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
-from scipy.linalg.lapack import dpotrf, dsygv, dtrtri
+from scipy.linalg.lapack import dpotrf, dtrtri
 
+#: The half-bandwidth of the iteration's kernels (that of the strip's tangent); a
+#: narrower band is padded with zero diagonals, a wider one is left to the caller's
+#: other methods (:func:`warm_eigenpairs` returns None).
+BAND = 5
 #: Block vectors beyond the k wanted ones (see the module docstring).
 GUARD_VECTORS = 2
 #: Steps of block inverse iteration before giving up. A warm start from the previous
@@ -102,9 +112,11 @@ RESIDUAL_FLOOR = 1e-5
 ROW_SHIFT_FRACTION = 0.02
 #: After the first step, a wanted pair that no shift serves at a rate below this (its
 #: distance to the nearest shift over that of the largest Ritz value of the block) gets
-#: a shift of its own, θ_i + ROW_SHIFT_FRACTION (θ_{i+1} − θ_i): one factorization, about a
-#: quarter of a step, against the step or two it saves at the start of the gecko branch.
-ROW_SHIFT_RATE = 0.01
+#: a shift of its own, θ_i + ROW_SHIFT_FRACTION (θ_{i+1} − θ_i): one factorization, about
+#: half a step's solves. Along the gecko branch 0.03 needs a quarter fewer of
+#: these factorizations than 0.01 for a few more steps (at 0.05 the extra steps eat the
+#: savings).
+ROW_SHIFT_RATE = 0.03
 #: A guess row whose part orthogonal to the previous rows is below this fraction of its
 #: norm is replaced by a fixed vector (a rank-deficient guess).
 DEFLATION = 1e-8
@@ -115,6 +127,9 @@ CHOLESKY_QR_LIMIT = 1e-4
 #: A Rayleigh–Ritz basis of unit rows whose Gram matrix has a squared Cholesky pivot
 #: below this is numerically rank deficient.
 RANK_TOLERANCE = 1e-12
+#: Sweeps of Jacobi rotations at most for the p × p Rayleigh–Ritz problem (a handful
+#: diagonalize it to rounding).
+JACOBI_SWEEPS = 60
 #: Trial factorizations of K − σI while looking for a low shift below the spectrum.
 LOW_SHIFT_TRIALS = 6
 #: The low shift is used when the lowest Ritz value is negative and farther from zero
@@ -247,13 +262,11 @@ def invert_rows(first, lts, sigmas, theta, V, XW, lo):
 
     Row r uses the factorization whose shift σ_o (``sigmas[o]``) is nearest its Ritz value
     θ_r (the first of equals): ``first`` for o = 0, else ``lts[o]``, factors in the
-    layout of :mod:`peelcont.linalg.ldlt`. Consecutive rows with the same factor share a
-    sweep; each row gets the same arithmetic whatever the others are (bit-identical to
-    solving it alone). Returns the factor index of each row.
+    layout of :mod:`peelcont.linalg.ldlt`, of any half-bandwidth; each row gets the same
+    arithmetic whatever the others are (bit-identical to solving it alone). Returns the
+    factor index of each row. (The iteration and the Lanczos path have their own
+    sweeps for half-bandwidth 5: :func:`_sweeps`.)
     """
-    n, kd1 = first.shape
-    if kd1 == 6 and n > 5:
-        return _invert_rows5(first, lts, sigmas, theta, V, XW, lo)
     return _invert_rows_generic(first, lts, sigmas, theta, V, XW, lo)
 
 
@@ -263,95 +276,6 @@ def solve_rows(lt, X):
     XW = np.empty((2 * p, X.shape[1]))
     invert_rows(lt, lt[None], np.zeros(1), np.zeros(p), X, XW, 0)
     X[:] = XW[:p]
-
-
-@njit(cache=True, error_model="numpy")
-def _invert_rows5(first, lts, sigmas, theta, V, XW, lo):
-    """:func:`invert_rows` for half-bandwidth 5, two rows at a time.
-
-    The rows of the triangular sweeps are written as dot products with the five previous
-    unknowns held in registers, the one just computed entering last: the chain from one
-    row to the next is a single multiply-add, about 5× faster than the generic sweep,
-    and two independent chains share the loads of the factor (a row without a partner is
-    paired with a scratch row).
-    """
-    p, n = V.shape
-    op = np.zeros(p, dtype=np.int64)
-    for r in range(p):  # (explicit loops: array assignments compile slowly)
-        o = 0
-        for j in range(1, sigmas.size):
-            if abs(theta[r] - sigmas[j]) < abs(theta[r] - sigmas[o]):
-                o = j
-        op[r] = o
-        x = XW[r]
-        v = V[r]
-        for q in range(n):
-            x[q] = v[q]
-    scratch = np.zeros(n)
-    r = lo
-    while r < p:
-        o = op[r]
-        lt = first if o == 0 else lts[o]
-        u = XW[r]
-        pair = r + 1 < p and op[r + 1] == o
-        v = XW[r + 1] if pair else scratch
-        r += 2 if pair else 1
-        for j in range(1, 5):
-            s = u[j]
-            t = v[j]
-            for i in range(1, j + 1):
-                c = lt[j - i, i]
-                s -= c * u[j - i]
-                t -= c * v[j - i]
-            u[j] = s
-            v[j] = t
-        a1, a2, a3, a4, a5 = u[4], u[3], u[2], u[1], u[0]
-        b1, b2, b3, b4, b5 = v[4], v[3], v[2], v[1], v[0]
-        for j in range(5, n):
-            c5 = lt[j - 5, 5]
-            c4 = lt[j - 4, 4]
-            c3 = lt[j - 3, 3]
-            c2 = lt[j - 2, 2]
-            c1 = lt[j - 1, 1]
-            y = (u[j] - (c5 * a5 + c4 * a4 + c3 * a3 + c2 * a2)) - c1 * a1
-            z = (v[j] - (c5 * b5 + c4 * b4 + c3 * b3 + c2 * b2)) - c1 * b1
-            u[j] = y
-            v[j] = z
-            a5, a4, a3, a2, a1 = a4, a3, a2, a1, y
-            b5, b4, b3, b2, b1 = b4, b3, b2, b1, z
-        for j in range(n - 1, n - 6, -1):
-            d = lt[j, 0]
-            s = u[j] / d
-            t = v[j] / d
-            for i in range(1, n - j):
-                c = lt[j, i]
-                s -= c * u[j + i]
-                t -= c * v[j + i]
-            u[j] = s
-            v[j] = t
-        a1, a2, a3, a4, a5 = u[n - 5], u[n - 4], u[n - 3], u[n - 2], u[n - 1]
-        b1, b2, b3, b4, b5 = v[n - 5], v[n - 4], v[n - 3], v[n - 2], v[n - 1]
-        for j in range(n - 6, -1, -1):
-            d = lt[j, 0]
-            c5 = lt[j, 5]
-            c4 = lt[j, 4]
-            c3 = lt[j, 3]
-            c2 = lt[j, 2]
-            c1 = lt[j, 1]
-            y = (u[j] / d - (c5 * a5 + c4 * a4 + c3 * a3 + c2 * a2)) - c1 * a1
-            z = (v[j] / d - (c5 * b5 + c4 * b4 + c3 * b3 + c2 * b2)) - c1 * b1
-            u[j] = y
-            v[j] = z
-            a5, a4, a3, a2, a1 = a4, a3, a2, a1, y
-            b5, b4, b3, b2, b1 = b4, b3, b2, b1, z
-    for r in range(lo, p):
-        x = XW[r]
-        w = XW[p + r]
-        v = V[r]
-        sr = sigmas[op[r]]
-        for q in range(n):
-            w[q] = v[q] + sr * x[q]
-    return op
 
 
 @njit(cache=True, error_model="numpy")
@@ -602,167 +526,442 @@ def _low_shift(ab, norm, theta0, gap, lt):
     return math.nan
 
 
-# --- Rayleigh–Ritz ------------------------------------------------------------------------
+# --- the iteration's kernels (half-bandwidth 5) -------------------------------------------
+#
+# Numba's compile time grows faster than the size of a function, and a jitted function
+# that calls another compiles it again, inlined: the iteration is a few functions of
+# moderate size, each called from one place. Indices are written so that the compiler
+# sees them non-negative (``a[j - 1]`` with j of unknown sign keeps a loop from
+# vectorizing).
 
-def ritz(XW, k):
-    """Rayleigh–Ritz of K on span X given W = K X, the rows of XW = [X; W] (2p × n).
+@njit(cache=True, error_model="numpy", fastmath={"contract"})
+def _sweeps(first, lts, op, X, lo, p, scratch):
+    """X[r] ← (K − σ_o I)⁻¹ X[r] in place for the rows ``lo ≤ r < p``, o = ``op[r]``, with
+    the factor ``first`` (o = 0) or ``lts[o]`` (half-bandwidth 5, n > 10).
 
-    Returns (θ ascending (p,), Y (p, n) the Ritz vectors, K Y[:k]), or None if X is
-    numerically rank deficient (a squared Cholesky pivot of the Gram matrix of the unit
-    rows below ``RANK_TOLERANCE``) or not finite. The p × p problem H c = θ M c is
-    solved by LAPACK's ``dsygv`` (by the Cholesky factor of M, equivariant under the
-    scaling of the rows); [M H] = X [X; W]ᵀ is one product.
+    Rows go two at a time (an odd one with ``scratch``). Each row of the sweeps is a dot
+    product with the five previous unknowns held in registers, the one just computed
+    entering last, so that the chain from row to row is one multiply-add and the two
+    chains overlap.
     """
-    p = XW.shape[0] // 2
-    X, W = XW[:p], XW[p:]
-    G = X @ XW.T
-    M = np.asfortranarray(G[:, :p])  # dsygv leaves M = UᵀU's U in it
-    theta, C, info = dsygv(G[:, p:], M, uplo="U", overwrite_b=1)  # H_ij = x_i · K x_j
-    if info != 0:                                                  # for i ≤ j
-        return None
-    # the pivots scale with the rows: U_jj / ‖x_j‖ are those of the unit rows
-    pivot = min(u * u / g for u, g in zip(M.diagonal().tolist(), G.diagonal().tolist()))
-    if not pivot > RANK_TOLERANCE:
-        return None
-    return theta, C.T @ X, C[:, :k].T @ W
-
-
-def rayleigh_ritz(ab, V, theta):
-    """Rayleigh–Ritz of K on the rows of V, in place: V ← Ritz vectors, theta ← Ritz
-    values (ascending). Returns the residual norms (all rows), or None if the block is
-    numerically rank deficient."""
-    p = V.shape[0]
-    XW = np.empty((2 * p, V.shape[1]))
-    XW[:p] = V
-    matvec_rows(ab, V, XW[p:])
-    out = ritz(XW, p)
-    if out is None:
-        return None
-    theta[:], V[:], KY = out
-    return residual_rows(V, KY, theta, False)
+    n = X.shape[1]
+    for r in range(lo, p, 2):
+        a = op[r]
+        b = op[r + 1] if r + 1 < p else a
+        lt = first if a == 0 else lts[a]
+        lt2 = first if b == 0 else lts[b]
+        u = X[r]
+        v = X[r + 1] if r + 1 < p else scratch
+        for j in range(1, 5):
+            s = u[j]
+            t = v[j]
+            for i in range(1, j + 1):
+                s -= lt[j - i, i] * u[j - i]
+                t -= lt2[j - i, i] * v[j - i]
+            u[j] = s
+            v[j] = t
+        a1, a2, a3, a4, a5 = u[4], u[3], u[2], u[1], u[0]
+        b1, b2, b3, b4, b5 = v[4], v[3], v[2], v[1], v[0]
+        for i in range(n - 5):  # row j = i + 5 of L: L[j, j − m] = lt[j − m, m]
+            j = i + 5
+            y = (u[j] - (lt[i, 5] * a5 + lt[i + 1, 4] * a4 + lt[i + 2, 3] * a3
+                         + lt[i + 3, 2] * a2)) - lt[i + 4, 1] * a1
+            z = (v[j] - (lt2[i, 5] * b5 + lt2[i + 1, 4] * b4 + lt2[i + 2, 3] * b3
+                         + lt2[i + 3, 2] * b2)) - lt2[i + 4, 1] * b1
+            u[j] = y
+            v[j] = z
+            a5, a4, a3, a2, a1 = a4, a3, a2, a1, y
+            b5, b4, b3, b2, b1 = b4, b3, b2, b1, z
+        for j in range(n - 1, n - 6, -1):
+            s = u[j] / lt[j, 0]
+            t = v[j] / lt2[j, 0]
+            for i in range(1, n - j):
+                s -= lt[j, i] * u[j + i]
+                t -= lt2[j, i] * v[j + i]
+            u[j] = s
+            v[j] = t
+        a1, a2, a3, a4, a5 = u[n - 5], u[n - 4], u[n - 3], u[n - 2], u[n - 1]
+        b1, b2, b3, b4, b5 = v[n - 5], v[n - 4], v[n - 3], v[n - 2], v[n - 1]
+        for q in range(n - 5):
+            j = n - 6 - q
+            y = (u[j] / lt[j, 0] - (lt[j, 5] * a5 + lt[j, 4] * a4 + lt[j, 3] * a3
+                                    + lt[j, 2] * a2)) - lt[j, 1] * a1
+            z = (v[j] / lt2[j, 0] - (lt2[j, 5] * b5 + lt2[j, 4] * b4 + lt2[j, 3] * b3
+                                     + lt2[j, 2] * b2)) - lt2[j, 1] * b1
+            u[j] = y
+            v[j] = z
+            a5, a4, a3, a2, a1 = a4, a3, a2, a1, y
+            b5, b4, b3, b2, b1 = b4, b3, b2, b1, z
 
 
 @njit(cache=True, error_model="numpy")
-def residual_rows(Y, KY, theta, rayleigh):
-    """‖K y_i − θ_i y_i‖₂ for the rows i < len(θ) of Y, given KY = K Y.
+def _matvec5(ab, x, out):
+    """out ← K x for K of half-bandwidth 5 (n > 10) in lower banded storage: one pass
+    over the interior rows, each the sum of its eleven terms (vectorized along x)."""
+    n = x.size
+    d, c1, c2, c3, c4, c5 = ab[0], ab[1], ab[2], ab[3], ab[4], ab[5]
+    for i in range(n - 10):  # row j = i + 5
+        j = i + 5
+        out[j] = (d[j] * x[j] + (c1[i + 4] * x[i + 4] + c1[j] * x[j + 1])
+                  + (c2[i + 3] * x[i + 3] + c2[j] * x[j + 2])
+                  + (c3[i + 2] * x[i + 2] + c3[j] * x[j + 3])
+                  + (c4[i + 1] * x[i + 1] + c4[j] * x[j + 4])
+                  + (c5[i] * x[i] + c5[j] * x[j + 5]))
+    for e in range(10):  # the first and last five rows
+        j = e if e < 5 else n - 10 + e
+        s = ab[0, j] * x[j]
+        for i in range(1, 6):
+            if j >= i:
+                s += ab[i, j - i] * x[j - i]
+            if j + i < n:
+                s += ab[i, j] * x[j + i]
+        out[j] = s
 
-    With ``rayleigh``, θ_i is first replaced (in place) by the Rayleigh quotient
-    y_i · K y_i / y_i · y_i and the residual is divided by ‖y_i‖₂."""
-    k = theta.size
-    n = Y.shape[1]
-    out = np.empty(k)
+
+@njit(cache=True, error_model="numpy", fastmath={"reassoc", "contract"})
+def _dot(a, b):
+    """a · b (reassociated: vectorized, in an order fixed by the length)."""
+    s = 0.0
+    for t in range(a.size):
+        s += a[t] * b[t]
+    return s
+
+
+@njit(cache=True, error_model="numpy", fastmath={"reassoc", "contract"})
+def _dots(a, b, c, d):
+    """(a · c, a · d, b · c, b · d) in one pass (reassociated, as :func:`_dot`)."""
+    s1 = 0.0
+    s2 = 0.0
+    s3 = 0.0
+    s4 = 0.0
+    for t in range(a.size):
+        at = a[t]
+        bt = b[t]
+        ct = c[t]
+        dt = d[t]
+        s1 += at * ct
+        s2 += at * dt
+        s3 += bt * ct
+        s4 += bt * dt
+    return s1, s2, s3, s4
+
+
+@njit(cache=True, error_model="numpy", fastmath={"reassoc", "contract"})
+def _residual_sq(y, ky, theta):
+    """‖ky − θ y‖₂² (reassociated, as :func:`_dot`)."""
+    s = 0.0
+    for t in range(y.size):
+        r = ky[t] - theta * y[t]
+        s += r * r
+    return s
+
+
+@njit(cache=True, error_model="numpy")
+def _reduce(M, H, theta, C):
+    """The p × p Rayleigh–Ritz problem H c = θ M c (the upper triangles of M and H are
+    given; both are overwritten): θ ascending into ``theta`` and the coefficients into
+    the columns of C (p × (p + 1), the last column left alone); False if M is
+    numerically singular (a squared pivot of the scaled Cholesky factor at most
+    ``RANK_TOLERANCE``) or not finite, or Jacobi does not converge.
+
+    The reduction is that of LAPACK's ``dsygv``, after scaling to a unit diagonal of M
+    (D, which makes it equivariant under the scaling of the rows): M = UᵀU,
+    A = U⁻ᵀ H U⁻¹; A is diagonalized by cyclic Jacobi rotations (Numerical Recipes'
+    ``jacobi``: after four sweeps an off-diagonal entry negligible next to both its
+    diagonal entries is set to zero), A = Z Λ Zᵀ, and C = D U⁻¹ Z has M-orthonormal
+    columns.
+    """
+    p = M.shape[0]
+    U = np.empty((p, p))
+    Ui = np.empty((p, p))
+    A = np.empty((p, p))
+    Z = np.empty((p, p))
+    d = np.empty(p)
+    order = np.empty(p, dtype=np.int64)
+    for i in range(p):
+        m = M[i, i]
+        if not (m > 0.0 and m < np.inf):
+            return False
+        d[i] = 1.0 / math.sqrt(m)
+    for i in range(p):  # scaled, both triangles
+        for j in range(i, p):
+            s = d[i] * d[j]
+            M[i, j] *= s
+            H[i, j] *= s
+            M[j, i] = M[i, j]
+            H[j, i] = H[i, j]
+    for j in range(p):  # M = UᵀU
+        s = M[j, j]
+        for l in range(j):
+            s -= U[l, j] * U[l, j]
+        if not s > RANK_TOLERANCE:
+            return False
+        u0 = math.sqrt(s)
+        U[j, j] = u0
+        for m2 in range(j + 1, p):
+            t = M[j, m2]
+            for l in range(j):
+                t -= U[l, j] * U[l, m2]
+            U[j, m2] = t / u0
+    for j in range(p):  # U⁻¹, upper triangular
+        Ui[j, j] = 1.0 / U[j, j]
+        for i in range(j - 1, -1, -1):
+            t = 0.0
+            for l in range(i + 1, j + 1):
+                t += U[i, l] * Ui[l, j]
+            Ui[i, j] = -t / U[i, i]
+        for i in range(j + 1, p):
+            Ui[i, j] = 0.0
+    for i in range(p):  # Z ← H U⁻¹, then A = U⁻ᵀ (H U⁻¹) from its upper triangle
+        for j in range(p):
+            t = 0.0
+            for l in range(j + 1):
+                t += H[i, l] * Ui[l, j]
+            Z[i, j] = t
+    for i in range(p):
+        for j in range(i, p):
+            t = 0.0
+            for l in range(i + 1):
+                t += Ui[l, i] * Z[l, j]
+            A[i, j] = t
+            A[j, i] = t
+    for i in range(p):  # Jacobi rotations: A ← diagonal, Z ← eigenvectors
+        for j in range(p):
+            Z[i, j] = 1.0 if i == j else 0.0
+    for sweep in range(JACOBI_SWEEPS + 1):
+        off = 0.0
+        for i in range(p - 1):
+            for j in range(i + 1, p):
+                off += abs(A[i, j])
+        if off == 0.0:
+            break
+        if sweep == JACOBI_SWEEPS or not off < np.inf:
+            return False
+        for i in range(p - 1):
+            for j in range(i + 1, p):
+                apq = A[i, j]
+                if apq == 0.0:
+                    continue
+                aii = A[i, i]
+                ajj = A[j, j]
+                g = 100.0 * abs(apq)
+                if sweep > 3 and abs(aii) + g == abs(aii) and abs(ajj) + g == abs(ajj):
+                    A[i, j] = 0.0
+                    A[j, i] = 0.0
+                    continue
+                h = ajj - aii
+                if abs(h) + g == abs(h):
+                    t = apq / h
+                else:
+                    th = 0.5 * h / apq
+                    t = 1.0 / (abs(th) + math.sqrt(th * th + 1.0))
+                    if th < 0.0:
+                        t = -t
+                cs = 1.0 / math.sqrt(t * t + 1.0)
+                sn = t * cs
+                tau = sn / (1.0 + cs)
+                A[i, i] = aii - t * apq
+                A[j, j] = ajj + t * apq
+                A[i, j] = 0.0
+                A[j, i] = 0.0
+                for r in range(p):
+                    if r != i and r != j:
+                        ari = A[r, i]
+                        arj = A[r, j]
+                        A[r, i] = ari - sn * (arj + ari * tau)
+                        A[i, r] = A[r, i]
+                        A[r, j] = arj + sn * (ari - arj * tau)
+                        A[j, r] = A[r, j]
+                for r in range(p):
+                    zri = Z[r, i]
+                    zrj = Z[r, j]
+                    Z[r, i] = zri - sn * (zrj + zri * tau)
+                    Z[r, j] = zrj + sn * (zri - zrj * tau)
+    for i in range(p):  # ascending, stable
+        j = i
+        while j > 0 and A[order[j - 1], order[j - 1]] > A[i, i]:
+            order[j] = order[j - 1]
+            j -= 1
+        order[j] = i
+    for c in range(p):  # C = D U⁻¹ Z, its columns in that order
+        o = order[c]
+        theta[c] = A[o, o]
+        for i in range(p):
+            t = 0.0
+            for l in range(i, p):
+                t += Ui[i, l] * Z[l, o]
+            C[i, c] = d[i] * t
+    return True
+
+
+@njit(cache=True, error_model="numpy")
+def _products(ab, first, lts, sigmas, nshift, exact, V, theta, KV, XW, M, H, op, locked,
+              step0, scratch):
+    """One step's X and W = K X, the rows of XW = [X; W], and the upper triangles of
+    M = X Xᵀ and H = X Wᵀ.
+
+    X ← (K − σ_o I)⁻¹ V row by row, o = ``op[r]`` the slot whose shift is nearest θ_r
+    (:func:`_sweeps`), except for the first ``locked`` rows, kept with W = K X from
+    ``KV``; W = V + σ_o X where slot o is ``exact``, else an explicit product. With
+    ``step0``, X = V and W = K V (the Rayleigh–Ritz of V itself).
+    """
+    p, n = V.shape
+    for r in range(p):  # (explicit loops: array assignments compile slowly)
+        o = 0
+        for j in range(1, nshift):
+            if abs(theta[r] - sigmas[j]) < abs(theta[r] - sigmas[o]):
+                o = j
+        op[r] = o
+        x = XW[r]
+        v = V[r]
+        for q in range(n):
+            x[q] = v[q]
+    if not step0:
+        _sweeps(first, lts, op, XW, locked, p, scratch)
+    for r in range(p):
+        w = XW[p + r]
+        if step0 or (r >= locked and not exact[op[r]]):
+            _matvec5(ab, XW[r], w)
+        elif r < locked:
+            kv = KV[r]
+            for q in range(n):
+                w[q] = kv[q]
+        else:
+            x = XW[r]
+            v = V[r]
+            sr = sigmas[op[r]]
+            for q in range(n):
+                w[q] = v[q] + sr * x[q]
+    for i in range(0, p, 2):  # two rows of X at a time (and M[i + 1, i], unused)
+        if i + 1 < p:
+            for j in range(i, p):
+                M[i, j], H[i, j], M[i + 1, j], H[i + 1, j] = _dots(XW[i], XW[i + 1],
+                                                                   XW[j], XW[p + j])
+        else:
+            M[i, i] = _dot(XW[i], XW[i])
+            H[i, i] = _dot(XW[i], XW[p + i])
+
+
+@njit(cache=True, error_model="numpy")
+def _passes(theta, residual, k, sigmas, low, tol, floor):
+    """(m, all): the number of leading pairs among the k first that pass the test of the
+    module docstring, and whether all k pass. The scale is the distance to the origin's
+    shift (slot 0), or to the low shift's (slot ``low``, −1 for none) if that is
+    nearer; τ and the row shifts only accelerate."""
+    lead = 0
+    passed = True
     for i in range(k):
-        y = Y[i]
-        ky = KY[i]
-        yy = 1.0
-        if rayleigh:
-            yy = 0.0
-            yky = 0.0
-            for t in range(n):
-                yy += y[t] * y[t]
-                yky += y[t] * ky[t]
-            theta[i] = yky / yy
-        th = theta[i]
-        s = 0.0
-        for t in range(n):
-            r = ky[t] - th * y[t]
-            s += r * r
-        out[i] = np.sqrt(s / yy)
-    return out
+        t = theta[i]
+        s = sigmas[0]
+        if low > 0 and abs(t - sigmas[low]) < abs(t - s):
+            s = sigmas[low]
+        if residual[i] <= tol * max(abs(t - s), floor):
+            if passed:
+                lead += 1
+        else:
+            passed = False
+    return lead, passed
+
+
+@njit(cache=True, error_model="numpy", fastmath={"contract"})
+def _update(XW, C, k, V, KV, theta, residual, scratch, sigmas, low, tol, floor):
+    """The Ritz vectors Cᵀ X into the rows of V and C[:, :k]ᵀ W into KV (XW = [X; W],
+    C from :func:`_reduce`, p × (p + 1) with a zero last column), the residual norms
+    ‖K y_i − θ_i y_i‖₂ of the k first and their test: :func:`_passes`."""
+    p = XW.shape[0] // 2
+    n = XW.shape[1]
+    # V ← Cᵀ X and KV ← C[:, :k]ᵀ W, two outputs per pass over up to five rows
+    hp = (p + 1) // 2
+    for job in range(hp + (k + 1) // 2):
+        if job < hp:
+            src, c = 0, 2 * job
+            out = V[c]
+            out2 = V[c + 1] if c + 1 < p else scratch
+        else:
+            src, c = p, 2 * (job - hp)
+            out = KV[c]
+            out2 = KV[c + 1] if c + 1 < k else scratch
+        for q in range(n):
+            out[q] = 0.0
+            out2[q] = 0.0
+        for j in range(0, p, 5):
+            if j + 5 <= p:
+                x0, x1, x2, x3, x4 = (XW[src + j], XW[src + j + 1],
+                                      XW[src + j + 2], XW[src + j + 3],
+                                      XW[src + j + 4])
+                e0, e1, e2, e3, e4 = (C[j, c], C[j + 1, c], C[j + 2, c],
+                                      C[j + 3, c], C[j + 4, c])
+                f0, f1, f2, f3, f4 = (C[j, c + 1], C[j + 1, c + 1], C[j + 2, c + 1],
+                                      C[j + 3, c + 1], C[j + 4, c + 1])
+                for q in range(n):
+                    g0, g1, g2, g3, g4 = x0[q], x1[q], x2[q], x3[q], x4[q]
+                    out[q] += (e0 * g0 + e1 * g1) + (e2 * g2 + e3 * g3) + e4 * g4
+                    out2[q] += (f0 * g0 + f1 * g1) + (f2 * g2 + f3 * g3) + f4 * g4
+            else:
+                for l in range(j, p):
+                    x0 = XW[src + l]
+                    e0 = C[l, c]
+                    f0 = C[l, c + 1]
+                    for q in range(n):
+                        out[q] += e0 * x0[q]
+                        out2[q] += f0 * x0[q]
+    for i in range(k):
+        residual[i] = math.sqrt(_residual_sq(V[i], KV[i], theta[i]))
+    return _passes(theta, residual, k, sigmas, low, tol, floor)
+
+
+@njit(cache=True, error_model="numpy")
+def _explicit(ab, V, KY, theta, residual, sigmas, low, tol, floor):
+    """Rayleigh quotients θ_i of the rows i < k of V (k = len(KY)) and their residual
+    norms ‖K y_i − θ_i y_i‖₂ / ‖y_i‖₂, from explicit products K y_i (into KY), and
+    whether all k pass the test (:func:`_passes`)."""
+    k = KY.shape[0]
+    for i in range(k):
+        _matvec5(ab, V[i], KY[i])
+        yy = _dot(V[i], V[i])
+        theta[i] = _dot(V[i], KY[i]) / yy
+        residual[i] = math.sqrt(_residual_sq(V[i], KY[i], theta[i]) / yy)
+    return _passes(theta, residual, k, sigmas, low, tol, floor)[1]
 
 
 # --- the iteration ------------------------------------------------------------------------
 
-def _scale_shift(theta, sigmas, low):
-    """The shift that measures θ in the convergence test: the origin's (slot 0), or the
-    low shift's (slot ``low``, −1 for none) if that is nearer; τ only accelerates."""
-    if low > 0 and abs(theta - sigmas[low]) < abs(theta - sigmas[0]):
-        return sigmas[low]
-    return sigmas[0]
-
-
-def _converged(theta, residual, k, sigmas, low, tol, floor):
-    """Whether each of the k first pairs passes the test of the module docstring."""
-    return [r <= tol * max(abs(t - _scale_shift(t, sigmas, low)), floor)
-            for t, r in zip(theta[:k].tolist(), residual[:k].tolist())]
-
-
-class _Shifts:
-    """The factorizations of K − σI in use, at most ``slots``: their σ, whether
-    K x = v + σ x may stand in for the product with K (growth at most
-    ``EXACT_GROWTH``), and the factors — ``first`` for slot 0 (the caller's, or
-    ``lts[0]``), ``lts[i]`` for the others."""
-
-    def __init__(self, n, kd1, slots):
-        self.lts = np.empty((slots, n, kd1))
-        self.first = self.lts[0]
-        self.sigmas, self.exact = [], []
-        self.array = np.zeros(0)
-
-    def next_factor(self):
-        """Where the factor of the next shift goes."""
-        return self.lts[len(self.sigmas)]
-
-    def add(self, sigma, exact, lt=None):
-        """Add a shift whose factor is in :meth:`next_factor` (or is ``lt``, slot 0)."""
-        if lt is not None:
-            self.first = lt
-        self.sigmas.append(float(sigma))
-        self.exact.append(bool(exact))
-        self.array = np.array(self.sigmas)
-
-
-def _closest(theta, sigmas):
-    best = 0
-    for j in range(1, len(sigmas)):
-        if abs(theta - sigmas[j]) < abs(theta - sigmas[best]):
-            best = j
-    return best
-
-
-def _add_row_shifts(ab, norm, theta, k, shifts, shift_fraction):
+def _add_row_shifts(ab, norm, theta, k, lts, sigmas, exact, nshift, shift_fraction,
+                    shift_rate, tau_out):
     """Factor K − σ_i I just above the wanted Ritz values θ_i that the existing shifts
     serve slowly (always for i = k − 1: that σ is τ), unless θ_{i+1} − θ_i is at the
-    rounding level. Returns (τ, its negative count or −1, its growth)."""
+    rounding level, into the slots from ``nshift`` on. τ, its negative count (−1 if not factored or broken down)
+    and its growth go into ``tau_out``; returns the new number of shifts."""
     theta = theta.tolist()
-    tau, tau_count, tau_growth = math.nan, -1, math.inf
     tiny = 1e3 * _EPS * norm
     for i in range(k):
         gap = theta[i + 1] - theta[i]
         if not gap > tiny:
             continue
-        near = shifts.sigmas[_closest(theta[i], shifts.sigmas)]
-        rate = abs(theta[i] - near) / max(abs(theta[-1] - near), tiny)
-        if i < k - 1 and rate <= ROW_SHIFT_RATE:
+        t = theta[i]
+        near = float(sigmas[0])
+        for s in sigmas[1:nshift].tolist():
+            if abs(t - s) < abs(t - near):
+                near = s
+        rate = abs(t - near) / max(abs(theta[-1] - near), tiny)
+        if i < k - 1 and rate <= shift_rate:
             continue
-        s = theta[i] + shift_fraction * gap
-        neg, growth = shifted_ldlt(ab, s, norm, shifts.next_factor())
+        s = t + shift_fraction * gap
+        scale = norm + abs(s)
+        neg, growth = _eliminate5(ab, s, _GROWTH * scale, lts[nshift])
+        growth = max(growth / scale, 1.0)
         if i == k - 1:
-            tau, tau_count, tau_growth = s, neg, growth
+            tau_out[:] = s, neg, growth
         if neg >= 0:
-            shifts.add(s, growth <= EXACT_GROWTH)
-    return tau, tau_count, tau_growth
-
-
-def _apply_inverse(ab, shifts, V, theta, KV, locked):
-    """X ← (K − σ_o I)⁻¹ V row by row (row i with the factorization whose shift is
-    nearest its Ritz value θ_i) and W ← K X, as XW = [X; W]; locked rows are copied
-    (X = V, W = K V from the previous step)."""
-    p, n = V.shape
-    XW = np.empty((2 * p, n))
-    op = invert_rows(shifts.first, shifts.lts, shifts.array, theta, V, XW, locked)
-    if locked:
-        XW[p:p + locked] = KV[:locked]
-    if not all(shifts.exact):
-        for r in range(locked, p):
-            if not shifts.exact[op[r]]:
-                matvec_rows(ab, XW[r:r + 1], XW[p + r:p + r + 1])
-    return XW
+            sigmas[nshift], exact[nshift] = s, growth <= EXACT_GROWTH
+            nshift += 1
+    return nshift
 
 
 def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
                             shift_fraction):
-    """The k lowest Ritz pairs of K refined from ``guess``; see :func:`warm_eigenpairs`.
+    """The k lowest Ritz pairs of K refined from ``guess``; see :func:`warm_eigenpairs`
+    (K of half-bandwidth 5, n > 10).
 
     ``origin`` is (lt, σ, negative) or None. Returns (status, theta (p,), V (p, n),
     residual (p,), iterations, tau, tau_count, tau_growth, shifts): status 0 converged,
@@ -770,7 +969,7 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
     of eigenvalues below τ (−1 if K − τI was not factored or broke down); ``shifts`` are
     the shifts used.
     """
-    kd1, n = ab.shape
+    n = ab.shape[1]
     p = k + GUARD_VECTORS
     m = min(guess.shape[0], p)
     V = np.empty((p, n))
@@ -779,12 +978,35 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
         V[m:] = _fixed_vectors(n, 0, p - m)
     theta = np.zeros(p)
     residual = np.full(p, np.inf)
-    shifts = _Shifts(n, kd1, k + 2)
-    tau, tau_count, tau_growth = math.nan, -1, math.inf
+    KV = np.empty((k, n))
+    XW = np.empty((2 * p, n))
+    M, H = np.empty((p, p)), np.empty((p, p))
+    C = np.zeros((p, p + 1))
+    scratch = np.zeros(n)
+    op = np.zeros(p, dtype=np.int64)
+    # the factorizations of K − σI in use: slot o has the shift sigmas[o], the factor
+    # ``first`` (o = 0: the origin's, or the low shift's without one) or lts[o] and
+    # exact[o]: whether K x = v + σ x may stand in for K x (growth at most EXACT_GROWTH)
+    lts = np.empty((k + 2, n, BAND + 1))
+    first = lts[0]
+    sigmas = np.zeros(k + 2)
+    exact = np.zeros(k + 2, dtype=np.bool_)
+    tau_out = np.array([math.nan, -1.0, math.inf])
+    nshift = 0
 
     def result(status, it):
-        return (status, theta, V, residual, it, tau, tau_count, tau_growth,
-                tuple(shifts.sigmas))
+        return (status, theta, V, residual, it, float(tau_out[0]), int(tau_out[1]),
+                float(tau_out[2]), tuple(sigmas[:nshift].tolist()))
+
+    def rayleigh_ritz(locked, step0):  # V, θ, KV ← a step's Ritz pairs and their test
+        # (m, all) of _passes; None if X is numerically rank deficient (then X is in
+        # XW, V and θ are unchanged)
+        _products(ab, first, lts, sigmas, nshift, exact, V, theta, KV, XW, M, H, op, locked,
+                  step0, scratch)
+        if not _reduce(M, H, theta, C):
+            return None
+        return _update(XW, C, k, V, KV, theta, residual, scratch, sigmas, low_slot, tol,
+                       floor)
 
     # slot 0: the origin (or the low shift without one), the scale of the test; then the
     # low shift next to the origin; then the shifts of single rows, τ among them
@@ -793,63 +1015,58 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
     if negative == 0:
         # inverse iteration needs only a basis: a rank-deficient V gives a rank-deficient
         # X = (K − σI)⁻¹ V, which the Rayleigh–Ritz step detects and repairs
-        shifts.add(origin[1], True, origin[0])
+        first = origin[0]
+        sigmas[0], exact[0], nshift = origin[1], True, 1
     else:
         if (not _cholesky_qr(V, CHOLESKY_QR_LIMIT) > 0.0
                 and orthonormalize_rows(V, p - m) < 0):
             return result(3, 0)
-        if rayleigh_ritz(ab, V, theta) is None:
+        if rayleigh_ritz(0, True) is None:  # the Rayleigh–Ritz of the guess
             return result(3, 0)
         need_low = negative < 0 or (
             theta[0] < 0.0 and abs(theta[0]) > LOW_SHIFT_RATIO * abs(theta[k - 1]))
         if negative > 0:
-            lt, sigma = origin[0], float(origin[1])
-            shifts.add(sigma, factor_growth(lt, norm + abs(sigma)) <= EXACT_GROWTH, lt)
+            first = origin[0]
+            sigma = float(origin[1])
+            sigmas[0] = sigma
+            exact[0] = factor_growth(first, norm + abs(sigma)) <= EXACT_GROWTH
+            nshift = 1
         if need_low:
             s = _low_shift(ab, norm, theta[0], max(theta[1] - theta[0], floor),
-                           shifts.next_factor())
+                           lts[nshift])
             if not math.isfinite(s):
                 return result(2, 0)
-            if shifts.sigmas:
+            if nshift:
                 low_slot = 1
-            shifts.add(s, True)
-    KV = np.zeros((k, n))
+            sigmas[nshift], exact[nshift] = s, True
+            nshift += 1
+        residual[:] = np.inf
+    KY = np.empty((k, n))
     locked = 0
     for it in range(1, max_iter + 1):
-        XW = _apply_inverse(ab, shifts, V, theta, KV, locked)
-        out = ritz(XW, k)
-        if out is None:  # X numerically rank deficient: re-orthonormalize and go on
-            V = XW[:p].copy()
+        test = rayleigh_ritz(locked, False)
+        if test is None:  # X numerically rank deficient: re-orthonormalize and go on
+            V[:] = XW[:p]
             locked = 0
             if orthonormalize_rows(V, p) < 0:
                 return result(3, it)
             continue
-        theta, V, KV = out
-        residual[:k] = residual_rows(V, KV, theta[:k], False)
-        passed = _converged(theta, residual, k, shifts.sigmas, low_slot, tol, floor)
-        locked = 0
-        while locked < k - 1 and passed[locked]:  # the k-th pair iterates on, with the
-            locked += 1                            # guards
-        if all(passed):
+        lead, passed = test
+        locked = min(lead, k - 1)  # the k-th pair iterates on, with the guards
+        if passed:
             # the test again, on explicit products with K and the Rayleigh quotients
-            KY = np.empty((k, n))
-            matvec_rows(ab, V[:k], KY)
-            th = theta[:k].copy()
-            residual[:k] = residual_rows(V, KY, th, True)
-            theta[:k] = th
-            if all(_converged(theta, residual, k, shifts.sigmas, low_slot, tol, floor)):
+            if _explicit(ab, V, KY, theta, residual, sigmas, low_slot, tol, floor):
                 return result(0, it)
             locked = 0
         if it == 1:
-            tau, tau_count, tau_growth = _add_row_shifts(ab, norm, theta, k, shifts,
-                                                         shift_fraction)
+            nshift = _add_row_shifts(ab, norm, theta, k, lts, sigmas, exact, nshift,
+                                     shift_fraction, ROW_SHIFT_RATE, tau_out)
     return result(1, max_iter)
 
 
 # --- the driver -------------------------------------------------------------------------
 
-@dataclass(frozen=True)
-class SubspaceResult:
+class SubspaceResult(NamedTuple):
     """Converged lowest Ritz pairs of a warm-started block inverse iteration.
 
     Attributes
@@ -909,14 +1126,28 @@ def warm_eigenpairs(ab, k, guess, origin, norm, tol, max_iter=MAX_ITERATIONS):
     """
     ab = np.ascontiguousarray(ab, dtype=float)
     guess = np.ascontiguousarray(guess, dtype=float)
+    kd1, n = ab.shape
+    if kd1 > BAND + 1 or n <= 2 * BAND:
+        return None
+    if origin is not None:
+        origin = (np.ascontiguousarray(origin[0], dtype=float), float(origin[1]),
+                  int(origin[2]))
+    if kd1 < BAND + 1:  # zero diagonals: the same factors, solves and counts
+        ab = np.concatenate([ab, np.zeros((BAND + 1 - kd1, n))])
+        if origin is not None:
+            lt = np.zeros((n, BAND + 1))
+            lt[:, :kd1] = origin[0]
+            origin = (lt,) + origin[1:]
     (status, theta, V, residual, iterations, tau, tau_count, tau_growth,
      shifts) = block_inverse_iteration(ab, float(norm), origin, guess, int(k), float(tol),
                                        RESIDUAL_FLOOR * float(norm), int(max_iter),
                                        ROW_SHIFT_FRACTION)
     if status != 0:
         return None
-    order = np.argsort(theta[:k], kind="stable")
-    return SubspaceResult(values=theta[:k][order], vectors=V[:k][order],
-                          residuals=residual[:k][order], next_value=float(theta[k]),
-                          iterations=int(iterations), shifts=shifts, tau=float(tau),
-                          tau_count=int(tau_count), tau_growth=float(tau_growth))
+    values, vectors, residuals = theta[:k], V[:k], residual[:k]
+    th = values.tolist()
+    if th != sorted(th):  # the Rayleigh quotients of the Ritz vectors, out of order
+        order = np.argsort(values, kind="stable")
+        values, vectors, residuals = values[order], vectors[order], residuals[order]
+    return SubspaceResult(values, vectors, residuals, float(theta[k]), int(iterations),
+                          shifts, tau, tau_count, tau_growth)

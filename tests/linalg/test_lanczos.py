@@ -72,3 +72,24 @@ def test_certified_shift_can_skip_a_known_failure():
     b = certified_shift(ab, True)
     assert a[2] and b[2] and a[1] == b[1] and np.array_equal(a[0], b[0])
     assert a[1] < eigenvalue_range(ab, 0, 0)[0]
+
+
+def test_orthogonalize_is_a_lanczos_step_with_full_reorthogonalization():
+    """α, β and v_{m+1} of one step against their definitions, on a nearly dependent x
+    (the reorthogonalization must remove what the three-term recurrence leaves)."""
+    from peelcont.linalg.lanczos import _orthogonalize
+
+    n, m = 80, 6
+    rng = np.random.default_rng(4)
+    V = np.zeros((m + 2, n))
+    V[:m + 1] = np.linalg.qr(rng.standard_normal((n, m + 1)))[0].T
+    beta = np.zeros(m + 2)
+    beta[m] = 0.3
+    x = V[:m + 1].T @ rng.standard_normal(m + 1) + 1e-9 * rng.standard_normal(n)
+    x0 = x.copy()
+    a, b = _orthogonalize(V, m, beta, x)
+    assert a == pytest.approx(V[m] @ x0, rel=1e-14)
+    r = x0 - V[:m + 1].T @ (V[:m + 1] @ x0)  # the part orthogonal to v_0..v_m
+    assert b == pytest.approx(np.linalg.norm(r), rel=1e-5)
+    np.testing.assert_allclose(V[:m + 2] @ V[:m + 2].T, np.eye(m + 2), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(V[m + 1], r / np.linalg.norm(r), rtol=0, atol=1e-5)
