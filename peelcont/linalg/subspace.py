@@ -864,10 +864,16 @@ def _passes(theta, residual, k, sigmas, low, tol, floor):
 
 
 @njit(cache=True, error_model="numpy", fastmath={"contract"})
-def _update(XW, C, k, V, KV, theta, residual, scratch, sigmas, low, tol, floor):
+def _update(XW, C, k, V, KV, theta, residual, scratch, sigmas, low, tol, floor, ab, KY):
     """The Ritz vectors Cᵀ X into the rows of V and C[:, :k]ᵀ W into KV (XW = [X; W],
     C from :func:`_reduce`, p × (p + 1) with a zero last column), the residual norms
-    ‖K y_i − θ_i y_i‖₂ of the k first and their test: :func:`_passes`."""
+    ‖K y_i − θ_i y_i‖₂ of the k first and their test (:func:`_passes`). If all pass,
+    the test again on explicit products K y_i (into KY): θ_i ← the Rayleigh quotients,
+    the residuals ← ‖K y_i − θ_i y_i‖₂ / ‖y_i‖₂.
+
+    Returns (m, all, confirmed): m and all as :func:`_passes` returns them, and
+    whether all k pass the test again on explicit products (False if not made).
+    """
     p = XW.shape[0] // 2
     n = XW.shape[1]
     # V ← Cᵀ X and KV ← C[:, :k]ᵀ W, two outputs per pass over up to five rows
@@ -907,21 +913,15 @@ def _update(XW, C, k, V, KV, theta, residual, scratch, sigmas, low, tol, floor):
                         out2[q] += f0 * x0[q]
     for i in range(k):
         residual[i] = math.sqrt(_residual_sq(V[i], KV[i], theta[i]))
-    return _passes(theta, residual, k, sigmas, low, tol, floor)
-
-
-@njit(cache=True, error_model="numpy")
-def _explicit(ab, V, KY, theta, residual, sigmas, low, tol, floor):
-    """Rayleigh quotients θ_i of the rows i < k of V (k = len(KY)) and their residual
-    norms ‖K y_i − θ_i y_i‖₂ / ‖y_i‖₂, from explicit products K y_i (into KY), and
-    whether all k pass the test (:func:`_passes`)."""
-    k = KY.shape[0]
+    lead, passed = _passes(theta, residual, k, sigmas, low, tol, floor)
+    if not passed:
+        return lead, False, False
     for i in range(k):
         _matvec5(ab, V[i], KY[i])
         yy = _dot(V[i], V[i])
         theta[i] = _dot(V[i], KY[i]) / yy
         residual[i] = math.sqrt(_residual_sq(V[i], KY[i], theta[i]) / yy)
-    return _passes(theta, residual, k, sigmas, low, tol, floor)[1]
+    return lead, True, _passes(theta, residual, k, sigmas, low, tol, floor)[1]
 
 
 # --- the iteration ------------------------------------------------------------------------
@@ -977,13 +977,14 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
     if m < p:
         V[m:] = _fixed_vectors(n, 0, p - m)
     theta = np.zeros(p)
-    residual = np.full(p, np.inf)
+    residual = np.empty(p)  # (the k first set by each step)
     KV = np.empty((k, n))
     XW = np.empty((2 * p, n))
     M, H = np.empty((p, p)), np.empty((p, p))
     C = np.zeros((p, p + 1))
     scratch = np.zeros(n)
     op = np.zeros(p, dtype=np.int64)
+    KY = np.empty((k, n))
     # the factorizations of K − σI in use: slot o has the shift sigmas[o], the factor
     # ``first`` (o = 0: the origin's, or the low shift's without one) or lts[o] and
     # exact[o]: whether K x = v + σ x may stand in for K x (growth at most EXACT_GROWTH)
@@ -991,22 +992,22 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
     first = lts[0]
     sigmas = np.zeros(k + 2)
     exact = np.zeros(k + 2, dtype=np.bool_)
-    tau_out = np.array([math.nan, -1.0, math.inf])
+    tau_out = [math.nan, -1, math.inf]  # τ, its count and growth (_add_row_shifts)
     nshift = 0
 
     def result(status, it):
         return (status, theta, V, residual, it, float(tau_out[0]), int(tau_out[1]),
                 float(tau_out[2]), tuple(sigmas[:nshift].tolist()))
 
-    def rayleigh_ritz(locked, step0):  # V, θ, KV ← a step's Ritz pairs and their test
-        # (m, all) of _passes; None if X is numerically rank deficient (then X is in
-        # XW, V and θ are unchanged)
+    def rayleigh_ritz(locked, step0):  # V, θ, KV ← a step's Ritz pairs and their tests
+        # (m, all, confirmed) of _update; None if X is numerically rank deficient (then X
+        # is in XW, V and θ are unchanged); step 0 tests nothing (tol < 0)
         _products(ab, first, lts, sigmas, nshift, exact, V, theta, KV, XW, M, H, op, locked,
                   step0, scratch)
         if not _reduce(M, H, theta, C):
             return None
-        return _update(XW, C, k, V, KV, theta, residual, scratch, sigmas, low_slot, tol,
-                       floor)
+        return _update(XW, C, k, V, KV, theta, residual, scratch, sigmas, low_slot,
+                       -1.0 if step0 else tol, floor, ab, KY)
 
     # slot 0: the origin (or the low shift without one), the scale of the test; then the
     # low shift next to the origin; then the shifts of single rows, τ among them
@@ -1040,8 +1041,6 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
                 low_slot = 1
             sigmas[nshift], exact[nshift] = s, True
             nshift += 1
-        residual[:] = np.inf
-    KY = np.empty((k, n))
     locked = 0
     for it in range(1, max_iter + 1):
         test = rayleigh_ritz(locked, False)
@@ -1051,11 +1050,10 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
             if orthonormalize_rows(V, p) < 0:
                 return result(3, it)
             continue
-        lead, passed = test
+        lead, passed, confirmed = test
         locked = min(lead, k - 1)  # the k-th pair iterates on, with the guards
-        if passed:
-            # the test again, on explicit products with K and the Rayleigh quotients
-            if _explicit(ab, V, KY, theta, residual, sigmas, low_slot, tol, floor):
+        if passed:  # and the test again, on explicit products with K
+            if confirmed:
                 return result(0, it)
             locked = 0
         if it == 1:

@@ -10,9 +10,9 @@ import scipy.linalg
 from peelcont.linalg.eigen import _EMPTY_ROWS, _inspect, lowest_eigenpairs, residual_norms
 from peelcont.linalg.lanczos import TOLERANCE
 from peelcont.linalg.ldlt import band_norm_inf, ldlt_factor_banded
-from peelcont.linalg.subspace import (_dot, _dots, _eliminate5, _explicit, _matvec5,
-                                      _passes, _products, _reduce, _residual_sq, _sweeps,
-                                      _update, warm_eigenpairs)
+from peelcont.linalg.subspace import (_dot, _dots, _eliminate5, _matvec5, _passes,
+                                      _products, _reduce, _residual_sq, _sweeps, _update,
+                                      warm_eigenpairs)
 from tests.linalg.matrices import banded, random_banded
 from tests.linalg.test_subspace import beam_like
 
@@ -141,8 +141,11 @@ def test_one_step_against_dense_rayleigh_ritz():
     C = np.zeros((p, p + 1))
     assert _reduce(M, H, theta, C)
     residual = np.full(p, np.inf)
-    lead, passed = _update(XW, C, k, V, KV, theta, residual, np.zeros(n), sigmas, -1,
-                           1e-7, 0.0)
+    KY = np.full((k, n), np.nan)
+    XW0, C0, theta0 = XW.copy(), C.copy(), theta.copy()
+    lead, passed, confirmed = _update(XW, C, k, V, KV, theta, residual, np.zeros(n),
+                                      sigmas, -1, 1e-7, 0.0, ab, KY)
+    assert not passed and not confirmed and np.isnan(KY).all()  # (not yet converged)
     Q = np.linalg.qr(X.T)[0]
     w, Z = np.linalg.eigh(Q.T @ A @ Q)
     np.testing.assert_allclose(theta, w, rtol=1e-8)
@@ -154,16 +157,18 @@ def test_one_step_against_dense_rayleigh_ritz():
     np.testing.assert_allclose(residual[:k], ref, rtol=1e-6, atol=1e-14)
     ok = ref <= 1e-7 * np.abs(theta[:k])  # the test against the origin's shift, σ = 0
     assert passed == ok.all() and lead == (k if ok.all() else np.argmin(ok))
-    assert _update(XW, C, k, V, KV, theta, residual, np.zeros(n), sigmas, -1, 1e12,
-                   0.0) == (k, True)
-    # the explicit test: Rayleigh quotients and residuals from products with K
-    KY = np.empty((k, n))
-    th = theta.copy()
-    assert _explicit(ab, V, KY, th, residual, sigmas, -1, 1e12, 0.0)
-    assert not _explicit(ab, V, KY, th, residual, sigmas, -1, 1e-30, 0.0)
+    # all passing (a loose tolerance): the test again, Rayleigh quotients and residuals
+    # from explicit products with K
+    th, V2 = theta0.copy(), V.copy()
+    lead, passed, confirmed = _update(XW0, C0, k, V2, KV, th, residual, np.zeros(n),
+                                      sigmas, -1, 1e12, 0.0, ab, KY)
+    assert (lead, passed, confirmed) == (k, True, True)
+    np.testing.assert_array_equal(V2, V)
     np.testing.assert_allclose(KY, V[:k] @ A, rtol=0, atol=1e-14 * np.abs(A).sum(1).max())
     rq = np.einsum("ij,ij->i", V[:k] @ A, V[:k]) / np.einsum("ij,ij->i", V[:k], V[:k])
     np.testing.assert_allclose(th[:k], rq, rtol=0, atol=1e-14 * np.abs(A).sum(1).max())
+    ref = np.linalg.norm(V[:k] @ A - rq[:, None] * V[:k], axis=1)
+    np.testing.assert_allclose(residual[:k], ref, rtol=1e-6, atol=1e-14)
 
 
 def test_step0_is_the_rayleigh_ritz_of_the_block_itself():
@@ -180,7 +185,7 @@ def test_step0_is_the_rayleigh_ritz_of_the_block_itself():
     np.testing.assert_array_equal(XW[:p], V0)
     assert _reduce(M, H, theta, C)
     _update(XW, C, k, V, np.zeros((k, n)), theta, np.zeros(p), np.zeros(n), np.zeros(1),
-            -1, 1e-7, 0.0)
+            -1, -1.0, 0.0, ab, np.zeros((k, n)))
     Q = np.linalg.qr(V0.T)[0]
     np.testing.assert_allclose(theta, np.linalg.eigvalsh(Q.T @ A @ Q), rtol=1e-10)
 
