@@ -66,9 +66,9 @@ Kernels and compile cost. The warm path runs on half-bandwidth 5, the strip's (a
 narrower band is padded with zero diagonals, a wider one left to the other methods):
 per step, one numba call for the solves, the products and the Gram matrices
 (:func:`_products`, with the two-row sweeps of :func:`_sweeps`), one for the p × p
-problem (:func:`_reduce`, Jacobi rotations) and one for the Ritz vectors and residuals
-(:func:`_update`); the control (shift choice, tests, locking, row shifts, repairs) is
-Python on a few scalars. Numba's compile time grows faster than a function's size and a
+problem (:func:`_reduce`, Jacobi rotations) and one for the Ritz vectors, their
+residuals and the test, repeated on explicit products when it passes (:func:`_update`);
+the control (locking, row shifts, repairs) is Python on a few scalars. Numba's compile time grows faster than a function's size and a
 jitted function recompiles every jitted function it calls, inlined, so the kernels are
 of moderate size, each called from one place; the sweeps and the product also serve the
 Lanczos path, and no kernel is compiled for other half-bandwidths unless one is met.
