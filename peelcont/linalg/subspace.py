@@ -279,13 +279,13 @@ def solve_rows(lt, X):
 
 
 @njit(cache=True, error_model="numpy")
-def _invert_rows_generic(first, lts, sigmas, theta, V, XW, lo):
-    """:func:`invert_rows` for any half-bandwidth, one row at a time."""
+def _nearest_shifts(theta, sigmas, nshift, V, XW, op):
+    """``op[r]``: the slot among the first ``nshift`` shifts nearest θ_r (the first on a
+    tie); the rows of V copied into the first rows of XW (the right-hand sides)."""
     p, n = V.shape
-    op = np.zeros(p, dtype=np.int64)
     for r in range(p):  # (explicit loops: array assignments compile slowly)
         o = 0
-        for j in range(1, sigmas.size):
+        for j in range(1, nshift):
             if abs(theta[r] - sigmas[j]) < abs(theta[r] - sigmas[o]):
                 o = j
         op[r] = o
@@ -293,6 +293,14 @@ def _invert_rows_generic(first, lts, sigmas, theta, V, XW, lo):
         v = V[r]
         for q in range(n):
             x[q] = v[q]
+
+
+@njit(cache=True, error_model="numpy")
+def _invert_rows_generic(first, lts, sigmas, theta, V, XW, lo):
+    """:func:`invert_rows` for any half-bandwidth, one row at a time."""
+    p, n = V.shape
+    op = np.zeros(p, dtype=np.int64)
+    _nearest_shifts(theta, sigmas, sigmas.size, V, XW, op)
     for r in range(lo, p):
         o = op[r]
         lt = first if o == 0 else lts[o]
@@ -806,16 +814,7 @@ def _products(ab, first, lts, sigmas, nshift, exact, V, theta, KV, XW, M, H, op,
     ``step0``, X = V and W = K V (the Rayleigh–Ritz of V itself).
     """
     p, n = V.shape
-    for r in range(p):  # (explicit loops: array assignments compile slowly)
-        o = 0
-        for j in range(1, nshift):
-            if abs(theta[r] - sigmas[j]) < abs(theta[r] - sigmas[o]):
-                o = j
-        op[r] = o
-        x = XW[r]
-        v = V[r]
-        for q in range(n):
-            x[q] = v[q]
+    _nearest_shifts(theta, sigmas, nshift, V, XW, op)
     if not step0:
         _sweeps(first, lts, op, XW, locked, p, scratch)
     for r in range(p):
