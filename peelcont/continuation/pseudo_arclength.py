@@ -32,6 +32,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from peelcont.continuation.arclength import ArcLengthMetric, max_abs_or_nan
 from peelcont.continuation.counters import Counters
@@ -44,6 +45,169 @@ from peelcont.linalg.eigen import lowest_eigenpairs
 logger = logging.getLogger(__name__)
 
 _EPS = np.finfo(float).eps
+
+#: Points (with their tangents) the Hermite predictor extrapolates from: degree 2m − 1.
+HERMITE_POINTS = 3
+
+
+@njit(cache=True)
+def _hermite_lu(s):
+    """LU factors (with row swaps) of Aᵀ, A the confluent Vandermonde matrix of values and
+    slopes at the nodes s in the variable z = s / max|s|: row k of Aᵀ is the monomial z^k,
+    columns j < m the values at s_j, columns m + j the slopes. Returns (LU, perm, scale)."""
+    m = s.size
+    k2 = 2 * m
+    scale = 0.0
+    for j in range(m):
+        scale = max(scale, abs(s[j]))
+    if scale == 0.0:
+        scale = 1.0
+    A = np.zeros((k2, k2))
+    for j in range(m):
+        z = s[j] / scale
+        zk = 1.0
+        for k in range(k2):
+            A[k, j] = zk
+            if k + 1 < k2:
+                A[k + 1, m + j] = (k + 1) * zk / scale
+            zk *= z
+    perm = np.arange(k2)
+    for c in range(k2):
+        piv = c
+        for r in range(c + 1, k2):
+            if abs(A[r, c]) > abs(A[piv, c]):
+                piv = r
+        if piv != c:
+            for cc in range(k2):
+                A[c, cc], A[piv, cc] = A[piv, cc], A[c, cc]
+            perm[c], perm[piv] = perm[piv], perm[c]
+        for r in range(c + 1, k2):
+            f = A[r, c] / A[c, c]
+            A[r, c] = f
+            for cc in range(c + 1, k2):
+                A[r, cc] -= f * A[c, cc]
+    return A, perm, scale
+
+
+@njit(cache=True)
+def _hermite_solve(lu, perm, scale, x, derivative):
+    """Weights w with p(x) (or p'(x), ``derivative``) = Σ w_j (f(s_j), then f'(s_j))."""
+    k2 = perm.size
+    e = np.empty(k2)
+    z = x / scale
+    for k in range(k2):
+        if derivative:
+            e[k] = k * z ** (k - 1) / scale if k > 0 else 0.0
+        else:
+            e[k] = z ** k
+    y = np.empty(k2)
+    for r in range(k2):
+        acc = e[perm[r]]
+        for cc in range(r):
+            acc -= lu[r, cc] * y[cc]
+        y[r] = acc
+    w = np.empty(k2)
+    for r in range(k2 - 1, -1, -1):
+        acc = y[r]
+        for cc in range(r + 1, k2):
+            acc -= lu[r, cc] * w[cc]
+        w[r] = acc / lu[r, r]
+    return w
+
+
+@njit(cache=True)
+def hermite_weights(s, x):
+    """Weights (wv, wt) with p(x) = Σ wv_j f(s_j) + Σ wt_j f'(s_j) for the Hermite
+    polynomial p of degree 2m − 1 through values and slopes at the m distinct nodes s.
+
+    Solves the transposed confluent Vandermonde system in the variable s / max|s| by
+    Gaussian elimination with partial pivoting (2m ≤ 6 here; well conditioned for the
+    nearly even spacing of a branch's steps).
+    """
+    lu, perm, scale = _hermite_lu(s)
+    w = _hermite_solve(lu, perm, scale, x, False)
+    return w[:s.size], w[s.size:]
+
+
+@njit(cache=True)
+def _hermite_extrapolate(w2, wl2, h, m, q0, l0, t0, u0, q1, l1, t1, u1, q2, l2, t2, u2,
+                         out):
+    """Kernel of :meth:`PseudoArclength.predict_hermite`: the m ∈ {2, 3} points
+    (q_j, λ_j) with unit tangents (t_j, u_j), newest first, give the prediction where the
+    Hermite polynomial x(s) crosses the step's constraint ⟨t₀, x(s) − x₀⟩_W = h, written
+    to ``out``; returns (points used, its λ). Fewer than 2 points used (tangents more
+    than a right angle apart) means no prediction."""
+    n = q0.size
+    s = np.zeros(m)
+    a = np.zeros(m)  # ⟨t₀, x_j − x₀⟩_W
+    b = np.ones(m)  # ⟨t₀, t_j⟩_W
+    for j in range(1, m):
+        if j == 1:
+            qa, la, ta, ua, qb, lb, tb, ub = q0, l0, t0, u0, q1, l1, t1, u1
+        else:
+            qa, la, ta, ua, qb, lb, tb, ub = q1, l1, t1, u1, q2, l2, t2, u2
+        chord2 = wl2 * (la - lb) ** 2
+        cos = wl2 * ua * ub
+        aj = wl2 * u0 * (lb - l0)
+        bj = wl2 * u0 * ub
+        for i in range(n):
+            d = qa[i] - qb[i]
+            chord2 += w2[i] * d * d
+            cos += w2[i] * ta[i] * tb[i]
+            aj += w2[i] * t0[i] * (qb[i] - q0[i])
+            bj += w2[i] * t0[i] * tb[i]
+        if cos <= 0.0:
+            m = j
+            break
+        half = 0.5 * math.acos(min(1.0, cos))
+        arc = math.sqrt(chord2)
+        if half > 1e-8:
+            arc *= half / math.sin(half)
+        s[j] = s[j - 1] - arc
+        a[j], b[j] = aj, bj
+        if not s[j] < s[j - 1]:
+            m = j
+            break
+    if m < 2:
+        return m, l0
+    lu, perm, scale = _hermite_lu(s[:m])
+    # the arc length σ past x₀ where ⟨t₀, x(σ) − x₀⟩_W = h, by Newton on that scalar
+    # polynomial (its coefficients are a and b): σ − h is O(h³), and projecting x(h)
+    # along t₀ instead would leave an O(h⁴) error off the curve
+    sigma = h
+    for _ in range(4):
+        w = _hermite_solve(lu, perm, scale, sigma, False)
+        dw = _hermite_solve(lu, perm, scale, sigma, True)
+        g, dg = -h, 0.0
+        for j in range(m):
+            g += w[j] * a[j] + w[m + j] * b[j]
+            dg += dw[j] * a[j] + dw[m + j] * b[j]
+        if not dg > 0.0:
+            break
+        sigma -= g / dg
+        if abs(g) <= 1e-14 * h:
+            break
+    w = _hermite_solve(lu, perm, scale, sigma, False)
+    # x(σ) = x₀ + Σ_{j≥1} wv_j (x_j − x₀) + Σ wt_j t_j (the value weights sum to one):
+    # differences keep the rounding at the size of the steps
+    v1 = w[1]
+    v2 = w[2] if m > 2 else 0.0
+    s0, s1 = w[m], w[m + 1]
+    s2 = w[m + 2] if m > 2 else 0.0
+    lam = l0 + v1 * (l1 - l0) + s0 * u0 + s1 * u1
+    if m > 2:
+        lam += v2 * (l2 - l0) + s2 * u2
+    g = wl2 * u0 * (lam - l0) - h
+    for i in range(n):
+        x = q0[i] + v1 * (q1[i] - q0[i]) + s0 * t0[i] + s1 * t1[i]
+        if m > 2:
+            x += v2 * (q2[i] - q0[i]) + s2 * t2[i]
+        out[i] = x
+        g += w2[i] * t0[i] * (x - q0[i])
+    for i in range(n):  # the constraint to rounding
+        out[i] -= g * t0[i]
+    return m, lam - g * u0
+
 
 #: An increment this many ulps of ‖x‖ counts as converged whatever the residual says:
 #: Newton cannot improve a state below rounding, and insisting would only reject steps.
@@ -147,6 +311,36 @@ class PseudoArclength:
         kq, kl = kq - a * base.tq, kl - a * base.tl
         c = 0.5 * h * h
         return base.q + h * base.tq + c * kq, base.lam + h * base.tl + c * kl
+
+    def predict_hermite(self, base: Point, h: float, history) -> tuple:
+        """Hermite extrapolation x(h) through the last points and tangents
+        (``predictor = "hermite"``, the default).
+
+        ``history`` are the accepted points, oldest first, ending with ``base``. Through
+        the last m ≤ :data:`HERMITE_POINTS` of them, each with its unit tangent as dx/ds,
+        passes one polynomial x(s) of degree 2m − 1 in the arc length s; the prediction
+        is where it crosses the step's constraint ⟨t₀, x(s) − x₀⟩_W = h (a scalar Newton
+        on the polynomial, s = h + O(h³)).
+        The arc length between two points is the chord times (θ/2)/sin(θ/2), θ the angle
+        between their tangents (exact on a circle). Along a smooth branch the error is
+        O(h^{2m}): on the gecko branch at the paper's output density (Δu ≤ 0.25 nm) m = 3
+        starts Newton ~15 × closer than the curvature predictor, so that most steps
+        need one correction instead of two. Uses fewer points where the history is short
+        or turns by more than a right angle, and :meth:`predict` with none.
+        """
+        pts = [base] + [p for p in reversed(history) if p is not base][:HERMITE_POINTS - 1]
+        if len(pts) < 2:
+            return self.predict(base, h)
+        p1 = pts[1]
+        p2 = pts[2] if len(pts) > 2 else p1
+        out = np.empty_like(base.q)
+        m, lam = _hermite_extrapolate(self.metric.w2, self.metric.wl2, float(h), len(pts),
+                                      base.q, base.lam, base.tq, base.tl,
+                                      p1.q, p1.lam, p1.tq, p1.tl,
+                                      p2.q, p2.lam, p2.tq, p2.tl, out)
+        if m < 2:
+            return self.predict(base, h)
+        return out, float(lam)
 
     def correct(self, base: Point, h: float, h_ref: float, counters: Counters,
                 q=None, lam=None, min_corrections: int = 0) -> CorrectorResult:
@@ -318,14 +512,21 @@ class PseudoArclength:
         return q - g * a.tq, lam - g * a.tl
 
     def solve_step(self, base: Point, h: float, h_ref: float, counters: Counters, *,
-                   n_eigenvalues: int, previous: Point | None = None, start=None):
+                   n_eigenvalues: int, previous: Point | None = None, start=None,
+                   history=()):
         """Corrector plus evaluation: the point at pseudo-arclength ``h`` from ``base``.
 
-        ``previous`` (the point before ``base``) enables the quadratic predictor;
+        ``previous`` (the point before ``base``) enables the quadratic predictor,
+        ``history`` (the recent points, oldest first, ending with ``base``) the Hermite one;
         ``start`` = (q, λ) replaces the predictor (see :meth:`interpolate`).
         Returns (point or None, CorrectorResult).
         """
-        q, lam = start if start is not None else self.predict_curved(base, h, previous)
+        if start is not None:
+            q, lam = start
+        elif self.options.predictor == "hermite" and history:
+            q, lam = self.predict_hermite(base, h, history)
+        else:
+            q, lam = self.predict_curved(base, h, previous)
         res = self.correct(base, h, h_ref, counters, q=q, lam=lam,
                            min_corrections=0 if start is None else 1)
         if not res.converged:

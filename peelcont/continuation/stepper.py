@@ -272,7 +272,8 @@ class Stepper:
                                   f"lambda = {cur.lam:.10g} (last rejection: {reason})")
                 return
             # eigenpairs only once the step has passed the guards below
-            point, res = algo.solve_step(cur, h, h, local, n_eigenvalues=0, previous=prev)
+            point, res = algo.solve_step(cur, h, h, local, n_eigenvalues=0, previous=prev,
+                                         history=st.recent)
             if point is None:
                 reason = res.reason
                 local.rejected_steps += 1

@@ -30,10 +30,19 @@ VARIANTS = {
 }
 
 #: Located special points must match the exact ones to these absolute errors (the
-#: location tolerance is 1e-10 in arc length; near-singular minima are located by
-#: minimization, whose position is known only to ~sqrt(eps), the eigenvalue to ~eps).
+#: location tolerance is 1e-10 in arc length).
 TOL = {"lam": 1e-9, "reaction": 1e-9}
-TOL_MIN = {"lam": 1e-6, "reaction": 1e-6, "eigenvalue": 1e-10}
+#: Near-singular minima are located by minimization to ``minimum_tolerance`` times the
+#: two steps around them (ContinuationOptions), each at most ``max_step``: the position
+#: is known to that arc length δs, λ and the reaction P = k(λ − q) to |dλ/ds| δs ≤ δs
+#: and |dP/ds| δs ≤ √2 k δs (unit tangent, unit weights; k = 1 here), while the
+#: eigenvalue, flat at the minimum, is exact to ~½ μ'' δs² (1e-10 is far above that).
+EIGENVALUE_TOL_MIN = 1e-10
+
+
+def tol_min(b) -> dict:
+    ds = b.options["minimum_tolerance"] * 2 * b.options["max_step"]
+    return {"lam": ds, "reaction": math.sqrt(2) * ds}
 
 
 def run(problem, **changes):
@@ -81,12 +90,12 @@ def test_special_points_are_the_exact_ones(branches, name, variant):
     assert [sp.kind for sp in found] == [e.kind for e in p.expected]
     for sp, ex in zip(found, p.expected):
         assert sp.status == "located", (sp.kind, sp.detail)
-        tol = TOL_MIN if sp.kind == "near-singular" else TOL
+        tol = tol_min(b) if sp.kind == "near-singular" else TOL
         assert abs(sp.lam - ex.lam) <= tol["lam"], (sp.kind, sp.lam, ex.lam)
         assert abs(sp.reaction - ex.reaction) <= tol["reaction"], (sp.kind, sp.reaction)
         assert sp.precision <= 10 * b.options["location_tolerance"] or sp.kind == "near-singular"
         if sp.kind == "near-singular":
-            assert abs(sp.eigenvalue - ex.eigenvalue) <= TOL_MIN["eigenvalue"]
+            assert abs(sp.eigenvalue - ex.eigenvalue) <= EIGENVALUE_TOL_MIN
             assert sp.inertia == 0
         assert math.isfinite(sp.work)
 
@@ -145,6 +154,6 @@ def test_near_singular_minima_cost_few_solves_and_tightening_changes_nothing(bra
     tight_minima = [sp for sp in tight.special_points if sp.kind == "near-singular"]
     assert len(tight_minima) == len(minima)
     for sp, st in zip(minima, tight_minima):
-        assert abs(sp.eigenvalue - st.eigenvalue) <= TOL_MIN["eigenvalue"]
+        assert abs(sp.eigenvalue - st.eigenvalue) <= EIGENVALUE_TOL_MIN
         assert sp.iterations <= 20
     assert b.counters.location_solves < tight.counters.location_solves

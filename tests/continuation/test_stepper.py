@@ -86,11 +86,13 @@ def test_domain_is_never_left():
 
 def test_start_exactly_at_a_fold():
     p = FoldStart()
-    b = continuation(p, ContinuationOptions(lambda_max=4.0, n_eigenvalues=1))
+    opts = ContinuationOptions(lambda_max=4.0, n_eigenvalues=1)
+    b = continuation(p, opts)
     assert b.success
     q = b.states[:, 0]
     assert np.all(q >= 0) and q[-1] == pytest.approx(2.0, rel=1e-10)
-    assert max(p.path_error(b.state(i), b.lam[i]) for i in b.state_indices) < 1e-12
+    # the path error is the residual |λ − q²|, accepted at tolerance · force scale (1 here)
+    assert max(p.path_error(b.state(i), b.lam[i]) for i in b.state_indices) <= opts.tolerance
     assert b.tangent_lambda[0] == pytest.approx(0.0, abs=1e-15)
     assert not b.special("fold")  # a start at a fold is not a fold crossing
 

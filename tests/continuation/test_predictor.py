@@ -1,0 +1,135 @@
+"""The Hermite predictor: its weights, its order on a known curve, and its fallbacks.
+
+References are closed forms: polynomials evaluated by numpy, and a helix in (q, λ)
+whose arc-length parametrization is exact, so that the extrapolation error can be
+measured and its order read from halving the step.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from peelcont.continuation import ContinuationOptions, continuation
+from peelcont.continuation.point import Point
+from peelcont.continuation.pseudo_arclength import PseudoArclength, hermite_weights
+from tests.problems.multi_fold import MultiFold
+
+
+@pytest.mark.parametrize("nodes", [(0.0, -1.0), (0.0, -0.7, -1.9), (0.0, -3.4, -7.1)])
+def test_weights_reproduce_polynomials_of_degree_2m_minus_1(nodes):
+    s = np.array(nodes)
+    m = s.size
+    rng = np.random.default_rng(m)
+    for x in (0.3, 1.0, 3.5):
+        wv, wt = hermite_weights(s, x)
+        assert wv.sum() == pytest.approx(1.0, abs=1e-12)  # constants are reproduced
+        for _ in range(3):
+            c = rng.standard_normal(2 * m)
+            exact = np.polyval(c, x)
+            got = wv @ np.polyval(c, s) + wt @ np.polyval(np.polyder(c), s)
+            assert got == pytest.approx(exact, rel=1e-11, abs=1e-11)
+    # one degree more is not reproduced (the weights are not trivially exact)
+    c = np.zeros(2 * m + 1)
+    c[0] = 1.0
+    wv, wt = hermite_weights(s, 1.0)
+    assert abs(wv @ np.polyval(c, s) + wt @ np.polyval(np.polyder(c), s) - 1.0) > 1e-3
+
+
+class _Metric2:
+    """Just what PseudoArclength needs to build: two unknowns q, unit weights."""
+
+    size = 2
+    bandwidth = 1
+    control_kind = "kinematic"
+
+    def norm_weights(self):
+        return np.ones(2)
+
+
+R_HELIX, C_HELIX = 2.0, 0.6  # radius, pitch: x(s) = (R cos ωs, R sin ωs, c ωs)
+OMEGA = 1.0 / math.hypot(R_HELIX, C_HELIX)  # unit speed
+
+
+def helix(s):
+    a = OMEGA * s
+    q = np.array([R_HELIX * math.cos(a), R_HELIX * math.sin(a)])
+    t = OMEGA * np.array([-R_HELIX * math.sin(a), R_HELIX * math.cos(a)])
+    return q, C_HELIX * a, t, C_HELIX * OMEGA
+
+
+def helix_point(s):
+    q, lam, tq, tl = helix(s)
+    return Point(q=q, lam=lam, tq=tq, tl=tl, reaction=0.0, reaction_rate=0.0,
+                 energies={"total": 0.0}, inertia=0, det_sign=1)
+
+
+def _algorithm(**changes):
+    return PseudoArclength(_Metric2(), ContinuationOptions(**changes))
+
+
+def _error(algo, h, m):
+    """Distance of the prediction from the helix point on the same constraint plane."""
+    history = [helix_point(-j * h) for j in reversed(range(m))]
+    base = history[-1]
+    q, lam = algo.predict_hermite(base, h, history)
+    # on the constraint ⟨t₀, x − x₀⟩ = h (the prediction is projected onto it)
+    assert algo.metric.inner(base.tq, base.tl, q - base.q, lam - base.lam) == \
+        pytest.approx(h, rel=1e-12)
+    # the helix point on that plane: solve ⟨t₀, x(s) − x₀⟩ = h for s by Newton
+    s = h
+    for _ in range(50):
+        qs, ls, tqs, tls = helix(s)
+        g = algo.metric.inner(base.tq, base.tl, qs - base.q, ls - base.lam) - h
+        s -= g / algo.metric.inner(base.tq, base.tl, tqs, tls)
+    qs, ls, _, _ = helix(s)
+    return algo.metric.norm(q - qs, lam - ls)
+
+
+@pytest.mark.parametrize("m, order", [(2, 4), (3, 6)])
+def test_extrapolation_error_has_the_hermite_order(m, order):
+    """Degree 2m − 1 through m points: the error at one step ahead is O(h^{2m})."""
+    algo = _algorithm()
+    e1, e2 = _error(algo, 0.2, m), _error(algo, 0.1, m)
+    assert e1 < 1e-3
+    assert math.log2(e1 / e2) == pytest.approx(order, abs=0.3)
+    # and better than the tangent line by orders of magnitude
+    base = helix_point(0.0)
+    qt, lt = algo.predict(base, 0.1)
+    assert e2 < 1e-3 * _error_of(algo, base, 0.1, qt, lt)
+
+
+def _error_of(algo, base, h, q, lam):
+    qs, ls, _, _ = helix(h)
+    return algo.metric.norm(q - qs, lam - ls)
+
+
+def test_falls_back_with_short_or_turning_history():
+    algo = _algorithm()
+    base = helix_point(0.0)
+    # no history: the tangent predictor
+    q, lam = algo.predict_hermite(base, 0.1, [base])
+    qt, lt = algo.predict(base, 0.1)
+    assert np.array_equal(q, qt) and lam == lt
+    # a previous point whose tangent points backwards is not used
+    back = helix_point(-0.1)
+    back.tq, back.tl = -back.tq, -back.tl
+    q, lam = algo.predict_hermite(base, 0.1, [back, base])
+    assert np.array_equal(q, qt) and lam == lt
+
+
+def test_hermite_is_the_default_and_costs_fewer_linearizations():
+    """Same branch, same exact states, fewer Newton solves than the curvature predictor."""
+    p = MultiFold(lambda_max=13.0)
+    runs = {}
+    for predictor in ("hermite", "quadratic"):
+        b = continuation(p, ContinuationOptions(lambda_max=13.0, max_lambda_step=0.05,
+                                                predictor=predictor))
+        assert b.success
+        assert max(p.path_error(b.state(i), b.lam[i]) for i in b.state_indices) <= 1e-9
+        runs[predictor] = b
+    assert ContinuationOptions().predictor == "hermite"
+    assert [sp.kind for sp in runs["hermite"].special_points] == \
+        [sp.kind for sp in runs["quadratic"].special_points]
+    assert runs["hermite"].counters.newton_iterations < \
+        runs["quadratic"].counters.newton_iterations
