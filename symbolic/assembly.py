@@ -29,21 +29,26 @@ DOFS = "u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5]"
 ASSEMBLE = '''
 @njit(cache=True, error_model="numpy")
 def assemble_{beam}_{stem}(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke):
-    """Residual R and banded tangent of the {beam} beam with {stem}; returns
+        cutoff, R, band, re, ke, energy):
+    """Residual R and banded tangent of the {beam} beam with {stem}, and its energies
+    (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
+    with its derivatives: an accepted state needs no second pass); returns
     (admissible, min_gap)."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
+    pi_int = 0.0
     for e in range(n_el):
         o = 3 * e
         {beam_rt}
+        pi_int += {beam_e}
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
+    pi_c = 0.0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -65,6 +70,7 @@ def assemble_{beam}_{stem}(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0
                     and math.isfinite(Wtt)):
                 ok = False
                 continue
+            pi_c += w * W
             # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
             a1, a2 = w * n1, w * xi
             R[o + 1] += a1 * Wr
@@ -82,6 +88,8 @@ def assemble_{beam}_{stem}(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0
             band[0, o + 4] += b22 * Wrr
             band[1, o + 4] += b22 * Wrt
             band[0, o + 5] += b22 * Wtt
+    energy[0] = pi_int
+    energy[1] = pi_c
     return ok, min_gap
 
 

@@ -1,5 +1,5 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/assembly.py.
-# source sha256 symbolic/assembly.py: 7c84b0933c19dc43d77640e5dc5f825a3fa660491a8d602053211bb991778b0b
+# source sha256 symbolic/assembly.py: 4b221d47eebfcdf2e357307297516ee261eefbf6e57a15293bacb0c32940b238
 # source sha256 symbolic/codegen.py: bb25667efe0e419f3d1a7e33155cdc1113c2de2757ff0c6eeaa210ed1264aea9
 # Edit symbolic/assembly.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/assembly.py (see its docstring)."""
@@ -17,21 +17,26 @@ __all__ = ["assemble_reissner_adhesion_full", "energies_reissner_adhesion_full",
 
 @njit(cache=True, error_model="numpy")
 def assemble_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke):
-    """Residual R and banded tangent of the reissner beam with adhesion_full; returns
+        cutoff, R, band, re, ke, energy):
+    """Residual R and banded tangent of the reissner beam with adhesion_full, and its energies
+    (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
+    with its derivatives: an accepted state needs no second pass); returns
     (admissible, min_gap)."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
+    pi_int = 0.0
     for e in range(n_el):
         o = 3 * e
         beam_reissner_residual_tangent(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
+        pi_int += beam_reissner_energy(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
+    pi_c = 0.0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -53,6 +58,7 @@ def assemble_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
                     and math.isfinite(Wtt)):
                 ok = False
                 continue
+            pi_c += w * W
             # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
             a1, a2 = w * n1, w * xi
             R[o + 1] += a1 * Wr
@@ -70,6 +76,8 @@ def assemble_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
             band[0, o + 4] += b22 * Wrr
             band[1, o + 4] += b22 * Wrt
             band[0, o + 5] += b22 * Wtt
+    energy[0] = pi_int
+    energy[1] = pi_c
     return ok, min_gap
 
 
@@ -107,21 +115,26 @@ def energies_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
 
 @njit(cache=True, error_model="numpy")
 def assemble_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke):
-    """Residual R and banded tangent of the reissner beam with adhesion_thick; returns
+        cutoff, R, band, re, ke, energy):
+    """Residual R and banded tangent of the reissner beam with adhesion_thick, and its energies
+    (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
+    with its derivatives: an accepted state needs no second pass); returns
     (admissible, min_gap)."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
+    pi_int = 0.0
     for e in range(n_el):
         o = 3 * e
         beam_reissner_residual_tangent(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
+        pi_int += beam_reissner_energy(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
+    pi_c = 0.0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -143,6 +156,7 @@ def assemble_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, h
                     and math.isfinite(Wtt)):
                 ok = False
                 continue
+            pi_c += w * W
             # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
             a1, a2 = w * n1, w * xi
             R[o + 1] += a1 * Wr
@@ -160,6 +174,8 @@ def assemble_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, h
             band[0, o + 4] += b22 * Wrr
             band[1, o + 4] += b22 * Wrt
             band[0, o + 5] += b22 * Wtt
+    energy[0] = pi_int
+    energy[1] = pi_c
     return ok, min_gap
 
 
@@ -197,21 +213,26 @@ def energies_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, h
 
 @njit(cache=True, error_model="numpy")
 def assemble_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke):
-    """Residual R and banded tangent of the reissner beam with adhesion_flat; returns
+        cutoff, R, band, re, ke, energy):
+    """Residual R and banded tangent of the reissner beam with adhesion_flat, and its energies
+    (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
+    with its derivatives: an accepted state needs no second pass); returns
     (admissible, min_gap)."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
+    pi_int = 0.0
     for e in range(n_el):
         o = 3 * e
         beam_reissner_residual_tangent(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
+        pi_int += beam_reissner_energy(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
+    pi_c = 0.0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -233,6 +254,7 @@ def assemble_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
                     and math.isfinite(Wtt)):
                 ok = False
                 continue
+            pi_c += w * W
             # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
             a1, a2 = w * n1, w * xi
             R[o + 1] += a1 * Wr
@@ -250,6 +272,8 @@ def assemble_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
             band[0, o + 4] += b22 * Wrr
             band[1, o + 4] += b22 * Wrt
             band[0, o + 5] += b22 * Wtt
+    energy[0] = pi_int
+    energy[1] = pi_c
     return ok, min_gap
 
 
@@ -287,21 +311,26 @@ def energies_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
 
 @njit(cache=True, error_model="numpy")
 def assemble_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke):
-    """Residual R and banded tangent of the reissner beam with adhesion_flat_thick; returns
+        cutoff, R, band, re, ke, energy):
+    """Residual R and banded tangent of the reissner beam with adhesion_flat_thick, and its energies
+    (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
+    with its derivatives: an accepted state needs no second pass); returns
     (admissible, min_gap)."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
+    pi_int = 0.0
     for e in range(n_el):
         o = 3 * e
         beam_reissner_residual_tangent(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
+        pi_int += beam_reissner_energy(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
+    pi_c = 0.0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -323,6 +352,7 @@ def assemble_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss
                     and math.isfinite(Wtt)):
                 ok = False
                 continue
+            pi_c += w * W
             # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
             a1, a2 = w * n1, w * xi
             R[o + 1] += a1 * Wr
@@ -340,6 +370,8 @@ def assemble_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss
             band[0, o + 4] += b22 * Wrr
             band[1, o + 4] += b22 * Wrt
             band[0, o + 5] += b22 * Wtt
+    energy[0] = pi_int
+    energy[1] = pi_c
     return ok, min_gap
 
 
@@ -377,21 +409,26 @@ def energies_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss
 
 @njit(cache=True, error_model="numpy")
 def assemble_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke):
-    """Residual R and banded tangent of the rigid beam with adhesion_full; returns
+        cutoff, R, band, re, ke, energy):
+    """Residual R and banded tangent of the rigid beam with adhesion_full, and its energies
+    (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
+    with its derivatives: an accepted state needs no second pass); returns
     (admissible, min_gap)."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
+    pi_int = 0.0
     for e in range(n_el):
         o = 3 * e
         beam_rigid_residual_tangent(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
+        pi_int += beam_rigid_energy(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
+    pi_c = 0.0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -413,6 +450,7 @@ def assemble_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
                     and math.isfinite(Wtt)):
                 ok = False
                 continue
+            pi_c += w * W
             # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
             a1, a2 = w * n1, w * xi
             R[o + 1] += a1 * Wr
@@ -430,6 +468,8 @@ def assemble_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
             band[0, o + 4] += b22 * Wrr
             band[1, o + 4] += b22 * Wrt
             band[0, o + 5] += b22 * Wtt
+    energy[0] = pi_int
+    energy[1] = pi_c
     return ok, min_gap
 
 
@@ -467,21 +507,26 @@ def energies_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
 
 @njit(cache=True, error_model="numpy")
 def assemble_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke):
-    """Residual R and banded tangent of the rigid beam with adhesion_thick; returns
+        cutoff, R, band, re, ke, energy):
+    """Residual R and banded tangent of the rigid beam with adhesion_thick, and its energies
+    (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
+    with its derivatives: an accepted state needs no second pass); returns
     (admissible, min_gap)."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
+    pi_int = 0.0
     for e in range(n_el):
         o = 3 * e
         beam_rigid_residual_tangent(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
+        pi_int += beam_rigid_energy(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
+    pi_c = 0.0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -503,6 +548,7 @@ def assemble_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hama
                     and math.isfinite(Wtt)):
                 ok = False
                 continue
+            pi_c += w * W
             # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
             a1, a2 = w * n1, w * xi
             R[o + 1] += a1 * Wr
@@ -520,6 +566,8 @@ def assemble_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hama
             band[0, o + 4] += b22 * Wrr
             band[1, o + 4] += b22 * Wrt
             band[0, o + 5] += b22 * Wtt
+    energy[0] = pi_int
+    energy[1] = pi_c
     return ok, min_gap
 
 
@@ -557,21 +605,26 @@ def energies_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hama
 
 @njit(cache=True, error_model="numpy")
 def assemble_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke):
-    """Residual R and banded tangent of the rigid beam with adhesion_flat; returns
+        cutoff, R, band, re, ke, energy):
+    """Residual R and banded tangent of the rigid beam with adhesion_flat, and its energies
+    (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
+    with its derivatives: an accepted state needs no second pass); returns
     (admissible, min_gap)."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
+    pi_int = 0.0
     for e in range(n_el):
         o = 3 * e
         beam_rigid_residual_tangent(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
+        pi_int += beam_rigid_energy(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
+    pi_c = 0.0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -593,6 +646,7 @@ def assemble_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
                     and math.isfinite(Wtt)):
                 ok = False
                 continue
+            pi_c += w * W
             # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
             a1, a2 = w * n1, w * xi
             R[o + 1] += a1 * Wr
@@ -610,6 +664,8 @@ def assemble_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
             band[0, o + 4] += b22 * Wrr
             band[1, o + 4] += b22 * Wrt
             band[0, o + 5] += b22 * Wtt
+    energy[0] = pi_int
+    energy[1] = pi_c
     return ok, min_gap
 
 
@@ -647,21 +703,26 @@ def energies_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
 
 @njit(cache=True, error_model="numpy")
 def assemble_rigid_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke):
-    """Residual R and banded tangent of the rigid beam with adhesion_flat_thick; returns
+        cutoff, R, band, re, ke, energy):
+    """Residual R and banded tangent of the rigid beam with adhesion_flat_thick, and its energies
+    (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
+    with its derivatives: an accepted state needs no second pass); returns
     (admissible, min_gap)."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
+    pi_int = 0.0
     for e in range(n_el):
         o = 3 * e
         beam_rigid_residual_tangent(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
+        pi_int += beam_rigid_energy(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
+    pi_c = 0.0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -683,6 +744,7 @@ def assemble_rigid_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w,
                     and math.isfinite(Wtt)):
                 ok = False
                 continue
+            pi_c += w * W
             # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
             a1, a2 = w * n1, w * xi
             R[o + 1] += a1 * Wr
@@ -700,6 +762,8 @@ def assemble_rigid_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w,
             band[0, o + 4] += b22 * Wrr
             band[1, o + 4] += b22 * Wrt
             band[0, o + 5] += b22 * Wtt
+    energy[0] = pi_int
+    energy[1] = pi_c
     return ok, min_gap
 
 

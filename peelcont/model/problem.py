@@ -71,6 +71,8 @@ class PeelingProblem:
         self._band = np.empty((BANDWIDTH + 1, n))
         self._re = np.empty(6)
         self._ke = np.empty(36)
+        self._energy = np.empty(2)
+        self._lin_energy = None
         self._key = None
         self._lin = None
         self._energy_key = None
@@ -100,14 +102,15 @@ class PeelingProblem:
 
     # --- assembly ---------------------------------------------------------------------
 
-    def assemble_full(self, u, R, band, stiffness=None):
+    def assemble_full(self, u, R, band, stiffness=None, energy=None):
         """Residual and banded tangent over all DOFs at nodal displacements ``u`` into
-        ``R`` and ``band``; returns ``(admissible, min_gap)``. ``stiffness`` overrides
-        (EA, GA_s, EI), e.g. zeros to see the adhesion alone."""
+        ``R`` and ``band``, and (Π_int, Π_c) into ``energy`` (a 2-array) if given;
+        returns ``(admissible, min_gap)``. ``stiffness`` overrides (EA, GA_s, EI), e.g.
+        zeros to see the adhesion alone."""
         return self._assemble_fn(
             self.mesh.element_length, self.y0, u, *(stiffness or self.stiffness),
             self.mesh.gauss_xi, self.mesh.gauss_w, *self.adhesion_params, self.cutoff,
-            R, band, self._re, self._ke)
+            R, band, self._re, self._ke, self._energy if energy is None else energy)
 
     def energies_full(self, u):
         """(Π_int, Π_c, admissible) at nodal displacements ``u`` [nJ/m]."""
@@ -129,6 +132,9 @@ class PeelingProblem:
         u = self._u
         finite = assembly.scatter_state(q, lam, self.free_dofs, self.control.driven, u)
         ok, _ = self.assemble_full(u, self._R, self._band)
+        # the energies of the same pass, for energies() at this state (an accepted
+        # point is a state the corrector linearized at)
+        self._lin_energy = (float(self._energy[0]), float(self._energy[1])) if ok else None
         nf = self.size
         R, ab, col = np.empty(nf), np.empty((BANDWIDTH + 1, nf)), np.empty(nf)
         rmax = assembly.extract_free(self._R, self._band, self.free_of, self.free_dofs,
@@ -215,7 +221,12 @@ class PeelingProblem:
                 and assembly.same_values(key[0], q)):
             return dict(self._energy_value)  # the engine asks twice per point
         u = self.full_displacement(q, lam)
-        pi_int, pi_c, _ = self.energies_full(u)
+        lin = self._key
+        if (self._lin_energy is not None and lin is not None and lin[1] == lam
+                and assembly.same_values(lin[0], q)):
+            pi_int, pi_c = self._lin_energy
+        else:
+            pi_int, pi_c, _ = self.energies_full(u)
         out = {"internal": float(pi_int), "adhesion": float(pi_c),
                "total": float(pi_int + pi_c)}
         if self.control.load is not None:

@@ -58,6 +58,31 @@ def test_residual_equals_finite_differences_of_energy(control):
         assert relerr(g, R) <= 1e-6
 
 
+@pytest.mark.parametrize("effects", EFFECTS, ids=["full", "flat", "thick", "shear-rigid"])
+def test_assembly_energies_are_the_energy_kernels(effects):
+    """The energies the assembly accumulates alongside R and K (used by energies() at a
+    linearized state) equal the separate energy kernels' to rounding."""
+    p = problem("displacement", elements=24, **effects)
+    rng = np.random.default_rng(17)
+    for _ in range(3):
+        q, lam = deformed_state(p, rng)
+        u = p.full_displacement(q, lam)
+        R, band, energy = np.empty(p.mesh.n_dofs), np.empty((6, p.mesh.n_dofs)), np.empty(2)
+        ok, _ = p.assemble_full(u, R, band, energy=energy)
+        pi_int, pi_c, ok_e = p.energies_full(u)
+        assert ok and ok_e
+        assert energy[0] == pytest.approx(pi_int, rel=1e-13)
+        assert energy[1] == pytest.approx(pi_c, rel=1e-13)
+        # energies() at the state last linearized takes them; elsewhere it evaluates
+        p.linearize(q, lam)
+        e = p.energies(q, lam)
+        assert e["internal"] == pytest.approx(pi_int, rel=1e-13)
+        assert e["adhesion"] == pytest.approx(pi_c, rel=1e-13)
+        q2 = q + 1e-3 * rng.standard_normal(q.size)
+        ref = p.energies_full(p.full_displacement(q2, lam))
+        assert p.energies(q2, lam)["total"] == ref[0] + ref[1]
+
+
 @pytest.mark.parametrize("control", ["displacement", "rotation"])
 def test_reaction_is_energy_derivative_in_lambda(control):
     """P = ∂Π/∂u_y(L) (and M = ∂Π/∂θ(L)) at fixed free DOFs."""
