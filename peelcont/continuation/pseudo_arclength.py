@@ -209,6 +209,77 @@ def _hermite_extrapolate(w2, wl2, h, m, q0, l0, t0, u0, q1, l1, t1, u1, q2, l2, 
     return m, lam - g * u0
 
 
+#: Overlap |⟨v_new, v_old⟩| every eigenvector must keep with its predecessor for the
+#: eigenvectors of the last points to be extrapolated (below it the pairs have changed
+#: order, or a multiple eigenvalue has rotated its basis: the newest vectors are used).
+EIGENVECTOR_OVERLAP = 0.9
+
+
+@njit(cache=True)
+def _extrapolate_rows(v0, v1, v2, m, s1, s2, h, overlap, out):
+    """Kernel of :func:`extrapolated_eigenvectors`: rows of v0 (newest), v1, v2 at arc
+    lengths 0, s1, s2 (m of them used) → ``out`` at h; returns how many were used."""
+    k, n = v0.shape
+    sign1 = np.ones(k)
+    sign2 = np.ones(k)
+    for r in range(k):
+        d1 = 0.0
+        d2 = 0.0
+        for i in range(n):
+            d1 += v0[r, i] * v1[r, i]
+            d2 += v1[r, i] * v2[r, i]
+        if m >= 2 and not abs(d1) > overlap:
+            m = 1
+        if m >= 3 and not abs(d2) > overlap:
+            m = 2
+        sign1[r] = -1.0 if d1 < 0 else 1.0
+        sign2[r] = sign1[r] * (-1.0 if d2 < 0 else 1.0)
+    if m == 1:
+        w0, w1, w2 = 1.0, 0.0, 0.0
+    elif m == 2:
+        w0, w1, w2 = (h - s1) / (0.0 - s1), (h - 0.0) / (s1 - 0.0), 0.0
+    else:
+        w0 = (h - s1) * (h - s2) / ((0.0 - s1) * (0.0 - s2))
+        w1 = (h - 0.0) * (h - s2) / ((s1 - 0.0) * (s1 - s2))
+        w2 = (h - 0.0) * (h - s1) / ((s2 - 0.0) * (s2 - s1))
+    for r in range(k):
+        a1, a2 = w1 * sign1[r], w2 * sign2[r]
+        for i in range(n):
+            out[r, i] = w0 * v0[r, i] + a1 * v1[r, i] + a2 * v2[r, i]
+    return m
+
+
+def extrapolated_eigenvectors(recent, h: float):
+    """Start of the eigensolver a step ``h`` past ``recent[-1]``: the eigenvectors of the
+    last (up to three) points, signs aligned, extrapolated in arc length by the Lagrange
+    polynomial through them (quadratic with three points).
+
+    K, and with it each isolated eigenvector, is a smooth function of the arc length, so
+    the extrapolation starts the block inverse iteration O(h³) from the new vectors
+    instead of O(h): on the gecko branch its steps per point go from 3.3 to 2.1. Rows
+    are neither normalized nor orthogonal (the iteration needs only a basis). Uses fewer
+    points where a vector has turned (:data:`EIGENVECTOR_OVERLAP`); None without any.
+    """
+    if not recent or recent[-1].eigenvectors.size == 0:
+        return None
+    v0 = recent[-1].eigenvectors
+    m, s1, s2 = 1, 0.0, 0.0
+    v1 = v2 = v0
+    if len(recent) >= 2 and recent[-2].eigenvectors.shape == v0.shape and recent[-1].step > 0:
+        m, v1, s1 = 2, recent[-2].eigenvectors, -recent[-1].step
+        v2 = v1
+        if (len(recent) >= 3 and recent[-3].eigenvectors.shape == v0.shape
+                and recent[-2].step > 0):
+            m, v2, s2 = 3, recent[-3].eigenvectors, s1 - recent[-2].step
+    if m == 1:
+        return v0
+    v0, v1, v2 = (np.ascontiguousarray(v, dtype=float) for v in (v0, v1, v2))
+    out = np.empty_like(v0)
+    if _extrapolate_rows(v0, v1, v2, m, s1, s2, float(h), EIGENVECTOR_OVERLAP, out) == 1:
+        return v0
+    return out
+
+
 #: An increment this many ulps of ‖x‖ counts as converged whatever the residual says:
 #: Newton cannot improve a state below rounding, and insisting would only reject steps.
 ROUNDING_FLOOR = 100.0

@@ -40,7 +40,7 @@ from peelcont.continuation.events import (BranchPointEvent, Event, FoldEvent, La
                                           ReactionExtremumEvent, SnapOffEvent, UserEvent)
 from peelcont.continuation.options import ContinuationOptions
 from peelcont.continuation.problem import terminal_reason, validate_problem
-from peelcont.continuation.pseudo_arclength import PseudoArclength
+from peelcont.continuation.pseudo_arclength import PseudoArclength, extrapolated_eigenvectors
 from peelcont.continuation.special_points import (LocationContext, locate_minimum,
                                                   locate_root)
 from peelcont.continuation.state import RECENT, ContinuationState
@@ -309,8 +309,7 @@ class Stepper:
                 continue
             if opts.n_eigenvalues > 0:
                 point = algo.add_eigenpairs(point, res, opts.n_eigenvalues,
-                                            cur.eigenvectors if cur.eigenvectors.size
-                                            else None, local)
+                                            extrapolated_eigenvectors(st.recent, h), local)
             found = self._special_points(cur, point, local)
             unresolved = [sp for sp in found[0] if not sp.located]
             if unresolved and refinements < MAX_REFINEMENTS and h * REJECT_FACTOR >= \

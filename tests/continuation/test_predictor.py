@@ -12,7 +12,8 @@ import pytest
 
 from peelcont.continuation import ContinuationOptions, continuation
 from peelcont.continuation.point import Point
-from peelcont.continuation.pseudo_arclength import PseudoArclength, hermite_weights
+from peelcont.continuation.pseudo_arclength import (PseudoArclength, extrapolated_eigenvectors,
+                                                    hermite_weights)
 from tests.problems.multi_fold import MultiFold
 
 
@@ -133,3 +134,39 @@ def test_hermite_is_the_default_and_costs_fewer_linearizations():
         [sp.kind for sp in runs["quadratic"].special_points]
     assert runs["hermite"].counters.newton_iterations < \
         runs["quadratic"].counters.newton_iterations
+
+
+def _with_vectors(vecs, step):
+    p = helix_point(0.0)
+    p.eigenvectors, p.step = vecs, step
+    return p
+
+
+def test_eigenvectors_are_extrapolated_quadratically_with_aligned_signs():
+    """Rows quadratic in the arc length are extrapolated exactly, whatever sign each
+    point's eigensolver gave them."""
+    rng = np.random.default_rng(3)
+    a, b, c = (rng.standard_normal((3, 40)) for _ in range(3))
+    a /= 10.0
+    rows = lambda s: c + b * s + a * s * s  # noqa: E731
+    s_nodes, h = (-0.5, -0.2, 0.0), 0.3
+    signs = (np.array([1.0, -1.0, 1.0]), np.array([-1.0, -1.0, 1.0]), np.ones(3))
+    steps = (0.0, 0.3, 0.2)
+    recent = [_with_vectors(sg[:, None] * rows(s), st)
+              for s, sg, st in zip(s_nodes, signs, steps)]
+    got = extrapolated_eigenvectors(recent, h)
+    assert np.allclose(got, rows(h), rtol=1e-12, atol=1e-12)
+    # two points: linear
+    got2 = extrapolated_eigenvectors(recent[1:], h)
+    lin = rows(0.0) + (rows(0.0) - rows(-0.2)) * (h / 0.2)
+    assert np.allclose(got2, lin, rtol=1e-12, atol=1e-12)
+
+
+def test_eigenvectors_that_turned_are_not_extrapolated():
+    rng = np.random.default_rng(4)
+    v = np.linalg.qr(rng.standard_normal((30, 3)))[0].T
+    swapped = v[[1, 0, 2]]  # two pairs exchanged order: overlaps ~0
+    recent = [_with_vectors(swapped, 0.0), _with_vectors(v, 0.1)]
+    assert extrapolated_eigenvectors(recent, 0.1) is v
+    assert extrapolated_eigenvectors([], 0.1) is None
+    assert extrapolated_eigenvectors([_with_vectors(np.empty((0, 0)), 0.0)], 0.1) is None
