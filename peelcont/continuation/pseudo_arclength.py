@@ -276,7 +276,7 @@ def extrapolated_eigenvectors(recent, h: float):
     v0, v1, v2 = (np.ascontiguousarray(v, dtype=float) for v in (v0, v1, v2))
     out = np.empty_like(v0)
     if _extrapolate_rows(v0, v1, v2, m, s1, s2, float(h), EIGENVECTOR_OVERLAP, out) == 1:
-        return v0
+        return recent[-1].eigenvectors
     return out
 
 
