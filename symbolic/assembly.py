@@ -18,9 +18,9 @@ from __future__ import annotations
 from symbolic.adhesion import COMBINATIONS
 
 BEAMS = {
-    "reissner": ("beam_reissner_residual_tangent(le, EA, GA, EI, {dofs}, re, ke)",
+    "reissner": ("beam_reissner_energy_residual_tangent(le, EA, GA, EI, {dofs}, ee, re, ke)",
                  "beam_reissner_energy(le, EA, GA, EI, {dofs})"),
-    "rigid": ("beam_rigid_residual_tangent(le, EA, EI, {dofs}, re, ke)",
+    "rigid": ("beam_rigid_energy_residual_tangent(le, EA, EI, {dofs}, ee, re, ke)",
               "beam_rigid_energy(le, EA, EI, {dofs})"),
 }
 
@@ -38,10 +38,11 @@ def assemble_{beam}_{stem}(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
     pi_int = 0.0
+    ee = np.empty(1)
     for e in range(n_el):
         o = 3 * e
         {beam_rt}
-        pi_int += {beam_e}
+        pi_int += ee[0]
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):

@@ -85,5 +85,9 @@ def kernels():
             Kernel(f"beam_{tag}_residual_tangent", args, res + tan, out_arrays=("r", "k"),
                    split=(6,),
                    doc=f"Residual (into r, 6) and tangent (into k, 36) of one {kind} element."),
+            Kernel(f"beam_{tag}_energy_residual_tangent", args, [pi] + res + tan,
+                   out_arrays=("e", "r", "k"), split=(1, 7),
+                   doc=f"Energy (into e, 1), residual (into r, 6) and tangent (into k, 36) "
+                       f"of one {kind} element."),
         ]
     return out

@@ -1,5 +1,5 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/assembly.py.
-# source sha256 symbolic/assembly.py: 4b221d47eebfcdf2e357307297516ee261eefbf6e57a15293bacb0c32940b238
+# source sha256 symbolic/assembly.py: 326d256319a4ad2a9c10710f8f529a22c1079c8b5782243d002fce2341e560a1
 # source sha256 symbolic/codegen.py: bb25667efe0e419f3d1a7e33155cdc1113c2de2757ff0c6eeaa210ed1264aea9
 # Edit symbolic/assembly.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/assembly.py (see its docstring)."""
@@ -10,7 +10,7 @@ import numpy as np
 from numba import njit
 
 from peelcont._generated.adhesion import adhesion_flat, adhesion_flat_energy, adhesion_flat_thick, adhesion_flat_thick_energy, adhesion_full, adhesion_full_energy, adhesion_thick, adhesion_thick_energy
-from peelcont._generated.beam import beam_reissner_energy, beam_reissner_residual_tangent, beam_rigid_energy, beam_rigid_residual_tangent
+from peelcont._generated.beam import beam_reissner_energy, beam_reissner_energy_residual_tangent, beam_rigid_energy, beam_rigid_energy_residual_tangent
 
 __all__ = ["assemble_reissner_adhesion_full", "energies_reissner_adhesion_full", "assemble_reissner_adhesion_thick", "energies_reissner_adhesion_thick", "assemble_reissner_adhesion_flat", "energies_reissner_adhesion_flat", "assemble_reissner_adhesion_flat_thick", "energies_reissner_adhesion_flat_thick", "assemble_rigid_adhesion_full", "energies_rigid_adhesion_full", "assemble_rigid_adhesion_thick", "energies_rigid_adhesion_thick", "assemble_rigid_adhesion_flat", "energies_rigid_adhesion_flat", "assemble_rigid_adhesion_flat_thick", "energies_rigid_adhesion_flat_thick"]
 
@@ -26,10 +26,11 @@ def assemble_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
     pi_int = 0.0
+    ee = np.empty(1)
     for e in range(n_el):
         o = 3 * e
-        beam_reissner_residual_tangent(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
-        pi_int += beam_reissner_energy(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
+        beam_reissner_energy_residual_tangent(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], ee, re, ke)
+        pi_int += ee[0]
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):
@@ -124,10 +125,11 @@ def assemble_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, h
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
     pi_int = 0.0
+    ee = np.empty(1)
     for e in range(n_el):
         o = 3 * e
-        beam_reissner_residual_tangent(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
-        pi_int += beam_reissner_energy(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
+        beam_reissner_energy_residual_tangent(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], ee, re, ke)
+        pi_int += ee[0]
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):
@@ -222,10 +224,11 @@ def assemble_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
     pi_int = 0.0
+    ee = np.empty(1)
     for e in range(n_el):
         o = 3 * e
-        beam_reissner_residual_tangent(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
-        pi_int += beam_reissner_energy(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
+        beam_reissner_energy_residual_tangent(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], ee, re, ke)
+        pi_int += ee[0]
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):
@@ -320,10 +323,11 @@ def assemble_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
     pi_int = 0.0
+    ee = np.empty(1)
     for e in range(n_el):
         o = 3 * e
-        beam_reissner_residual_tangent(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
-        pi_int += beam_reissner_energy(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
+        beam_reissner_energy_residual_tangent(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], ee, re, ke)
+        pi_int += ee[0]
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):
@@ -418,10 +422,11 @@ def assemble_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
     pi_int = 0.0
+    ee = np.empty(1)
     for e in range(n_el):
         o = 3 * e
-        beam_rigid_residual_tangent(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
-        pi_int += beam_rigid_energy(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
+        beam_rigid_energy_residual_tangent(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], ee, re, ke)
+        pi_int += ee[0]
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):
@@ -516,10 +521,11 @@ def assemble_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hama
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
     pi_int = 0.0
+    ee = np.empty(1)
     for e in range(n_el):
         o = 3 * e
-        beam_rigid_residual_tangent(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
-        pi_int += beam_rigid_energy(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
+        beam_rigid_energy_residual_tangent(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], ee, re, ke)
+        pi_int += ee[0]
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):
@@ -614,10 +620,11 @@ def assemble_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
     pi_int = 0.0
+    ee = np.empty(1)
     for e in range(n_el):
         o = 3 * e
-        beam_rigid_residual_tangent(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
-        pi_int += beam_rigid_energy(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
+        beam_rigid_energy_residual_tangent(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], ee, re, ke)
+        pi_int += ee[0]
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):
@@ -712,10 +719,11 @@ def assemble_rigid_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w,
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
     pi_int = 0.0
+    ee = np.empty(1)
     for e in range(n_el):
         o = 3 * e
-        beam_rigid_residual_tangent(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], re, ke)
-        pi_int += beam_rigid_energy(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
+        beam_rigid_energy_residual_tangent(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], ee, re, ke)
+        pi_int += ee[0]
         for a in range(6):
             R[o + a] += re[a]
             for b in range(a + 1):

@@ -1,5 +1,5 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/beam.py.
-# source sha256 symbolic/beam.py: a234d5b085cc0fbd4ffe433dbd53c80e513d10dec659c7aa5da44542eb2a211a
+# source sha256 symbolic/beam.py: 947655375aac65223e5d256319c3c94792393dc6aff2d02948407c8a2120a5c6
 # source sha256 symbolic/codegen.py: bb25667efe0e419f3d1a7e33155cdc1113c2de2757ff0c6eeaa210ed1264aea9
 # Edit symbolic/beam.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/beam.py (see its docstring)."""
@@ -8,7 +8,7 @@ import math
 
 from numba import njit
 
-__all__ = ["beam_reissner_energy", "beam_reissner_residual", "beam_reissner_tangent", "beam_reissner_residual_tangent", "beam_rigid_energy", "beam_rigid_residual", "beam_rigid_tangent", "beam_rigid_residual_tangent"]
+__all__ = ["beam_reissner_energy", "beam_reissner_residual", "beam_reissner_tangent", "beam_reissner_residual_tangent", "beam_reissner_energy_residual_tangent", "beam_rigid_energy", "beam_rigid_residual", "beam_rigid_tangent", "beam_rigid_residual_tangent", "beam_rigid_energy_residual_tangent"]
 
 
 @njit(cache=True, error_model="numpy")
@@ -242,6 +242,128 @@ def beam_reissner_residual_tangent(le, EA, GA, EI, ux1, uy1, t1, ux2, uy2, t2, r
     r[3] = x17*x18
     r[4] = x18*x23
     r[5] = x18*(-x24*x26 + x31)
+    k[0] = x38
+    k[1] = x41
+    k[2] = x52
+    k[3] = x53
+    k[4] = x54
+    k[5] = x52
+    k[6] = x41
+    k[7] = x56
+    k[8] = x59
+    k[9] = x54
+    k[10] = x60
+    k[11] = x59
+    k[12] = x62
+    k[13] = x64
+    k[14] = x67
+    k[15] = x68
+    k[16] = x69
+    k[17] = x70
+    k[18] = x53
+    k[19] = x54
+    k[20] = x71
+    k[21] = x38
+    k[22] = x41
+    k[23] = x71
+    k[24] = x54
+    k[25] = x60
+    k[26] = x72
+    k[27] = x41
+    k[28] = x56
+    k[29] = x72
+    k[30] = x62
+    k[31] = x64
+    k[32] = x70
+    k[33] = x68
+    k[34] = x69
+    k[35] = x67
+    return
+
+
+@njit(cache=True, error_model="numpy")
+def beam_reissner_energy_residual_tangent(le, EA, GA, EI, ux1, uy1, t1, ux2, uy2, t2, e, r, k):
+    """Energy (into e, 1), residual (into r, 6) and tangent (into k, 36) of one shear-flexible (Reissner) element."""
+    x0 = (1.0/(le*le))
+    x1 = EI*x0
+    x2 = (0.5)*t1 + (0.5)*t2
+    x3 = math.sin(x2)
+    x4 = (1.0/(le))
+    x5 = -uy1 + uy2
+    x6 = x4*x5
+    x7 = x3*x6
+    x8 = math.cos(x2)
+    x9 = x4*(-ux1 + ux2) + 1.0
+    x10 = x8*x9
+    x11 = x10 + x7 - 1.0
+    x12 = x6*x8
+    x13 = -x9
+    x14 = x13*x3
+    x15 = x12 + x14
+    x16 = (0.5)*le
+    x17 = EA*x11
+    x18 = x4*x8
+    x19 = x17*x18
+    x20 = -2.0*GA*x15*x3*x4 + 2.0*x19
+    x21 = x3*x4
+    x22 = x17*x21
+    x23 = GA*x15
+    x24 = x18*x23
+    x25 = 2.0*x22 + 2.0*x24
+    x26 = 2.0*t1 - 2.0*t2
+    x27 = x3*x9
+    x28 = EA*(-x27 + x4*x5*x8)
+    x29 = x13*x8
+    x30 = GA*(x29 - x7)
+    x31 = x11*x28 + x15*x30
+    x32 = (x8*x8)
+    x33 = 2.0*x0
+    x34 = EA*x33
+    x35 = (x3*x3)
+    x36 = GA*x33
+    x37 = x32*x34 + x35*x36
+    x38 = x16*x37
+    x39 = x3*x8
+    x40 = x34*x39 - x36*x39
+    x41 = x16*x40
+    x42 = 2.0*x18
+    x43 = (0.5)*x12
+    x44 = -0.5*x27 + x43
+    x45 = EA*x44
+    x46 = 2.0*x21
+    x47 = (0.5)*x7
+    x48 = (0.5)*x29 - x47
+    x49 = GA*x48
+    x50 = x22 + x24
+    x51 = -x42*x45 + x46*x49 + x50
+    x52 = x16*x51
+    x53 = -x16*x37
+    x54 = -x16*x40
+    x55 = x32*x36 + x34*x35
+    x56 = x16*x55
+    x57 = -GA*x15*x3*x4 + x19
+    x58 = x42*x49 + x45*x46 + x57
+    x59 = -x16*x58
+    x60 = -x16*x55
+    x61 = -x18*x28 + x21*x30 + x50
+    x62 = x16*x61
+    x63 = x18*x30 + x21*x28 + x57
+    x64 = -x16*x63
+    x65 = 2.0*x1
+    x66 = x17*(-0.5*x10 - x47) + x23*(-0.5*x14 - x43) + x28*x44 + x30*x48
+    x67 = x16*(x65 + x66)
+    x68 = -x16*x61
+    x69 = x16*x63
+    x70 = x16*(-x65 + x66)
+    x71 = -x16*x51
+    x72 = x16*x58
+    e[0] = x16*(EA*(x11*x11) + GA*(x15*x15) + x1*((-t1 + t2)*(-t1 + t2)))
+    r[0] = -x16*x20
+    r[1] = -x16*x25
+    r[2] = x16*(x1*x26 + x31)
+    r[3] = x16*x20
+    r[4] = x16*x25
+    r[5] = x16*(-x1*x26 + x31)
     k[0] = x38
     k[1] = x41
     k[2] = x52
@@ -554,4 +676,131 @@ def beam_rigid_residual_tangent(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, r, k):
     k[33] = x70
     k[34] = x71
     k[35] = x69
+    return
+
+
+@njit(cache=True, error_model="numpy")
+def beam_rigid_energy_residual_tangent(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, e, r, k):
+    """Energy (into e, 1), residual (into r, 6) and tangent (into k, 36) of one shear-rigid (penalty) element."""
+    x0 = (1.0/(le*le))
+    x1 = EI*x0
+    x2 = (0.5)*t1 + (0.5)*t2
+    x3 = math.sin(x2)
+    x4 = (1.0/(le))
+    x5 = -uy1 + uy2
+    x6 = x4*x5
+    x7 = x3*x6
+    x8 = math.cos(x2)
+    x9 = x4*(-ux1 + ux2) + 1.0
+    x10 = x8*x9
+    x11 = x10 + x7 - 1.0
+    x12 = x6*x8
+    x13 = -x9
+    x14 = x13*x3
+    x15 = x12 + x14
+    x16 = 1000.0*x1
+    x17 = (0.5)*le
+    x18 = EA*x11
+    x19 = x18*x4
+    x20 = x19*x8
+    x21 = (1.0/(le*le*le))
+    x22 = -2000.0*EI*x15*x21*x3 + 2.0*x20
+    x23 = x19*x3
+    x24 = 2000.0*EI
+    x25 = x15*x21
+    x26 = 2.0*x23 + x24*x25*x8
+    x27 = 2.0*t1 - 2.0*t2
+    x28 = x3*x9
+    x29 = EA*(-x28 + x4*x5*x8)
+    x30 = x13*x8
+    x31 = x30 - x7
+    x32 = x16*x31
+    x33 = x11*x29 + x15*x32
+    x34 = (x8*x8)
+    x35 = 2.0*EA
+    x36 = x0*x35
+    x37 = (x3*x3)
+    x38 = x24/(le*le*le*le)
+    x39 = x34*x36 + x37*x38
+    x40 = x17*x39
+    x41 = x3*x8
+    x42 = x36*x41 - x38*x41
+    x43 = x17*x42
+    x44 = (0.5)*x12
+    x45 = -0.5*x28 + x44
+    x46 = x35*x4*x45
+    x47 = x21*x3
+    x48 = (0.5)*x7
+    x49 = (0.5)*x30 - x48
+    x50 = x24*x49
+    x51 = 1000.0*EI
+    x52 = x23 + x25*x51*x8
+    x53 = -x46*x8 + x47*x50 + x52
+    x54 = x17*x53
+    x55 = -x17*x39
+    x56 = -x17*x42
+    x57 = x34*x38 + x36*x37
+    x58 = x17*x57
+    x59 = x21*x8
+    x60 = -1000.0*EI*x15*x21*x3 + x20
+    x61 = x3*x46 + x50*x59 + x60
+    x62 = -x17*x61
+    x63 = -x17*x57
+    x64 = x29*x4
+    x65 = x31*x51
+    x66 = x47*x65 + x52 - x64*x8
+    x67 = x17*x66
+    x68 = x3*x64 + x59*x65 + x60
+    x69 = -x17*x68
+    x70 = 2.0*x1
+    x71 = x15*x16*(-0.5*x14 - x44) + x18*(-0.5*x10 - x48) + x29*x45 + x32*x49
+    x72 = x17*(x70 + x71)
+    x73 = -x17*x66
+    x74 = x17*x68
+    x75 = x17*(-x70 + x71)
+    x76 = -x17*x53
+    x77 = x17*x61
+    e[0] = x17*(EA*(x11*x11) + x1*((-t1 + t2)*(-t1 + t2)) + (x15*x15)*x16)
+    r[0] = -x17*x22
+    r[1] = -x17*x26
+    r[2] = x17*(x1*x27 + x33)
+    r[3] = x17*x22
+    r[4] = x17*x26
+    r[5] = x17*(-x1*x27 + x33)
+    k[0] = x40
+    k[1] = x43
+    k[2] = x54
+    k[3] = x55
+    k[4] = x56
+    k[5] = x54
+    k[6] = x43
+    k[7] = x58
+    k[8] = x62
+    k[9] = x56
+    k[10] = x63
+    k[11] = x62
+    k[12] = x67
+    k[13] = x69
+    k[14] = x72
+    k[15] = x73
+    k[16] = x74
+    k[17] = x75
+    k[18] = x55
+    k[19] = x56
+    k[20] = x76
+    k[21] = x40
+    k[22] = x43
+    k[23] = x76
+    k[24] = x56
+    k[25] = x63
+    k[26] = x77
+    k[27] = x43
+    k[28] = x58
+    k[29] = x77
+    k[30] = x67
+    k[31] = x69
+    k[32] = x75
+    k[33] = x73
+    k[34] = x74
+    k[35] = x72
     return

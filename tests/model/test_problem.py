@@ -96,7 +96,8 @@ def test_detached_strip_is_terminal_and_adhered_is_not():
 
 @pytest.mark.parametrize("flags,variant,unused", [
     ("adhesion.section_rotation=false", "assemble_reissner_adhesion_flat", "adhesion_full"),
-    ("beam.shear=false", "assemble_rigid_adhesion_full", "beam_reissner_residual_tangent"),
+    ("beam.shear=false", "assemble_rigid_adhesion_full",
+     "beam_reissner_energy_residual_tangent"),
 ])
 def test_a_run_compiles_only_the_kernels_it_uses(flags, variant, unused):
     code = (
