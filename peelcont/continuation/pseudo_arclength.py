@@ -50,163 +50,69 @@ _EPS = np.finfo(float).eps
 HERMITE_POINTS = 3
 
 
-@njit(cache=True)
-def _hermite_lu(s):
-    """LU factors (with row swaps) of Aᵀ, A the confluent Vandermonde matrix of values and
-    slopes at the nodes s in the variable z = s / max|s|: row k of Aᵀ is the monomial z^k,
-    columns j < m the values at s_j, columns m + j the slopes. Returns (LU, perm, scale)."""
-    m = s.size
-    k2 = 2 * m
-    scale = 0.0
-    for j in range(m):
-        scale = max(scale, abs(s[j]))
-    if scale == 0.0:
-        scale = 1.0
-    A = np.zeros((k2, k2))
-    for j in range(m):
-        z = s[j] / scale
-        zk = 1.0
-        for k in range(k2):
-            A[k, j] = zk
-            if k + 1 < k2:
-                A[k + 1, m + j] = (k + 1) * zk / scale
-            zk *= z
-    perm = np.arange(k2)
-    for c in range(k2):
-        piv = c
-        for r in range(c + 1, k2):
-            if abs(A[r, c]) > abs(A[piv, c]):
-                piv = r
-        if piv != c:
-            for cc in range(k2):
-                A[c, cc], A[piv, cc] = A[piv, cc], A[c, cc]
-            perm[c], perm[piv] = perm[piv], perm[c]
-        for r in range(c + 1, k2):
-            f = A[r, c] / A[c, c]
-            A[r, c] = f
-            for cc in range(c + 1, k2):
-                A[r, cc] -= f * A[c, cc]
-    return A, perm, scale
-
-
-@njit(cache=True)
-def _hermite_solve(lu, perm, scale, x, derivative):
-    """Weights w with p(x) (or p'(x), ``derivative``) = Σ w_j (f(s_j), then f'(s_j))."""
-    k2 = perm.size
-    e = np.empty(k2)
-    z = x / scale
-    for k in range(k2):
-        if derivative:
-            e[k] = k * z ** (k - 1) / scale if k > 0 else 0.0
-        else:
-            e[k] = z ** k
-    y = np.empty(k2)
-    for r in range(k2):
-        acc = e[perm[r]]
-        for cc in range(r):
-            acc -= lu[r, cc] * y[cc]
-        y[r] = acc
-    w = np.empty(k2)
-    for r in range(k2 - 1, -1, -1):
-        acc = y[r]
-        for cc in range(r + 1, k2):
-            acc -= lu[r, cc] * w[cc]
-        w[r] = acc / lu[r, r]
-    return w
-
-
-@njit(cache=True)
-def hermite_weights(s, x):
+def hermite_weights(s, x: float, derivative: bool = False):
     """Weights (wv, wt) with p(x) = Σ wv_j f(s_j) + Σ wt_j f'(s_j) for the Hermite
-    polynomial p of degree 2m − 1 through values and slopes at the m distinct nodes s.
+    polynomial p of degree 2m − 1 through values and slopes at the m distinct nodes s
+    (or of p'(x), with ``derivative``).
 
-    Solves the transposed confluent Vandermonde system in the variable s / max|s| by
-    Gaussian elimination with partial pivoting (2m ≤ 6 here; well conditioned for the
-    nearly even spacing of a branch's steps).
+    Closed form from the Lagrange basis ℓ_j: the value basis is
+    [1 − 2 ℓ_j'(s_j)(x − s_j)] ℓ_j(x)², the slope basis (x − s_j) ℓ_j(x)², with
+    ℓ_j'(s_j) = Σ_{i≠j} 1/(s_j − s_i). Scalar arithmetic on a handful of nodes (no
+    linear solve, nothing to compile).
     """
-    lu, perm, scale = _hermite_lu(s)
-    w = _hermite_solve(lu, perm, scale, x, False)
-    return w[:s.size], w[s.size:]
+    s = [float(v) for v in s]
+    m = len(s)
+    wv, wt = [0.0] * m, [0.0] * m
+    for j in range(m):
+        lj, dlj, c = 1.0, 0.0, 0.0  # ℓ_j(x), ℓ_j'(x), ℓ_j'(s_j)
+        for i in range(m):
+            if i != j:
+                d = s[j] - s[i]
+                dlj = dlj * (x - s[i]) / d + lj / d
+                lj *= (x - s[i]) / d
+                c += 1.0 / d
+        dx = x - s[j]
+        if derivative:
+            wv[j] = -2.0 * c * lj * lj + (1.0 - 2.0 * c * dx) * 2.0 * lj * dlj
+            wt[j] = lj * lj + dx * 2.0 * lj * dlj
+        else:
+            wv[j] = (1.0 - 2.0 * c * dx) * lj * lj
+            wt[j] = dx * lj * lj
+    return wv, wt
 
 
 @njit(cache=True)
-def _hermite_extrapolate(w2, wl2, h, m, q0, l0, t0, u0, q1, l1, t1, u1, q2, l2, t2, u2,
-                         out):
-    """Kernel of :meth:`PseudoArclength.predict_hermite`: the m ∈ {2, 3} points
-    (q_j, λ_j) with unit tangents (t_j, u_j), newest first, give the prediction where the
-    Hermite polynomial x(s) crosses the step's constraint ⟨t₀, x(s) − x₀⟩_W = h, written
-    to ``out``; returns (points used, its λ). Fewer than 2 points used (tangents more
-    than a right angle apart) means no prediction."""
-    n = q0.size
-    s = np.zeros(m)
-    a = np.zeros(m)  # ⟨t₀, x_j − x₀⟩_W
-    b = np.ones(m)  # ⟨t₀, t_j⟩_W
-    for j in range(1, m):
-        if j == 1:
-            qa, la, ta, ua, qb, lb, tb, ub = q0, l0, t0, u0, q1, l1, t1, u1
-        else:
-            qa, la, ta, ua, qb, lb, tb, ub = q1, l1, t1, u1, q2, l2, t2, u2
-        chord2 = wl2 * (la - lb) ** 2
-        cos = wl2 * ua * ub
-        aj = wl2 * u0 * (lb - l0)
-        bj = wl2 * u0 * ub
-        for i in range(n):
-            d = qa[i] - qb[i]
-            chord2 += w2[i] * d * d
-            cos += w2[i] * ta[i] * tb[i]
-            aj += w2[i] * t0[i] * (qb[i] - q0[i])
-            bj += w2[i] * t0[i] * tb[i]
-        if cos <= 0.0:
-            m = j
-            break
-        half = 0.5 * math.acos(min(1.0, cos))
-        arc = math.sqrt(chord2)
-        if half > 1e-8:
-            arc *= half / math.sin(half)
-        s[j] = s[j - 1] - arc
-        a[j], b[j] = aj, bj
-        if not s[j] < s[j - 1]:
-            m = j
-            break
-    if m < 2:
-        return m, l0
-    lu, perm, scale = _hermite_lu(s[:m])
-    # the arc length σ past x₀ where ⟨t₀, x(σ) − x₀⟩_W = h, by Newton on that scalar
-    # polynomial (its coefficients are a and b): σ − h is O(h³), and projecting x(h)
-    # along t₀ instead would leave an O(h⁴) error off the curve
-    sigma = h
-    for _ in range(4):
-        w = _hermite_solve(lu, perm, scale, sigma, False)
-        dw = _hermite_solve(lu, perm, scale, sigma, True)
-        g, dg = -h, 0.0
-        for j in range(m):
-            g += w[j] * a[j] + w[m + j] * b[j]
-            dg += dw[j] * a[j] + dw[m + j] * b[j]
-        if not dg > 0.0:
-            break
-        sigma -= g / dg
-        if abs(g) <= 1e-14 * h:
-            break
-    w = _hermite_solve(lu, perm, scale, sigma, False)
-    # x(σ) = x₀ + Σ_{j≥1} wv_j (x_j − x₀) + Σ wt_j t_j (the value weights sum to one):
-    # differences keep the rounding at the size of the steps
-    v1 = w[1]
-    v2 = w[2] if m > 2 else 0.0
-    s0, s1 = w[m], w[m + 1]
-    s2 = w[m + 2] if m > 2 else 0.0
-    lam = l0 + v1 * (l1 - l0) + s0 * u0 + s1 * u1
-    if m > 2:
-        lam += v2 * (l2 - l0) + s2 * u2
+def _hermite_moments(w2, wl2, q0, l0, t0, u0, q1, l1, t1, u1):
+    """One pass over the unknowns for :meth:`PseudoArclength.predict_hermite`: of the
+    point (q1, λ1, t1) against the newest (q0, λ0, t0), the squared chord ‖x1 − x0‖²_W,
+    ⟨t1, t0⟩_W, and ⟨t_n, x1 − x0⟩_W, ⟨t_n, t1⟩_W for t_n = t0."""
+    chord2 = wl2 * (l1 - l0) ** 2
+    cos = wl2 * u0 * u1
+    a = wl2 * u0 * (l1 - l0)
+    for i in range(q0.size):
+        d = q1[i] - q0[i]
+        w = w2[i]
+        chord2 += w * d * d
+        cos += w * t0[i] * t1[i]
+        a += w * t0[i] * d
+    return chord2, cos, a
+
+
+@njit(cache=True)
+def _hermite_combine(w2, wl2, h, v1, v2, s0, s1, s2, q0, l0, t0, u0, q1, l1, t1, u1,
+                     q2, l2, t2, u2, out):
+    """out = x₀ + v1 (x1 − x0) + v2 (x2 − x0) + s0 t0 + s1 t1 + s2 t2 (the q part),
+    moved along t₀ onto ⟨t₀, x − x₀⟩_W = h; returns its λ."""
+    lam = l0 + v1 * (l1 - l0) + v2 * (l2 - l0) + s0 * u0 + s1 * u1 + s2 * u2
     g = wl2 * u0 * (lam - l0) - h
-    for i in range(n):
-        x = q0[i] + v1 * (q1[i] - q0[i]) + s0 * t0[i] + s1 * t1[i]
-        if m > 2:
-            x += v2 * (q2[i] - q0[i]) + s2 * t2[i]
+    for i in range(q0.size):
+        x = (q0[i] + v1 * (q1[i] - q0[i]) + v2 * (q2[i] - q0[i])
+             + s0 * t0[i] + s1 * t1[i] + s2 * t2[i])
         out[i] = x
         g += w2[i] * t0[i] * (x - q0[i])
-    for i in range(n):  # the constraint to rounding
+    for i in range(q0.size):
         out[i] -= g * t0[i]
-    return m, lam - g * u0
+    return lam - g * u0
 
 
 #: Overlap |⟨v_new, v_old⟩| every eigenvector must keep with its predecessor for the
@@ -384,33 +290,63 @@ class PseudoArclength:
         return base.q + h * base.tq + c * kq, base.lam + h * base.tl + c * kl
 
     def predict_hermite(self, base: Point, h: float, history) -> tuple:
-        """Hermite extrapolation x(h) through the last points and tangents
+        """Hermite extrapolation through the last points and tangents
         (``predictor = "hermite"``, the default).
 
         ``history`` are the accepted points, oldest first, ending with ``base``. Through
         the last m ≤ :data:`HERMITE_POINTS` of them, each with its unit tangent as dx/ds,
         passes one polynomial x(s) of degree 2m − 1 in the arc length s; the prediction
         is where it crosses the step's constraint ⟨t₀, x(s) − x₀⟩_W = h (a scalar Newton
-        on the polynomial, s = h + O(h³)).
-        The arc length between two points is the chord times (θ/2)/sin(θ/2), θ the angle
-        between their tangents (exact on a circle). Along a smooth branch the error is
-        O(h^{2m}): on the gecko branch at the paper's output density (Δu ≤ 0.25 nm) m = 3
-        starts Newton ~15 × closer than the curvature predictor, so that most steps
-        need one correction instead of two. Uses fewer points where the history is short
-        or turns by more than a right angle, and :meth:`predict` with none.
+        on the polynomial, s = h + O(h³): projecting x(h) along t₀ instead would leave an
+        O(h⁴) error off the curve). The arc length between two points is the chord
+        times (θ/2)/sin(θ/2), θ the angle between their tangents (exact on a circle).
+        Along a smooth branch the error is O(h^{2m}): on the gecko branch at the paper's
+        output density (Δu ≤ 0.25 nm) it starts Newton ~15 × closer than the curvature
+        predictor, so that most steps need one correction instead of two. Uses fewer
+        points where the history is short or turns by more than a right angle, and
+        :meth:`predict` with none.
         """
-        pts = [base] + [p for p in reversed(history) if p is not base][:HERMITE_POINTS - 1]
-        if len(pts) < 2:
-            return self.predict(base, h)
-        p1 = pts[1]
-        p2 = pts[2] if len(pts) > 2 else p1
-        out = np.empty_like(base.q)
-        m, lam = _hermite_extrapolate(self.metric.w2, self.metric.wl2, float(h), len(pts),
-                                      base.q, base.lam, base.tq, base.tl,
-                                      p1.q, p1.lam, p1.tq, p1.tl,
-                                      p2.q, p2.lam, p2.tq, p2.tl, out)
+        older = [p for p in reversed(history) if p is not base][:HERMITE_POINTS - 1]
+        w2, wl2 = self.metric.w2, self.metric.wl2
+        nodes, a, b, pts = [0.0], [0.0], [1.0], [base]
+        prev = base
+        for p in older:
+            # chord and turn from the previous node; ⟨t₀, x_j − x₀⟩, ⟨t₀, t_j⟩ for σ
+            chord2, cos, aj = _hermite_moments(w2, wl2, prev.q, prev.lam, prev.tq, prev.tl,
+                                               p.q, p.lam, p.tq, p.tl)
+            bj = cos
+            if prev is not base:
+                _, bj, aj = _hermite_moments(w2, wl2, base.q, base.lam, base.tq, base.tl,
+                                             p.q, p.lam, p.tq, p.tl)
+            if not (cos > 0.0 and chord2 > 0.0):
+                break
+            half = 0.5 * math.acos(min(1.0, cos))
+            arc = math.sqrt(chord2) * (half / math.sin(half) if half > 1e-8 else 1.0)
+            nodes.append(nodes[-1] - arc)
+            a.append(aj)
+            b.append(bj)
+            pts.append(p)
+            prev = p
+        m = len(pts)
         if m < 2:
             return self.predict(base, h)
+        # σ where ⟨t₀, x(σ) − x₀⟩_W = h, a polynomial in σ with coefficients a, b: one
+        # Newton step from σ = h, whose residual is O(h³), leaves O(h⁶)
+        wv, wt = hermite_weights(nodes, h)
+        dwv, dwt = hermite_weights(nodes, h, derivative=True)
+        g, dg = -h, 0.0
+        for j in range(m):
+            g += wv[j] * a[j] + wt[j] * b[j]
+            dg += dwv[j] * a[j] + dwt[j] * b[j]
+        sigma = h - g / dg if dg > 0.0 else h
+        wv, wt = hermite_weights(nodes, sigma)
+        p1 = pts[1]
+        p2 = pts[2] if m > 2 else p1
+        v2, s2 = (wv[2], wt[2]) if m > 2 else (0.0, 0.0)
+        out = np.empty_like(base.q)
+        lam = _hermite_combine(w2, wl2, float(h), wv[1], v2, wt[0], wt[1], s2,
+                               base.q, base.lam, base.tq, base.tl, p1.q, p1.lam, p1.tq,
+                               p1.tl, p2.q, p2.lam, p2.tq, p2.tl, out)
         return out, float(lam)
 
     def correct(self, base: Point, h: float, h_ref: float, counters: Counters,

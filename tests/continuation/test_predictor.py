@@ -23,17 +23,22 @@ def test_weights_reproduce_polynomials_of_degree_2m_minus_1(nodes):
     m = s.size
     rng = np.random.default_rng(m)
     for x in (0.3, 1.0, 3.5):
-        wv, wt = hermite_weights(s, x)
-        assert wv.sum() == pytest.approx(1.0, abs=1e-12)  # constants are reproduced
+        wv, wt = map(np.asarray, hermite_weights(s, x))
+        dwv, dwt = map(np.asarray, hermite_weights(s, x, derivative=True))
+        assert wv.sum() == pytest.approx(1.0, abs=1e-10)  # constants are reproduced
+        assert dwv.sum() == pytest.approx(0.0, abs=1e-10)
         for _ in range(3):
             c = rng.standard_normal(2 * m)
-            exact = np.polyval(c, x)
-            got = wv @ np.polyval(c, s) + wt @ np.polyval(np.polyder(c), s)
-            assert got == pytest.approx(exact, rel=1e-11, abs=1e-11)
+            dc = np.polyder(c)
+            values, slopes = np.polyval(c, s), np.polyval(dc, s)
+            assert wv @ values + wt @ slopes == pytest.approx(np.polyval(c, x), rel=1e-11,
+                                                              abs=1e-11)
+            assert dwv @ values + dwt @ slopes == pytest.approx(np.polyval(dc, x),
+                                                                rel=1e-11, abs=1e-11)
     # one degree more is not reproduced (the weights are not trivially exact)
     c = np.zeros(2 * m + 1)
     c[0] = 1.0
-    wv, wt = hermite_weights(s, 1.0)
+    wv, wt = map(np.asarray, hermite_weights(s, 1.0))
     assert abs(wv @ np.polyval(c, s) + wt @ np.polyval(np.polyder(c), s) - 1.0) > 1e-3
 
 
