@@ -91,10 +91,49 @@ def _print(expr) -> str:
     return _PRINTER.doprint(expr)
 
 
+def _reciprocals(replacements, reduced, prefix: str):
+    """Replace every negative integer power b^−n of a symbol b (an argument or a CSE
+    symbol) by r^n with r = 1/b defined once, right after b (arguments: first).
+
+    The Lennard-Jones kernels take many inverse powers of the same gaps (1/r³, 1/r⁹,
+    1/r¹⁰, …); printed as 1/(r·r·…) each is a division, the slowest arithmetic
+    operation by far, while one reciprocal and products cost one division per gap.
+    Returns the new (replacements, reduced).
+    """
+    def negative_powers(exprs):
+        found = set()
+        for e in exprs:
+            for node in sp.preorder_traversal(e):
+                if (node.is_Pow and node.base.is_Symbol and node.exp.is_Integer
+                        and node.exp < 0):
+                    found.add(node.base)
+        return found
+
+    bases = negative_powers([e for _, e in replacements] + list(reduced))
+    if not bases:
+        return replacements, reduced
+    names = sp.numbered_symbols(prefix + "r")
+    recip = {b: next(names) for b in sorted(bases, key=str)}
+
+    def swap(e):
+        return e.replace(lambda x: x.is_Pow and x.base in recip and x.exp.is_Integer
+                         and x.exp < 0, lambda x: recip[x.base] ** (-x.exp))
+
+    defined = {s for s, _ in replacements}
+    out = [(recip[b], 1 / b) for b in recip if b not in defined]
+    for s, e in replacements:
+        out.append((s, swap(e)))
+        if s in recip:
+            out.append((recip[s], 1 / s))
+    return out, [swap(e) for e in reduced]
+
+
 def _body(outputs, indent: str, out_arrays, split, prefix: str):
-    """CSE and print; returns (lines, printed outputs)."""
+    """CSE, reciprocals (:func:`_reciprocals`) and print; returns (lines, printed
+    outputs)."""
     syms = sp.numbered_symbols(prefix)
     replacements, reduced = sp.cse([sp.sympify(e) for e in outputs], symbols=syms)
+    replacements, reduced = _reciprocals(replacements, reduced, prefix)
     lines = [f"{indent}{s} = {_print(e)}" for s, e in replacements]
     printed = [_print(e) for e in reduced]
     if out_arrays:

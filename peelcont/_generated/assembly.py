@@ -1,6 +1,6 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/assembly.py.
 # source sha256 symbolic/assembly.py: 326d256319a4ad2a9c10710f8f529a22c1079c8b5782243d002fce2341e560a1
-# source sha256 symbolic/codegen.py: bb25667efe0e419f3d1a7e33155cdc1113c2de2757ff0c6eeaa210ed1264aea9
+# source sha256 symbolic/codegen.py: 1464a464c842defcae74d16a5427d3a4b168245d10706b2c59c8762d82280454
 # Edit symbolic/assembly.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/assembly.py (see its docstring)."""
 

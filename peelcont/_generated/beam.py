@@ -1,6 +1,6 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/beam.py.
 # source sha256 symbolic/beam.py: 947655375aac65223e5d256319c3c94792393dc6aff2d02948407c8a2120a5c6
-# source sha256 symbolic/codegen.py: bb25667efe0e419f3d1a7e33155cdc1113c2de2757ff0c6eeaa210ed1264aea9
+# source sha256 symbolic/codegen.py: 1464a464c842defcae74d16a5427d3a4b168245d10706b2c59c8762d82280454
 # Edit symbolic/beam.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/beam.py (see its docstring)."""
 
@@ -14,22 +14,24 @@ __all__ = ["beam_reissner_energy", "beam_reissner_residual", "beam_reissner_tang
 @njit(cache=True, error_model="numpy")
 def beam_reissner_energy(le, EA, GA, EI, ux1, uy1, t1, ux2, uy2, t2):
     """Energy (S2) of one shear-flexible (Reissner) element [nJ/m]."""
+    xr0 = (1.0/(le))
     x0 = (0.5)*t1 + (0.5)*t2
     x1 = math.sin(x0)
-    x2 = (1.0/(le))
+    x2 = xr0
     x3 = x2*(-uy1 + uy2)
     x4 = math.cos(x0)
     x5 = x2*(-ux1 + ux2) + 1.0
-    return (0.5)*le*(EA*((x1*x3 + x4*x5 - 1.0)*(x1*x3 + x4*x5 - 1.0)) + EI*((-t1 + t2)*(-t1 + t2))/(le*le) + GA*((-x1*x5 + x3*x4)*(-x1*x5 + x3*x4)))
+    return (0.5)*le*(EA*((x1*x3 + x4*x5 - 1.0)*(x1*x3 + x4*x5 - 1.0)) + EI*(xr0*xr0)*((-t1 + t2)*(-t1 + t2)) + GA*((-x1*x5 + x3*x4)*(-x1*x5 + x3*x4)))
 
 
 @njit(cache=True, error_model="numpy")
 def beam_reissner_residual(le, EA, GA, EI, ux1, uy1, t1, ux2, uy2, t2, r):
     """Residual ∂Π_e/∂q (6) of one shear-flexible (Reissner) element, written into r."""
+    xr0 = (1.0/(le))
     x0 = (0.5)*t1 + (0.5)*t2
     x1 = math.cos(x0)
     x2 = math.sin(x0)
-    x3 = (1.0/(le))
+    x3 = xr0
     x4 = -uy1 + uy2
     x5 = x3*x4
     x6 = x2*x5
@@ -44,7 +46,7 @@ def beam_reissner_residual(le, EA, GA, EI, ux1, uy1, t1, ux2, uy2, t2, r):
     x15 = GA*x12
     x16 = x1*x15*x9 + x10*x2
     x17 = 2.0*t1 - 2.0*t2
-    x18 = EI/(le*le)
+    x18 = EI*(xr0*xr0)
     x19 = x15*(x1*x11 - x6) + x8*(x1*x3*x4 - x2*x7)
     r[0] = -x13*x14
     r[1] = -x14*x16
@@ -58,10 +60,11 @@ def beam_reissner_residual(le, EA, GA, EI, ux1, uy1, t1, ux2, uy2, t2, r):
 @njit(cache=True, error_model="numpy")
 def beam_reissner_tangent(le, EA, GA, EI, ux1, uy1, t1, ux2, uy2, t2, k):
     """Tangent ∂²Π_e/∂q² (6×6 row-major) of one shear-flexible (Reissner) element, into k."""
+    xr0 = (1.0/(le))
     x0 = (0.5)*t1 + (0.5)*t2
     x1 = math.cos(x0)
     x2 = (x1*x1)
-    x3 = 2.0/(le*le)
+    x3 = 2.0*(xr0*xr0)
     x4 = EA*x3
     x5 = math.sin(x0)
     x6 = (x5*x5)
@@ -72,7 +75,7 @@ def beam_reissner_tangent(le, EA, GA, EI, ux1, uy1, t1, ux2, uy2, t2, k):
     x11 = x1*x5
     x12 = x11*x4 - x11*x7
     x13 = x12*x9
-    x14 = (1.0/(le))
+    x14 = xr0
     x15 = x1*x14
     x16 = 2.0*x15
     x17 = -uy1 + uy2
@@ -163,9 +166,10 @@ def beam_reissner_tangent(le, EA, GA, EI, ux1, uy1, t1, ux2, uy2, t2, k):
 @njit(cache=True, error_model="numpy")
 def beam_reissner_residual_tangent(le, EA, GA, EI, ux1, uy1, t1, ux2, uy2, t2, r, k):
     """Residual (into r, 6) and tangent (into k, 36) of one shear-flexible (Reissner) element."""
+    xr0 = (1.0/(le))
     x0 = (0.5)*t1 + (0.5)*t2
     x1 = math.sin(x0)
-    x2 = (1.0/(le))
+    x2 = xr0
     x3 = -uy1 + uy2
     x4 = x2*x3
     x5 = x1*x4
@@ -188,7 +192,7 @@ def beam_reissner_residual_tangent(le, EA, GA, EI, ux1, uy1, t1, ux2, uy2, t2, r
     x22 = x11*x21
     x23 = 2.0*x20 + 2.0*x22
     x24 = 2.0*t1 - 2.0*t2
-    x25 = (1.0/(le*le))
+    x25 = (xr0*xr0)
     x26 = EI*x25
     x27 = x1*x7
     x28 = EA*(x2*x3*x6 - x27)
@@ -284,11 +288,12 @@ def beam_reissner_residual_tangent(le, EA, GA, EI, ux1, uy1, t1, ux2, uy2, t2, r
 @njit(cache=True, error_model="numpy")
 def beam_reissner_energy_residual_tangent(le, EA, GA, EI, ux1, uy1, t1, ux2, uy2, t2, e, r, k):
     """Energy (into e, 1), residual (into r, 6) and tangent (into k, 36) of one shear-flexible (Reissner) element."""
-    x0 = (1.0/(le*le))
+    xr0 = (1.0/(le))
+    x0 = (xr0*xr0)
     x1 = EI*x0
     x2 = (0.5)*t1 + (0.5)*t2
     x3 = math.sin(x2)
-    x4 = (1.0/(le))
+    x4 = xr0
     x5 = -uy1 + uy2
     x6 = x4*x5
     x7 = x3*x6
@@ -406,10 +411,11 @@ def beam_reissner_energy_residual_tangent(le, EA, GA, EI, ux1, uy1, t1, ux2, uy2
 @njit(cache=True, error_model="numpy")
 def beam_rigid_energy(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2):
     """Energy (S2) of one shear-rigid (penalty) element [nJ/m]."""
-    x0 = EI/(le*le)
+    xr0 = (1.0/(le))
+    x0 = EI*(xr0*xr0)
     x1 = (0.5)*t1 + (0.5)*t2
     x2 = math.sin(x1)
-    x3 = (1.0/(le))
+    x3 = xr0
     x4 = x3*(-uy1 + uy2)
     x5 = math.cos(x1)
     x6 = x3*(-ux1 + ux2) + 1.0
@@ -419,9 +425,10 @@ def beam_rigid_energy(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2):
 @njit(cache=True, error_model="numpy")
 def beam_rigid_residual(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, r):
     """Residual ∂Π_e/∂q (6) of one shear-rigid (penalty) element, written into r."""
+    xr0 = (1.0/(le))
     x0 = (0.5)*t1 + (0.5)*t2
     x1 = math.cos(x0)
-    x2 = (1.0/(le))
+    x2 = xr0
     x3 = math.sin(x0)
     x4 = -uy1 + uy2
     x5 = x2*x4
@@ -429,14 +436,14 @@ def beam_rigid_residual(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, r):
     x7 = x2*(-ux1 + ux2) + 1.0
     x8 = EA*(x1*x7 + x6 - 1.0)
     x9 = 2.0*x2*x8
-    x10 = (1.0/(le*le*le))
+    x10 = (xr0*xr0*xr0)
     x11 = -x7
     x12 = x1*x5 + x11*x3
     x13 = -2000.0*EI*x10*x12*x3 + x1*x9
     x14 = (0.5)*le
     x15 = 2000.0*EI*x1*x10*x12 + x3*x9
     x16 = 2.0*t1 - 2.0*t2
-    x17 = EI/(le*le)
+    x17 = EI*(xr0*xr0)
     x18 = 1000.0*x12*x17*(x1*x11 - x6) + x8*(x1*x2*x4 - x3*x7)
     r[0] = -x13*x14
     r[1] = -x14*x15
@@ -450,23 +457,24 @@ def beam_rigid_residual(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, r):
 @njit(cache=True, error_model="numpy")
 def beam_rigid_tangent(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, k):
     """Tangent ∂²Π_e/∂q² (6×6 row-major) of one shear-rigid (penalty) element, into k."""
+    xr0 = (1.0/(le))
     x0 = (0.5)*t1 + (0.5)*t2
     x1 = math.cos(x0)
     x2 = (x1*x1)
-    x3 = (1.0/(le*le))
+    x3 = (xr0*xr0)
     x4 = 2.0*x3
     x5 = EA*x4
     x6 = math.sin(x0)
     x7 = (x6*x6)
     x8 = 2000.0*EI
-    x9 = x8/(le*le*le*le)
+    x9 = x8*(xr0*xr0*xr0*xr0)
     x10 = x2*x5 + x7*x9
     x11 = (0.5)*le
     x12 = x10*x11
     x13 = x1*x6
     x14 = x13*x5 - x13*x9
     x15 = x11*x14
-    x16 = (1.0/(le))
+    x16 = xr0
     x17 = -uy1 + uy2
     x18 = x16*x17
     x19 = x1*x18
@@ -481,7 +489,7 @@ def beam_rigid_tangent(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, k):
     x28 = x1*x27
     x29 = -x26 + (0.5)*x28
     x30 = x29*x8
-    x31 = (1.0/(le*le*le))
+    x31 = (xr0*xr0*xr0)
     x32 = x31*x6
     x33 = x1*x21
     x34 = EA*(x25 + x33 - 1.0)
@@ -559,9 +567,10 @@ def beam_rigid_tangent(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, k):
 @njit(cache=True, error_model="numpy")
 def beam_rigid_residual_tangent(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, r, k):
     """Residual (into r, 6) and tangent (into k, 36) of one shear-rigid (penalty) element."""
+    xr0 = (1.0/(le))
     x0 = (0.5)*t1 + (0.5)*t2
     x1 = math.cos(x0)
-    x2 = (1.0/(le))
+    x2 = xr0
     x3 = math.sin(x0)
     x4 = -uy1 + uy2
     x5 = x2*x4
@@ -572,7 +581,7 @@ def beam_rigid_residual_tangent(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, r, k):
     x10 = EA*x9
     x11 = x10*x2
     x12 = x1*x11
-    x13 = (1.0/(le*le*le))
+    x13 = (xr0*xr0*xr0)
     x14 = x1*x5
     x15 = -x7
     x16 = x15*x3
@@ -584,7 +593,7 @@ def beam_rigid_residual_tangent(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, r, k):
     x22 = x13*x17
     x23 = x1*x21*x22 + 2.0*x20
     x24 = 2.0*t1 - 2.0*t2
-    x25 = (1.0/(le*le))
+    x25 = (xr0*xr0)
     x26 = EI*x25
     x27 = x3*x7
     x28 = EA*(x1*x2*x4 - x27)
@@ -596,7 +605,7 @@ def beam_rigid_residual_tangent(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, r, k):
     x34 = 2.0*EA
     x35 = x25*x34
     x36 = (x3*x3)
-    x37 = x21/(le*le*le*le)
+    x37 = x21*(xr0*xr0*xr0*xr0)
     x38 = x33*x35 + x36*x37
     x39 = x19*x38
     x40 = x1*x3
@@ -682,11 +691,12 @@ def beam_rigid_residual_tangent(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, r, k):
 @njit(cache=True, error_model="numpy")
 def beam_rigid_energy_residual_tangent(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, e, r, k):
     """Energy (into e, 1), residual (into r, 6) and tangent (into k, 36) of one shear-rigid (penalty) element."""
-    x0 = (1.0/(le*le))
+    xr0 = (1.0/(le))
+    x0 = (xr0*xr0)
     x1 = EI*x0
     x2 = (0.5)*t1 + (0.5)*t2
     x3 = math.sin(x2)
-    x4 = (1.0/(le))
+    x4 = xr0
     x5 = -uy1 + uy2
     x6 = x4*x5
     x7 = x3*x6
@@ -703,7 +713,7 @@ def beam_rigid_energy_residual_tangent(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, e
     x18 = EA*x11
     x19 = x18*x4
     x20 = x19*x8
-    x21 = (1.0/(le*le*le))
+    x21 = (xr0*xr0*xr0)
     x22 = -2000.0*EI*x15*x21*x3 + 2.0*x20
     x23 = x19*x3
     x24 = 2000.0*EI
@@ -720,7 +730,7 @@ def beam_rigid_energy_residual_tangent(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, e
     x35 = 2.0*EA
     x36 = x0*x35
     x37 = (x3*x3)
-    x38 = x24/(le*le*le*le)
+    x38 = x24*(xr0*xr0*xr0*xr0)
     x39 = x34*x36 + x37*x38
     x40 = x17*x39
     x41 = x3*x8

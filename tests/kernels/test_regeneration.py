@@ -63,3 +63,25 @@ def test_generation_is_deterministic(tmp_path, seed):
     assert proc.returncode == 0, proc.stderr
     for path in tmp_path.glob("*.py"):
         assert path.read_text() == (REPO / "peelcont" / "_generated" / path.name).read_text()
+
+
+def test_inverse_powers_share_one_reciprocal():
+    """Negative powers of a symbol are printed as products of one reciprocal (one
+    division per base), and the printed body evaluates to the expression."""
+    import math
+
+    import sympy as sp
+
+    from symbolic.codegen import _body
+
+    r, a = sp.symbols("r a", positive=True)
+    exprs = [a / r**3 - 2 / r**9 + 1 / (r + a) ** 2, 5 * r**-10]
+    lines = _body(exprs, "    ", (), (), "x")
+    body = "\n".join(lines)
+    assert body.count("1.0/") == 2  # 1/r, and 1/(r + a) of the CSE symbol of r + a
+    namespace = {"math": math, "r": 1.3, "a": 0.7}
+    code = "def f():\n" + body + "\n"
+    exec(code, namespace)  # noqa: S102 - generated test code
+    got = namespace["f"]()
+    want = [float(e.subs({r: 1.3, a: 0.7})) for e in exprs]
+    assert got == pytest.approx(tuple(want), rel=1e-14)

@@ -61,13 +61,13 @@ def test_peer_rejects_bad_options():
 
 
 def test_counter_on_a_hand_counted_kernel():
-    # T(r) of (S4) as generated: x0 = r0³ (2 mul); 0.5·A (1); −⅓·x0 (1), r³ (2), one
-    # division; ⅟45·r0⁹ (8 + 1), r⁹ (8), one division; the sum (1 add); times the
-    # bracket (1); π·x0 (1) and the last division. Distinct: r0⁹ and r⁹ reuse r0², r0³,
-    # r², r³ (2 + 2 mul fewer).
+    # T(r) of (S4) as generated: 1/r (one division); x0 = r0³ (2 mul); 1/x0 (one
+    # division); 0.5·A, ·(1/x0), ·bracket (3); ⅟45·r0⁹ (8 + 1), ·(1/r)⁹ (8 + 1);
+    # −⅓·x0·(1/r)³ (1 + 1 + 2); the difference (1 add); /π (one division). Distinct:
+    # r0⁹ and (1/r)⁹ reuse r0², r0³ and (1/r)², (1/r)³ (2 + 2 mul fewer).
     ops = floor.kernel_operations(gen_lj.lj_energy_density)
-    assert ops["written"] == Counter(mul=25, div=3, add=1)
-    assert ops["distinct"] == Counter(mul=21, div=3, add=1)
+    assert ops["written"] == Counter(mul=27, div=3, add=1)
+    assert ops["distinct"] == Counter(mul=23, div=3, add=1)
 
 
 def test_adhesion_branches_are_counted_separately():
