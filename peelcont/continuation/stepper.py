@@ -296,7 +296,7 @@ class Stepper:
                 local.rejected_steps += 1
                 h *= REJECT_FACTOR
                 continue
-            r_err = _reaction_resolution(metric, cur, point, h, st.reaction_scale)
+            r_err = _reaction_resolution(metric, cur, point, h, st.reaction_scale, cosang)
             if r_err > opts.reaction_tolerance:
                 reason = f"reaction unresolved: relative error {r_err:.3g} in one step"
                 local.rejected_steps += 1
@@ -327,7 +327,7 @@ class Stepper:
             self._fail(local, f"no acceptable step after {opts.max_retries} retries at "
                               f"lambda = {cur.lam:.10g}: {reason}")
             return
-        self._accept(cur, accepted, h, dist, angle, local, found)
+        self._accept(cur, accepted, h, dist, angle, local, found, cosang)
 
     def _special_points(self, cur, new, local: Counters):
         """Detect and locate the special points of the step cur → new.
@@ -364,7 +364,7 @@ class Stepper:
             specials.append(snap)
         return specials, end, end_reason, snap
 
-    def _accept(self, cur, new, h, dist, angle, local: Counters, found):
+    def _accept(self, cur, new, h, dist, angle, local: Counters, found, cosang=None):
         st, opts, algo = self.state, self.options, self.algorithm
         index = st.n_points - 1  # of cur
         specials, end, end_reason, snap = found
@@ -386,11 +386,13 @@ class Stepper:
         for sp in specials:
             sp.point = None  # done with it: a branch may have hundreds of special points
         # 4. commit (all or nothing with respect to Ctrl-C)
-        work_end = w_cur + segment_work(cur, end, end.step, algo.metric, kind)
+        c_end = cosang if end is new else None  # ⟨t_cur, t_end⟩_W, if already known
+        work_end = w_cur + segment_work(cur, end, end.step, algo.metric, kind, c_end)
         i_new = st.n_points
         keep = (i_new % opts.state_stride == 0) or end_reason != ""
         next_h = next_step(h, end.newton_iterations, dist, angle, opts)
-        r_err = _reaction_resolution(algo.metric, cur, end, end.step, st.reaction_scale)
+        r_err = _reaction_resolution(algo.metric, cur, end, end.step, st.reaction_scale,
+                                     c_end)
         if r_err > 0:
             # the O(h³) error estimate: aim at half the tolerance next time
             next_h = min(next_h, h * max(0.5, (0.5 * opts.reaction_tolerance / r_err) ** (1 / 3)))
@@ -560,14 +562,15 @@ def _backward_ratio(metric, a, b) -> float:
     return metric.norm(rq, rl) / hb
 
 
-def _reaction_resolution(metric, a, b, h: float, scale: float = 0.0) -> float:
+def _reaction_resolution(metric, a, b, h: float, scale: float = 0.0, c=None) -> float:
     """Relative trapezoid error of ∫ P' dσ over the step a → b of pseudo-arclength h (see
     ``ContinuationOptions.reaction_tolerance``), relative to the larger of |P| at the ends
     and ``scale`` (the largest |P| so far, so that a reaction crossing zero is not asked
-    for relative accuracy); 0 when the slopes are unknown."""
+    for relative accuracy); 0 when the slopes are unknown. ``c`` is ⟨t_a, t_b⟩_W if the
+    caller has it."""
     if h <= 0 or not (math.isfinite(a.reaction_rate) and math.isfinite(b.reaction_rate)):
         return 0.0
-    c = metric.inner(a.tq, a.tl, b.tq, b.tl)
+    c = metric.inner(a.tq, a.tl, b.tq, b.tl) if c is None else c
     c = c if c > 0 else 1.0
     err = abs(b.reaction - a.reaction - 0.5 * h * (a.reaction_rate + b.reaction_rate / c))
     scale = max(abs(a.reaction), abs(b.reaction), scale)

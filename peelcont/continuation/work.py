@@ -33,16 +33,25 @@ _DH = np.array([6 * _T**2 - 6 * _T, 3 * _T**2 - 4 * _T + 1,
                 -6 * _T**2 + 6 * _T, 3 * _T**2 - 2 * _T])
 
 
+#: The same tables as Python floats, node by node: scalar arithmetic on three nodes is
+#: several times faster than numpy's on arrays of three (this runs once per step).
+_NODES = tuple(zip(_W.tolist(), *(row.tolist() for row in _H), *(row.tolist() for row in _DH)))
+
+
 def hermite_work(f0, df0, f1, df1, g0, dg0, g1, dg1, h) -> float:
     """∫ f dg over one step of length h from end values and σ-derivatives."""
     if h == 0.0:
         return 0.0
-    f = _H[0] * f0 + _H[1] * h * df0 + _H[2] * f1 + _H[3] * h * df1
-    dg = (_DH[0] * g0 + _DH[2] * g1) / h + _DH[1] * dg0 + _DH[3] * dg1
-    return float(h * np.dot(_W, f * dg))
+    a, b = h * df0, h * df1
+    total = 0.0
+    for w, h0, h1, h2, h3, d0, d1, d2, d3 in _NODES:
+        f = h0 * f0 + h1 * a + h2 * f1 + h3 * b
+        dg = (d0 * g0 + d2 * g1) / h + d1 * dg0 + d3 * dg1
+        total += w * (f * dg)
+    return float(h * total)
 
 
-def segment_work(a, b, sigma: float, metric, control_kind: str) -> float:
+def segment_work(a, b, sigma: float, metric, control_kind: str, c=None) -> float:
     """Work of the control from point a to point b, b at pseudo-arclength σ from a.
 
     Parameters
@@ -52,8 +61,10 @@ def segment_work(a, b, sigma: float, metric, control_kind: str) -> float:
         Pseudo-arclength of b in the step from a (b.step for an accepted step).
     metric : ArcLengthMetric
     control_kind : {"kinematic", "load"}
+    c : float, optional
+        ⟨t_a, t_b⟩_W, if the caller has it.
     """
-    c = metric.inner(a.tq, a.tl, b.tq, b.tl)
+    c = metric.inner(a.tq, a.tl, b.tq, b.tl) if c is None else c
     c = c if c > 0 else 1.0  # cannot happen on an accepted step (|angle| < pi/2)
     la, dla = a.lam, a.tl
     lb, dlb = b.lam, b.tl / c

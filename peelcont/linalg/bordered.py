@@ -54,9 +54,11 @@ for the LU fallback and as an independent cross-check in the tests.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, replace
 
 import numpy as np
+from numba import njit
 
 from peelcont.linalg.banded import banded_matvec
 from peelcont.linalg.factorization import (GROWTH_LIMIT, LDLTFactorization,
@@ -137,6 +139,20 @@ def _borders(B, C, E, G):
     E = np.asarray(E, dtype=float).reshape(p, p)
     G = np.asarray(G, dtype=float).reshape(p)
     return B, C, E, G, p
+
+
+@njit(cache=True)
+def _all_finite(x) -> bool:
+    """No inf or nan in the 1-D array x (numpy's np.all(np.isfinite(x)) costs ~4 µs of
+    dispatch at the sizes of a strip)."""
+    for i in range(x.size):
+        if not np.isfinite(x[i]):
+            return False
+    return True
+
+
+def _scalar(v) -> bool:
+    return type(v) is float or np.ndim(v) == 0
 
 
 def _plain_vector(a) -> bool:
@@ -274,11 +290,12 @@ def solve_bordered(fact, B, C, E, F, G, *, method: str = "deflated",
     """
     if (method == "deflated" and fact.method == "ldlt" and not fact.regularized
             and fact.pivot_ratio >= REFINE_BELOW and _plain_vector(B) and _plain_vector(C)
-            and _plain_vector(F) and np.ndim(E) == 0 and np.ndim(G) == 0):
+            and _plain_vector(F) and _scalar(E) and _scalar(G)):
         # the common case without the generic wrapper: border width 1, nothing to
         # deflate or refine (the same kernel _deflated_ldlt calls; e.g. every tangent)
         x, y, det_sign, rc = ldlt_bordered_scalar(fact.lt, B, C, float(E), F, float(G))
-        return BorderedSolution(x, np.array([y]), int(det_sign), float(rc), 0, "deflated")
+        return BorderedSolution(x, np.array([y]), int(det_sign), float(rc), 0, "deflated",
+                                known_finite=bool(math.isfinite(y) and _all_finite(x)))
     B, C, E, G, p = _borders(B, C, E, G)
     F = np.asarray(F, dtype=float).reshape(-1)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):

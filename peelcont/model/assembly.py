@@ -85,32 +85,39 @@ def extract_free(R, band, free_of, free_dofs, regular, p, R_out, ab_out, col_out
     nf = free_dofs.size
     rmax = 0.0
     for jf in range(nf):
-        j = free_dofs[jf]
-        v = R[j]
+        v = R[free_dofs[jf]]
         R_out[jf] = v
         if not np.isfinite(v):
             rmax = np.nan
         elif abs(v) > rmax:
             rmax = abs(v)
+    # the regular columns diagonal by diagonal (a gather along each row of the band),
+    # then the few next to a prescribed DOF entry by entry
+    for d in range(kd + 1):
+        row, out = band[d], ab_out[d]
+        for jf in range(nf):
+            j = free_dofs[jf]
+            out[jf] = row[j] if (regular[jf] and j + d < n) else 0.0
+    for jf in range(nf):
         if regular[jf]:
-            for d in range(kd + 1):
-                ab_out[d, jf] = band[d, j] if j + d < n else 0.0
-        else:
-            for d in range(kd + 1):
-                ab_out[d, jf] = 0.0
-            for d in range(kd + 1):
-                i = j + d
-                if i >= n:
-                    break
-                fi = free_of[i]
-                if fi >= 0:
-                    ab_out[fi - jf, jf] = band[d, j]
-        col_out[jf] = 0.0
+            continue
+        j = free_dofs[jf]
+        for d in range(kd + 1):
+            i = j + d
+            if i >= n:
+                break
+            fi = free_of[i]
+            if fi >= 0:
+                ab_out[fi - jf, jf] = band[d, j]
+    for jf in range(nf):
+        j = free_dofs[jf]
+        v = 0.0
         if p >= 0:
             if j >= p and j - p <= kd:
-                col_out[jf] = band[j - p, p]
+                v = band[j - p, p]
             elif p > j and p - j <= kd:
-                col_out[jf] = band[p - j, j]
+                v = band[p - j, j]
+        col_out[jf] = v
     return rmax
 
 
