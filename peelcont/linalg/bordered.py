@@ -54,16 +54,14 @@ for the LU fallback and as an independent cross-check in the tests.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-from numba import njit
 
 from peelcont.linalg.banded import banded_matvec
 from peelcont.linalg.factorization import (GROWTH_LIMIT, LDLTFactorization,
                                            factor_symmetric_banded)
-from peelcont.linalg.ldlt import ldlt_bordered_scalar, ldlt_factor_bordered_scalar
+from peelcont.linalg.ldlt import _all_finite, ldlt_bordered_scalar, ldlt_factor_bordered_scalar
 
 #: Pivots with |d_i| <= DEFLATION_THRESHOLD · max|d| are kept in the small dense system.
 #: Block elimination loses about log10(1/τ) digits in the directions of the eliminated
@@ -139,16 +137,6 @@ def _borders(B, C, E, G):
     E = np.asarray(E, dtype=float).reshape(p, p)
     G = np.asarray(G, dtype=float).reshape(p)
     return B, C, E, G, p
-
-
-@njit(cache=True)
-def _all_finite(x) -> bool:
-    """No inf or nan in the 1-D array x (numpy's np.all(np.isfinite(x)) costs ~4 µs of
-    dispatch at the sizes of a strip)."""
-    for i in range(x.size):
-        if not np.isfinite(x[i]):
-            return False
-    return True
 
 
 def _scalar(v) -> bool:
@@ -295,7 +283,7 @@ def solve_bordered(fact, B, C, E, F, G, *, method: str = "deflated",
         # deflate or refine (the same kernel _deflated_ldlt calls; e.g. every tangent)
         x, y, det_sign, rc = ldlt_bordered_scalar(fact.lt, B, C, float(E), F, float(G))
         return BorderedSolution(x, np.array([y]), int(det_sign), float(rc), 0, "deflated",
-                                known_finite=bool(math.isfinite(y) and _all_finite(x)))
+                                known_finite=bool(_all_finite(x, y)))  # (np.all: ~4 µs)
     B, C, E, G, p = _borders(B, C, E, G)
     F = np.asarray(F, dtype=float).reshape(-1)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):

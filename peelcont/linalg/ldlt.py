@@ -40,6 +40,11 @@ from numba import njit
 _EPS = 2.220446049250313e-16
 _TINY = 2.2250738585072014e-308
 _HUGE = 1.7976931348623157e308
+#: Status of the kd = 5 kernels for "not handled here: take the generic loop" (a
+#: growth limit that is not finite). The choice between the unrolled and the generic
+#: kernels is made in Python, so that a run on the strip's kd = 5 never compiles the
+#: generic loops (about 1.3 s of an empty cache's start-up).
+_GENERIC = -3
 
 
 @njit(cache=True, error_model="numpy")
@@ -208,7 +213,7 @@ def _ldlt_factor5(ab, growth_rel):
         return lt, -2, np.nan, 0, zeros[:0], 0.0, 0.0
     limit = growth_rel * max(norm, _TINY)
     if not (limit <= _HUGE):  # inf or nan: the generic loop, whose zero skips then matter
-        return _ldlt_factor_generic(ab, growth_rel)
+        return lt, _GENERIC, norm, 0, zeros[:0], 0.0, 0.0
     tiny = _EPS * (norm if norm > 0 else 1.0)
     neg = 0
     nz = 0
@@ -301,7 +306,10 @@ def _ldlt_factor5(ab, growth_rel):
     return lt, -1, norm, neg, zeros[:nz], dmin, dmax
 
 
-@njit(cache=True, error_model="numpy")
+def _kd5(ab) -> bool:
+    return ab.shape[0] == 6 and ab.shape[1] >= 6
+
+
 def ldlt_factor_banded(ab, growth_rel):
     """Copy, check and factor K in one pass (the hot path of every Newton iteration).
 
@@ -334,8 +342,10 @@ def ldlt_factor_banded(ab, growth_rel):
     dmin, dmax : float
         Smallest and largest |pivot| (after regularization).
     """
-    if ab.shape[0] == 6 and ab.shape[1] >= 6:
-        return _ldlt_factor5(ab, growth_rel)
+    if _kd5(ab):
+        out = _ldlt_factor5(ab, growth_rel)
+        if out[1] != _GENERIC:
+            return out
     return _ldlt_factor_generic(ab, growth_rel)
 
 
@@ -508,7 +518,6 @@ def _bordered_scalar5(lt, b, c, e, f, g):
     return z, y, sign, rcond
 
 
-@njit(cache=True, error_model="numpy")
 def ldlt_bordered_scalar(lt, b, c, e, f, g):
     """Border width 1, no pivot deflated: block elimination in the LDLᵀ basis, fused.
 
@@ -524,7 +533,6 @@ def ldlt_bordered_scalar(lt, b, c, e, f, g):
     return _bordered_scalar_generic(lt, b, c, e, f, g)
 
 
-@njit(cache=True, error_model="numpy")
 def ldlt_factor_bordered_scalar(ab, growth_rel, b, c, e, f, g, min_pivot_ratio):
     """:func:`ldlt_factor_banded` and, where nothing needs deflating, the fused bordered
     solve :func:`ldlt_bordered_scalar` — one call per Newton iteration.
@@ -539,14 +547,44 @@ def ldlt_factor_bordered_scalar(ab, growth_rel, b, c, e, f, g, min_pivot_ratio):
     finite) with the first seven as in :func:`ldlt_factor_banded`, the next five as in
     :func:`ldlt_bordered_scalar` and ``finite`` whether x and y are finite.
     """
-    lt, status, norm, neg, zeros, dmin, dmax = ldlt_factor_banded(ab, growth_rel)
-    if status != -1 or zeros.size > 0 or not (dmax > 0.0 and dmin >= min_pivot_ratio * dmax):
-        return (lt, status, norm, neg, zeros, dmin, dmax, False, np.empty(0), 0.0, 0, 0.0,
-                False)
-    x, y, sign, rc = ldlt_bordered_scalar(lt, b, c, e, f, g)
-    finite = np.isfinite(y)
+    if _kd5(ab):
+        out = _factor_bordered5(ab, growth_rel, b, c, e, f, g, min_pivot_ratio)
+        if out[1] != _GENERIC:
+            return out
+    return _factor_bordered_generic(ab, growth_rel, b, c, e, f, g, min_pivot_ratio)
+
+
+@njit(cache=True, error_model="numpy")
+def _solvable(status, zeros, dmin, dmax, min_pivot_ratio):
+    """The condition of the plain fused solve on a factorization's outputs."""
+    return status == -1 and zeros.size == 0 and dmax > 0.0 and dmin >= min_pivot_ratio * dmax
+
+
+@njit(cache=True, error_model="numpy")
+def _all_finite(x, y):
+    if not np.isfinite(y):
+        return False
     for i in range(x.size):
         if not np.isfinite(x[i]):
-            finite = False
-            break
-    return lt, status, norm, neg, zeros, dmin, dmax, True, x, y, sign, rc, finite
+            return False
+    return True
+
+
+@njit(cache=True, error_model="numpy")
+def _factor_bordered5(ab, growth_rel, b, c, e, f, g, min_pivot_ratio):
+    """:func:`ldlt_factor_bordered_scalar` with the kd = 5 kernels."""
+    lt, status, norm, neg, zeros, dmin, dmax = _ldlt_factor5(ab, growth_rel)
+    if not _solvable(status, zeros, dmin, dmax, min_pivot_ratio):
+        return lt, status, norm, neg, zeros, dmin, dmax, False, np.empty(0), 0.0, 0, 0.0, False
+    x, y, sign, rc = _bordered_scalar5(lt, b, c, e, f, g)
+    return lt, status, norm, neg, zeros, dmin, dmax, True, x, y, sign, rc, _all_finite(x, y)
+
+
+@njit(cache=True, error_model="numpy")
+def _factor_bordered_generic(ab, growth_rel, b, c, e, f, g, min_pivot_ratio):
+    """:func:`ldlt_factor_bordered_scalar` with the generic kernels."""
+    lt, status, norm, neg, zeros, dmin, dmax = _ldlt_factor_generic(ab, growth_rel)
+    if not _solvable(status, zeros, dmin, dmax, min_pivot_ratio):
+        return lt, status, norm, neg, zeros, dmin, dmax, False, np.empty(0), 0.0, 0, 0.0, False
+    x, y, sign, rc = _bordered_scalar_generic(lt, b, c, e, f, g)
+    return lt, status, norm, neg, zeros, dmin, dmax, True, x, y, sign, rc, _all_finite(x, y)
