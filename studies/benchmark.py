@@ -27,8 +27,9 @@ shared machine falls on all alike; differences are taken round by round):
   ``count_negative_eigenvalues``) would cost instead;
 - bordered solve: ``solve_bordered`` as the corrector calls it (both right-hand sides,
   R and ∂R/∂λ, in one fused sweep over the factor);
-- energies: ``problem.energies`` once per converged point, shown per iteration
-  (times points / linearizations);
+- energies: ``problem.energies`` once per converged point at the state just
+  linearized, as the engine calls it (Π_int and Π_c come with that state's assembly;
+  what is left is the dict), shown per iteration (times points / linearizations);
 - eigenvalues, per call: the 3 lowest by shift-invert Lanczos (``lowest_eigenvalues``,
   what the engine uses) and by LAPACK (``eigenvalue_range``); their share of the
   default branch is (wall with 3 eigenvalues − wall with none) / eigen solves;
@@ -380,7 +381,8 @@ def iteration_split(s: Settings, snap: dict) -> dict:
         "bordered_solve": lambda x: solve_bordered(x["fact"], x["Rl"], x["c"], x["d"],
                                                    -x["R"], 0.0,
                                                    method=options.bordered_solver),
-        "energies_per_point": lambda x: problem.energies(x["q"], x["lam"]),
+        "linearize_energies": lambda x: (problem.linearize_all(x["q"], x["lam"]),
+                                         problem.energies(x["q"], x["lam"])),
     }
     rounds = {name: [] for name in parts}
     engine = []
@@ -392,6 +394,8 @@ def iteration_split(s: Settings, snap: dict) -> dict:
     t = {name: _median(times) for name, times in rounds.items()}
     t["adhesion"] = _median(np.subtract(rounds["assembly"], rounds["beam"]))
     t["extraction"] = _median(np.subtract(rounds["linearize"], rounds["assembly"]))
+    t["energies_per_point"] = _median(np.subtract(rounds["linearize_energies"],
+                                                  rounds["linearize"]))
     extras = {
         "inertia_lapack": lambda x: count_negative_eigenvalues(x["ab"]),
         "eigenvalues_lanczos": lambda x: lowest_eigenvalues(x["ab"], k),

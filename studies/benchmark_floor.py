@@ -6,12 +6,13 @@ traffic, no Python, no branching. This module gives the two factors.
 
 **Operations of one iteration** (:func:`newton_iteration_flops`), by part:
 
-- *beam*: one ``beam_reissner_residual_tangent`` call per element plus the scatter of
-  its residual (6) and lower tangent (21 entries) into the band;
+- *beam*: one ``beam_reissner_energy_residual_tangent`` call per element plus the
+  scatter of its residual (6) and lower tangent (21 entries) into the band and the sum
+  of its energy;
 - *adhesion*: one ``adhesion_full`` call per Gauss point on [0, L_c] (closed-form
   branch: the series branch for sections near vertical is not taken on the stable
-  branch) plus the interpolation of (r_M, θ) and the weighted scatter of its gradient
-  and Hessian;
+  branch) plus the interpolation of (r_M, θ), the weighted scatter of its gradient
+  and Hessian and the weighted sum of its energy;
 - *factorization*: banded LDLᵀ of the free tangent, n = 3 (elements + 1) − 2 unknowns,
   half-bandwidth kd = 5;
 - *solves*: two banded solves with that factor (the bordered corrector solves for R and
@@ -82,17 +83,17 @@ FLOP_KINDS = ("add", "mul", "div", "sqrt")
 #: All operation kinds the counter distinguishes (neg, abs and compare are not flops).
 KINDS = FLOP_KINDS + ("trig", "neg", "abs", "compare")
 
-#: Beam scatter per element (assemble's first loop): ``R[o + a] += re[a]`` for 6 entries
-#: and ``band[a − b, o + b] += ke[6a + b]`` for the 21 lower ones.
-BEAM_SCATTER = Counter(add=27)
+#: Beam scatter per element (assemble's first loop): ``R[o + a] += re[a]`` for 6 entries,
+#: ``band[a − b, o + b] += ke[6a + b]`` for the 21 lower ones and Π_int += e (1).
+BEAM_SCATTER = Counter(add=28)
 #: Adhesion work per Gauss point outside the kernel (assemble's second loop):
 #: n1 = 1 − ξ (1 add); r_M = y0 + n1 u + n2 u (2 mul, 2 add); θ = n1 θ1 + n2 θ2 (2 mul,
 #: 1 add); lower-face gap r_M − 0.5 h |cos θ| (1 trig, 1 abs, 2 mul, 1 add, 2 compares
 #: with 0 and the cutoff; its cos θ is counted although the kernel computes it again);
-#: residual 4 × (w N_a W_a: 2 mul, 1 add); band 10 lower entries × (w N_a N_b W_ab:
-#: 3 mul, 1 add).
-ADHESION_SCATTER = Counter(add=1 + 2 + 1 + 1 + 4 + 10, mul=2 + 2 + 2 + 8 + 30, trig=1,
-                           abs=1, compare=2)
+#: Π_c += w W (1 mul, 1 add); residual 4 × (w N_a W_a: 2 mul, 1 add); band 10 lower
+#: entries × (w N_a N_b W_ab: 3 mul, 1 add).
+ADHESION_SCATTER = Counter(add=1 + 2 + 1 + 1 + 1 + 4 + 10, mul=2 + 2 + 2 + 1 + 8 + 30,
+                           trig=1, abs=1, compare=2)
 
 #: Peak loop: array length (in L1), sweeps per timing, FMA steps per chain, chains.
 PEAK_SIZE = 256
@@ -274,7 +275,7 @@ def newton_iteration_flops(elements: int = ELEMENTS, gauss_points: int = GAUSS_P
     from peelcont._generated import adhesion as gen_adh
     from peelcont._generated import beam as gen_beam
 
-    beam_k = kernel_operations(gen_beam.beam_reissner_residual_tangent)
+    beam_k = kernel_operations(gen_beam.beam_reissner_energy_residual_tangent)
     adh_k = kernel_operations(gen_adh.adhesion_full)
     points = adhesion_points(elements, gauss_points)
     n = 3 * (elements + 1) - PRESCRIBED
@@ -288,7 +289,8 @@ def newton_iteration_flops(elements: int = ELEMENTS, gauss_points: int = GAUSS_P
     ops["total"] = ops["assembly"] + ops["factorization"] + ops["solves"]
     out = {part: flops(c) for part, c in ops.items()}
     out.update(operations=ops, n=n, points=points,
-               kernels={"beam_reissner_residual_tangent": beam_k, "adhesion_full": adh_k})
+               kernels={"beam_reissner_energy_residual_tangent": beam_k,
+                        "adhesion_full": adh_k})
     return out
 
 
