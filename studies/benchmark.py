@@ -56,8 +56,7 @@ time is the subprocess's wall time, interpreter start included.
 ``/proc`` is missing) of a subprocess that traces the default branch to snap-off at 300
 and 3000 elements, with the marks of the bare interpreter, after import and after
 set-up, and the bytes of the states the branch keeps (``output.state_stride = 1``: every
-point's q; the stepper's dict of them and the stacked array of the result coexist while
-the branch is built, so they count twice).
+point's q, held once: the branch's array is the history's own store).
 
 *Scaling*: time per point of the default scene up to u = :attr:`Settings.scaling_u_max`
 at 100, 300, 1000 and 3000 elements; the ratio to linear is
@@ -782,8 +781,8 @@ def memory_rows(mem: dict) -> list:
                          "MB", f"VmHWM of the process: {r['rss_start'] / 1e6:.0f} MB bare "
                          f"interpreter, {r['rss_import'] / 1e6:.0f} MB after import (numpy, "
                          f"scipy, numba), {r['rss_setup'] / 1e6:.0f} MB after set-up; stored "
-                         f"states {r['states_bytes'] / 1e6:.1f} MB ({r['points']} points; "
-                         f"the history's and the branch's copy coexist at the end)"))
+                         f"states {r['states_bytes'] / 1e6:.1f} MB ({r['points']} points, "
+                         f"held once)"))
     return rows
 
 

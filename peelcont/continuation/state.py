@@ -17,6 +17,11 @@ from peelcont.continuation.counters import Counters
 
 #: Accepted points kept with their full data (the near-singular test needs three).
 RECENT = 3
+#: Bytes of one chunk of stored states (see :meth:`History.take_states`): above glibc's
+#: largest threshold for mapping a block of its own (32 MiB), so that a chunk is always
+#: mapped, counts in the resident memory only as far as its rows are written, and is
+#: returned to the system when freed.
+STATE_CHUNK_BYTES = 64 * 2**20
 
 
 @dataclass
@@ -35,7 +40,10 @@ class History:
     work: list = field(default_factory=list)
     eigenvalues: list = field(default_factory=list)
     energies: dict = field(default_factory=dict)
-    states: dict = field(default_factory=dict)  # point index -> q
+    states: dict = field(default_factory=dict)  # point index -> q (rows of _chunk arrays)
+    _chunk: np.ndarray | None = field(default=None, repr=False, compare=False)
+    _used: int = field(default=0, repr=False, compare=False)
+    _where: dict = field(default_factory=dict, repr=False, compare=False)  # i -> chunk, row
 
     SCALARS = ("lam", "reaction", "arc_length", "tangent_lambda", "reaction_rate", "step",
                "work")
@@ -65,7 +73,50 @@ class History:
             if len(vals) < i + 1:
                 vals.append(math.nan)
         if keep_state:
-            self.states[i] = np.array(point.q, dtype=float)
+            self.keep_state(i, point.q)
+
+    def keep_state(self, i: int, q) -> None:
+        """Store q as the state of point ``i`` (if it has none yet), in the next row of
+        a chunk of :data:`STATE_CHUNK_BYTES` (see :meth:`take_states`)."""
+        if i in self.states:
+            return
+        q = np.asarray(q, dtype=float)
+        c = self._chunk
+        if c is None or self._used == c.shape[0] or c.shape[1] != q.size:
+            rows = max(1, STATE_CHUNK_BYTES // max(1, 8 * q.size))
+            c = self._chunk = np.empty((rows, q.size))
+            self._used = 0
+        row = c[self._used]
+        row[:] = q
+        self.states[i] = row
+        self._where[i] = (id(c), self._used)
+        self._used += 1
+
+    def take_states(self, n: int):
+        """(indices, states): the stored states as one (m, n) array, ascending by point.
+
+        The usual case — every state in consecutive rows of one chunk, in order — is a
+        view of that chunk: no copy. Otherwise the rows are copied into a new array and
+        the history keeps views of it instead, so that chunks are released as it fills
+        (chunks are large enough to be mapped, and unmapped, on their own): the peak is
+        one copy of the states plus a chunk, not two copies. The array is read-only (the
+        history shares it).
+        """
+        idx = np.array(sorted(self.states), dtype=np.int64)
+        first = self._where.get(int(idx[0])) if idx.size else None
+        if first is not None and all(self._where.get(int(i)) == (first[0], first[1] + j)
+                                     for j, i in enumerate(idx.tolist())):
+            out = self.states[int(idx[0])].base[first[1]:first[1] + idx.size]
+        else:
+            out = np.empty((idx.size, n))
+            self._chunk, self._used = None, 0  # new states go to a new chunk
+            for j, i in enumerate(idx.tolist()):
+                out[j] = self.states[i]
+                self.states[i] = out[j]
+                self._where.pop(i, None)
+        out = out.view()
+        out.flags.writeable = False
+        return idx, out
 
     def truncate(self, n: int) -> None:
         """Drop every point from index ``n`` on (undoes :meth:`append`)."""
@@ -77,6 +128,7 @@ class History:
                 del self.energies[k]
         for i in [i for i in self.states if i >= n]:
             del self.states[i]
+            self._where.pop(i, None)
 
     def eigenvalue_matrix(self) -> np.ndarray:
         """(n_points, k) lowest eigenvalues, nan-padded where fewer were computed."""

@@ -434,7 +434,7 @@ class Stepper:
         if done:
             st.status, st.stop_reason = "finished", done
             st.message = _STOP_MESSAGES.get(done, f"the problem reports: {done}")
-            st.history.states.setdefault(i_new, np.array(end.q, dtype=float))
+            st.history.keep_state(i_new, end.q)
             logger.info("continuation finished (%s) after %d points", done, st.n_points)
         self._checkpoint(force=bool(done))
 
@@ -503,9 +503,7 @@ class Stepper:
         """The branch so far (a snapshot if still running)."""
         st = self.state
         h = st.history
-        idx = np.array(sorted(h.states), dtype=np.int64)
-        states = (np.array([h.states[i] for i in idx]) if idx.size
-                  else np.empty((0, int(self.problem.size))))
+        idx, states = h.take_states(int(self.problem.size))
         pw = peeling_work(h, st.special_points, self.problem.control_kind,
                           self.options.work_tolerance)
         return Branch(lam=np.array(h.lam), reaction=np.array(h.reaction),
