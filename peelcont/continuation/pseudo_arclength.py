@@ -165,6 +165,11 @@ def extrapolated_eigenvectors(recent, h: float):
     instead of O(h): on the gecko branch its steps per point go from 3.3 to 2.1. Rows
     are neither normalized nor orthogonal (the iteration needs only a basis). Uses fewer
     points where a vector has turned (:data:`EIGENVECTOR_OVERLAP`); None without any.
+
+    Where another eigenvalue comes down past the k-th (after the snap-off, a few hundred
+    points of the whole gecko branch) the extrapolation converges at once onto the pairs
+    it continues, which the count then rejects: the stepper passes the newest vectors as
+    the eigensolver's ``second_guess`` for those points.
     """
     if not recent or recent[-1].eigenvectors.size == 0:
         return None
@@ -471,28 +476,32 @@ class PseudoArclength:
                      step=float(step), arc_length=float(arc_length),
                      factorization=fact.method, deflated=int(sol.deflated))
 
-    def eigenpairs(self, ab, fact, n_eigenvalues: int, guess, counters: Counters):
+    def eigenpairs(self, ab, fact, n_eigenvalues: int, guess, counters: Counters,
+                   second_guess=None):
         """The ``n_eigenvalues`` lowest eigenpairs of K (banded ``ab``) with the LDLᵀ
-        ``fact`` of it, warm-started from ``guess`` (rows: the previous point's vectors)
-        where its shape fits; empty arrays for ``n_eigenvalues = 0``."""
+        ``fact`` of it, warm-started from ``guess`` (rows: the previous point's vectors,
+        or their extrapolation with those as ``second_guess``) where its shape fits;
+        empty arrays for ``n_eigenvalues = 0``."""
         if n_eigenvalues <= 0:
             return np.empty(0), np.empty((0, 0))
         counters.eigen_solves += 1
         ldlt = fact.method == "ldlt"
-        usable = guess is not None and guess.ndim == 2 and guess.shape[0] > 0 \
-            and guess.shape[1] == self.n
+        def usable(g):
+            return g if (g is not None and g.ndim == 2 and g.shape[0] > 0
+                         and g.shape[1] == self.n) else None
+
         eig, vecs = lowest_eigenpairs(ab, n_eigenvalues, lt=fact.lt if ldlt else None,
                                       negative=fact.negative_count if ldlt else None,
-                                      guess=guess if usable else None)
+                                      guess=usable(guess), second_guess=usable(second_guess))
         return np.asarray(eig, dtype=float), np.asarray(vecs, dtype=float)
 
     def add_eigenpairs(self, point: Point, res: CorrectorResult, n_eigenvalues: int,
-                       guess, counters: Counters) -> Point:
+                       guess, counters: Counters, second_guess=None) -> Point:
         """``point`` (solved by :meth:`solve_step` without eigenvalues) with its lowest
         eigenpairs, from the corrector's factorization kept in ``res``: the stepper asks
         only once a step has passed its guards, so a rejected step costs no eigensolve."""
-        point.eigenvalues, point.eigenvectors = self.eigenpairs(res.ab, res.fact,
-                                                                n_eigenvalues, guess, counters)
+        point.eigenvalues, point.eigenvectors = self.eigenpairs(
+            res.ab, res.fact, n_eigenvalues, guess, counters, second_guess=second_guess)
         return point
 
     def interpolate(self, a: Point, b: Point, sigma: float):

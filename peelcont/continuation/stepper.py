@@ -308,8 +308,9 @@ class Stepper:
                 h *= min(REJECT_FACTOR * 1.9, 0.97 * opts.max_lambda_step / dlam)
                 continue
             if opts.n_eigenvalues > 0:
-                point = algo.add_eigenpairs(point, res, opts.n_eigenvalues,
-                                            extrapolated_eigenvectors(st.recent, h), local)
+                point = algo.add_eigenpairs(
+                    point, res, opts.n_eigenvalues, extrapolated_eigenvectors(st.recent, h),
+                    local, second_guess=cur.eigenvectors if cur.eigenvectors.size else None)
             found = self._special_points(cur, point, local)
             unresolved = [sp for sp in found[0] if not sp.located]
             if unresolved and refinements < MAX_REFINEMENTS and h * REJECT_FACTOR >= \

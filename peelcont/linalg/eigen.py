@@ -226,7 +226,8 @@ def _iterative(ab, k) -> bool:
     return n >= LANCZOS_MIN_SIZE and 0 < k <= LANCZOS_MAX_COUNT and ab.shape[0] > 1
 
 
-def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=None):
+def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=None,
+                      second_guess=None):
     """The ``k`` lowest eigenvalues of K and orthonormal eigenvectors.
 
     Parameters
@@ -250,6 +251,11 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
         inverse iteration (for a half-bandwidth up to 5, the strip's); without a guess
         (or an empty one), or if that fails, shift-invert Lanczos runs from a fixed
         start vector, and LAPACK after it.
+    second_guess : (m, n) ndarray, optional
+        Another start, tried (warm) if ``guess`` does not give a certified result: e.g.
+        the previous point's vectors themselves when ``guess`` extrapolates them — an
+        extrapolation converges in a step or two, onto the pairs it continues, and where
+        another eigenvalue has come down past them only the count catches it.
 
     Returns
     -------
@@ -292,8 +298,14 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
     if not _iterative(ab, k):
         return _lapack(ab, k, vectors=True)
     origin = _origin(ab, lt, negative, norm)
-    if guess is not None:
-        warm = warm_eigenpairs(ab, k, guess, origin, norm, TOLERANCE)
+    for start in (guess, second_guess):
+        if start is None or (start is second_guess and start is guess):
+            continue
+        if start is second_guess:
+            start = _check_inputs(ab, k, None, None, start)[4]
+            if start is None:
+                continue
+        warm = warm_eigenpairs(ab, k, start, origin, norm, TOLERANCE)
         if warm is not None and certify_lowest(ab, warm.values, warm.residuals,
                                                warm.next_value, norm, warm.tau,
                                                warm.tau_count, warm.tau_growth):

@@ -269,3 +269,31 @@ def test_lapack_fallback_of_a_large_matrix_gives_no_vectors(monkeypatch):
     check_pairs(ab, values3, vectors3, 3, 1e-14 * band_norm_inf(ab))
     small = banded(beam_like(90, seed=24), 5)
     assert lowest_eigenpairs(small, k)[1].shape == (k, 90)
+
+
+def test_a_guess_on_the_wrong_pairs_falls_back_to_the_second_guess(monkeypatch):
+    """A start whose block (the k wanted rows and the two guard rows) spans eigenvectors
+    0, 1, 3, 4, 5 exactly is an invariant subspace: it converges at once onto pairs 0, 1,
+    3; the count rejects them (λ_2 lies below), and the second start, the true lowest
+    vectors slightly perturbed, is tried warm before any cold solve."""
+    import peelcont.linalg.eigen as eig_mod
+
+    A = beam_like(300, seed=21)
+    ab = banded(A, 5)
+    w, V = np.linalg.eigh(A)
+    lt, neg = factor(ab)
+    wrong = V[:, [0, 1, 3, 4, 5]].T.copy()
+    rng = np.random.default_rng(5)
+    near = V[:, :3].T + 1e-4 * rng.standard_normal((3, 300))
+
+    def no_cold(*args, **kwargs):
+        raise AssertionError("went cold")
+
+    monkeypatch.setattr(eig_mod, "_cold", no_cold)
+    values, vectors = lowest_eigenpairs(ab, 3, lt=lt, negative=neg, guess=wrong,
+                                        second_guess=near)
+    check_pairs(ab, values, vectors, 3, 1e-14 * band_norm_inf(ab))
+    assert values == pytest.approx(w[:3], rel=1e-9)
+    # without the second start the cold path answers (here: is called)
+    with pytest.raises(AssertionError, match="went cold"):
+        lowest_eigenpairs(ab, 3, lt=lt, negative=neg, guess=wrong)
