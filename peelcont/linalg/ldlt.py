@@ -547,44 +547,27 @@ def ldlt_factor_bordered_scalar(ab, growth_rel, b, c, e, f, g, min_pivot_ratio):
     finite) with the first seven as in :func:`ldlt_factor_banded`, the next five as in
     :func:`ldlt_bordered_scalar` and ``finite`` whether x and y are finite.
     """
-    if _kd5(ab):
-        out = _factor_bordered5(ab, growth_rel, b, c, e, f, g, min_pivot_ratio)
-        if out[1] != _GENERIC:
-            return out
-    return _factor_bordered_generic(ab, growth_rel, b, c, e, f, g, min_pivot_ratio)
+    lt, status, norm, neg, zeros, dmin, dmax = ldlt_factor_banded(ab, growth_rel)
+    if not (status == -1 and zeros.size == 0 and dmax > 0.0
+            and dmin >= min_pivot_ratio * dmax):
+        return lt, status, norm, neg, zeros, dmin, dmax, False, _EMPTY, 0.0, 0, 0.0, False
+    x, y, sign, rc = ldlt_bordered_scalar(lt, b, c, e, f, g)
+    return lt, status, norm, neg, zeros, dmin, dmax, True, x, y, sign, rc, _all_finite(x, y)
 
 
-@njit(cache=True, error_model="numpy")
-def _solvable(status, zeros, dmin, dmax, min_pivot_ratio):
-    """The condition of the plain fused solve on a factorization's outputs."""
-    return status == -1 and zeros.size == 0 and dmax > 0.0 and dmin >= min_pivot_ratio * dmax
+#: (Two numba calls from Python, not one jitted function calling both: numba compiles a
+#: jitted caller together with the callees it inlines, which for the unrolled kd = 5
+#: factor cost ~3 s more of an empty cache's start-up, for ~1 µs per call saved.)
+_EMPTY = np.empty(0)
 
 
 @njit(cache=True, error_model="numpy")
 def _all_finite(x, y):
+    """No inf or nan in the array x and the number y (np.all(np.isfinite(x)) costs ~4 µs
+    of dispatch at a strip's sizes)."""
     if not np.isfinite(y):
         return False
     for i in range(x.size):
         if not np.isfinite(x[i]):
             return False
     return True
-
-
-@njit(cache=True, error_model="numpy")
-def _factor_bordered5(ab, growth_rel, b, c, e, f, g, min_pivot_ratio):
-    """:func:`ldlt_factor_bordered_scalar` with the kd = 5 kernels."""
-    lt, status, norm, neg, zeros, dmin, dmax = _ldlt_factor5(ab, growth_rel)
-    if not _solvable(status, zeros, dmin, dmax, min_pivot_ratio):
-        return lt, status, norm, neg, zeros, dmin, dmax, False, np.empty(0), 0.0, 0, 0.0, False
-    x, y, sign, rc = _bordered_scalar5(lt, b, c, e, f, g)
-    return lt, status, norm, neg, zeros, dmin, dmax, True, x, y, sign, rc, _all_finite(x, y)
-
-
-@njit(cache=True, error_model="numpy")
-def _factor_bordered_generic(ab, growth_rel, b, c, e, f, g, min_pivot_ratio):
-    """:func:`ldlt_factor_bordered_scalar` with the generic kernels."""
-    lt, status, norm, neg, zeros, dmin, dmax = _ldlt_factor_generic(ab, growth_rel)
-    if not _solvable(status, zeros, dmin, dmax, min_pivot_ratio):
-        return lt, status, norm, neg, zeros, dmin, dmax, False, np.empty(0), 0.0, 0, 0.0, False
-    x, y, sign, rc = _bordered_scalar_generic(lt, b, c, e, f, g)
-    return lt, status, norm, neg, zeros, dmin, dmax, True, x, y, sign, rc, _all_finite(x, y)

@@ -221,9 +221,11 @@ class PeelingProblem:
                 and assembly.same_values(key[0], q)):
             return dict(self._energy_value)  # the engine asks twice per point
         u = self.full_displacement(q, lam)
-        lin = self._key
-        if (self._lin_energy is not None and lin is not None and lin[1] == lam
-                and assembly.same_values(lin[0], q)):
+        # the assembly of the state has the energies: that of the last linearization,
+        # or a new one (which also serves the reaction the engine asks for next); the
+        # energy kernels only where the assembly finds the state inadmissible
+        self._assemble(q, lam)
+        if self._lin_energy is not None:
             pi_int, pi_c = self._lin_energy
         else:
             pi_int, pi_c, _ = self.energies_full(u)

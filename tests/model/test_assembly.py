@@ -73,14 +73,24 @@ def test_assembly_energies_are_the_energy_kernels(effects):
         assert ok and ok_e
         assert energy[0] == pytest.approx(pi_int, rel=1e-13)
         assert energy[1] == pytest.approx(pi_c, rel=1e-13)
-        # energies() at the state last linearized takes them; elsewhere it evaluates
+        # energies() at the state last linearized takes them; elsewhere it assembles
+        # the state it is asked about
         p.linearize(q, lam)
         e = p.energies(q, lam)
         assert e["internal"] == pytest.approx(pi_int, rel=1e-13)
         assert e["adhesion"] == pytest.approx(pi_c, rel=1e-13)
         q2 = q + 1e-3 * rng.standard_normal(q.size)
         ref = p.energies_full(p.full_displacement(q2, lam))
-        assert p.energies(q2, lam)["total"] == ref[0] + ref[1]
+        e2 = p.energies(q2, lam)
+        assert e2["adhesion"] == pytest.approx(ref[1], rel=1e-13)
+        assert e2["total"] == pytest.approx(ref[0] + ref[1], rel=1e-13)
+        assert e2["adhesion"] != e["adhesion"]
+    # an inadmissible state (penetration) still has energies, from the energy kernels
+    q3 = q.copy()
+    q3[1::3] -= 50.0
+    assert not p.admissible(q3, lam)
+    ref = p.energies_full(p.full_displacement(q3, lam))
+    assert p.energies(q3, lam)["internal"] == ref[0]
 
 
 @pytest.mark.parametrize("control", ["displacement", "rotation"])
