@@ -52,19 +52,30 @@ HERMITE_POINTS = 3
 
 def hermite_weights(s, x: float, derivative: bool = False):
     """Weights (wv, wt) with p(x) = Σ wv_j f(s_j) + Σ wt_j f'(s_j) for the Hermite
-    polynomial p of degree 2m − 1 through values and slopes at the m distinct nodes s
-    (or of p'(x), with ``derivative``).
+    polynomial p of degree 2m − 1 through values and slopes at the m ≤ 3 distinct nodes
+    s (or of p'(x), with ``derivative``).
 
     Closed form from the Lagrange basis ℓ_j: the value basis is
     [1 − 2 ℓ_j'(s_j)(x − s_j)] ℓ_j(x)², the slope basis (x − s_j) ℓ_j(x)², with
-    ℓ_j'(s_j) = Σ_{i≠j} 1/(s_j − s_i). Scalar arithmetic on a handful of nodes (no
-    linear solve, nothing to compile).
+    ℓ_j'(s_j) = Σ_{i≠j} 1/(s_j − s_i) (:func:`_hermite_basis`; no linear solve).
     """
-    s = [float(v) for v in s]
+    nodes = np.zeros(3)
     m = len(s)
-    wv, wt = [0.0] * m, [0.0] * m
+    if not 1 <= m <= 3:
+        raise ValueError(f"1 to 3 nodes, got {m}")
+    nodes[:m] = s
+    out = [np.zeros(3) for _ in range(4)]
+    _hermite_basis(nodes, m, float(x), *out)
+    wv, wt = (out[2], out[3]) if derivative else (out[0], out[1])
+    return wv[:m].tolist(), wt[:m].tolist()
+
+
+@njit(cache=True)
+def _hermite_basis(s, m, x, wv, wt, dwv, dwt):
+    """:func:`hermite_weights` of the first m nodes of ``s`` at x, values and slopes at
+    once, into the four arrays (the same closed form, for :func:`_hermite_predict`)."""
     for j in range(m):
-        lj, dlj, c = 1.0, 0.0, 0.0  # ℓ_j(x), ℓ_j'(x), ℓ_j'(s_j)
+        lj, dlj, c = 1.0, 0.0, 0.0
         for i in range(m):
             if i != j:
                 d = s[j] - s[i]
@@ -72,47 +83,77 @@ def hermite_weights(s, x: float, derivative: bool = False):
                 lj *= (x - s[i]) / d
                 c += 1.0 / d
         dx = x - s[j]
-        if derivative:
-            wv[j] = -2.0 * c * lj * lj + (1.0 - 2.0 * c * dx) * 2.0 * lj * dlj
-            wt[j] = lj * lj + dx * 2.0 * lj * dlj
-        else:
-            wv[j] = (1.0 - 2.0 * c * dx) * lj * lj
-            wt[j] = dx * lj * lj
-    return wv, wt
+        wv[j] = (1.0 - 2.0 * c * dx) * lj * lj
+        wt[j] = dx * lj * lj
+        dwv[j] = -2.0 * c * lj * lj + (1.0 - 2.0 * c * dx) * 2.0 * lj * dlj
+        dwt[j] = lj * lj + dx * 2.0 * lj * dlj
 
 
 @njit(cache=True)
-def _hermite_moments(w2, wl2, q0, l0, t0, u0, q1, l1, t1, u1):
-    """One pass over the unknowns for :meth:`PseudoArclength.predict_hermite`: of the
-    point (q1, λ1, t1) against the newest (q0, λ0, t0), the squared chord ‖x1 − x0‖²_W,
-    ⟨t1, t0⟩_W, and ⟨t_n, x1 − x0⟩_W, ⟨t_n, t1⟩_W for t_n = t0."""
-    chord2 = wl2 * (l1 - l0) ** 2
-    cos = wl2 * u0 * u1
-    a = wl2 * u0 * (l1 - l0)
-    for i in range(q0.size):
-        d = q1[i] - q0[i]
+def _hermite_predict(w2, wl2, h, m, q0, l0, t0, u0, q1, l1, t1, u1, q2, l2, t2, u2, out):
+    """Kernel of :meth:`PseudoArclength.predict_hermite`: the m ∈ {2, 3} points
+    (q_j, λ_j) with unit tangents (t_j, u_j), newest first, give the prediction where
+    their Hermite polynomial crosses ⟨t₀, x − x₀⟩_W = h, written to ``out``. Returns
+    (points used, λ); fewer than 2 (tangents more than a right angle apart, coincident
+    points) means no prediction. One pass for the moments, one for the result."""
+    n = q0.size
+    # moments: chords and turns between neighbours, ⟨t₀, x_j − x₀⟩ and ⟨t₀, t_j⟩
+    c01 = wl2 * (l1 - l0) ** 2
+    k01 = wl2 * u0 * u1
+    a1 = wl2 * u0 * (l1 - l0)
+    c12 = wl2 * (l2 - l1) ** 2
+    k12 = wl2 * u1 * u2
+    a2 = wl2 * u0 * (l2 - l0)
+    b2 = wl2 * u0 * u2
+    for i in range(n):
         w = w2[i]
-        chord2 += w * d * d
-        cos += w * t0[i] * t1[i]
-        a += w * t0[i] * d
-    return chord2, cos, a
-
-
-@njit(cache=True)
-def _hermite_combine(w2, wl2, h, v1, v2, s0, s1, s2, q0, l0, t0, u0, q1, l1, t1, u1,
-                     q2, l2, t2, u2, out):
-    """out = x₀ + v1 (x1 − x0) + v2 (x2 − x0) + s0 t0 + s1 t1 + s2 t2 (the q part),
-    moved along t₀ onto ⟨t₀, x − x₀⟩_W = h; returns its λ."""
+        d1 = q1[i] - q0[i]
+        c01 += w * d1 * d1
+        k01 += w * t0[i] * t1[i]
+        a1 += w * t0[i] * d1
+        if m > 2:
+            d2 = q2[i] - q1[i]
+            c12 += w * d2 * d2
+            k12 += w * t1[i] * t2[i]
+            a2 += w * t0[i] * (q2[i] - q0[i])
+            b2 += w * t0[i] * t2[i]
+    s = np.zeros(3)
+    a = np.array([0.0, a1, a2])
+    b = np.array([1.0, k01, b2])
+    used = 1
+    for j, (chord2, cos) in enumerate(((c01, k01), (c12, k12))):
+        if j + 1 >= m or not (cos > 0.0 and chord2 > 0.0):
+            break
+        half = 0.5 * math.acos(min(1.0, cos))
+        arc = math.sqrt(chord2)
+        if half > 1e-8:
+            arc *= half / math.sin(half)
+        s[j + 1] = s[j] - arc
+        used = j + 2
+    if used < 2:
+        return used, l0
+    m = used
+    wv, wt, dwv, dwt = np.empty(3), np.empty(3), np.empty(3), np.empty(3)
+    # σ where ⟨t₀, x(σ) − x₀⟩_W = h: one Newton step from σ = h (residual O(h³))
+    _hermite_basis(s, m, h, wv, wt, dwv, dwt)
+    g, dg = -h, 0.0
+    for j in range(m):
+        g += wv[j] * a[j] + wt[j] * b[j]
+        dg += dwv[j] * a[j] + dwt[j] * b[j]
+    sigma = h - g / dg if dg > 0.0 else h
+    _hermite_basis(s, m, sigma, wv, wt, dwv, dwt)
+    v1, s0, s1 = wv[1], wt[0], wt[1]
+    v2, s2 = (wv[2], wt[2]) if m > 2 else (0.0, 0.0)
     lam = l0 + v1 * (l1 - l0) + v2 * (l2 - l0) + s0 * u0 + s1 * u1 + s2 * u2
     g = wl2 * u0 * (lam - l0) - h
-    for i in range(q0.size):
+    for i in range(n):
         x = (q0[i] + v1 * (q1[i] - q0[i]) + v2 * (q2[i] - q0[i])
              + s0 * t0[i] + s1 * t1[i] + s2 * t2[i])
         out[i] = x
         g += w2[i] * t0[i] * (x - q0[i])
-    for i in range(q0.size):
+    for i in range(n):  # onto the constraint to rounding
         out[i] -= g * t0[i]
-    return lam - g * u0
+    return m, lam - g * u0
 
 
 #: Overlap |⟨v_new, v_old⟩| every eigenvector must keep with its predecessor for the
@@ -312,46 +353,16 @@ class PseudoArclength:
         :meth:`predict` with none.
         """
         older = [p for p in reversed(history) if p is not base][:HERMITE_POINTS - 1]
-        w2, wl2 = self.metric.w2, self.metric.wl2
-        nodes, a, b, pts = [0.0], [0.0], [1.0], [base]
-        prev = base
-        for p in older:
-            # chord and turn from the previous node; ⟨t₀, x_j − x₀⟩, ⟨t₀, t_j⟩ for σ
-            chord2, cos, aj = _hermite_moments(w2, wl2, prev.q, prev.lam, prev.tq, prev.tl,
-                                               p.q, p.lam, p.tq, p.tl)
-            bj = cos
-            if prev is not base:
-                _, bj, aj = _hermite_moments(w2, wl2, base.q, base.lam, base.tq, base.tl,
-                                             p.q, p.lam, p.tq, p.tl)
-            if not (cos > 0.0 and chord2 > 0.0):
-                break
-            half = 0.5 * math.acos(min(1.0, cos))
-            arc = math.sqrt(chord2) * (half / math.sin(half) if half > 1e-8 else 1.0)
-            nodes.append(nodes[-1] - arc)
-            a.append(aj)
-            b.append(bj)
-            pts.append(p)
-            prev = p
-        m = len(pts)
+        if not older:
+            return self.predict(base, h)
+        p1 = older[0]
+        p2 = older[1] if len(older) > 1 else p1
+        out = np.empty_like(base.q)
+        m, lam = _hermite_predict(self.metric.w2, self.metric.wl2, float(h), len(older) + 1,
+                                  base.q, base.lam, base.tq, base.tl, p1.q, p1.lam, p1.tq,
+                                  p1.tl, p2.q, p2.lam, p2.tq, p2.tl, out)
         if m < 2:
             return self.predict(base, h)
-        # σ where ⟨t₀, x(σ) − x₀⟩_W = h, a polynomial in σ with coefficients a, b: one
-        # Newton step from σ = h, whose residual is O(h³), leaves O(h⁶)
-        wv, wt = hermite_weights(nodes, h)
-        dwv, dwt = hermite_weights(nodes, h, derivative=True)
-        g, dg = -h, 0.0
-        for j in range(m):
-            g += wv[j] * a[j] + wt[j] * b[j]
-            dg += dwv[j] * a[j] + dwt[j] * b[j]
-        sigma = h - g / dg if dg > 0.0 else h
-        wv, wt = hermite_weights(nodes, sigma)
-        p1 = pts[1]
-        p2 = pts[2] if m > 2 else p1
-        v2, s2 = (wv[2], wt[2]) if m > 2 else (0.0, 0.0)
-        out = np.empty_like(base.q)
-        lam = _hermite_combine(w2, wl2, float(h), wv[1], v2, wt[0], wt[1], s2,
-                               base.q, base.lam, base.tq, base.tl, p1.q, p1.lam, p1.tq,
-                               p1.tl, p2.q, p2.lam, p2.tq, p2.tl, out)
         return out, float(lam)
 
     def correct(self, base: Point, h: float, h_ref: float, counters: Counters,
