@@ -82,9 +82,6 @@ def kernels():
                    doc=f"Residual ∂Π_e/∂q (6) of one {kind} element, written into r."),
             Kernel(f"beam_{tag}_tangent", args, tan, out_arrays=("k",),
                    doc=f"Tangent ∂²Π_e/∂q² (6×6 row-major) of one {kind} element, into k."),
-            Kernel(f"beam_{tag}_residual_tangent", args, res + tan, out_arrays=("r", "k"),
-                   split=(6,),
-                   doc=f"Residual (into r, 6) and tangent (into k, 36) of one {kind} element."),
             Kernel(f"beam_{tag}_energy_residual_tangent", args, [pi] + res + tan,
                    out_arrays=("e", "r", "k"), split=(1, 7),
                    doc=f"Energy (into e, 1), residual (into r, 6) and tangent (into k, 36) "

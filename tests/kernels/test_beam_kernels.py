@@ -24,18 +24,22 @@ def stiffness(E, h=10.0, shear=True):
 def kernels(shear):
     tag = "reissner" if shear else "rigid"
     return tuple(getattr(gen, f"beam_{tag}_{part}")
-                 for part in ("energy", "residual", "tangent", "residual_tangent"))
+                 for part in ("energy", "residual", "tangent", "energy_residual_tangent"))
 
 
 def evaluate(shear, le, stiff, q):
+    """Energy, residual and tangent, with the fused kernel the assembly calls checked
+    against the separate ones."""
     energy, residual, tangent, fused = kernels(shear)
     r, k = np.empty(6), np.empty(36)
     residual(le, *stiff, *q, r)
     tangent(le, *stiff, *q, k)
-    r2, k2 = np.empty(6), np.empty(36)
-    fused(le, *stiff, *q, r2, k2)
+    e2, r2, k2 = np.empty(1), np.empty(6), np.empty(36)
+    fused(le, *stiff, *q, e2, r2, k2)
+    e = energy(le, *stiff, *q)
     assert relerr(r2, r, 1e-300) <= 1e-14 and relerr(k2, k) <= 1e-14
-    return energy(le, *stiff, *q), r, k.reshape(6, 6)
+    assert relerr(e2[0], e, 1e-300) <= 1e-14
+    return e, r, k.reshape(6, 6)
 
 
 def random_state(rng, le):
