@@ -15,8 +15,8 @@ state is re-solved from the same start, so it is the same state, with the lowest
 eigenvalues of an accepted point.
 
 Near-singular points (local minima of the lowest eigenvalue that stay positive) are
-located the same way by Brent minimization over the two steps around the discrete
-minimum.
+located the same way, by safeguarded parabolic interpolation
+(:func:`parabolic_minimum`) over the two steps around the discrete minimum.
 
 A point whose location failed (the corrector did not converge at an intermediate σ,
 two eigenvalues crossing in one step, a test function that jumps instead of passing
@@ -297,13 +297,82 @@ def _bracketed(kind, a, b, why, detail=""):
                         state=b.q.copy(), detail=d, point=b, sigma=b.step)
 
 
+#: Golden-section fraction: the step into the larger part of the bracket when the
+#: parabola is of no use.
+_GOLDEN = 0.3819660112501051
+
+
+def parabolic_minimum(f, a, b, c, fa, fb, fc, tol: float, max_iter: int):
+    """The minimum of f in the bracket a < b < c (f(b) <= f(a), f(c)) by Brent's method
+    with a closing rule for flat, rounding-limited minima: returns (x, evaluations,
+    converged), converged when the bracket around the best point x is at most 2 ``tol``
+    on each side.
+
+    Each step evaluates f at the vertex of the parabola through the three best points so
+    far if it lies inside the bracket and moves less than half the step before last;
+    otherwise it takes a golden-section step into the larger part (Brent). Once the
+    vertex is within ``tol`` of the best point, or the last step was at most 2 ``tol``,
+    the step is exactly ``tol`` into the larger part, and if that does not improve on
+    the best point the next is ``tol`` to its other side, which closes the bracket.
+    Near an eigenvalue minimum the last vertices follow the eigensolver's scatter of
+    ~1e-11; Brent's own test (scipy's) then narrows the far side by golden sections, ~3
+    evaluations more per minimum.
+    """
+    it = 0
+    x, fx = b, fb
+    (w, fw), (v, fv) = sorted(((a, fa), (c, fc)), key=lambda t: t[1])
+    last, before_last = c - a, c - a  # the last two steps (large at the start)
+    confirm = False  # the last step was a step of tol that did not move the best point
+    while max(x - a, c - x) > 2.0 * tol:
+        if it >= max_iter:
+            return x, it, False
+        larger_right = c - x > x - a
+        toward = tol if larger_right else -tol
+        if confirm:  # the minimum is within tol on that side: test the other side
+            d = toward
+        else:
+            r, q = (x - w) * (fx - fv), (x - v) * (fx - fw)
+            den = 2.0 * (q - r)
+            u = x - ((x - v) * q - (x - w) * r) / den if den != 0.0 else math.nan
+            if abs(u - x) < tol or abs(last) <= 2.0 * tol:
+                # the vertex is the best point, or the last step was already that small
+                # (the vertices then follow the rounding of f): close the bracket
+                d = toward
+            elif a + tol < u < c - tol and abs(u - x) < 0.5 * abs(before_last):
+                d = u - x
+            else:
+                d = _GOLDEN * ((c - x) if larger_right else (a - x))
+        before_last, last = last, d
+        u = x + d
+        fu = f(u)
+        it += 1
+        confirm = abs(d) == tol and not fu < fx
+        if fu < fx:
+            if u < x:
+                c = x
+            else:
+                a = x
+            v, fv, w, fw, x, fx = w, fw, x, fx, u, fu
+        else:
+            if u < x:
+                a = u
+            else:
+                c = u
+            if fu <= fw or w == x:
+                v, fv, w, fw = w, fw, u, fu
+            elif fu <= fv or v == x or v == w:
+                v, fv = u, fu
+    return x, it, True
+
+
 def locate_minimum(p0, p1, p2, ctx: LocationContext) -> SpecialPoint:
     """Locate the minimum of the lowest eigenvalue around the accepted point p1.
 
     p0, p1, p2 are consecutive accepted points with μ(p1) < μ(p0), μ(p1) <= μ(p2). The
     branch is parametrized by σ ∈ [−h1, h2] (h1 = p1.step, h2 = p2.step): σ < 0 re-solves
-    from p0 with step h1 + σ, σ >= 0 from p1 with step σ. Brent's minimization (with the
-    three accepted points as its initial bracket) finds the minimum of μ_0(σ).
+    from p0 with step h1 + σ, σ >= 0 from p1 with step σ. :func:`parabolic_minimum`
+    (with the three accepted points as its initial bracket) finds the minimum of μ_0(σ)
+    within ± ``minimum_tolerance`` (h1 + h2).
 
     The returned point's ``index`` is relative: −1 for the step before p1, 0 after it.
     """
@@ -326,30 +395,14 @@ def locate_minimum(p0, p1, p2, ctx: LocationContext) -> SpecialPoint:
         return v
 
     status, why, iters = "located", "", 0
-    # Brent's tolerance is relative to |x| (plus 1e-11 absolute): minimize over
-    # x = σ + c with c the bracket's width, so that it is a fraction of the bracket
-    # rather than of σ, which sits at 0 in the middle of the bracket.
-    c = h1 + h2
-
-    def unshift(x):
-        sigma = float(x) - c
-        for s in (-h1, 0.0, h2):  # the bracket's points, up to the shift's rounding
-            if abs(sigma - s) <= 4 * _EPS * c:
-                return s
-        return sigma
-
     try:
-        res = scipy.optimize.minimize_scalar(
-            lambda x: f(unshift(x)), bracket=(c - h1, c, c + h2), method="brent",
-            options={"xtol": ctx.options.minimum_tolerance,
-                     "maxiter": ctx.options.max_location_iterations})
-        s_min = unshift(res.x)
-        if s_min not in memo:
-            f(s_min)
-        iters = int(res.nit)
-        if not res.success:
+        s_min, iters, converged = parabolic_minimum(
+            f, -h1, 0.0, h2, memo[-h1][0], memo[0.0][0], memo[h2][0],
+            0.5 * ctx.options.minimum_tolerance * (h1 + h2),
+            ctx.options.max_location_iterations)  # (a bracket of ± 2 tol: ± the fraction)
+        if not converged:
             status, why = "bracketed", "minimizer did not converge"
-    except (LocationFailed, ValueError) as exc:
+    except LocationFailed as exc:
         s_min = 0.0
         status, why = "bracketed", f"location failed: {exc}"
     value, point = memo[s_min]
