@@ -248,16 +248,32 @@ def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
             # detected from the points' stored signs, but the re-evaluated test function
             # does not change sign (a start exactly at its root, e.g. at a fold)
             raise LocationFailed("the re-evaluated test function keeps its sign")
-        root, info = scipy.optimize.brentq(f, 0.0, h, xtol=tol, maxiter=
-                                           ctx.options.max_location_iterations,
-                                           full_output=True, disp=False)
+        lo, hi = 0.0, h
+        guess = event.estimate(a, b, ctx.algorithm.metric) if hasattr(event, "estimate") \
+            else None
+        if guess is not None and tol < guess < h - tol:
+            # one evaluation at the interpolant's root narrows the bracket to the side of
+            # the sign change, where Brent's first secant step lands next to the root
+            if f(guess) == 0.0:
+                lo = hi = guess
+            elif np.sign(f(guess)) == f0:
+                lo = guess
+            else:
+                hi = guess
+        converged, iters = True, 0
+        if lo == hi:
+            root = lo
+        else:
+            root, info = scipy.optimize.brentq(f, lo, hi, xtol=tol, maxiter=
+                                               ctx.options.max_location_iterations,
+                                               full_output=True, disp=False)
+            converged, iters = bool(info.converged), int(info.iterations)
         if root not in memo:
             f(root)
         lo, hi = _bracket(memo, f0)
         value, point = memo[root]
-        status = "located" if info.converged else "bracketed"
-        why = "" if info.converged else "root finder did not converge"
-        iters = int(info.iterations)
+        status = "located" if converged else "bracketed"
+        why = "" if converged else "root finder did not converge"
         scale = max(abs(memo[0.0][0]), abs(memo[h][0]))
         if status == "located" and lo != hi and \
                 min(abs(memo[lo][0]), abs(memo[hi][0])) > JUMP_FRACTION * scale:
