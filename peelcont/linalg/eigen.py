@@ -291,6 +291,7 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
         For arrays of the wrong shape, a ``negative`` that disagrees with ``lt`` or a
         non-finite guess.
     """
+    retry = second_guess is not None and second_guess is not guess
     ab, k, lt, negative, guess, norm = _check_inputs(ab, k, lt, negative, guess)
     n = ab.shape[1]
     if k <= 0:
@@ -298,10 +299,10 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
     if not _iterative(ab, k):
         return _lapack(ab, k, vectors=True)
     origin = _origin(ab, lt, negative, norm)
-    for start in (guess, second_guess):
-        if start is None or (start is second_guess and start is guess):
+    for start in (guess, second_guess if retry else None):
+        if start is None:
             continue
-        if start is second_guess:
+        if start is second_guess:  # checked only when it is needed
             start = _check_inputs(ab, k, None, None, start)[4]
             if start is None:
                 continue

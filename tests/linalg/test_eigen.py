@@ -297,3 +297,22 @@ def test_a_guess_on_the_wrong_pairs_falls_back_to_the_second_guess(monkeypatch):
     # without the second start the cold path answers (here: is called)
     with pytest.raises(AssertionError, match="went cold"):
         lowest_eigenpairs(ab, 3, lt=lt, negative=neg, guess=wrong)
+
+
+def test_the_same_array_as_both_guesses_is_one_warm_start(monkeypatch):
+    """Passing the previous vectors as guess and as second_guess (no extrapolation was
+    possible) starts warm from them once (not never)."""
+    import peelcont.linalg.eigen as eig_mod
+
+    A = beam_like(300, seed=11)
+    _, guess = lowest_eigenpairs(banded(A, 5), 3)
+    ab = banded(A + 1e-3 * (beam_like(300, 12) - beam_like(300, 13)), 5)
+    lt, neg = factor(ab)
+
+    def no_cold(*args, **kwargs):
+        raise AssertionError("went cold")
+
+    monkeypatch.setattr(eig_mod, "_cold", no_cold)
+    values, vectors = lowest_eigenpairs(ab, 3, lt=lt, negative=neg, guess=guess,
+                                        second_guess=guess)
+    check_pairs(ab, values, vectors, 3, 1e-14 * band_norm_inf(ab))
