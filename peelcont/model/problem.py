@@ -220,11 +220,11 @@ class PeelingProblem:
         if (key is not None and key[1] == lam and q.ndim == 1
                 and assembly.same_values(key[0], q)):
             return dict(self._energy_value)  # the engine asks twice per point
-        u = self.full_displacement(q, lam)
         # the assembly of the state has the energies: that of the last linearization,
         # or a new one (which also serves the reaction the engine asks for next); the
         # energy kernels only where the assembly finds the state inadmissible
         self._assemble(q, lam)
+        u = self._u  # the state's nodal displacements, as that assembly scattered them
         if self._lin_energy is not None:
             pi_int, pi_c = self._lin_energy
         else:
