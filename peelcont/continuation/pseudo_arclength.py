@@ -366,7 +366,7 @@ class PseudoArclength:
         return out, float(lam)
 
     def correct(self, base: Point, h: float, h_ref: float, counters: Counters,
-                q=None, lam=None, min_corrections: int = 0) -> CorrectorResult:
+                q=None, lam=None) -> CorrectorResult:
         """Newton on the pseudo-arclength system of a step of length ``h`` from ``base``.
 
         Parameters
@@ -380,11 +380,6 @@ class PseudoArclength:
             while locating a special point at a small sub-step).
         q, lam : optional
             Start other than the tangent predictor.
-        min_corrections : int
-            Newton corrections to make before the convergence test may pass. A start
-            from an interpolant can have a residual below the tolerance while K is
-            nearly singular (next to a fold), where a small residual does not mean a
-            small error: one correction then measures the error itself.
         """
         opts = self.options
         problem = self.problem
@@ -425,8 +420,8 @@ class PseudoArclength:
             # its own correction are both within tolerance, so that state, residual,
             # factorization and tangent all belong to one point and the step costs no
             # linearization beyond the one that certifies it.
-            if it >= min_corrections and ((rnorm <= rtol and dx <= itol) or (
-                    it >= 2 and dx <= ROUNDING_FLOOR * _EPS * max(1.0, self.metric.norm(q, lam)))):
+            if (rnorm <= rtol and dx <= itol) or (
+                    it >= 2 and dx <= ROUNDING_FLOOR * _EPS * max(1.0, self.metric.norm(q, lam))):
                 if not rnorm <= rtol:
                     logger.debug("corrector stopped at rounding level: |R| = %.3g", rnorm)
                 return CorrectorResult(True, q, lam, R, ab, it, fact=fact, Rl=Rl)
@@ -515,27 +510,33 @@ class PseudoArclength:
             res.ab, res.fact, n_eigenvalues, guess, counters, second_guess=second_guess)
         return point
 
-    def interpolate(self, a: Point, b: Point, sigma: float):
+    def interpolate(self, a: Point, b: Point, sigma: float, lower=None, upper=None):
         """Start for re-solving the branch at pseudo-arclength σ ∈ (0, h) inside a solved
-        step a → b (h = ``b.step``): the cubic Hermite interpolant of the two points and
-        their tangents, moved along t_a onto the constraint ⟨t_a, x − x_a⟩_W = σ.
+        step a → b (h = ``b.step``): the cubic Hermite interpolant of two solved points
+        and their tangents, moved along t_a onto the constraint ⟨t_a, x − x_a⟩_W = σ.
 
-        With s the pseudo-arclength along t_a, dx/ds is t_a at a and t_b / ⟨t_a, t_b⟩_W
-        at b. Inside the step the interpolant is O(h⁴) from the branch (the
-        extrapolating predictor is O(h²) or O(h³)), so locating a special point costs
-        about one Newton iteration less per evaluation.
+        The two points are a and b, or the solved points ``lower`` = (σ_0, p_0) and
+        ``upper`` = (σ_1, p_1) of the step with σ_0 < σ < σ_1 (points re-solved from a
+        at σ_0, σ_1 while locating). With s the pseudo-arclength along t_a, dx/ds at a
+        point p is t_p / ⟨t_a, t_p⟩_W (t_a at a). The interpolant is O(H⁴) from the
+        branch for points H apart (the extrapolating predictor is O(h²) or O(h³)), so
+        once a root finder has narrowed its bracket its starts need no correction.
         """
-        h = b.step
-        c = self.metric.inner(a.tq, a.tl, b.tq, b.tl)
-        if not (h > 0 and 0 < sigma < h and c > 0):
+        s0, p0 = (0.0, a) if lower is None else lower
+        s1, p1 = (b.step, b) if upper is None else upper
+        H = s1 - s0
+        m = self.metric
+        c0 = 1.0 if p0 is a else m.inner(a.tq, a.tl, p0.tq, p0.tl)
+        c1 = m.inner(a.tq, a.tl, p1.tq, p1.tl)
+        if not (H > 0 and s0 < sigma < s1 and c0 > 0 and c1 > 0):
             return self.predict(a, sigma)
-        t = sigma / h
+        t = (sigma - s0) / H
         t2, t3 = t * t, t * t * t
-        wa, wta = 2 * t3 - 3 * t2 + 1, (t3 - 2 * t2 + t) * h
-        wb, wtb = -2 * t3 + 3 * t2, (t3 - t2) * h / c
-        q = wa * a.q + wta * a.tq + wb * b.q + wtb * b.tq
-        lam = wa * a.lam + wta * a.tl + wb * b.lam + wtb * b.tl
-        g = self.metric.inner(a.tq, a.tl, q - a.q, lam - a.lam) - sigma
+        w0, wt0 = 2 * t3 - 3 * t2 + 1, (t3 - 2 * t2 + t) * H / c0
+        w1, wt1 = -2 * t3 + 3 * t2, (t3 - t2) * H / c1
+        q = w0 * p0.q + wt0 * p0.tq + w1 * p1.q + wt1 * p1.tq
+        lam = w0 * p0.lam + wt0 * p0.tl + w1 * p1.lam + wt1 * p1.tl
+        g = m.inner(a.tq, a.tl, q - a.q, lam - a.lam) - sigma
         return q - g * a.tq, lam - g * a.tl
 
     def solve_step(self, base: Point, h: float, h_ref: float, counters: Counters, *,
@@ -554,8 +555,7 @@ class PseudoArclength:
             q, lam = self.predict_hermite(base, h, history)
         else:
             q, lam = self.predict_curved(base, h, previous)
-        res = self.correct(base, h, h_ref, counters, q=q, lam=lam,
-                           min_corrections=0 if start is None else 1)
+        res = self.correct(base, h, h_ref, counters, q=q, lam=lam)
         if not res.converged:
             return None, res
         c, d = self.metric.border(base.tq, base.tl)

@@ -9,10 +9,13 @@ the test function of that state. Because the step from a to b *was* the correcto
 σ = h, ψ(0) = ψ(a) and ψ(h) = ψ(b) exactly: the bracket is consistent. Brent's method
 (:func:`scipy.optimize.brentq`) is used; its bracket always consists of evaluated points,
 and the final bracket width is reported as the point's ``precision`` (arc length).
-Its intermediate evaluations skip the eigensolver unless ψ is an eigenvalue (an
-eigensolve costs about two linearizations, a root about six evaluations); the reported
-state is re-solved from the same start, so it is the same state, with the lowest
-eigenvalues of an accepted point.
+Each evaluation starts Newton from the cubic Hermite interpolant of the two solved
+points nearest to σ on either side (the step's ends at first, then the root finder's own
+points), so once the bracket is narrow a start is already converged: its residual and
+its own Newton correction pass the corrector's test, which costs one linearization.
+Intermediate evaluations skip the eigensolver unless ψ is an eigenvalue (an eigensolve
+costs about two linearizations, a root about five evaluations); the reported state gets
+the lowest eigenvalues of an accepted point from the factorization its evaluation kept.
 
 Near-singular points (local minima of the lowest eigenvalue that stay positive) are
 located the same way, by safeguarded parabolic interpolation
@@ -168,28 +171,67 @@ class LocationContext:
         self.options = options
         self._eig = {}
         self.n_eigenvalues = options.n_eigenvalues
+        # id(base) -> (base, {σ: point}): the points re-solved from each base, whose
+        # interpolant starts the next solve in their bracket
+        self._solved = {}
+        # id(point) -> (point, base, K, its LDLᵀ) of points solved with fewer than the
+        # reported eigenvalues: their factorization gives those without a re-solve
+        self._results = {}
 
     def solve(self, base, sigma: float, h_ref: float, n_eigenvalues: int = 0, end=None,
               reported: bool = True):
         """The branch point at pseudo-arclength σ from ``base`` (σ = 0: base itself).
 
         ``end``: the solved point at the end of the step from ``base`` that σ lies in;
-        Newton then starts from the interpolant of the step instead of the tangent line.
+        Newton then starts from the cubic interpolant of the two solved points of the
+        step nearest to σ on either side (``base``, ``end`` or points solved before from
+        ``base``) instead of the tangent line.
         ``reported``: the point may become a special point (or the end of the branch), so
         it gets the lowest eigenvalues every accepted point has; otherwise (an
         intermediate root-finder evaluation) only the ``n_eigenvalues`` its test function
-        needs, none for most test functions. The state does not depend on it: the same
-        (base, σ, end) is re-solved bit for bit, with the eigenvalues, if it is reported.
+        needs, none for most test functions, and :meth:`reported` adds the others from
+        the factorization kept with it if it is reported after all.
         """
         if sigma == 0.0:
             return base
         self.counters.location_solves += 1
         n_eig = max(n_eigenvalues, self.n_eigenvalues) if reported or n_eigenvalues else 0
-        start = None if end is None else self.algorithm.interpolate(base, end, sigma)
+        known = self._solved.setdefault(id(base), (base, {}))[1]
+        start = None if end is None else self.algorithm.interpolate(
+            base, end, sigma, *self._neighbours(known, sigma, end.step))
         point, res = self.algorithm.solve_step(base, sigma, h_ref, self.counters,
                                                n_eigenvalues=n_eig, start=start)
         if point is None:
             raise LocationFailed(res.reason)
+        known[sigma] = point
+        if n_eig < self.n_eigenvalues:
+            # (the tangent is the problem's buffer, which the next assembly overwrites)
+            self._results[id(point)] = (point, base, res.ab.copy(), res.fact)
+        return point
+
+    @staticmethod
+    def _neighbours(known: dict, sigma: float, h: float):
+        """(lower, upper): the solved (σ', point) nearest to σ below and above it inside
+        (0, h), None where the step's own end (base or end) is nearer."""
+        lower = upper = None
+        for s, p in known.items():
+            if sigma > s > 0.0 and (lower is None or s > lower[0]):
+                lower = (s, p)
+            elif sigma < s < h and (upper is None or s < upper[0]):
+                upper = (s, p)
+        return lower, upper
+
+    def reported(self, point):
+        """``point`` (solved by :meth:`solve`) with the lowest eigenpairs every accepted
+        point has: computed from the factorization its solve kept, warm-started as the
+        solve would have (from its base's eigenvectors)."""
+        n = self.n_eigenvalues
+        if point.eigenvalues.size >= n or id(point) not in self._results:
+            return point
+        _, base, ab, fact = self._results.pop(id(point))
+        guess = base.eigenvectors if base.eigenvectors.size else None
+        point.eigenvalues, point.eigenvectors = self.algorithm.eigenpairs(
+            ab, fact, n, guess, self.counters)
         return point
 
     def eigenvalue(self, point, m: int) -> float:
@@ -286,13 +328,10 @@ def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
         value, point = memo[s_best]
         root = s_best
         status, why, iters = "bracketed", f"location failed: {exc}", 0
-    if point.eigenvalues.size < ctx.n_eigenvalues and 0.0 < root < h:
-        # the reported state, re-solved with the eigenvalues its intermediate evaluation
-        # skipped (~5 evaluations per root; an eigensolve costs about two linearizations)
-        try:
-            point = ctx.solve(a, root, h, n_eigenvalues=need, end=b)
-        except LocationFailed as exc:  # it converged before: only a changed problem fails
-            logger.warning("re-solving the %s at lambda=%.12g failed: %s", kind, point.lam, exc)
+    if 0.0 < root < h:
+        # the reported state with the eigenvalues its evaluation skipped (~5 evaluations
+        # per root; an eigensolve costs about two linearizations)
+        point = ctx.reported(point)
     d = "; ".join(x for x in (detail, why) if x)
     sp = SpecialPoint(kind=kind, status=status, index=-1, lam=point.lam,
                       reaction=point.reaction, arc_length=a.arc_length + root,

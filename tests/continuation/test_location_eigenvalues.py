@@ -4,7 +4,8 @@ MultiFold (tests/problems/multi_fold.py): K = k + α cos q, and the reaction P =
 has its extrema at cos q = 0, where K = k exactly. Its folds and reaction extrema are
 located by test functions that need no eigenvalue (dλ/ds, dP/ds), so the eigensolver
 runs once per accepted or rejected step and once per reported special point — not at
-every root-finder evaluation — and the reported eigenvalues are those of the state.
+every root-finder evaluation — and the reported eigenvalues are those of the state,
+from the factorization of the evaluation that reported it.
 """
 
 import math
@@ -14,6 +15,7 @@ import pytest
 
 from peelcont.continuation import ContinuationOptions, continuation
 from peelcont.continuation import special_points as spm
+from peelcont.linalg.banded import banded_to_dense
 from tests.problems.multi_fold import Embedded, MultiFold
 
 
@@ -55,24 +57,30 @@ def test_branch_end_at_a_located_bound_has_its_eigenvalues():
 
 
 def test_reported_state_is_the_root_finders_state(monkeypatch):
-    """The re-solve with eigenvalues reproduces the evaluation's state bit for bit."""
+    """A located point is a state the root finder evaluated (without eigenvalues), and
+    the eigenvalues reported with it are those of that very state."""
     seen = []
     orig = spm.LocationContext.solve
 
     def solve(self, base, sigma, h_ref, n_eigenvalues=0, end=None, reported=True):
         point = orig(self, base, sigma, h_ref, n_eigenvalues, end, reported)
-        seen.append((id(base), sigma, reported, point))
+        seen.append((reported, point.q.copy(), point.lam, point.eigenvalues.size))
         return point
 
     monkeypatch.setattr(spm.LocationContext, "solve", solve)
-    b = _run(Embedded(MultiFold(lambda_max=8.0)), n_eigenvalues=3)
-    reported = [s for s in seen if s[2]]
-    assert reported
-    for base, sigma, _, point in reported:
-        twin = [s[3] for s in seen if s[0] == base and s[1] == sigma and not s[2]]
-        assert twin, "a reported state that the root finder never evaluated"
-        assert np.array_equal(twin[-1].q, point.q) and twin[-1].lam == point.lam
-        assert twin[-1].eigenvalues.size == 0 and point.eigenvalues.size == 3
+    problem = Embedded(MultiFold(lambda_max=8.0))
+    b = _run(problem, n_eigenvalues=3)
     kinds = {sp.kind for sp in b.special_points}
     assert {"fold", "reaction-max", "reaction-min"} <= kinds
+    assert not any(r for r, *_ in seen), "no solve was asked for eigenvalues up front"
+    located = [sp for sp in b.special_points if sp.status == "located"
+               and sp.kind != "snap-off"]
+    assert len(located) >= 3
+    for sp in located:
+        twin = [s for s in seen if np.array_equal(s[1], sp.state)]
+        assert twin, f"{sp.kind}: a reported state that the root finder never evaluated"
+        assert twin[-1][3] == 0 and twin[-1][2] == sp.lam
+        _, ab = problem.linearize(sp.state, sp.lam)
+        exact = np.linalg.eigvalsh(banded_to_dense(ab))[0]
+        assert sp.eigenvalue == pytest.approx(exact, abs=1e-10 * max(1.0, abs(exact)))
     assert all(np.isfinite(sp.eigenvalue) for sp in b.special_points)

@@ -175,3 +175,41 @@ def test_eigenvectors_that_turned_are_not_extrapolated():
     assert extrapolated_eigenvectors(recent, 0.1) is v
     assert extrapolated_eigenvectors([], 0.1) is None
     assert extrapolated_eigenvectors([_with_vectors(np.empty((0, 0)), 0.0)], 0.1) is None
+
+
+def _on_plane(algo, base, sigma):
+    """s with ⟨t_base, x(s) − x_base⟩ = σ on the helix (Newton), and that point."""
+    s = sigma
+    for _ in range(50):
+        qs, ls, tqs, tls = helix(s)
+        g = algo.metric.inner(base.tq, base.tl, qs - base.q, ls - base.lam) - sigma
+        s -= g / algo.metric.inner(base.tq, base.tl, tqs, tls)
+    return helix_point(s)
+
+
+def test_location_start_between_solved_points_has_the_hermite_order():
+    """The start of a location solve, interpolated between the two solved points nearest
+    to σ (σ measured along the base tangent), is O(H⁴) from the branch for points H
+    apart, and lies on the constraint plane of σ."""
+    algo = _algorithm()
+    base = helix_point(0.0)
+    end = _on_plane(algo, base, 1.0)
+    end.step = 1.0
+    sigma = 0.4
+
+    def error(width):
+        lower = (sigma - 0.3 * width, _on_plane(algo, base, sigma - 0.3 * width))
+        upper = (sigma + 0.7 * width, _on_plane(algo, base, sigma + 0.7 * width))
+        q, lam = algo.interpolate(base, end, sigma, lower, upper)
+        assert algo.metric.inner(base.tq, base.tl, q - base.q, lam - base.lam) == \
+            pytest.approx(sigma, rel=1e-12)
+        exact = _on_plane(algo, base, sigma)
+        return algo.metric.norm(q - exact.q, lam - exact.lam)
+
+    e1, e2 = error(0.2), error(0.1)
+    assert e1 < 1e-4
+    assert math.log2(e1 / e2) == pytest.approx(4.0, abs=0.3)
+    # narrower than the step, it is far better than the step's own interpolant
+    qa, la = algo.interpolate(base, end, sigma)
+    exact = _on_plane(algo, base, sigma)
+    assert e2 < 1e-2 * algo.metric.norm(qa - exact.q, la - exact.lam)
