@@ -263,6 +263,7 @@ class Stepper:
         reason = ""
         accepted = None
         refinements = 0
+        inside = None  # the last converged, on-branch but rejected end of this step
         for attempt in range(opts.max_retries + 1):
             if attempt:
                 logger.debug("step rejected at lambda = %.10g: %s", cur.lam, reason)
@@ -271,9 +272,13 @@ class Stepper:
                 self._fail(local, f"step {h:.3g} below min_step = {opts.min_step:g} at "
                                   f"lambda = {cur.lam:.10g} (last rejection: {reason})")
                 return
-            # eigenpairs only once the step has passed the guards below
+            # eigenpairs only once the step has passed the guards below; a retry inside a
+            # step that converged on the branch (rejected for resolution only) starts
+            # from the interpolant of that step
+            start = None if inside is None or not h < inside.step else \
+                algo.interpolate(cur, inside, h)
             point, res = algo.solve_step(cur, h, h, local, n_eigenvalues=0, previous=prev,
-                                         history=st.recent)
+                                         history=st.recent, start=start)
             if point is None:
                 reason = res.reason
                 local.rejected_steps += 1
@@ -300,11 +305,13 @@ class Stepper:
             if r_err > opts.reaction_tolerance:
                 reason = f"reaction unresolved: relative error {r_err:.3g} in one step"
                 local.rejected_steps += 1
+                inside = point
                 h *= max(REJECT_FACTOR, 0.9 * (opts.reaction_tolerance / r_err) ** (1 / 3))
                 continue
             if dlam > opts.max_lambda_step * (1.0 + 1e-12):
                 reason = f"|dlambda| = {dlam:.6g} above max_lambda_step"
                 local.rejected_steps += 1
+                inside = point
                 h *= min(REJECT_FACTOR * 1.9, 0.97 * opts.max_lambda_step / dlam)
                 continue
             if opts.n_eigenvalues > 0:
