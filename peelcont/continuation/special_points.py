@@ -188,14 +188,15 @@ class LocationContext:
         ``base``) instead of the tangent line.
         ``reported``: the point may become a special point (or the end of the branch), so
         it gets the lowest eigenvalues every accepted point has; otherwise (an
-        intermediate root-finder evaluation) only the ``n_eigenvalues`` its test function
-        needs, none for most test functions, and :meth:`reported` adds the others from
-        the factorization kept with it if it is reported after all.
+        intermediate evaluation of a root finder or minimizer) only the ``n_eigenvalues``
+        its test function needs (none for most test functions, the lowest one for a
+        minimum of μ_0), and :meth:`reported` adds the others from the factorization
+        kept with it if it is reported after all.
         """
         if sigma == 0.0:
             return base
         self.counters.location_solves += 1
-        n_eig = max(n_eigenvalues, self.n_eigenvalues) if reported or n_eigenvalues else 0
+        n_eig = max(n_eigenvalues, self.n_eigenvalues) if reported else n_eigenvalues
         known = self._solved.setdefault(id(base), (base, {}))[1]
         start = None if end is None else self.algorithm.interpolate(
             base, end, sigma, *self._neighbours(known, sigma, end.step))
@@ -440,9 +441,9 @@ def locate_minimum(p0, p1, p2, ctx: LocationContext) -> SpecialPoint:
         if sigma in memo:
             return memo[sigma][0]
         if sigma < 0:
-            p = ctx.solve(p0, h1 + sigma, h1, n_eigenvalues=1, end=p1)
+            p = ctx.solve(p0, h1 + sigma, h1, n_eigenvalues=1, end=p1, reported=False)
         else:
-            p = ctx.solve(p1, sigma, h2, n_eigenvalues=1, end=p2)
+            p = ctx.solve(p1, sigma, h2, n_eigenvalues=1, end=p2, reported=False)
         v = ctx.eigenvalue(p, 0)
         if p.inertia != 0:
             v = -abs(v)  # left the stable part: not a near-singular minimum
@@ -466,6 +467,7 @@ def locate_minimum(p0, p1, p2, ctx: LocationContext) -> SpecialPoint:
     if point.inertia != 0 or value <= 0:
         status, why = "bracketed", "the minimum left the stable part"
         value, point, s_min = memo[0.0][0], p1, 0.0
+    point = ctx.reported(point)  # (μ_0 of the state stays the one minimized)
     if s_min < 0:
         index, base_s = -1, p0.arc_length + h1 + s_min
     else:
