@@ -7,7 +7,7 @@ from a with its tangent and the shorter step σ (the branch itself, not an inter
 of it), so the located state is an equilibrium to the corrector's tolerance and ψ is
 the test function of that state. Because the step from a to b *was* the corrector at
 σ = h, ψ(0) = ψ(a) and ψ(h) = ψ(b) exactly: the bracket is consistent. Brent's method
-(:func:`scipy.optimize.brentq`) is used; its bracket always consists of evaluated points,
+(:func:`brent_root`) is used; its bracket always consists of evaluated points,
 and the final bracket width is reported as the point's ``precision`` (arc length).
 Each evaluation starts Newton from the cubic Hermite interpolant of the two solved
 points nearest to σ on either side (the step's ends at first, then the root finder's own
@@ -36,7 +36,6 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.optimize
 
 from peelcont.linalg import eigenvalue_range
 
@@ -307,10 +306,8 @@ def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
         if lo == hi:
             root = lo
         else:
-            root, info = scipy.optimize.brentq(f, lo, hi, xtol=tol, maxiter=
-                                               ctx.options.max_location_iterations,
-                                               full_output=True, disp=False)
-            converged, iters = bool(info.converged), int(info.iterations)
+            root, iters, converged = brent_root(f, lo, hi, f(lo), f(hi), tol,
+                                                ctx.options.max_location_iterations)
         if root not in memo:
             f(root)
         lo, hi = _bracket(memo, f0)
@@ -351,6 +348,64 @@ def _bracketed(kind, a, b, why, detail=""):
                         test_value=math.nan, inertia=b.inertia,
                         eigenvalue=b.lowest_eigenvalue, energies=dict(b.energies),
                         state=b.q.copy(), detail=d, point=b, sigma=b.step)
+
+
+#: Relative part of the root finder's tolerance (a few units of rounding in σ).
+_RTOL = 4 * np.finfo(float).eps
+
+
+def brent_root(f, a, b, fa, fb, tol: float, max_iter: int):
+    """The root of f in [a, b] (f(a), f(b) of opposite signs, given) by Brent's method:
+    returns (x, iterations, converged), converged when the sign-change bracket around x
+    is at most ``tol`` (+ a few ulp of x) wide or f(x) = 0.
+
+    Each iteration keeps the best point b, the previous one a and the contrapoint c
+    (f(b), f(c) of opposite signs). It tries inverse quadratic interpolation through the
+    three (the secant when a = c) and takes that step only if it lands well inside the
+    bracket and shrinks faster than the step before last; otherwise it bisects. A step
+    shorter than the tolerance is lengthened to it, so the last evaluation closes the
+    bracket. Brent (1973), *Algorithms for Minimization without Derivatives*, ch. 4.
+    """
+    if fa == 0.0:
+        return a, 0, True
+    if fb == 0.0:
+        return b, 0, True
+    c, fc = a, fa
+    d = e = b - a
+    for it in range(1, max_iter + 1):
+        if (fb > 0) == (fc > 0):  # the root is between a and b: a is the contrapoint
+            c, fc = a, fa
+            d = e = b - a
+        if abs(fc) < abs(fb):  # b is the best of the three
+            a, fa = b, fb
+            b, fb = c, fc
+            c, fc = a, fa
+        tol1 = 0.5 * (tol + _RTOL * abs(b))
+        m = 0.5 * (c - b)
+        if abs(m) <= tol1 or fb == 0.0:
+            return b, it - 1, True
+        if abs(e) >= tol1 and abs(fa) > abs(fb):
+            s = fb / fa
+            if a == c:  # secant
+                p, q = 2.0 * m * s, 1.0 - s
+            else:  # inverse quadratic
+                qa, r = fa / fc, fb / fc
+                p = s * (2.0 * m * qa * (qa - r) - (b - a) * (r - 1.0))
+                q = (qa - 1.0) * (r - 1.0) * (s - 1.0)
+            if p > 0:
+                q = -q
+            else:
+                p = -p
+            if 2.0 * p < min(3.0 * m * q - abs(tol1 * q), abs(e * q)):
+                e, d = d, p / q
+            else:
+                d = e = m
+        else:
+            d = e = m
+        a, fa = b, fb
+        b += d if abs(d) > tol1 else (tol1 if m > 0 else -tol1)
+        fb = f(b)
+    return b, max_iter, False
 
 
 #: Golden-section fraction: the step into the larger part of the bracket when the
