@@ -36,6 +36,13 @@ half-space has infinite interaction). There is no series branch to switch to; th
 returns an infinite or very large value there, and the model treats a non-finite energy
 as an inadmissible state. Use it only where sections stay far from vertical or far from
 the substrate (its SPEC use is the thick-film limit h > 3.5 nm).
+
+Block kernels. ``<stem>_block(wk, m, hamaker, r0, h)`` evaluate the closed form for the
+quadrature points j < m of an assembly at once, from ``r_M``, cos θ and sin θ in rows
+``BLOCK_ROWS`` of ``wk`` into rows ``BLOCK_OUT …`` (W, W_r, W_θ, W_rr, W_rθ, W_θθ): the
+same expressions with cos θ, sin θ as arguments, in a loop without calls or branches
+that the compiler vectorizes (the trigonometric functions, which it cannot vectorize,
+are evaluated by the caller). The caller overwrites the columns on the series branch.
 """
 
 from __future__ import annotations
@@ -53,6 +60,13 @@ rM = sp.Symbol("rM", positive=True)
 th = sp.Symbol("th", real=True)
 h = sp.Symbol("h", positive=True)
 ARGS = (rM, th, hamaker, r0, h)
+cos_th = sp.Symbol("c", real=True)
+sin_th = sp.Symbol("s", real=True)
+
+#: Rows of a block kernel's work array: r_M, θ, cos θ, sin θ (θ for the series branch,
+#: which the caller evaluates with the pointwise kernel), then the six outputs.
+BLOCK_ROWS = {"rM": 0, "th": 1, "c": 2, "s": 3}
+BLOCK_OUT = 4
 
 #: kernel stem → (section_rotation, upper_face)
 COMBINATIONS = {
@@ -83,9 +97,15 @@ def series(order: int = SERIES_ORDER):
     return total
 
 
-def series_condition() -> str:
-    """The switch as source code on the kernel's argument names."""
-    return f"abs(math.cos(th)) * h < {2 * float(SERIES_SWITCH)!r} * rM"
+def series_condition(cos: str = "math.cos(th)") -> str:
+    """The switch as source code on the kernel's argument names (``cos``: how cos θ is
+    written there)."""
+    return f"abs({cos}) * h < {2 * float(SERIES_SWITCH)!r} * rM"
+
+
+def has_series(stem: str) -> bool:
+    """Whether the kernel of ``stem`` switches to the thickness series."""
+    return stem == "adhesion_full"
 
 
 def value_gradient_hessian(w):
@@ -98,7 +118,7 @@ def expressions(stem: str, branch: str = "closed"):
     """The six outputs of one kernel on one branch ("closed" or "series")."""
     section_rotation, upper_face = COMBINATIONS[stem]
     if branch == "series":
-        if stem != "adhesion_full":
+        if not has_series(stem):
             raise ValueError(f"{stem} has no series branch")
         return value_gradient_hessian(series())
     return value_gradient_hessian(closed_form(section_rotation, upper_face))
@@ -116,7 +136,7 @@ def kernels():
     }
     for stem, (rot, upper) in COMBINATIONS.items():
         closed = expressions(stem, "closed")
-        ser = expressions(stem, "series") if stem == "adhesion_full" else None
+        ser = expressions(stem, "series") if has_series(stem) else None
         effects = f"section_rotation={'on' if rot else 'off'}, upper_face={'on' if upper else 'off'}"
         for part, (sl, what) in parts.items():
             name = stem if part == "all" else f"{stem}_{part}"
@@ -125,4 +145,12 @@ def kernels():
                 piece = (series_condition(), ser[sl])
             out.append(Kernel(name, ARGS, closed[sl], piecewise=piece,
                               doc=f"{what} of (S6) with {effects}."))
+        trig = {sp.cos(th): cos_th, sp.sin(th): sin_th}
+        block = [e.subs(trig) for e in closed]
+        assert not any(e.has(th) for e in block)
+        out.append(Kernel(
+            f"{stem}_block", (rM, cos_th, sin_th, hamaker, r0, h), block,
+            rows=tuple((k, BLOCK_ROWS[k]) for k in ("rM", "c", "s")), out_row=BLOCK_OUT,
+            doc=f"(W, W_r, W_θ, W_rr, W_rθ, W_θθ) of (S6), closed form, with {effects}, "
+                f"for columns j < m of wk (see the module docstring)."))
     return out

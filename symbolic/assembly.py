@@ -15,7 +15,7 @@ combinations of :mod:`symbolic.adhesion`), named ``assemble_<beam>_<adhesion>`` 
 
 from __future__ import annotations
 
-from symbolic.adhesion import COMBINATIONS
+from symbolic.adhesion import COMBINATIONS, has_series, series_condition
 
 BEAMS = {
     "reissner": ("beam_reissner_energy_residual_tangent(le, EA, GA, EI, {dofs}, ee, re, ke)",
@@ -29,11 +29,12 @@ DOFS = "u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5]"
 ASSEMBLE = '''
 @njit(cache=True, error_model="numpy")
 def assemble_{beam}_{stem}(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy):
+        cutoff, R, band, re, ke, energy, wk, which, series):
     """Residual R and banded tangent of the {beam} beam with {stem}, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap)."""
+    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
+    work arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
@@ -49,16 +50,19 @@ def assemble_{beam}_{stem}(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
-    pi_c = 0.0
+    # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
+    n_g = gauss_xi.shape[1]
+    m = 0
+    n_series = 0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
-        for g in range(gauss_xi.shape[1]):
+        for g in range(n_g):
             xi = gauss_xi[e, g]
-            w = gauss_w[e, g]
             n1 = 1.0 - xi
             rM = y0 + n1 * u[o + 1] + xi * u[o + 4]
             th = n1 * u[o + 2] + xi * u[o + 5]
-            gap = rM - 0.5 * h * {cos_abs}
+            {trig}
+            gap = rM - 0.5 * h * {abs_c}
             if gap < min_gap:
                 min_gap = gap
             if not gap > 0.0:
@@ -66,29 +70,56 @@ def assemble_{beam}_{stem}(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0
                 continue
             if gap > cutoff:
                 continue
-            W, Wr, Wt, Wrr, Wrt, Wtt = {stem}(rM, th, hamaker, r0, h)
-            if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
-                    and math.isfinite(Wtt)):
-                ok = False
-                continue
-            pi_c += w * W
-            # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
-            a1, a2 = w * n1, w * xi
-            R[o + 1] += a1 * Wr
-            R[o + 2] += a1 * Wt
-            R[o + 4] += a2 * Wr
-            R[o + 5] += a2 * Wt
-            b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
-            band[0, o + 1] += b11 * Wrr
-            band[1, o + 1] += b11 * Wrt
-            band[0, o + 2] += b11 * Wtt
-            band[3, o + 1] += b12 * Wrr
-            band[4, o + 1] += b12 * Wrt
-            band[2, o + 2] += b12 * Wrt
-            band[3, o + 2] += b12 * Wtt
-            band[0, o + 4] += b22 * Wrr
-            band[1, o + 4] += b22 * Wrt
-            band[0, o + 5] += b22 * Wtt
+            wk[0, m] = rM
+            wk[1, m] = th
+            wk[2, m] = c
+            wk[3, m] = s
+            which[m] = e * n_g + g
+            {series_mark}
+            m += 1
+    # 2. the closed form at all of them in one vectorized pass, the series where it holds
+    {stem}_block(wk, m, hamaker, r0, h)
+    for k in range(n_series):
+        j = series[k]
+        W, Wr, Wt, Wrr, Wrt, Wtt = {stem}(wk[0, j], wk[1, j], hamaker, r0, h)
+        wk[4, j] = W
+        wk[5, j] = Wr
+        wk[6, j] = Wt
+        wk[7, j] = Wrr
+        wk[8, j] = Wrt
+        wk[9, j] = Wtt
+    # 3. scatter, in the order of the quadrature points
+    pi_c = 0.0
+    for j in range(m):
+        W, Wr, Wt, Wrr, Wrt, Wtt = wk[4, j], wk[5, j], wk[6, j], wk[7, j], wk[8, j], wk[9, j]
+        if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
+                and math.isfinite(Wtt)):
+            ok = False
+            continue
+        e = which[j] // n_g
+        g = which[j] - e * n_g
+        o = 3 * e
+        xi = gauss_xi[e, g]
+        w = gauss_w[e, g]
+        n1 = 1.0 - xi
+        pi_c += w * W
+        # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
+        a1, a2 = w * n1, w * xi
+        R[o + 1] += a1 * Wr
+        R[o + 2] += a1 * Wt
+        R[o + 4] += a2 * Wr
+        R[o + 5] += a2 * Wt
+        b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
+        band[0, o + 1] += b11 * Wrr
+        band[1, o + 1] += b11 * Wrt
+        band[0, o + 2] += b11 * Wtt
+        band[3, o + 1] += b12 * Wrr
+        band[4, o + 1] += b12 * Wrt
+        band[2, o + 2] += b12 * Wrt
+        band[3, o + 2] += b12 * Wtt
+        band[0, o + 4] += b22 * Wrr
+        band[1, o + 4] += b22 * Wrt
+        band[0, o + 5] += b22 * Wtt
     energy[0] = pi_int
     energy[1] = pi_c
     return ok, min_gap
@@ -135,17 +166,23 @@ def variants():
 def render() -> str:
     """The body of ``peelcont/_generated/assembly.py`` after the header."""
     beam_names = sorted({n for rt, e in BEAMS.values() for n in (rt.split("(")[0], e.split("(")[0])})
-    adh_names = sorted({n for s in COMBINATIONS for n in (s, f"{s}_energy")})
+    adh_names = sorted({n for s in COMBINATIONS for n in (s, f"{s}_energy", f"{s}_block")})
     out = ["import math", "", "import numpy as np", "from numba import njit", "",
            f"from peelcont._generated.adhesion import {', '.join(adh_names)}",
            f"from peelcont._generated.beam import {', '.join(beam_names)}", ""]
     names = [f"{kind}_{b}_{s}" for b, s in variants() for kind in ("assemble", "energies")]
     out.append("__all__ = [" + ", ".join(f'"{n}"' for n in names) + "]")
     text = "\n".join(out) + "\n"
+    indent = "\n" + " " * 12
     for b, s in variants():
         rotated = COMBINATIONS[s][0]
         rt, e = BEAMS[b]
+        trig = f"c = math.cos(th){indent}s = math.sin(th)" if rotated else \
+            f"c = 1.0{indent}s = 0.0"
+        mark = (f"if {series_condition('c')}:{indent}    series[n_series] = m"
+                f"{indent}    n_series += 1") if has_series(s) else "# (no series branch)"
         text += "\n" + ASSEMBLE.format(
             beam=b, stem=s, beam_rt=rt.format(dofs=DOFS), beam_e=e.format(dofs=DOFS),
-            cos_abs="abs(math.cos(th))" if rotated else "1.0")
+            cos_abs="abs(math.cos(th))" if rotated else "1.0",
+            abs_c="abs(c)" if rotated else "1.0", trig=trig, series_mark=mark)
     return text

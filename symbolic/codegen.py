@@ -42,6 +42,13 @@ class Kernel:
         A condition in the kernel's argument names and the outputs used where it holds.
     doc : str
         First line of the docstring.
+    rows : tuple of (str, int)
+        Non-empty: a *block* kernel ``name(wk, m, <other args>)`` that loops over the
+        columns j < m of the 2-D array ``wk``, reads each named argument from its row
+        and writes the outputs into rows ``out_row``, ``out_row + 1``, …: one loop with
+        no call and no branch, which the compiler vectorizes.
+    out_row : int
+        First output row of a block kernel.
     """
 
     name: str
@@ -51,6 +58,8 @@ class Kernel:
     split: tuple = ()
     piecewise: tuple | None = None
     doc: str = ""
+    rows: tuple = ()
+    out_row: int = 0
     _unused: dict = field(default_factory=dict, compare=False, repr=False)
 
 
@@ -128,14 +137,19 @@ def _reciprocals(replacements, reduced, prefix: str):
     return out, [swap(e) for e in reduced]
 
 
-def _body(outputs, indent: str, out_arrays, split, prefix: str):
-    """CSE, reciprocals (:func:`_reciprocals`) and print; returns (lines, printed
-    outputs)."""
+def _cse_lines(outputs, indent: str, prefix: str):
+    """CSE, reciprocals (:func:`_reciprocals`) and print; returns (assignment lines,
+    printed outputs)."""
     syms = sp.numbered_symbols(prefix)
     replacements, reduced = sp.cse([sp.sympify(e) for e in outputs], symbols=syms)
     replacements, reduced = _reciprocals(replacements, reduced, prefix)
     lines = [f"{indent}{s} = {_print(e)}" for s, e in replacements]
-    printed = [_print(e) for e in reduced]
+    return lines, [_print(e) for e in reduced]
+
+
+def _body(outputs, indent: str, out_arrays, split, prefix: str):
+    """:func:`_cse_lines` and the outputs returned or written to ``out_arrays``."""
+    lines, printed = _cse_lines(outputs, indent, prefix)
     if out_arrays:
         bounds = (0,) + tuple(split) + (len(printed),)
         for arr, lo, hi in zip(out_arrays, bounds[:-1], bounds[1:]):
@@ -148,7 +162,27 @@ def _body(outputs, indent: str, out_arrays, split, prefix: str):
     return lines
 
 
+def render_block_kernel(k: Kernel) -> str:
+    """A block kernel (see :class:`Kernel` ``rows``): the outputs of column j into rows
+    ``out_row + i`` of ``wk``, for j < m."""
+    per_point = {name for name, _ in k.rows}
+    scalars = [str(a) for a in k.args if str(a) not in per_point]
+    out = [
+        "@njit(cache=True, error_model=\"numpy\")",
+        f"def {k.name}({', '.join(['wk', 'm'] + scalars)}):",
+        f'    """{k.doc}"""',
+        "    for j in range(m):",
+    ]
+    out += [f"        {name} = wk[{row}, j]" for name, row in k.rows]
+    lines, printed = _cse_lines(k.outputs, " " * 8, "x")
+    out += lines
+    out += [f"        wk[{k.out_row + i}, j] = {e}" for i, e in enumerate(printed)]
+    return "\n".join(out) + "\n"
+
+
 def render_kernel(k: Kernel) -> str:
+    if k.rows:
+        return render_block_kernel(k)
     argnames = [str(a) for a in k.args] + list(k.out_arrays)
     out = [
         "@njit(cache=True, error_model=\"numpy\")",

@@ -1,7 +1,7 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/adhesion.py.
-# source sha256 symbolic/adhesion.py: f4730c07e8a0172960650677651a682999ab529b89cfa2c8ddb571bac78630bf
+# source sha256 symbolic/adhesion.py: 0151d6e7f77604af2aaf7afbf96f575ef79ad084228eae48a00d3801aeb9ac6d
 # source sha256 symbolic/lennard_jones.py: a85898c86eba2c02c58ef2c4c38ebf6fcddde0f6a89f5b23607dbb052e1138ce
-# source sha256 symbolic/codegen.py: 1464a464c842defcae74d16a5427d3a4b168245d10706b2c59c8762d82280454
+# source sha256 symbolic/codegen.py: 0847aebf023d1bd8882c48e17fc4c5f59d6e9c9b604a3021ac60056be4353884
 # Edit symbolic/adhesion.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/adhesion.py (see its docstring)."""
 
@@ -9,7 +9,7 @@ import math
 
 from numba import njit
 
-__all__ = ["adhesion_full_energy", "adhesion_full_gradient", "adhesion_full_hessian", "adhesion_full", "adhesion_thick_energy", "adhesion_thick_gradient", "adhesion_thick_hessian", "adhesion_thick", "adhesion_flat_energy", "adhesion_flat_gradient", "adhesion_flat_hessian", "adhesion_flat", "adhesion_flat_thick_energy", "adhesion_flat_thick_gradient", "adhesion_flat_thick_hessian", "adhesion_flat_thick"]
+__all__ = ["adhesion_full_energy", "adhesion_full_gradient", "adhesion_full_hessian", "adhesion_full", "adhesion_full_block", "adhesion_thick_energy", "adhesion_thick_gradient", "adhesion_thick_hessian", "adhesion_thick", "adhesion_thick_block", "adhesion_flat_energy", "adhesion_flat_gradient", "adhesion_flat_hessian", "adhesion_flat", "adhesion_flat_block", "adhesion_flat_thick_energy", "adhesion_flat_thick_gradient", "adhesion_flat_thick_hessian", "adhesion_flat_thick", "adhesion_flat_thick_block"]
 
 
 @njit(cache=True, error_model="numpy")
@@ -350,6 +350,63 @@ def adhesion_full(rM, th, hamaker, r0, h):
 
 
 @njit(cache=True, error_model="numpy")
+def adhesion_full_block(wk, m, hamaker, r0, h):
+    """(W, W_r, W_θ, W_rr, W_rθ, W_θθ) of (S6), closed form, with section_rotation=on, upper_face=on, for columns j < m of wk (see the module docstring)."""
+    for j in range(m):
+        rM = wk[0, j]
+        c = wk[2, j]
+        s = wk[3, j]
+        xr0 = (1.0/(c))
+        x0 = xr0
+        x1 = (r0*r0)
+        xr1 = (1.0/(x1))
+        x2 = (0.5)*h
+        x3 = c*x2
+        x4 = rM - x3
+        xr3 = (1.0/(x4))
+        x5 = (r0*r0*r0*r0*r0*r0*r0*r0)
+        x6 = (0.002777777777777778)*x5
+        x7 = (1.0/(math.pi))
+        x8 = xr1
+        x9 = (0.5)*hamaker*x7*x8
+        x10 = rM + x3
+        xr2 = (1.0/(x10))
+        x11 = (0.5)*hamaker*x7*x8*((0.16666666666666666)*x1*(xr2*xr2) - x6*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)) - x9*((0.16666666666666666)*x1*(xr3*xr3) - x6*(xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3))
+        x12 = x0*x11
+        x13 = (xr3*xr3*xr3)
+        x14 = (0.3333333333333333)*x1
+        x15 = (xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3)
+        x16 = (0.022222222222222223)*x5
+        x17 = (xr2*xr2*xr2)
+        x18 = (xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)
+        x19 = (0.5)*hamaker*x7*x8*(-x14*x17 + x16*x18) - x9*(-x13*x14 + x15*x16)
+        x20 = s*(xr0*xr0)
+        x21 = (0.16666666666666666)*x1
+        x22 = h*s
+        x23 = x22*x5
+        x24 = (0.011111111111111112)*x23
+        x25 = (0.5)*hamaker*x7*x8*((0.16666666666666666)*h*s*x1*x17 - x18*x24) - x9*(-x13*x21*x22 + x15*x24)
+        x26 = (xr3*xr3*xr3*xr3)
+        x27 = (xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3)
+        x28 = (0.2)*x5
+        x29 = (xr2*xr2*xr2*xr2)
+        x30 = (xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)
+        x31 = (0.1)*x23
+        x32 = (s*s)
+        x33 = c*h
+        x34 = (0.011111111111111112)*x33*x5
+        x35 = (h*h)
+        x36 = x32*x35
+        x37 = (0.05)*x36*x5
+        wk[4, j] = x12
+        wk[5, j] = x0*x19
+        wk[6, j] = x0*x25 + x11*x20
+        wk[7, j] = x0*((0.5)*hamaker*x7*x8*(x1*x29 - x28*x30) - x9*(x1*x26 - x27*x28))
+        wk[8, j] = x0*((0.5)*hamaker*x7*x8*(-s*x1*x2*x29 + x30*x31) - x9*((0.5)*h*s*x1*x26 - x27*x31)) + x19*x20
+        wk[9, j] = x0*((0.5)*hamaker*x7*x8*((0.16666666666666666)*c*h*x1*x17 + (0.25)*x1*x29*x32*x35 - x18*x34 - x30*x37) - x9*((0.25)*x1*x26*x36 - x13*x21*x33 + x15*x34 - x27*x37)) + 2.0*x11*x32*(xr0*xr0*xr0) + x12 + 2.0*x20*x25
+
+
+@njit(cache=True, error_model="numpy")
 def adhesion_thick_energy(rM, th, hamaker, r0, h):
     """W [GPa·nm] of (S6) with section_rotation=on, upper_face=off."""
     x0 = (r0*r0)
@@ -441,6 +498,46 @@ def adhesion_thick(rM, th, hamaker, r0, h):
 
 
 @njit(cache=True, error_model="numpy")
+def adhesion_thick_block(wk, m, hamaker, r0, h):
+    """(W, W_r, W_θ, W_rr, W_rθ, W_θθ) of (S6), closed form, with section_rotation=on, upper_face=off, for columns j < m of wk (see the module docstring)."""
+    for j in range(m):
+        rM = wk[0, j]
+        c = wk[2, j]
+        s = wk[3, j]
+        xr0 = (1.0/(c))
+        x0 = (r0*r0)
+        xr1 = (1.0/(x0))
+        x1 = -0.5*c*h + rM
+        xr2 = (1.0/(x1))
+        x2 = (r0*r0*r0*r0*r0*r0*r0*r0)
+        x3 = hamaker*xr1/math.pi
+        x4 = x3*((0.16666666666666666)*x0*(xr2*xr2) - 0.002777777777777778*x2*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2))
+        x5 = (0.5)*xr0
+        x6 = x4*x5
+        x7 = (xr2*xr2*xr2)
+        x8 = x2*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)
+        x9 = -0.3333333333333333*x0*x7 + (0.022222222222222223)*x8
+        x10 = x3*x5
+        x11 = s*(xr0*xr0)
+        x12 = h*s
+        x13 = (0.16666666666666666)*x0*x7
+        x14 = (0.011111111111111112)*x8
+        x15 = -x12*x13 + x12*x14
+        x16 = (xr2*xr2*xr2*xr2)
+        x17 = x2*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)
+        x18 = x11*x3
+        x19 = (s*s)
+        x20 = c*h
+        x21 = (h*h)*x19
+        wk[4, j] = -x6
+        wk[5, j] = -x10*x9
+        wk[6, j] = -x10*x15 - 0.5*x11*x4
+        wk[7, j] = -x10*(x0*x16 - 0.2*x17)
+        wk[8, j] = -x10*((0.5)*h*s*x0*x16 - 0.1*x12*x17) - 0.5*x18*x9
+        wk[9, j] = -x10*((0.25)*x0*x16*x21 - x13*x20 + x14*x20 - 0.05*x17*x21) - x15*x18 - x19*x4*(xr0*xr0*xr0) - x6
+
+
+@njit(cache=True, error_model="numpy")
 def adhesion_flat_energy(rM, th, hamaker, r0, h):
     """W [GPa·nm] of (S6) with section_rotation=off, upper_face=on."""
     x0 = (r0*r0)
@@ -511,6 +608,36 @@ def adhesion_flat(rM, th, hamaker, r0, h):
 
 
 @njit(cache=True, error_model="numpy")
+def adhesion_flat_block(wk, m, hamaker, r0, h):
+    """(W, W_r, W_θ, W_rr, W_rθ, W_θθ) of (S6), closed form, with section_rotation=off, upper_face=on, for columns j < m of wk (see the module docstring)."""
+    for j in range(m):
+        rM = wk[0, j]
+        c = wk[2, j]
+        s = wk[3, j]
+        x0 = (r0*r0)
+        xr0 = (1.0/(x0))
+        x1 = (0.5)*h
+        x2 = rM - x1
+        xr1 = (1.0/(x2))
+        x3 = (r0*r0*r0*r0*r0*r0*r0*r0)
+        x4 = (0.002777777777777778)*x3
+        x5 = (1.0/(math.pi))
+        x6 = xr0
+        x7 = (0.5)*hamaker*x5*x6
+        x8 = rM + x1
+        xr2 = (1.0/(x8))
+        x9 = (0.3333333333333333)*x0
+        x10 = (0.022222222222222223)*x3
+        x11 = (0.2)*x3
+        wk[4, j] = (0.5)*hamaker*x5*x6*((0.16666666666666666)*x0*(xr2*xr2) - x4*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)) - x7*((0.16666666666666666)*x0*(xr1*xr1) - x4*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1))
+        wk[5, j] = (0.5)*hamaker*x5*x6*(x10*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2) - x9*(xr2*xr2*xr2)) - x7*(x10*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1) - x9*(xr1*xr1*xr1))
+        wk[6, j] = 0.0
+        wk[7, j] = (0.5)*hamaker*x5*x6*(x0*(xr2*xr2*xr2*xr2) - x11*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)) - x7*(x0*(xr1*xr1*xr1*xr1) - x11*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1))
+        wk[8, j] = 0.0
+        wk[9, j] = 0.0
+
+
+@njit(cache=True, error_model="numpy")
 def adhesion_flat_thick_energy(rM, th, hamaker, r0, h):
     """W [GPa·nm] of (S6) with section_rotation=off, upper_face=off."""
     x0 = (r0*r0)
@@ -550,3 +677,24 @@ def adhesion_flat_thick(rM, th, hamaker, r0, h):
     x2 = (r0*r0*r0*r0*r0*r0*r0*r0)
     x3 = (0.5)*hamaker*xr0/math.pi
     return (-x3*((0.16666666666666666)*x0*(xr1*xr1) - 0.002777777777777778*x2*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)), -x3*(-0.3333333333333333*x0*(xr1*xr1*xr1) + (0.022222222222222223)*x2*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)), 0.0, -x3*(x0*(xr1*xr1*xr1*xr1) - 0.2*x2*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)), 0.0, 0.0)
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_flat_thick_block(wk, m, hamaker, r0, h):
+    """(W, W_r, W_θ, W_rr, W_rθ, W_θθ) of (S6), closed form, with section_rotation=off, upper_face=off, for columns j < m of wk (see the module docstring)."""
+    for j in range(m):
+        rM = wk[0, j]
+        c = wk[2, j]
+        s = wk[3, j]
+        x0 = (r0*r0)
+        xr0 = (1.0/(x0))
+        x1 = -0.5*h + rM
+        xr1 = (1.0/(x1))
+        x2 = (r0*r0*r0*r0*r0*r0*r0*r0)
+        x3 = (0.5)*hamaker*xr0/math.pi
+        wk[4, j] = -x3*((0.16666666666666666)*x0*(xr1*xr1) - 0.002777777777777778*x2*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1))
+        wk[5, j] = -x3*(-0.3333333333333333*x0*(xr1*xr1*xr1) + (0.022222222222222223)*x2*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1))
+        wk[6, j] = 0.0
+        wk[7, j] = -x3*(x0*(xr1*xr1*xr1*xr1) - 0.2*x2*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1))
+        wk[8, j] = 0.0
+        wk[9, j] = 0.0

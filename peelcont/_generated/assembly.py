@@ -1,6 +1,6 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/assembly.py.
-# source sha256 symbolic/assembly.py: 326d256319a4ad2a9c10710f8f529a22c1079c8b5782243d002fce2341e560a1
-# source sha256 symbolic/codegen.py: 1464a464c842defcae74d16a5427d3a4b168245d10706b2c59c8762d82280454
+# source sha256 symbolic/assembly.py: a9e83db9e20e53c203df8edc673af8e3eb4fe666f3e573acd17412532ff5df87
+# source sha256 symbolic/codegen.py: 0847aebf023d1bd8882c48e17fc4c5f59d6e9c9b604a3021ac60056be4353884
 # Edit symbolic/assembly.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/assembly.py (see its docstring)."""
 
@@ -9,7 +9,7 @@ import math
 import numpy as np
 from numba import njit
 
-from peelcont._generated.adhesion import adhesion_flat, adhesion_flat_energy, adhesion_flat_thick, adhesion_flat_thick_energy, adhesion_full, adhesion_full_energy, adhesion_thick, adhesion_thick_energy
+from peelcont._generated.adhesion import adhesion_flat, adhesion_flat_block, adhesion_flat_energy, adhesion_flat_thick, adhesion_flat_thick_block, adhesion_flat_thick_energy, adhesion_full, adhesion_full_block, adhesion_full_energy, adhesion_thick, adhesion_thick_block, adhesion_thick_energy
 from peelcont._generated.beam import beam_reissner_energy, beam_reissner_energy_residual_tangent, beam_rigid_energy, beam_rigid_energy_residual_tangent
 
 __all__ = ["assemble_reissner_adhesion_full", "energies_reissner_adhesion_full", "assemble_reissner_adhesion_thick", "energies_reissner_adhesion_thick", "assemble_reissner_adhesion_flat", "energies_reissner_adhesion_flat", "assemble_reissner_adhesion_flat_thick", "energies_reissner_adhesion_flat_thick", "assemble_rigid_adhesion_full", "energies_rigid_adhesion_full", "assemble_rigid_adhesion_thick", "energies_rigid_adhesion_thick", "assemble_rigid_adhesion_flat", "energies_rigid_adhesion_flat", "assemble_rigid_adhesion_flat_thick", "energies_rigid_adhesion_flat_thick"]
@@ -17,11 +17,12 @@ __all__ = ["assemble_reissner_adhesion_full", "energies_reissner_adhesion_full",
 
 @njit(cache=True, error_model="numpy")
 def assemble_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy):
+        cutoff, R, band, re, ke, energy, wk, which, series):
     """Residual R and banded tangent of the reissner beam with adhesion_full, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap)."""
+    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
+    work arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
@@ -37,16 +38,20 @@ def assemble_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
-    pi_c = 0.0
+    # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
+    n_g = gauss_xi.shape[1]
+    m = 0
+    n_series = 0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
-        for g in range(gauss_xi.shape[1]):
+        for g in range(n_g):
             xi = gauss_xi[e, g]
-            w = gauss_w[e, g]
             n1 = 1.0 - xi
             rM = y0 + n1 * u[o + 1] + xi * u[o + 4]
             th = n1 * u[o + 2] + xi * u[o + 5]
-            gap = rM - 0.5 * h * abs(math.cos(th))
+            c = math.cos(th)
+            s = math.sin(th)
+            gap = rM - 0.5 * h * abs(c)
             if gap < min_gap:
                 min_gap = gap
             if not gap > 0.0:
@@ -54,29 +59,58 @@ def assemble_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
                 continue
             if gap > cutoff:
                 continue
-            W, Wr, Wt, Wrr, Wrt, Wtt = adhesion_full(rM, th, hamaker, r0, h)
-            if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
-                    and math.isfinite(Wtt)):
-                ok = False
-                continue
-            pi_c += w * W
-            # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
-            a1, a2 = w * n1, w * xi
-            R[o + 1] += a1 * Wr
-            R[o + 2] += a1 * Wt
-            R[o + 4] += a2 * Wr
-            R[o + 5] += a2 * Wt
-            b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
-            band[0, o + 1] += b11 * Wrr
-            band[1, o + 1] += b11 * Wrt
-            band[0, o + 2] += b11 * Wtt
-            band[3, o + 1] += b12 * Wrr
-            band[4, o + 1] += b12 * Wrt
-            band[2, o + 2] += b12 * Wrt
-            band[3, o + 2] += b12 * Wtt
-            band[0, o + 4] += b22 * Wrr
-            band[1, o + 4] += b22 * Wrt
-            band[0, o + 5] += b22 * Wtt
+            wk[0, m] = rM
+            wk[1, m] = th
+            wk[2, m] = c
+            wk[3, m] = s
+            which[m] = e * n_g + g
+            if abs(c) * h < 0.1 * rM:
+                series[n_series] = m
+                n_series += 1
+            m += 1
+    # 2. the closed form at all of them in one vectorized pass, the series where it holds
+    adhesion_full_block(wk, m, hamaker, r0, h)
+    for k in range(n_series):
+        j = series[k]
+        W, Wr, Wt, Wrr, Wrt, Wtt = adhesion_full(wk[0, j], wk[1, j], hamaker, r0, h)
+        wk[4, j] = W
+        wk[5, j] = Wr
+        wk[6, j] = Wt
+        wk[7, j] = Wrr
+        wk[8, j] = Wrt
+        wk[9, j] = Wtt
+    # 3. scatter, in the order of the quadrature points
+    pi_c = 0.0
+    for j in range(m):
+        W, Wr, Wt, Wrr, Wrt, Wtt = wk[4, j], wk[5, j], wk[6, j], wk[7, j], wk[8, j], wk[9, j]
+        if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
+                and math.isfinite(Wtt)):
+            ok = False
+            continue
+        e = which[j] // n_g
+        g = which[j] - e * n_g
+        o = 3 * e
+        xi = gauss_xi[e, g]
+        w = gauss_w[e, g]
+        n1 = 1.0 - xi
+        pi_c += w * W
+        # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
+        a1, a2 = w * n1, w * xi
+        R[o + 1] += a1 * Wr
+        R[o + 2] += a1 * Wt
+        R[o + 4] += a2 * Wr
+        R[o + 5] += a2 * Wt
+        b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
+        band[0, o + 1] += b11 * Wrr
+        band[1, o + 1] += b11 * Wrt
+        band[0, o + 2] += b11 * Wtt
+        band[3, o + 1] += b12 * Wrr
+        band[4, o + 1] += b12 * Wrt
+        band[2, o + 2] += b12 * Wrt
+        band[3, o + 2] += b12 * Wtt
+        band[0, o + 4] += b22 * Wrr
+        band[1, o + 4] += b22 * Wrt
+        band[0, o + 5] += b22 * Wtt
     energy[0] = pi_int
     energy[1] = pi_c
     return ok, min_gap
@@ -116,11 +150,12 @@ def energies_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
 
 @njit(cache=True, error_model="numpy")
 def assemble_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy):
+        cutoff, R, band, re, ke, energy, wk, which, series):
     """Residual R and banded tangent of the reissner beam with adhesion_thick, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap)."""
+    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
+    work arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
@@ -136,16 +171,20 @@ def assemble_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, h
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
-    pi_c = 0.0
+    # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
+    n_g = gauss_xi.shape[1]
+    m = 0
+    n_series = 0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
-        for g in range(gauss_xi.shape[1]):
+        for g in range(n_g):
             xi = gauss_xi[e, g]
-            w = gauss_w[e, g]
             n1 = 1.0 - xi
             rM = y0 + n1 * u[o + 1] + xi * u[o + 4]
             th = n1 * u[o + 2] + xi * u[o + 5]
-            gap = rM - 0.5 * h * abs(math.cos(th))
+            c = math.cos(th)
+            s = math.sin(th)
+            gap = rM - 0.5 * h * abs(c)
             if gap < min_gap:
                 min_gap = gap
             if not gap > 0.0:
@@ -153,29 +192,56 @@ def assemble_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, h
                 continue
             if gap > cutoff:
                 continue
-            W, Wr, Wt, Wrr, Wrt, Wtt = adhesion_thick(rM, th, hamaker, r0, h)
-            if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
-                    and math.isfinite(Wtt)):
-                ok = False
-                continue
-            pi_c += w * W
-            # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
-            a1, a2 = w * n1, w * xi
-            R[o + 1] += a1 * Wr
-            R[o + 2] += a1 * Wt
-            R[o + 4] += a2 * Wr
-            R[o + 5] += a2 * Wt
-            b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
-            band[0, o + 1] += b11 * Wrr
-            band[1, o + 1] += b11 * Wrt
-            band[0, o + 2] += b11 * Wtt
-            band[3, o + 1] += b12 * Wrr
-            band[4, o + 1] += b12 * Wrt
-            band[2, o + 2] += b12 * Wrt
-            band[3, o + 2] += b12 * Wtt
-            band[0, o + 4] += b22 * Wrr
-            band[1, o + 4] += b22 * Wrt
-            band[0, o + 5] += b22 * Wtt
+            wk[0, m] = rM
+            wk[1, m] = th
+            wk[2, m] = c
+            wk[3, m] = s
+            which[m] = e * n_g + g
+            # (no series branch)
+            m += 1
+    # 2. the closed form at all of them in one vectorized pass, the series where it holds
+    adhesion_thick_block(wk, m, hamaker, r0, h)
+    for k in range(n_series):
+        j = series[k]
+        W, Wr, Wt, Wrr, Wrt, Wtt = adhesion_thick(wk[0, j], wk[1, j], hamaker, r0, h)
+        wk[4, j] = W
+        wk[5, j] = Wr
+        wk[6, j] = Wt
+        wk[7, j] = Wrr
+        wk[8, j] = Wrt
+        wk[9, j] = Wtt
+    # 3. scatter, in the order of the quadrature points
+    pi_c = 0.0
+    for j in range(m):
+        W, Wr, Wt, Wrr, Wrt, Wtt = wk[4, j], wk[5, j], wk[6, j], wk[7, j], wk[8, j], wk[9, j]
+        if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
+                and math.isfinite(Wtt)):
+            ok = False
+            continue
+        e = which[j] // n_g
+        g = which[j] - e * n_g
+        o = 3 * e
+        xi = gauss_xi[e, g]
+        w = gauss_w[e, g]
+        n1 = 1.0 - xi
+        pi_c += w * W
+        # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
+        a1, a2 = w * n1, w * xi
+        R[o + 1] += a1 * Wr
+        R[o + 2] += a1 * Wt
+        R[o + 4] += a2 * Wr
+        R[o + 5] += a2 * Wt
+        b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
+        band[0, o + 1] += b11 * Wrr
+        band[1, o + 1] += b11 * Wrt
+        band[0, o + 2] += b11 * Wtt
+        band[3, o + 1] += b12 * Wrr
+        band[4, o + 1] += b12 * Wrt
+        band[2, o + 2] += b12 * Wrt
+        band[3, o + 2] += b12 * Wtt
+        band[0, o + 4] += b22 * Wrr
+        band[1, o + 4] += b22 * Wrt
+        band[0, o + 5] += b22 * Wtt
     energy[0] = pi_int
     energy[1] = pi_c
     return ok, min_gap
@@ -215,11 +281,12 @@ def energies_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, h
 
 @njit(cache=True, error_model="numpy")
 def assemble_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy):
+        cutoff, R, band, re, ke, energy, wk, which, series):
     """Residual R and banded tangent of the reissner beam with adhesion_flat, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap)."""
+    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
+    work arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
@@ -235,15 +302,19 @@ def assemble_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
-    pi_c = 0.0
+    # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
+    n_g = gauss_xi.shape[1]
+    m = 0
+    n_series = 0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
-        for g in range(gauss_xi.shape[1]):
+        for g in range(n_g):
             xi = gauss_xi[e, g]
-            w = gauss_w[e, g]
             n1 = 1.0 - xi
             rM = y0 + n1 * u[o + 1] + xi * u[o + 4]
             th = n1 * u[o + 2] + xi * u[o + 5]
+            c = 1.0
+            s = 0.0
             gap = rM - 0.5 * h * 1.0
             if gap < min_gap:
                 min_gap = gap
@@ -252,29 +323,56 @@ def assemble_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
                 continue
             if gap > cutoff:
                 continue
-            W, Wr, Wt, Wrr, Wrt, Wtt = adhesion_flat(rM, th, hamaker, r0, h)
-            if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
-                    and math.isfinite(Wtt)):
-                ok = False
-                continue
-            pi_c += w * W
-            # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
-            a1, a2 = w * n1, w * xi
-            R[o + 1] += a1 * Wr
-            R[o + 2] += a1 * Wt
-            R[o + 4] += a2 * Wr
-            R[o + 5] += a2 * Wt
-            b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
-            band[0, o + 1] += b11 * Wrr
-            band[1, o + 1] += b11 * Wrt
-            band[0, o + 2] += b11 * Wtt
-            band[3, o + 1] += b12 * Wrr
-            band[4, o + 1] += b12 * Wrt
-            band[2, o + 2] += b12 * Wrt
-            band[3, o + 2] += b12 * Wtt
-            band[0, o + 4] += b22 * Wrr
-            band[1, o + 4] += b22 * Wrt
-            band[0, o + 5] += b22 * Wtt
+            wk[0, m] = rM
+            wk[1, m] = th
+            wk[2, m] = c
+            wk[3, m] = s
+            which[m] = e * n_g + g
+            # (no series branch)
+            m += 1
+    # 2. the closed form at all of them in one vectorized pass, the series where it holds
+    adhesion_flat_block(wk, m, hamaker, r0, h)
+    for k in range(n_series):
+        j = series[k]
+        W, Wr, Wt, Wrr, Wrt, Wtt = adhesion_flat(wk[0, j], wk[1, j], hamaker, r0, h)
+        wk[4, j] = W
+        wk[5, j] = Wr
+        wk[6, j] = Wt
+        wk[7, j] = Wrr
+        wk[8, j] = Wrt
+        wk[9, j] = Wtt
+    # 3. scatter, in the order of the quadrature points
+    pi_c = 0.0
+    for j in range(m):
+        W, Wr, Wt, Wrr, Wrt, Wtt = wk[4, j], wk[5, j], wk[6, j], wk[7, j], wk[8, j], wk[9, j]
+        if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
+                and math.isfinite(Wtt)):
+            ok = False
+            continue
+        e = which[j] // n_g
+        g = which[j] - e * n_g
+        o = 3 * e
+        xi = gauss_xi[e, g]
+        w = gauss_w[e, g]
+        n1 = 1.0 - xi
+        pi_c += w * W
+        # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
+        a1, a2 = w * n1, w * xi
+        R[o + 1] += a1 * Wr
+        R[o + 2] += a1 * Wt
+        R[o + 4] += a2 * Wr
+        R[o + 5] += a2 * Wt
+        b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
+        band[0, o + 1] += b11 * Wrr
+        band[1, o + 1] += b11 * Wrt
+        band[0, o + 2] += b11 * Wtt
+        band[3, o + 1] += b12 * Wrr
+        band[4, o + 1] += b12 * Wrt
+        band[2, o + 2] += b12 * Wrt
+        band[3, o + 2] += b12 * Wtt
+        band[0, o + 4] += b22 * Wrr
+        band[1, o + 4] += b22 * Wrt
+        band[0, o + 5] += b22 * Wtt
     energy[0] = pi_int
     energy[1] = pi_c
     return ok, min_gap
@@ -314,11 +412,12 @@ def energies_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
 
 @njit(cache=True, error_model="numpy")
 def assemble_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy):
+        cutoff, R, band, re, ke, energy, wk, which, series):
     """Residual R and banded tangent of the reissner beam with adhesion_flat_thick, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap)."""
+    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
+    work arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
@@ -334,15 +433,19 @@ def assemble_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
-    pi_c = 0.0
+    # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
+    n_g = gauss_xi.shape[1]
+    m = 0
+    n_series = 0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
-        for g in range(gauss_xi.shape[1]):
+        for g in range(n_g):
             xi = gauss_xi[e, g]
-            w = gauss_w[e, g]
             n1 = 1.0 - xi
             rM = y0 + n1 * u[o + 1] + xi * u[o + 4]
             th = n1 * u[o + 2] + xi * u[o + 5]
+            c = 1.0
+            s = 0.0
             gap = rM - 0.5 * h * 1.0
             if gap < min_gap:
                 min_gap = gap
@@ -351,29 +454,56 @@ def assemble_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss
                 continue
             if gap > cutoff:
                 continue
-            W, Wr, Wt, Wrr, Wrt, Wtt = adhesion_flat_thick(rM, th, hamaker, r0, h)
-            if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
-                    and math.isfinite(Wtt)):
-                ok = False
-                continue
-            pi_c += w * W
-            # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
-            a1, a2 = w * n1, w * xi
-            R[o + 1] += a1 * Wr
-            R[o + 2] += a1 * Wt
-            R[o + 4] += a2 * Wr
-            R[o + 5] += a2 * Wt
-            b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
-            band[0, o + 1] += b11 * Wrr
-            band[1, o + 1] += b11 * Wrt
-            band[0, o + 2] += b11 * Wtt
-            band[3, o + 1] += b12 * Wrr
-            band[4, o + 1] += b12 * Wrt
-            band[2, o + 2] += b12 * Wrt
-            band[3, o + 2] += b12 * Wtt
-            band[0, o + 4] += b22 * Wrr
-            band[1, o + 4] += b22 * Wrt
-            band[0, o + 5] += b22 * Wtt
+            wk[0, m] = rM
+            wk[1, m] = th
+            wk[2, m] = c
+            wk[3, m] = s
+            which[m] = e * n_g + g
+            # (no series branch)
+            m += 1
+    # 2. the closed form at all of them in one vectorized pass, the series where it holds
+    adhesion_flat_thick_block(wk, m, hamaker, r0, h)
+    for k in range(n_series):
+        j = series[k]
+        W, Wr, Wt, Wrr, Wrt, Wtt = adhesion_flat_thick(wk[0, j], wk[1, j], hamaker, r0, h)
+        wk[4, j] = W
+        wk[5, j] = Wr
+        wk[6, j] = Wt
+        wk[7, j] = Wrr
+        wk[8, j] = Wrt
+        wk[9, j] = Wtt
+    # 3. scatter, in the order of the quadrature points
+    pi_c = 0.0
+    for j in range(m):
+        W, Wr, Wt, Wrr, Wrt, Wtt = wk[4, j], wk[5, j], wk[6, j], wk[7, j], wk[8, j], wk[9, j]
+        if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
+                and math.isfinite(Wtt)):
+            ok = False
+            continue
+        e = which[j] // n_g
+        g = which[j] - e * n_g
+        o = 3 * e
+        xi = gauss_xi[e, g]
+        w = gauss_w[e, g]
+        n1 = 1.0 - xi
+        pi_c += w * W
+        # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
+        a1, a2 = w * n1, w * xi
+        R[o + 1] += a1 * Wr
+        R[o + 2] += a1 * Wt
+        R[o + 4] += a2 * Wr
+        R[o + 5] += a2 * Wt
+        b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
+        band[0, o + 1] += b11 * Wrr
+        band[1, o + 1] += b11 * Wrt
+        band[0, o + 2] += b11 * Wtt
+        band[3, o + 1] += b12 * Wrr
+        band[4, o + 1] += b12 * Wrt
+        band[2, o + 2] += b12 * Wrt
+        band[3, o + 2] += b12 * Wtt
+        band[0, o + 4] += b22 * Wrr
+        band[1, o + 4] += b22 * Wrt
+        band[0, o + 5] += b22 * Wtt
     energy[0] = pi_int
     energy[1] = pi_c
     return ok, min_gap
@@ -413,11 +543,12 @@ def energies_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss
 
 @njit(cache=True, error_model="numpy")
 def assemble_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy):
+        cutoff, R, band, re, ke, energy, wk, which, series):
     """Residual R and banded tangent of the rigid beam with adhesion_full, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap)."""
+    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
+    work arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
@@ -433,16 +564,20 @@ def assemble_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
-    pi_c = 0.0
+    # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
+    n_g = gauss_xi.shape[1]
+    m = 0
+    n_series = 0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
-        for g in range(gauss_xi.shape[1]):
+        for g in range(n_g):
             xi = gauss_xi[e, g]
-            w = gauss_w[e, g]
             n1 = 1.0 - xi
             rM = y0 + n1 * u[o + 1] + xi * u[o + 4]
             th = n1 * u[o + 2] + xi * u[o + 5]
-            gap = rM - 0.5 * h * abs(math.cos(th))
+            c = math.cos(th)
+            s = math.sin(th)
+            gap = rM - 0.5 * h * abs(c)
             if gap < min_gap:
                 min_gap = gap
             if not gap > 0.0:
@@ -450,29 +585,58 @@ def assemble_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
                 continue
             if gap > cutoff:
                 continue
-            W, Wr, Wt, Wrr, Wrt, Wtt = adhesion_full(rM, th, hamaker, r0, h)
-            if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
-                    and math.isfinite(Wtt)):
-                ok = False
-                continue
-            pi_c += w * W
-            # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
-            a1, a2 = w * n1, w * xi
-            R[o + 1] += a1 * Wr
-            R[o + 2] += a1 * Wt
-            R[o + 4] += a2 * Wr
-            R[o + 5] += a2 * Wt
-            b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
-            band[0, o + 1] += b11 * Wrr
-            band[1, o + 1] += b11 * Wrt
-            band[0, o + 2] += b11 * Wtt
-            band[3, o + 1] += b12 * Wrr
-            band[4, o + 1] += b12 * Wrt
-            band[2, o + 2] += b12 * Wrt
-            band[3, o + 2] += b12 * Wtt
-            band[0, o + 4] += b22 * Wrr
-            band[1, o + 4] += b22 * Wrt
-            band[0, o + 5] += b22 * Wtt
+            wk[0, m] = rM
+            wk[1, m] = th
+            wk[2, m] = c
+            wk[3, m] = s
+            which[m] = e * n_g + g
+            if abs(c) * h < 0.1 * rM:
+                series[n_series] = m
+                n_series += 1
+            m += 1
+    # 2. the closed form at all of them in one vectorized pass, the series where it holds
+    adhesion_full_block(wk, m, hamaker, r0, h)
+    for k in range(n_series):
+        j = series[k]
+        W, Wr, Wt, Wrr, Wrt, Wtt = adhesion_full(wk[0, j], wk[1, j], hamaker, r0, h)
+        wk[4, j] = W
+        wk[5, j] = Wr
+        wk[6, j] = Wt
+        wk[7, j] = Wrr
+        wk[8, j] = Wrt
+        wk[9, j] = Wtt
+    # 3. scatter, in the order of the quadrature points
+    pi_c = 0.0
+    for j in range(m):
+        W, Wr, Wt, Wrr, Wrt, Wtt = wk[4, j], wk[5, j], wk[6, j], wk[7, j], wk[8, j], wk[9, j]
+        if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
+                and math.isfinite(Wtt)):
+            ok = False
+            continue
+        e = which[j] // n_g
+        g = which[j] - e * n_g
+        o = 3 * e
+        xi = gauss_xi[e, g]
+        w = gauss_w[e, g]
+        n1 = 1.0 - xi
+        pi_c += w * W
+        # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
+        a1, a2 = w * n1, w * xi
+        R[o + 1] += a1 * Wr
+        R[o + 2] += a1 * Wt
+        R[o + 4] += a2 * Wr
+        R[o + 5] += a2 * Wt
+        b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
+        band[0, o + 1] += b11 * Wrr
+        band[1, o + 1] += b11 * Wrt
+        band[0, o + 2] += b11 * Wtt
+        band[3, o + 1] += b12 * Wrr
+        band[4, o + 1] += b12 * Wrt
+        band[2, o + 2] += b12 * Wrt
+        band[3, o + 2] += b12 * Wtt
+        band[0, o + 4] += b22 * Wrr
+        band[1, o + 4] += b22 * Wrt
+        band[0, o + 5] += b22 * Wtt
     energy[0] = pi_int
     energy[1] = pi_c
     return ok, min_gap
@@ -512,11 +676,12 @@ def energies_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
 
 @njit(cache=True, error_model="numpy")
 def assemble_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy):
+        cutoff, R, band, re, ke, energy, wk, which, series):
     """Residual R and banded tangent of the rigid beam with adhesion_thick, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap)."""
+    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
+    work arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
@@ -532,16 +697,20 @@ def assemble_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hama
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
-    pi_c = 0.0
+    # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
+    n_g = gauss_xi.shape[1]
+    m = 0
+    n_series = 0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
-        for g in range(gauss_xi.shape[1]):
+        for g in range(n_g):
             xi = gauss_xi[e, g]
-            w = gauss_w[e, g]
             n1 = 1.0 - xi
             rM = y0 + n1 * u[o + 1] + xi * u[o + 4]
             th = n1 * u[o + 2] + xi * u[o + 5]
-            gap = rM - 0.5 * h * abs(math.cos(th))
+            c = math.cos(th)
+            s = math.sin(th)
+            gap = rM - 0.5 * h * abs(c)
             if gap < min_gap:
                 min_gap = gap
             if not gap > 0.0:
@@ -549,29 +718,56 @@ def assemble_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hama
                 continue
             if gap > cutoff:
                 continue
-            W, Wr, Wt, Wrr, Wrt, Wtt = adhesion_thick(rM, th, hamaker, r0, h)
-            if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
-                    and math.isfinite(Wtt)):
-                ok = False
-                continue
-            pi_c += w * W
-            # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
-            a1, a2 = w * n1, w * xi
-            R[o + 1] += a1 * Wr
-            R[o + 2] += a1 * Wt
-            R[o + 4] += a2 * Wr
-            R[o + 5] += a2 * Wt
-            b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
-            band[0, o + 1] += b11 * Wrr
-            band[1, o + 1] += b11 * Wrt
-            band[0, o + 2] += b11 * Wtt
-            band[3, o + 1] += b12 * Wrr
-            band[4, o + 1] += b12 * Wrt
-            band[2, o + 2] += b12 * Wrt
-            band[3, o + 2] += b12 * Wtt
-            band[0, o + 4] += b22 * Wrr
-            band[1, o + 4] += b22 * Wrt
-            band[0, o + 5] += b22 * Wtt
+            wk[0, m] = rM
+            wk[1, m] = th
+            wk[2, m] = c
+            wk[3, m] = s
+            which[m] = e * n_g + g
+            # (no series branch)
+            m += 1
+    # 2. the closed form at all of them in one vectorized pass, the series where it holds
+    adhesion_thick_block(wk, m, hamaker, r0, h)
+    for k in range(n_series):
+        j = series[k]
+        W, Wr, Wt, Wrr, Wrt, Wtt = adhesion_thick(wk[0, j], wk[1, j], hamaker, r0, h)
+        wk[4, j] = W
+        wk[5, j] = Wr
+        wk[6, j] = Wt
+        wk[7, j] = Wrr
+        wk[8, j] = Wrt
+        wk[9, j] = Wtt
+    # 3. scatter, in the order of the quadrature points
+    pi_c = 0.0
+    for j in range(m):
+        W, Wr, Wt, Wrr, Wrt, Wtt = wk[4, j], wk[5, j], wk[6, j], wk[7, j], wk[8, j], wk[9, j]
+        if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
+                and math.isfinite(Wtt)):
+            ok = False
+            continue
+        e = which[j] // n_g
+        g = which[j] - e * n_g
+        o = 3 * e
+        xi = gauss_xi[e, g]
+        w = gauss_w[e, g]
+        n1 = 1.0 - xi
+        pi_c += w * W
+        # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
+        a1, a2 = w * n1, w * xi
+        R[o + 1] += a1 * Wr
+        R[o + 2] += a1 * Wt
+        R[o + 4] += a2 * Wr
+        R[o + 5] += a2 * Wt
+        b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
+        band[0, o + 1] += b11 * Wrr
+        band[1, o + 1] += b11 * Wrt
+        band[0, o + 2] += b11 * Wtt
+        band[3, o + 1] += b12 * Wrr
+        band[4, o + 1] += b12 * Wrt
+        band[2, o + 2] += b12 * Wrt
+        band[3, o + 2] += b12 * Wtt
+        band[0, o + 4] += b22 * Wrr
+        band[1, o + 4] += b22 * Wrt
+        band[0, o + 5] += b22 * Wtt
     energy[0] = pi_int
     energy[1] = pi_c
     return ok, min_gap
@@ -611,11 +807,12 @@ def energies_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hama
 
 @njit(cache=True, error_model="numpy")
 def assemble_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy):
+        cutoff, R, band, re, ke, energy, wk, which, series):
     """Residual R and banded tangent of the rigid beam with adhesion_flat, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap)."""
+    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
+    work arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
@@ -631,15 +828,19 @@ def assemble_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
-    pi_c = 0.0
+    # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
+    n_g = gauss_xi.shape[1]
+    m = 0
+    n_series = 0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
-        for g in range(gauss_xi.shape[1]):
+        for g in range(n_g):
             xi = gauss_xi[e, g]
-            w = gauss_w[e, g]
             n1 = 1.0 - xi
             rM = y0 + n1 * u[o + 1] + xi * u[o + 4]
             th = n1 * u[o + 2] + xi * u[o + 5]
+            c = 1.0
+            s = 0.0
             gap = rM - 0.5 * h * 1.0
             if gap < min_gap:
                 min_gap = gap
@@ -648,29 +849,56 @@ def assemble_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
                 continue
             if gap > cutoff:
                 continue
-            W, Wr, Wt, Wrr, Wrt, Wtt = adhesion_flat(rM, th, hamaker, r0, h)
-            if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
-                    and math.isfinite(Wtt)):
-                ok = False
-                continue
-            pi_c += w * W
-            # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
-            a1, a2 = w * n1, w * xi
-            R[o + 1] += a1 * Wr
-            R[o + 2] += a1 * Wt
-            R[o + 4] += a2 * Wr
-            R[o + 5] += a2 * Wt
-            b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
-            band[0, o + 1] += b11 * Wrr
-            band[1, o + 1] += b11 * Wrt
-            band[0, o + 2] += b11 * Wtt
-            band[3, o + 1] += b12 * Wrr
-            band[4, o + 1] += b12 * Wrt
-            band[2, o + 2] += b12 * Wrt
-            band[3, o + 2] += b12 * Wtt
-            band[0, o + 4] += b22 * Wrr
-            band[1, o + 4] += b22 * Wrt
-            band[0, o + 5] += b22 * Wtt
+            wk[0, m] = rM
+            wk[1, m] = th
+            wk[2, m] = c
+            wk[3, m] = s
+            which[m] = e * n_g + g
+            # (no series branch)
+            m += 1
+    # 2. the closed form at all of them in one vectorized pass, the series where it holds
+    adhesion_flat_block(wk, m, hamaker, r0, h)
+    for k in range(n_series):
+        j = series[k]
+        W, Wr, Wt, Wrr, Wrt, Wtt = adhesion_flat(wk[0, j], wk[1, j], hamaker, r0, h)
+        wk[4, j] = W
+        wk[5, j] = Wr
+        wk[6, j] = Wt
+        wk[7, j] = Wrr
+        wk[8, j] = Wrt
+        wk[9, j] = Wtt
+    # 3. scatter, in the order of the quadrature points
+    pi_c = 0.0
+    for j in range(m):
+        W, Wr, Wt, Wrr, Wrt, Wtt = wk[4, j], wk[5, j], wk[6, j], wk[7, j], wk[8, j], wk[9, j]
+        if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
+                and math.isfinite(Wtt)):
+            ok = False
+            continue
+        e = which[j] // n_g
+        g = which[j] - e * n_g
+        o = 3 * e
+        xi = gauss_xi[e, g]
+        w = gauss_w[e, g]
+        n1 = 1.0 - xi
+        pi_c += w * W
+        # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
+        a1, a2 = w * n1, w * xi
+        R[o + 1] += a1 * Wr
+        R[o + 2] += a1 * Wt
+        R[o + 4] += a2 * Wr
+        R[o + 5] += a2 * Wt
+        b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
+        band[0, o + 1] += b11 * Wrr
+        band[1, o + 1] += b11 * Wrt
+        band[0, o + 2] += b11 * Wtt
+        band[3, o + 1] += b12 * Wrr
+        band[4, o + 1] += b12 * Wrt
+        band[2, o + 2] += b12 * Wrt
+        band[3, o + 2] += b12 * Wtt
+        band[0, o + 4] += b22 * Wrr
+        band[1, o + 4] += b22 * Wrt
+        band[0, o + 5] += b22 * Wtt
     energy[0] = pi_int
     energy[1] = pi_c
     return ok, min_gap
@@ -710,11 +938,12 @@ def energies_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
 
 @njit(cache=True, error_model="numpy")
 def assemble_rigid_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy):
+        cutoff, R, band, re, ke, energy, wk, which, series):
     """Residual R and banded tangent of the rigid beam with adhesion_flat_thick, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap)."""
+    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
+    work arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
@@ -730,15 +959,19 @@ def assemble_rigid_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w,
                 band[a - b, o + b] += ke[6 * a + b]
     ok = True
     min_gap = np.inf
-    pi_c = 0.0
+    # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
+    n_g = gauss_xi.shape[1]
+    m = 0
+    n_series = 0
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
-        for g in range(gauss_xi.shape[1]):
+        for g in range(n_g):
             xi = gauss_xi[e, g]
-            w = gauss_w[e, g]
             n1 = 1.0 - xi
             rM = y0 + n1 * u[o + 1] + xi * u[o + 4]
             th = n1 * u[o + 2] + xi * u[o + 5]
+            c = 1.0
+            s = 0.0
             gap = rM - 0.5 * h * 1.0
             if gap < min_gap:
                 min_gap = gap
@@ -747,29 +980,56 @@ def assemble_rigid_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w,
                 continue
             if gap > cutoff:
                 continue
-            W, Wr, Wt, Wrr, Wrt, Wtt = adhesion_flat_thick(rM, th, hamaker, r0, h)
-            if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
-                    and math.isfinite(Wtt)):
-                ok = False
-                continue
-            pi_c += w * W
-            # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
-            a1, a2 = w * n1, w * xi
-            R[o + 1] += a1 * Wr
-            R[o + 2] += a1 * Wt
-            R[o + 4] += a2 * Wr
-            R[o + 5] += a2 * Wt
-            b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
-            band[0, o + 1] += b11 * Wrr
-            band[1, o + 1] += b11 * Wrt
-            band[0, o + 2] += b11 * Wtt
-            band[3, o + 1] += b12 * Wrr
-            band[4, o + 1] += b12 * Wrt
-            band[2, o + 2] += b12 * Wrt
-            band[3, o + 2] += b12 * Wtt
-            band[0, o + 4] += b22 * Wrr
-            band[1, o + 4] += b22 * Wrt
-            band[0, o + 5] += b22 * Wtt
+            wk[0, m] = rM
+            wk[1, m] = th
+            wk[2, m] = c
+            wk[3, m] = s
+            which[m] = e * n_g + g
+            # (no series branch)
+            m += 1
+    # 2. the closed form at all of them in one vectorized pass, the series where it holds
+    adhesion_flat_thick_block(wk, m, hamaker, r0, h)
+    for k in range(n_series):
+        j = series[k]
+        W, Wr, Wt, Wrr, Wrt, Wtt = adhesion_flat_thick(wk[0, j], wk[1, j], hamaker, r0, h)
+        wk[4, j] = W
+        wk[5, j] = Wr
+        wk[6, j] = Wt
+        wk[7, j] = Wrr
+        wk[8, j] = Wrt
+        wk[9, j] = Wtt
+    # 3. scatter, in the order of the quadrature points
+    pi_c = 0.0
+    for j in range(m):
+        W, Wr, Wt, Wrr, Wrt, Wtt = wk[4, j], wk[5, j], wk[6, j], wk[7, j], wk[8, j], wk[9, j]
+        if not (math.isfinite(W) and math.isfinite(Wrr) and math.isfinite(Wrt)
+                and math.isfinite(Wtt)):
+            ok = False
+            continue
+        e = which[j] // n_g
+        g = which[j] - e * n_g
+        o = 3 * e
+        xi = gauss_xi[e, g]
+        w = gauss_w[e, g]
+        n1 = 1.0 - xi
+        pi_c += w * W
+        # local DOFs (u_y1, θ1, u_y2, θ2) = global o+1, o+2, o+4, o+5
+        a1, a2 = w * n1, w * xi
+        R[o + 1] += a1 * Wr
+        R[o + 2] += a1 * Wt
+        R[o + 4] += a2 * Wr
+        R[o + 5] += a2 * Wt
+        b11, b12, b22 = w * n1 * n1, w * n1 * xi, w * xi * xi
+        band[0, o + 1] += b11 * Wrr
+        band[1, o + 1] += b11 * Wrt
+        band[0, o + 2] += b11 * Wtt
+        band[3, o + 1] += b12 * Wrr
+        band[4, o + 1] += b12 * Wrt
+        band[2, o + 2] += b12 * Wrt
+        band[3, o + 2] += b12 * Wtt
+        band[0, o + 4] += b22 * Wrr
+        band[1, o + 4] += b22 * Wrt
+        band[0, o + 5] += b22 * Wtt
     energy[0] = pi_int
     energy[1] = pi_c
     return ok, min_gap

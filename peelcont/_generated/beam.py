@@ -1,6 +1,6 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/beam.py.
 # source sha256 symbolic/beam.py: 04f79aeaa9fc0c5d93c78c8e7cc69849435e0bcd201223148c2ab4ebe81af527
-# source sha256 symbolic/codegen.py: 1464a464c842defcae74d16a5427d3a4b168245d10706b2c59c8762d82280454
+# source sha256 symbolic/codegen.py: 0847aebf023d1bd8882c48e17fc4c5f59d6e9c9b604a3021ac60056be4353884
 # Edit symbolic/beam.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/beam.py (see its docstring)."""
 

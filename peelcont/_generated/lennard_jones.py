@@ -1,6 +1,6 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/lennard_jones.py.
 # source sha256 symbolic/lennard_jones.py: a85898c86eba2c02c58ef2c4c38ebf6fcddde0f6a89f5b23607dbb052e1138ce
-# source sha256 symbolic/codegen.py: 1464a464c842defcae74d16a5427d3a4b168245d10706b2c59c8762d82280454
+# source sha256 symbolic/codegen.py: 0847aebf023d1bd8882c48e17fc4c5f59d6e9c9b604a3021ac60056be4353884
 # Edit symbolic/lennard_jones.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/lennard_jones.py (see its docstring)."""
 

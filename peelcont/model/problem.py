@@ -72,6 +72,10 @@ class PeelingProblem:
         self._re = np.empty(6)
         self._ke = np.empty(36)
         self._energy = np.empty(2)
+        n_q = self.mesh.gauss_xi.size  # the adhesion's work arrays, a column per point
+        self._wk = np.empty((10, n_q))
+        self._which = np.empty(n_q, dtype=np.int64)
+        self._series = np.empty(n_q, dtype=np.int64)
         self._lin_energy = None
         self._key = None
         self._lin = None
@@ -110,7 +114,8 @@ class PeelingProblem:
         return self._assemble_fn(
             self.mesh.element_length, self.y0, u, *(stiffness or self.stiffness),
             self.mesh.gauss_xi, self.mesh.gauss_w, *self.adhesion_params, self.cutoff,
-            R, band, self._re, self._ke, self._energy if energy is None else energy)
+            R, band, self._re, self._ke, self._energy if energy is None else energy,
+            self._wk, self._which, self._series)
 
     def energies_full(self, u):
         """(Π_int, Π_c, admissible) at nodal displacements ``u`` [nJ/m]."""

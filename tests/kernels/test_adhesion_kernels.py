@@ -269,3 +269,37 @@ def test_continuous_across_series_switch(rM):
         above = call_all("adhesion_full", rM, sign * th_switch * (1 - 1e-13), 0.1, 0.4, h)
         for sl in GROUPS.values():
             assert relerr(below[sl], above[sl], floor=1e-300) <= 1e-9
+
+
+@pytest.mark.parametrize("stem", STEMS)
+def test_block_kernel_is_the_closed_form_at_every_column(stem):
+    """``<stem>_block`` (the vectorized closed form, cos θ and sin θ given) matches the
+    50-digit closed form at each of its columns, for states that use the closed form
+    (common A, r0, h per call, as in an assembly)."""
+    from symbolic.adhesion import BLOCK_OUT, BLOCK_ROWS
+
+    rng = np.random.default_rng(7)
+    ref = adhesion_reference(stem, "closed")
+    for _ in range(3):
+        states = random_states(rng, 60, stem)
+        A, r0, h = states[0][2:]
+        cols = []
+        for rM, th, *_ in states:
+            c = math.cos(th) if stem in ROTATED else 1.0
+            rM = rM - 0.5 * states[0][4] * abs(c) + 0.5 * h * abs(c)  # this call's h
+            if stem == "adhesion_full" and abs(c) * h < 2 * S_SWITCH * rM:
+                continue  # series branch: the caller's
+            cols.append((rM, th))
+        m = len(cols)
+        wk = np.full((10, m + 3), np.nan)  # (columns past m stay untouched)
+        for j, (rM, th) in enumerate(cols):
+            wk[BLOCK_ROWS["rM"], j], wk[BLOCK_ROWS["th"], j] = rM, th
+            wk[BLOCK_ROWS["c"], j], wk[BLOCK_ROWS["s"], j] = math.cos(th), math.sin(th)
+        getattr(gen, f"{stem}_block")(wk, m, A, r0, h)
+        assert np.all(np.isnan(wk[BLOCK_OUT:, m:]))
+        for j, (rM, th) in enumerate(cols):
+            got = wk[BLOCK_OUT:, j]
+            expect = ref(rM, th, A, r0, h)
+            for sl in GROUPS.values():
+                assert relerr(got[sl], expect[sl], floor=1e-300) <= 1e-12, (stem, rM, th)
+            assert relerr(got, call_all(stem, rM, th, A, r0, h), floor=1e-300) <= 1e-13

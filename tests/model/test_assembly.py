@@ -193,3 +193,63 @@ def test_penetration_is_inadmissible():
     u[3, 1] -= 0.3  # bottom face of node 3 below the substrate
     assert not p.admissible(u.ravel()[p.free_dofs], lam)
     assert not p.admissible(q * np.nan, lam)
+
+
+@pytest.mark.parametrize("effects", EFFECTS[:3], ids=["full", "flat", "thick"])
+@pytest.mark.parametrize("cutoff", [None, 30.0])
+def test_adhesion_assembly_is_the_sum_over_quadrature_points(effects, cutoff):
+    """The assembly's adhesion part (closed form evaluated in one vectorized pass, the
+    thickness series where it holds) equals the plain sum of the pointwise kernel's
+    W, ∇W, ∇²W over the quadrature points, with the points beyond the cutoff skipped;
+    the state has sections standing near vertical far from the substrate, so that the
+    full kernel uses both branches."""
+    from peelcont._generated import adhesion as gen
+
+    sections = dict(effects)
+    if cutoff is not None:
+        sections["adhesion"] = dict(sections.get("adhesion", {}), cutoff=cutoff)
+    p = problem("displacement", elements=24, **sections)
+    stem = {0: "adhesion_full", 1: "adhesion_flat", 2: "adhesion_thick"}[
+        EFFECTS.index(effects)]
+    rotated = stem != "adhesion_flat"
+    s = np.minimum(p.mesh.X / p.scene.geometry.adhesive_length, 1.0)
+    uy = 0.05 + 15.0 * s**2 + 60.0 * s**8  # 4 nm at the middle of L_c, 75 nm at its end
+    th = (1.55 if stem != "adhesion_thick" else 1.0) * np.sin(np.pi * s) ** 2  # 89° there
+    u = np.column_stack([0.0 * s, uy, th]).ravel()
+    R, band, energy = np.empty(p.mesh.n_dofs), np.empty((6, p.mesh.n_dofs)), np.empty(2)
+    ok, min_gap = p.assemble_full(u, R, band, stiffness=(0.0, 0.0, 0.0), energy=energy)
+    assert ok
+    R_ref, K_ref = np.zeros_like(R), np.zeros((R.size, R.size))
+    pi_c, gaps, n_series, n_cut = 0.0, [], 0, 0
+    A, r0, h = p.adhesion_params
+    for e in range(p.mesh.gauss_xi.shape[0]):
+        for g in range(p.mesh.gauss_xi.shape[1]):
+            xi, w = p.mesh.gauss_xi[e, g], p.mesh.gauss_w[e, g]
+            N = np.array([1.0 - xi, xi])
+            dofs_r, dofs_t = [3 * e + 1, 3 * e + 4], [3 * e + 2, 3 * e + 5]
+            rM = p.y0 + N @ u[dofs_r]
+            t = N @ u[dofs_t]
+            c = abs(math.cos(t)) if rotated else 1.0
+            gaps.append(rM - 0.5 * h * c)
+            if gaps[-1] > (math.inf if cutoff is None else cutoff):
+                n_cut += 1
+                continue
+            n_series += stem == "adhesion_full" and c * h < 0.1 * rM
+            W, Wr, Wt, Wrr, Wrt, Wtt = getattr(gen, stem)(rM, t, A, r0, h)
+            pi_c += w * W
+            grad = {"r": Wr, "t": Wt}
+            hess = {("r", "r"): Wrr, ("r", "t"): Wrt, ("t", "r"): Wrt, ("t", "t"): Wtt}
+            idx = {"r": dofs_r, "t": dofs_t}
+            for a in "rt":
+                R_ref[idx[a]] += w * N * grad[a]
+                for b in "rt":
+                    K_ref[np.ix_(idx[a], idx[b])] += w * np.outer(N, N) * hess[a, b]
+    if stem == "adhesion_full":
+        assert n_series >= 4  # both branches are exercised
+    if cutoff is not None:
+        assert n_cut >= 8
+    assert min_gap == min(gaps)
+    assert energy[1] == pytest.approx(pi_c, rel=1e-13)
+    assert np.allclose(R, R_ref, rtol=1e-13, atol=1e-13 * np.abs(R_ref).max())
+    K = dense(band)
+    assert np.allclose(K, K_ref, rtol=1e-13, atol=1e-13 * np.abs(K_ref).max())
