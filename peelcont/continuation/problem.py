@@ -18,6 +18,13 @@ Optional hooks (looked up with ``getattr``; a problem may omit them)
 ``terminal(q, λ) -> str | None``
     A reason string when the problem declares the branch complete (e.g. "detached").
     Default: never.
+``terminal_point(point) -> str | None``
+    The same decision for a solved :class:`~peelcont.continuation.point.Point`, from
+    the energies and reaction stored in it (no re-evaluation of its state). Default:
+    ``terminal(point.q, point.lam)``.
+``point_values(q, λ, dq, dλ) -> (energies, reaction, reaction_rate)``
+    ``energies(q, λ)``, ``reaction(q, λ)`` and ``reaction_rate(q, λ, dq, dλ)`` of one
+    solved state in one call. Default: the three calls.
 ``reaction_rate(q, λ, dq, dλ) -> float``
     The directional derivative of the reaction along (dq, dλ). It is the test function
     of reaction extrema and the slope used by the Hermite work integral. Default: a
@@ -113,10 +120,28 @@ def validate_problem(problem) -> None:
         raise ValueError("problem.size must be >= 1 and problem.bandwidth >= 0")
 
 
-def terminal_reason(problem, q, lam):
-    """``problem.terminal(q, λ)`` if the problem defines it, else None."""
+def terminal_reason(problem, q, lam, point=None):
+    """``problem.terminal(q, λ)`` if the problem defines it, else None; with the solved
+    ``point`` of (q, λ), ``problem.terminal_point(point)`` if defined."""
+    if point is not None:
+        fn = getattr(problem, "terminal_point", None)
+        if fn is not None:
+            return fn(point)
     fn = getattr(problem, "terminal", None)
     return None if fn is None else fn(q, lam)
+
+
+def point_values(problem, q, lam, dq, dlam):
+    """(energies dict, reaction, reaction rate along (dq, dλ)) of a solved state:
+    ``problem.point_values`` if defined, else :meth:`Problem.energies`,
+    :meth:`Problem.reaction` and :func:`reaction_rate`."""
+    fn = getattr(problem, "point_values", None)
+    if fn is not None:
+        energies, reaction, rate = fn(q, lam, dq, dlam)
+        return dict(energies), float(reaction), float(rate)
+    energies = {k: float(v) for k, v in problem.energies(q, lam).items()}
+    return (energies, float(problem.reaction(q, lam)),
+            float(reaction_rate(problem, q, lam, dq, dlam)))
 
 
 def force_scale(problem) -> float:

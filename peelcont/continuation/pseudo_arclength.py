@@ -37,7 +37,7 @@ from numba import njit
 from peelcont.continuation.arclength import ArcLengthMetric, max_abs_or_nan
 from peelcont.continuation.counters import Counters
 from peelcont.continuation.point import Point
-from peelcont.continuation.problem import force_scale, reaction_rate
+from peelcont.continuation.problem import force_scale, point_values
 from peelcont.linalg import factor_symmetric_banded, solve_bordered
 from peelcont.linalg.bordered import factor_solve_bordered
 from peelcont.linalg.eigen import lowest_eigenpairs
@@ -470,14 +470,12 @@ class PseudoArclength:
         along = float(np.dot(border_q, tq) + border_l * tl)
         det_sign = int(sol.det_sign * (1 if along > 0 else -1))
         eig, vecs = self.eigenpairs(ab, fact, n_eigenvalues, guess, counters)
-        problem = self.problem
-        energies = {k: float(v) for k, v in problem.energies(q, lam).items()}
+        energies, reaction, rate = point_values(self.problem, q, lam, tq, tl)
         if "total" not in energies:
             raise KeyError("problem.energies() must contain 'total'")
         return Point(q=np.array(q, dtype=float), lam=float(lam), tq=tq, tl=float(tl),
-                     reaction=float(problem.reaction(q, lam)),
-                     reaction_rate=float(reaction_rate(problem, q, lam, tq, tl)),
-                     energies=energies, inertia=int(fact.negative_count), det_sign=det_sign,
+                     reaction=reaction, reaction_rate=rate, energies=energies,
+                     inertia=int(fact.negative_count), det_sign=det_sign,
                      eigenvalues=eig, eigenvectors=vecs, newton_iterations=int(iterations),
                      step=float(step), arc_length=float(arc_length),
                      factorization=fact.method, deflated=int(sol.deflated))

@@ -432,7 +432,7 @@ class Stepper:
         if end_reason:
             done = end_reason
         elif opts.stop != "lambda_max":
-            t = terminal_reason(self.problem, end.q, end.lam)
+            t = terminal_reason(self.problem, end.q, end.lam, end)
             if t:
                 done = str(t)
         if not done and opts.stop == "snap-off" and snap is not None:

@@ -197,6 +197,17 @@ class PeelingProblem:
             return float(lin[3] @ dq + lin[5] * dlam)
         return float(self._load_free @ dq)
 
+    def point_values(self, q, lam, dq, dlam):
+        """(energies(q, λ), reaction(q, λ), reaction_rate(q, λ, dq, dλ)) in one call: the
+        engine's evaluation of a solved state, which it has just linearized."""
+        lin = self._assemble(q, lam)
+        energies = self.energies(q, lam)
+        if self.control.driven >= 0:
+            rate = float(lin[3] @ dq + lin[5] * dlam)
+        else:
+            rate = float(self._load_free @ dq)
+        return energies, lin[4], rate
+
     def force_scale(self) -> float:
         """Typical nodal force [N/m], so that the Newton tolerance is relative.
 
@@ -291,14 +302,21 @@ class PeelingProblem:
         value and (kinematic control) the reaction is below that fraction of the work of
         adhesion's scale. Under force control a detached strip is a free body whose load
         has nothing left to pull against, so the adhesion energy alone decides."""
+        return self._detached(self.energies(q, lam)["adhesion"],
+                              lambda: self.reaction(q, lam))
+
+    def terminal_point(self, point):
+        """:meth:`terminal` of a solved point, from its stored energies and reaction."""
+        return self._detached(point.energies["adhesion"], lambda: point.reaction)
+
+    def _detached(self, pi_c: float, reaction) -> str | None:
         self.initial_state()
-        pi_c = self.energies(q, lam)["adhesion"]
         scale = abs(self._pi_c0)
         if self.control.kind != "kinematic":
             return "detached" if abs(pi_c) <= DETACHED_FRACTION * scale else None
         force_scale = scale / self.scene.geometry.adhesive_length
         if abs(pi_c) <= DETACHED_FRACTION * scale and \
-                abs(self.reaction(q, lam)) <= 10 * DETACHED_FRACTION * force_scale * \
+                abs(reaction()) <= 10 * DETACHED_FRACTION * force_scale * \
                 (1.0 if self.control.name == "displacement" else self.scene.geometry.length):
             return "detached"
         return None

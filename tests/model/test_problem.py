@@ -94,6 +94,35 @@ def test_detached_strip_is_terminal_and_adhered_is_not():
     assert p.terminal(lifted[p.free_dofs], lifted[p.control.driven]) == "detached"
 
 
+@pytest.mark.parametrize("control", ["displacement", "rotation", "force"])
+def test_point_values_and_terminal_point_are_the_separate_calls(control):
+    """The engine's one-call hooks give what energies(), reaction(), reaction_rate()
+    and terminal() give for the same state."""
+    from types import SimpleNamespace
+
+    p = problem(control, elements=24)
+    rng = np.random.default_rng(29)
+    q, lam = deformed_state(p, rng)
+    dq, dlam = rng.standard_normal(p.size), 0.3
+    p.linearize(q, lam)
+    energies, reaction, rate = p.point_values(q, lam, dq, dlam)
+    assert energies == p.energies(q, lam)
+    assert reaction == p.reaction(q, lam)
+    assert rate == p.reaction_rate(q, lam, dq, dlam)
+    q0, lam0 = p.initial_state()
+    u = p.full_displacement(q0, lam0).reshape(-1, 3)
+    u[:, 1] += 1000.0
+    lifted = u.ravel()
+    lam1 = lifted[p.control.driven] if p.control.driven >= 0 else lam0
+    for qq, ll in ((q0, lam0), (q, lam), (lifted[p.free_dofs], lam1)):
+        point = SimpleNamespace(q=qq, lam=ll, energies=p.energies(qq, ll),
+                                reaction=p.reaction(qq, ll))
+        assert p.terminal_point(point) == p.terminal(qq, ll)
+    assert p.terminal_point(SimpleNamespace(
+        energies=p.energies(lifted[p.free_dofs], lam1),
+        reaction=p.reaction(lifted[p.free_dofs], lam1))) == "detached"
+
+
 @pytest.mark.parametrize("flags,variant,unused", [
     ("adhesion.section_rotation=false", "assemble_reissner_adhesion_flat", "adhesion_full"),
     ("beam.shear=false", "assemble_rigid_adhesion_full",
