@@ -147,13 +147,15 @@ class ContinuationOptions:
         Near-singular points (local minima of the lowest eigenvalue μ) are located to
         this fraction of the two steps around them. μ is flat at its minimum, so the
         reported eigenvalue is off by about ½ μ'' δ² — relative to μ's variation over the
-        steps, about the square of this fraction (1e-10 at the default). Asking for
-        ``location_tolerance`` instead takes dozens of solves per minimum, and a soft
-        strip has one minimum per element its peel front crosses. The computed μ itself
-        scatters by ~1e-11 relative (the eigensolver, not the Newton tolerance), which in
-        the flattest minima of the E0/10 branch is the variation of μ over ~1e-4 of the
-        bracket: there the minimizer's last evaluations, and the position it reports, are
-        decided by that scatter, while the eigenvalue stays exact to it.
+        steps, about the square of this fraction (1e-10 at the default). The computed μ
+        itself scatters by ~1e-11 relative (the eigensolver, not the Newton tolerance),
+        which in the flattest minima of the E0/10 branch is the variation of μ over ~1e-4
+        of the bracket: there the minimizer's last evaluations, and the position it
+        reports, are decided by that scatter, while the eigenvalue stays exact to it.
+        Past that resolution the minimizer only closes its bracket with steps of the
+        tolerance (:func:`~peelcont.continuation.special_points.parabolic_minimum`), so
+        a tighter value costs little: on E0/10, 6.4 solves per minimum at 1e-5, 6.6 at
+        1e-10. A soft strip has one minimum per element its peel front crosses.
     near_singular_ratio : float or None
         A local minimum μ of the lowest eigenvalue on a stable part is reported as a
         near-singular point when μ <= ratio · (largest lowest-eigenvalue seen so far);

@@ -411,6 +411,9 @@ def brent_root(f, a, b, fa, fb, tol: float, max_iter: int):
 #: Golden-section fraction: the step into the larger part of the bracket when the
 #: parabola is of no use.
 _GOLDEN = 0.3819660112501051
+#: Two values of the minimized function that agree to this (relative) are equal to its
+#: resolution: an eigenvalue from the eigensolver scatters by ~1e-11 relative.
+FLAT_RELATIVE = 1e-10
 
 
 def parabolic_minimum(f, a, b, c, fa, fb, fc, tol: float, max_iter: int):
@@ -423,11 +426,13 @@ def parabolic_minimum(f, a, b, c, fa, fb, fc, tol: float, max_iter: int):
     far if it lies inside the bracket and moves less than half the step before last;
     otherwise it takes a golden-section step into the larger part (Brent). Once the
     vertex is within ``tol`` of the best point, or the last step was at most 2 ``tol``,
-    the step is exactly ``tol`` into the larger part, and if that does not improve on
-    the best point the next is ``tol`` to its other side, which closes the bracket.
-    Near an eigenvalue minimum the last vertices follow the eigensolver's scatter of
-    ~1e-11; Brent's own test (scipy's) then narrows the far side by golden sections, ~3
-    evaluations more per minimum.
+    or the two best values agree to ``FLAT_RELATIVE`` (f's resolution), the step is
+    exactly ``tol`` into the larger part, and if that does not improve on the best
+    point the next is ``tol`` to its other side, which closes the bracket. Near an
+    eigenvalue minimum the last vertices follow the eigensolver's scatter of ~1e-11:
+    without the resolution test, Brent's own test (scipy's) narrows the far side of
+    the bracket by golden sections instead (on E/E0 = 0.1, 7.8 instead of 6.4
+    evaluations per minimum).
     """
     it = 0
     x, fx = b, fb
@@ -445,9 +450,11 @@ def parabolic_minimum(f, a, b, c, fa, fb, fc, tol: float, max_iter: int):
             r, q = (x - w) * (fx - fv), (x - v) * (fx - fw)
             den = 2.0 * (q - r)
             u = x - ((x - v) * q - (x - w) * r) / den if den != 0.0 else math.nan
-            if abs(u - x) < tol or abs(last) <= 2.0 * tol:
-                # the vertex is the best point, or the last step was already that small
-                # (the vertices then follow the rounding of f): close the bracket
+            if abs(u - x) < tol or abs(last) <= 2.0 * tol or \
+                    abs(fw - fx) <= FLAT_RELATIVE * abs(fx):
+                # the vertex is the best point, or the last step was already that small,
+                # or the two best values agree to the resolution of f (the vertices then
+                # follow its rounding): close the bracket
                 d = toward
             elif a + tol < u < c - tol and abs(u - x) < 0.5 * abs(before_last):
                 d = u - x

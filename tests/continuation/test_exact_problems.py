@@ -146,7 +146,9 @@ WITH_MINIMA = sorted(n for n in SPECIAL
 def test_near_singular_minima_cost_few_solves_and_tightening_changes_nothing(branches, name):
     """A minimum of the lowest eigenvalue is flat: located to ``minimum_tolerance`` of its
     bracket, the eigenvalue is already exact to the test tolerance, so a far tighter
-    location gives the same value, for a handful of solves per minimum."""
+    location gives the same value; each costs a handful of solves per minimum, the
+    tighter one hardly more (past the eigenvalue's resolution only the closing steps
+    remain)."""
     p, b = branches(name, "deflated")
     minima = [sp for sp in b.special_points if sp.kind == "near-singular"]
     assert minima
@@ -156,4 +158,6 @@ def test_near_singular_minima_cost_few_solves_and_tightening_changes_nothing(bra
     for sp, st in zip(minima, tight_minima):
         assert abs(sp.eigenvalue - st.eigenvalue) <= EIGENVALUE_TOL_MIN
         assert sp.iterations <= 20
-    assert b.counters.location_solves < tight.counters.location_solves
+    solves = sum(sp.iterations for sp in minima)
+    assert solves <= 10 * len(minima)
+    assert sum(sp.iterations for sp in tight_minima) <= solves + 2 * len(minima)
