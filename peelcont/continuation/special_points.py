@@ -173,9 +173,12 @@ class LocationContext:
         # id(base) -> (base, {σ: point}): the points re-solved from each base, whose
         # interpolant starts the next solve in their bracket
         self._solved = {}
-        # id(point) -> (point, base, K, its LDLᵀ) of points solved with fewer than the
-        # reported eigenvalues: their factorization gives those without a re-solve
+        # id(point) -> (point, base, K, its LDLᵀ) of the last RESULTS_KEPT points solved
+        # with fewer than the reported eigenvalues: their factorization gives those
+        # without a re-solve; older ones keep (point, base, σ, h_ref, start) in _starts,
+        # to be re-solved from the same start (the same state, bit for bit)
         self._results = {}
+        self._starts = {}
 
     def solve(self, base, sigma: float, h_ref: float, n_eigenvalues: int = 0, end=None,
               reported: bool = True):
@@ -207,6 +210,9 @@ class LocationContext:
         if n_eig < self.n_eigenvalues:
             # (the tangent is the problem's buffer, which the next assembly overwrites)
             self._results[id(point)] = (point, base, res.ab.copy(), res.fact)
+            self._starts[id(point)] = (point, base, sigma, h_ref, start)
+            if len(self._results) > RESULTS_KEPT:  # bounded memory on a fine mesh
+                del self._results[next(iter(self._results))]
         return point
 
     @staticmethod
@@ -224,15 +230,28 @@ class LocationContext:
     def reported(self, point):
         """``point`` (solved by :meth:`solve`) with the lowest eigenpairs every accepted
         point has: computed from the factorization its solve kept, warm-started as the
-        solve would have (from its base's eigenvectors)."""
+        solve would have (from its base's eigenvectors); for a point solved more than
+        ``RESULTS_KEPT`` solves ago, by re-solving it from the same start."""
         n = self.n_eigenvalues
-        if point.eigenvalues.size >= n or id(point) not in self._results:
+        if point.eigenvalues.size >= n:
             return point
-        _, base, ab, fact = self._results.pop(id(point))
-        guess = base.eigenvectors if base.eigenvectors.size else None
-        point.eigenvalues, point.eigenvectors = self.algorithm.eigenpairs(
-            ab, fact, n, guess, self.counters)
-        return point
+        if id(point) in self._results:
+            _, base, ab, fact = self._results.pop(id(point))
+            guess = base.eigenvectors if base.eigenvectors.size else None
+            point.eigenvalues, point.eigenvectors = self.algorithm.eigenpairs(
+                ab, fact, n, guess, self.counters)
+            return point
+        if id(point) not in self._starts:
+            return point
+        _, base, sigma, h_ref, start = self._starts[id(point)]
+        self.counters.location_solves += 1
+        again, res = self.algorithm.solve_step(base, sigma, h_ref, self.counters,
+                                               n_eigenvalues=n, start=start)
+        if again is None:  # it converged before from this start: only a changed problem
+            logger.warning("re-solving the point at lambda=%.12g failed: %s", point.lam,
+                           res.reason)
+            return point
+        return again
 
     def eigenvalue(self, point, m: int) -> float:
         """Eigenvalue of ascending index m of K_qq at ``point`` (computed if not stored)."""
@@ -349,6 +368,10 @@ def _bracketed(kind, a, b, why, detail=""):
                         eigenvalue=b.lowest_eigenvalue, energies=dict(b.energies),
                         state=b.q.copy(), detail=d, point=b, sigma=b.step)
 
+
+#: Location solves whose factorization is kept for the eigenpairs of a reported point
+#: (older ones are re-solved if reported: the reported one is nearly always among them).
+RESULTS_KEPT = 3
 
 #: Relative part of the root finder's tolerance (a few units of rounding in σ).
 _RTOL = 4 * np.finfo(float).eps

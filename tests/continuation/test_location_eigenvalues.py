@@ -56,9 +56,13 @@ def test_branch_end_at_a_located_bound_has_its_eigenvalues():
                                                         abs=1e-13)
 
 
-def test_reported_state_is_the_root_finders_state(monkeypatch):
+@pytest.mark.parametrize("kept", [spm.RESULTS_KEPT, 0])
+def test_reported_state_is_the_root_finders_state(monkeypatch, kept):
     """A located point is a state the root finder evaluated (without eigenvalues), and
-    the eigenvalues reported with it are those of that very state."""
+    the eigenvalues reported with it are those of that very state: from the kept
+    factorization, or (kept = 0: none kept) re-solved from the same start, bit for
+    bit."""
+    monkeypatch.setattr(spm, "RESULTS_KEPT", kept)
     seen = []
     orig = spm.LocationContext.solve
 
