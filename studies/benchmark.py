@@ -544,14 +544,38 @@ def startup(s: Settings) -> dict:
     return out
 
 
+#: A fresh interpreter that imports numpy and numba and runs one trivial jitted function:
+#: the least any process running numba kernels holds (prints VmHWM [bytes]).
+_NUMBA_FLOOR = r'''
+import numpy, numba
+f = numba.njit(lambda x: x + 1.0)
+f(1.0)
+with open("/proc/self/status") as fh:
+    print(next(1024 * int(l.split()[1]) for l in fh if l.startswith("VmHWM:")))
+'''
+
+
+def numba_floor() -> float | None:
+    """VmHWM of :data:`_NUMBA_FLOOR` [bytes]; None where /proc is not there."""
+    done = subprocess.run([sys.executable, "-c", _NUMBA_FLOOR], capture_output=True,
+                          text=True, timeout=600)
+    return float(done.stdout.split()[-1]) if done.returncode == 0 and done.stdout else None
+
+
 def memory(s: Settings) -> dict:
-    """Peak resident memory of a process tracing the default branch to snap-off [bytes]."""
+    """Peak resident memory of a process tracing the default branch to snap-off [bytes],
+    and of a process that only runs one trivial numba function (``numba_floor``)."""
     out = {}
     for elements in s.memory_elements:
         r = _child(elements)
         out[str(elements)] = {k: r[k] for k in ("rss_peak", "rss_start", "rss_import",
                                                 "rss_setup", "states_bytes", "points")}
         log.info("memory, %d elements: %.1f MB", elements, r["rss_peak"] / 1e6)
+    floor_bytes = numba_floor()
+    for r in out.values():
+        r["numba_floor"] = floor_bytes
+    log.info("memory of a trivial numba process: %s MB",
+             "n/a" if floor_bytes is None else f"{floor_bytes / 1e6:.1f}")
     return out
 
 
@@ -674,7 +698,10 @@ def _why(parts: dict) -> dict:
                               f"{slowest['linearizations'] * t1_floor:.2f} s)",
         "cold_start": f"compiling: set-up {cold['setup']:.1f} s + first branch "
                       f"{cold['branch']:.1f} s; import {cold['import']:.1f} s",
-        "memory_3000": f"{mem['rss_import'] / 1e6:.0f} MB after importing numpy, scipy, "
+        "memory_3000": (f"a process running one trivial numba function peaks at "
+                        f"{mem['numba_floor'] / 1e6:.0f} MB; " if mem.get("numba_floor")
+                        else "") +
+                       f"{mem['rss_import'] / 1e6:.0f} MB after importing numpy, scipy, "
                        f"numba, {mem['rss_setup'] / 1e6:.0f} MB once the kernels are "
                        f"loaded, before any step; the branch's states "
                        f"{mem['states_bytes'] / 1e6:.0f} MB",
@@ -776,6 +803,11 @@ def startup_rows(st: dict, elements: int) -> list:
 
 def memory_rows(mem: dict) -> list:
     rows = []
+    floor_bytes = next(iter(mem.values())).get("numba_floor")
+    if floor_bytes:
+        rows.append(_row("peak memory", "numba's own floor", floor_bytes / 1e6, "MB",
+                         "VmHWM of a fresh interpreter that imports numpy and numba and "
+                         "runs one trivial jitted function"))
     for elements, r in mem.items():
         rows.append(_row("peak memory", f"{elements} elements, to snap-off", r["rss_peak"] / 1e6,
                          "MB", f"VmHWM of the process: {r['rss_start'] / 1e6:.0f} MB bare "

@@ -81,12 +81,20 @@ def test_study_follows_the_contract():
 
 
 def test_table_has_every_row(result):
-    expected = dict(EXPECTED, **{"peak memory": ("30 elements, to snap-off",)})
+    expected = dict(EXPECTED, **{"peak memory": ("numba's own floor",
+                                                 "30 elements, to snap-off")})
     found = {}
     for row in result["rows"]:
         found.setdefault(row["section"], []).append(row["quantity"])
     assert found == {k: list(v) for k, v in expected.items()}
     assert result["table"]["quantity"] == [r["quantity"] for r in result["rows"]]
+
+
+def test_memory_reports_numba_s_own_floor_below_the_run(parts):
+    """The floor row measures a process that runs numba at all; a run holds more."""
+    for r in parts["memory"].values():
+        assert 50e6 < r["numba_floor"] < r["rss_peak"]
+        assert r["rss_import"] < r["rss_peak"]
 
 
 def test_numbers_are_finite_and_positive(result):
