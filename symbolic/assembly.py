@@ -18,9 +18,9 @@ from __future__ import annotations
 from symbolic.adhesion import COMBINATIONS, has_series, series_condition
 
 BEAMS = {
-    "reissner": ("beam_reissner_energy_residual_tangent(le, EA, GA, EI, {dofs}, ee, re, ke)",
+    "reissner": ("beam_reissner_block(wb, n_el, le, EA, GA, EI)",
                  "beam_reissner_energy(le, EA, GA, EI, {dofs})"),
-    "rigid": ("beam_rigid_energy_residual_tangent(le, EA, EI, {dofs}, ee, re, ke)",
+    "rigid": ("beam_rigid_block(wb, n_el, le, EA, EI)",
               "beam_rigid_energy(le, EA, EI, {dofs})"),
 }
 
@@ -29,25 +29,37 @@ DOFS = "u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5]"
 ASSEMBLE = '''
 @njit(cache=True, error_model="numpy")
 def assemble_{beam}_{stem}(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy, wk, which, series):
+        cutoff, R, band, energy, wb, wk, which, series):
     """Residual R and banded tangent of the {beam} beam with {stem}, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
-    work arrays for the n_q quadrature points."""
+    (admissible, min_gap). ``wb`` (36, n_el) is the beam's work array (see
+    symbolic/beam.py), ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are work
+    arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
-    pi_int = 0.0
-    ee = np.empty(1)
+    # the beam: DOFs and cos, sin of θ_m into wb's columns, one vectorized pass for every
+    # element's energy, residual and tangent, then the scatter
     for e in range(n_el):
         o = 3 * e
-        {beam_rt}
-        pi_int += ee[0]
         for a in range(6):
-            R[o + a] += re[a]
+            wb[a, e] = u[o + a]
+        tm = 0.5 * u[o + 2] + 0.5 * u[o + 5]
+        wb[6, e] = math.cos(tm)
+        wb[7, e] = math.sin(tm)
+    {beam_rt}
+    pi_int = 0.0
+    for e in range(n_el):
+        o = 3 * e
+        pi_int += wb[8, e]
+        for a in range(6):
+            R[o + a] += wb[9 + a, e]
+        i = 15
+        for a in range(6):
             for b in range(a + 1):
-                band[a - b, o + b] += ke[6 * a + b]
+                band[a - b, o + b] += wb[i, e]
+                i += 1
     ok = True
     min_gap = np.inf
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
@@ -177,6 +189,7 @@ def render() -> str:
     for b, s in variants():
         rotated = COMBINATIONS[s][0]
         rt, e = BEAMS[b]
+        # (cos and sin together: the compiler computes both in one call)
         trig = f"c = math.cos(th){indent}s = math.sin(th)" if rotated else \
             f"c = 1.0{indent}s = 0.0"
         mark = (f"if {series_condition('c')}:{indent}    series[n_series] = m"

@@ -67,6 +67,26 @@ def derivatives(shear: bool = True):
     return pi, res, tan
 
 
+#: Rows of a block kernel's work array: the six nodal DOFs of an element, then cos θ_m and
+#: sin θ_m; the outputs follow from BLOCK_OUT: Π_e, the residual (6), the lower triangle
+#: of the tangent by rows (k_00, k_10, k_11, k_20, …: 21).
+BLOCK_ROWS = {str(d): i for i, d in enumerate(DOFS)} | {"c": 6, "s": 7}
+BLOCK_OUT = 8
+cos_m = sp.Symbol("c", real=True)
+sin_m = sp.Symbol("s", real=True)
+
+
+def block_outputs(shear: bool = True):
+    """Π_e, residual and lower tangent with cos θ_m, sin θ_m as symbols ``c``, ``s``."""
+    pi, res, tan = derivatives(shear)
+    low = [tan[6 * a + b] for a in range(6) for b in range(a + 1)]
+    tm = (t1 + t2) / 2
+    trig = {sp.cos(tm): cos_m, sp.sin(tm): sin_m}
+    out = [e.subs(trig) for e in [pi] + res + low]
+    assert not any(e.has(sp.sin, sp.cos) for e in out)
+    return out
+
+
 def kernels():
     from symbolic.codegen import Kernel
 
@@ -86,5 +106,10 @@ def kernels():
                    out_arrays=("e", "r", "k"), split=(1, 7),
                    doc=f"Energy (into e, 1), residual (into r, 6) and tangent (into k, 36) "
                        f"of one {kind} element."),
+            Kernel(f"beam_{tag}_block", args + (cos_m, sin_m), block_outputs(shear),
+                   rows=tuple(BLOCK_ROWS.items()), out_row=BLOCK_OUT,
+                   doc=f"Energy, residual and lower tangent of {kind} elements j < m from "
+                       f"their DOFs, cos θ_m, sin θ_m in the rows of wk (see BLOCK_ROWS in "
+                       f"symbolic/beam.py): one vectorized loop."),
         ]
     return out

@@ -1,5 +1,5 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/assembly.py.
-# source sha256 symbolic/assembly.py: a9e83db9e20e53c203df8edc673af8e3eb4fe666f3e573acd17412532ff5df87
+# source sha256 symbolic/assembly.py: fa912e1d8d538d7b66141fceea2cf0f08185d72b3771c65e6d1dbae7bf88dec4
 # source sha256 symbolic/codegen.py: 0847aebf023d1bd8882c48e17fc4c5f59d6e9c9b604a3021ac60056be4353884
 # Edit symbolic/assembly.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/assembly.py (see its docstring)."""
@@ -10,32 +10,44 @@ import numpy as np
 from numba import njit
 
 from peelcont._generated.adhesion import adhesion_flat, adhesion_flat_block, adhesion_flat_energy, adhesion_flat_thick, adhesion_flat_thick_block, adhesion_flat_thick_energy, adhesion_full, adhesion_full_block, adhesion_full_energy, adhesion_thick, adhesion_thick_block, adhesion_thick_energy
-from peelcont._generated.beam import beam_reissner_energy, beam_reissner_energy_residual_tangent, beam_rigid_energy, beam_rigid_energy_residual_tangent
+from peelcont._generated.beam import beam_reissner_block, beam_reissner_energy, beam_rigid_block, beam_rigid_energy
 
 __all__ = ["assemble_reissner_adhesion_full", "energies_reissner_adhesion_full", "assemble_reissner_adhesion_thick", "energies_reissner_adhesion_thick", "assemble_reissner_adhesion_flat", "energies_reissner_adhesion_flat", "assemble_reissner_adhesion_flat_thick", "energies_reissner_adhesion_flat_thick", "assemble_rigid_adhesion_full", "energies_rigid_adhesion_full", "assemble_rigid_adhesion_thick", "energies_rigid_adhesion_thick", "assemble_rigid_adhesion_flat", "energies_rigid_adhesion_flat", "assemble_rigid_adhesion_flat_thick", "energies_rigid_adhesion_flat_thick"]
 
 
 @njit(cache=True, error_model="numpy")
 def assemble_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy, wk, which, series):
+        cutoff, R, band, energy, wb, wk, which, series):
     """Residual R and banded tangent of the reissner beam with adhesion_full, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
-    work arrays for the n_q quadrature points."""
+    (admissible, min_gap). ``wb`` (36, n_el) is the beam's work array (see
+    symbolic/beam.py), ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are work
+    arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
-    pi_int = 0.0
-    ee = np.empty(1)
+    # the beam: DOFs and cos, sin of θ_m into wb's columns, one vectorized pass for every
+    # element's energy, residual and tangent, then the scatter
     for e in range(n_el):
         o = 3 * e
-        beam_reissner_energy_residual_tangent(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], ee, re, ke)
-        pi_int += ee[0]
         for a in range(6):
-            R[o + a] += re[a]
+            wb[a, e] = u[o + a]
+        tm = 0.5 * u[o + 2] + 0.5 * u[o + 5]
+        wb[6, e] = math.cos(tm)
+        wb[7, e] = math.sin(tm)
+    beam_reissner_block(wb, n_el, le, EA, GA, EI)
+    pi_int = 0.0
+    for e in range(n_el):
+        o = 3 * e
+        pi_int += wb[8, e]
+        for a in range(6):
+            R[o + a] += wb[9 + a, e]
+        i = 15
+        for a in range(6):
             for b in range(a + 1):
-                band[a - b, o + b] += ke[6 * a + b]
+                band[a - b, o + b] += wb[i, e]
+                i += 1
     ok = True
     min_gap = np.inf
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
@@ -150,25 +162,37 @@ def energies_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
 
 @njit(cache=True, error_model="numpy")
 def assemble_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy, wk, which, series):
+        cutoff, R, band, energy, wb, wk, which, series):
     """Residual R and banded tangent of the reissner beam with adhesion_thick, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
-    work arrays for the n_q quadrature points."""
+    (admissible, min_gap). ``wb`` (36, n_el) is the beam's work array (see
+    symbolic/beam.py), ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are work
+    arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
-    pi_int = 0.0
-    ee = np.empty(1)
+    # the beam: DOFs and cos, sin of θ_m into wb's columns, one vectorized pass for every
+    # element's energy, residual and tangent, then the scatter
     for e in range(n_el):
         o = 3 * e
-        beam_reissner_energy_residual_tangent(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], ee, re, ke)
-        pi_int += ee[0]
         for a in range(6):
-            R[o + a] += re[a]
+            wb[a, e] = u[o + a]
+        tm = 0.5 * u[o + 2] + 0.5 * u[o + 5]
+        wb[6, e] = math.cos(tm)
+        wb[7, e] = math.sin(tm)
+    beam_reissner_block(wb, n_el, le, EA, GA, EI)
+    pi_int = 0.0
+    for e in range(n_el):
+        o = 3 * e
+        pi_int += wb[8, e]
+        for a in range(6):
+            R[o + a] += wb[9 + a, e]
+        i = 15
+        for a in range(6):
             for b in range(a + 1):
-                band[a - b, o + b] += ke[6 * a + b]
+                band[a - b, o + b] += wb[i, e]
+                i += 1
     ok = True
     min_gap = np.inf
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
@@ -281,25 +305,37 @@ def energies_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, h
 
 @njit(cache=True, error_model="numpy")
 def assemble_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy, wk, which, series):
+        cutoff, R, band, energy, wb, wk, which, series):
     """Residual R and banded tangent of the reissner beam with adhesion_flat, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
-    work arrays for the n_q quadrature points."""
+    (admissible, min_gap). ``wb`` (36, n_el) is the beam's work array (see
+    symbolic/beam.py), ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are work
+    arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
-    pi_int = 0.0
-    ee = np.empty(1)
+    # the beam: DOFs and cos, sin of θ_m into wb's columns, one vectorized pass for every
+    # element's energy, residual and tangent, then the scatter
     for e in range(n_el):
         o = 3 * e
-        beam_reissner_energy_residual_tangent(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], ee, re, ke)
-        pi_int += ee[0]
         for a in range(6):
-            R[o + a] += re[a]
+            wb[a, e] = u[o + a]
+        tm = 0.5 * u[o + 2] + 0.5 * u[o + 5]
+        wb[6, e] = math.cos(tm)
+        wb[7, e] = math.sin(tm)
+    beam_reissner_block(wb, n_el, le, EA, GA, EI)
+    pi_int = 0.0
+    for e in range(n_el):
+        o = 3 * e
+        pi_int += wb[8, e]
+        for a in range(6):
+            R[o + a] += wb[9 + a, e]
+        i = 15
+        for a in range(6):
             for b in range(a + 1):
-                band[a - b, o + b] += ke[6 * a + b]
+                band[a - b, o + b] += wb[i, e]
+                i += 1
     ok = True
     min_gap = np.inf
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
@@ -412,25 +448,37 @@ def energies_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
 
 @njit(cache=True, error_model="numpy")
 def assemble_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy, wk, which, series):
+        cutoff, R, band, energy, wb, wk, which, series):
     """Residual R and banded tangent of the reissner beam with adhesion_flat_thick, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
-    work arrays for the n_q quadrature points."""
+    (admissible, min_gap). ``wb`` (36, n_el) is the beam's work array (see
+    symbolic/beam.py), ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are work
+    arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
-    pi_int = 0.0
-    ee = np.empty(1)
+    # the beam: DOFs and cos, sin of θ_m into wb's columns, one vectorized pass for every
+    # element's energy, residual and tangent, then the scatter
     for e in range(n_el):
         o = 3 * e
-        beam_reissner_energy_residual_tangent(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], ee, re, ke)
-        pi_int += ee[0]
         for a in range(6):
-            R[o + a] += re[a]
+            wb[a, e] = u[o + a]
+        tm = 0.5 * u[o + 2] + 0.5 * u[o + 5]
+        wb[6, e] = math.cos(tm)
+        wb[7, e] = math.sin(tm)
+    beam_reissner_block(wb, n_el, le, EA, GA, EI)
+    pi_int = 0.0
+    for e in range(n_el):
+        o = 3 * e
+        pi_int += wb[8, e]
+        for a in range(6):
+            R[o + a] += wb[9 + a, e]
+        i = 15
+        for a in range(6):
             for b in range(a + 1):
-                band[a - b, o + b] += ke[6 * a + b]
+                band[a - b, o + b] += wb[i, e]
+                i += 1
     ok = True
     min_gap = np.inf
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
@@ -543,25 +591,37 @@ def energies_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss
 
 @njit(cache=True, error_model="numpy")
 def assemble_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy, wk, which, series):
+        cutoff, R, band, energy, wb, wk, which, series):
     """Residual R and banded tangent of the rigid beam with adhesion_full, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
-    work arrays for the n_q quadrature points."""
+    (admissible, min_gap). ``wb`` (36, n_el) is the beam's work array (see
+    symbolic/beam.py), ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are work
+    arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
-    pi_int = 0.0
-    ee = np.empty(1)
+    # the beam: DOFs and cos, sin of θ_m into wb's columns, one vectorized pass for every
+    # element's energy, residual and tangent, then the scatter
     for e in range(n_el):
         o = 3 * e
-        beam_rigid_energy_residual_tangent(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], ee, re, ke)
-        pi_int += ee[0]
         for a in range(6):
-            R[o + a] += re[a]
+            wb[a, e] = u[o + a]
+        tm = 0.5 * u[o + 2] + 0.5 * u[o + 5]
+        wb[6, e] = math.cos(tm)
+        wb[7, e] = math.sin(tm)
+    beam_rigid_block(wb, n_el, le, EA, EI)
+    pi_int = 0.0
+    for e in range(n_el):
+        o = 3 * e
+        pi_int += wb[8, e]
+        for a in range(6):
+            R[o + a] += wb[9 + a, e]
+        i = 15
+        for a in range(6):
             for b in range(a + 1):
-                band[a - b, o + b] += ke[6 * a + b]
+                band[a - b, o + b] += wb[i, e]
+                i += 1
     ok = True
     min_gap = np.inf
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
@@ -676,25 +736,37 @@ def energies_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
 
 @njit(cache=True, error_model="numpy")
 def assemble_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy, wk, which, series):
+        cutoff, R, band, energy, wb, wk, which, series):
     """Residual R and banded tangent of the rigid beam with adhesion_thick, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
-    work arrays for the n_q quadrature points."""
+    (admissible, min_gap). ``wb`` (36, n_el) is the beam's work array (see
+    symbolic/beam.py), ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are work
+    arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
-    pi_int = 0.0
-    ee = np.empty(1)
+    # the beam: DOFs and cos, sin of θ_m into wb's columns, one vectorized pass for every
+    # element's energy, residual and tangent, then the scatter
     for e in range(n_el):
         o = 3 * e
-        beam_rigid_energy_residual_tangent(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], ee, re, ke)
-        pi_int += ee[0]
         for a in range(6):
-            R[o + a] += re[a]
+            wb[a, e] = u[o + a]
+        tm = 0.5 * u[o + 2] + 0.5 * u[o + 5]
+        wb[6, e] = math.cos(tm)
+        wb[7, e] = math.sin(tm)
+    beam_rigid_block(wb, n_el, le, EA, EI)
+    pi_int = 0.0
+    for e in range(n_el):
+        o = 3 * e
+        pi_int += wb[8, e]
+        for a in range(6):
+            R[o + a] += wb[9 + a, e]
+        i = 15
+        for a in range(6):
             for b in range(a + 1):
-                band[a - b, o + b] += ke[6 * a + b]
+                band[a - b, o + b] += wb[i, e]
+                i += 1
     ok = True
     min_gap = np.inf
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
@@ -807,25 +879,37 @@ def energies_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hama
 
 @njit(cache=True, error_model="numpy")
 def assemble_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy, wk, which, series):
+        cutoff, R, band, energy, wb, wk, which, series):
     """Residual R and banded tangent of the rigid beam with adhesion_flat, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
-    work arrays for the n_q quadrature points."""
+    (admissible, min_gap). ``wb`` (36, n_el) is the beam's work array (see
+    symbolic/beam.py), ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are work
+    arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
-    pi_int = 0.0
-    ee = np.empty(1)
+    # the beam: DOFs and cos, sin of θ_m into wb's columns, one vectorized pass for every
+    # element's energy, residual and tangent, then the scatter
     for e in range(n_el):
         o = 3 * e
-        beam_rigid_energy_residual_tangent(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], ee, re, ke)
-        pi_int += ee[0]
         for a in range(6):
-            R[o + a] += re[a]
+            wb[a, e] = u[o + a]
+        tm = 0.5 * u[o + 2] + 0.5 * u[o + 5]
+        wb[6, e] = math.cos(tm)
+        wb[7, e] = math.sin(tm)
+    beam_rigid_block(wb, n_el, le, EA, EI)
+    pi_int = 0.0
+    for e in range(n_el):
+        o = 3 * e
+        pi_int += wb[8, e]
+        for a in range(6):
+            R[o + a] += wb[9 + a, e]
+        i = 15
+        for a in range(6):
             for b in range(a + 1):
-                band[a - b, o + b] += ke[6 * a + b]
+                band[a - b, o + b] += wb[i, e]
+                i += 1
     ok = True
     min_gap = np.inf
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
@@ -938,25 +1022,37 @@ def energies_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
 
 @njit(cache=True, error_model="numpy")
 def assemble_rigid_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0, h,
-        cutoff, R, band, re, ke, energy, wk, which, series):
+        cutoff, R, band, energy, wb, wk, which, series):
     """Residual R and banded tangent of the rigid beam with adhesion_flat_thick, and its energies
     (Π_int, Π_c) into ``energy`` (the adhesion's from the W the tangent's kernel gives
     with its derivatives: an accepted state needs no second pass); returns
-    (admissible, min_gap). ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are
-    work arrays for the n_q quadrature points."""
+    (admissible, min_gap). ``wb`` (36, n_el) is the beam's work array (see
+    symbolic/beam.py), ``wk`` (10, n_q), ``which`` and ``series`` (n_q, int64) are work
+    arrays for the n_q quadrature points."""
     R[:] = 0.0
     band[:, :] = 0.0
     n_el = u.size // 3 - 1
-    pi_int = 0.0
-    ee = np.empty(1)
+    # the beam: DOFs and cos, sin of θ_m into wb's columns, one vectorized pass for every
+    # element's energy, residual and tangent, then the scatter
     for e in range(n_el):
         o = 3 * e
-        beam_rigid_energy_residual_tangent(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5], ee, re, ke)
-        pi_int += ee[0]
         for a in range(6):
-            R[o + a] += re[a]
+            wb[a, e] = u[o + a]
+        tm = 0.5 * u[o + 2] + 0.5 * u[o + 5]
+        wb[6, e] = math.cos(tm)
+        wb[7, e] = math.sin(tm)
+    beam_rigid_block(wb, n_el, le, EA, EI)
+    pi_int = 0.0
+    for e in range(n_el):
+        o = 3 * e
+        pi_int += wb[8, e]
+        for a in range(6):
+            R[o + a] += wb[9 + a, e]
+        i = 15
+        for a in range(6):
             for b in range(a + 1):
-                band[a - b, o + b] += ke[6 * a + b]
+                band[a - b, o + b] += wb[i, e]
+                i += 1
     ok = True
     min_gap = np.inf
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns

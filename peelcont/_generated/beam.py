@@ -1,5 +1,5 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/beam.py.
-# source sha256 symbolic/beam.py: 04f79aeaa9fc0c5d93c78c8e7cc69849435e0bcd201223148c2ab4ebe81af527
+# source sha256 symbolic/beam.py: 212e1371096421c3ad9b4459de824b23309322c7dc3cc6bbea2d0ff3d5623165
 # source sha256 symbolic/codegen.py: 0847aebf023d1bd8882c48e17fc4c5f59d6e9c9b604a3021ac60056be4353884
 # Edit symbolic/beam.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/beam.py (see its docstring)."""
@@ -8,7 +8,7 @@ import math
 
 from numba import njit
 
-__all__ = ["beam_reissner_energy", "beam_reissner_residual", "beam_reissner_tangent", "beam_reissner_energy_residual_tangent", "beam_rigid_energy", "beam_rigid_residual", "beam_rigid_tangent", "beam_rigid_energy_residual_tangent"]
+__all__ = ["beam_reissner_energy", "beam_reissner_residual", "beam_reissner_tangent", "beam_reissner_energy_residual_tangent", "beam_reissner_block", "beam_rigid_energy", "beam_rigid_residual", "beam_rigid_tangent", "beam_rigid_energy_residual_tangent", "beam_rigid_block"]
 
 
 @njit(cache=True, error_model="numpy")
@@ -284,6 +284,105 @@ def beam_reissner_energy_residual_tangent(le, EA, GA, EI, ux1, uy1, t1, ux2, uy2
     k[34] = x69
     k[35] = x67
     return
+
+
+@njit(cache=True, error_model="numpy")
+def beam_reissner_block(wk, m, le, EA, GA, EI):
+    """Energy, residual and lower tangent of shear-flexible (Reissner) elements j < m from their DOFs, cos θ_m, sin θ_m in the rows of wk (see BLOCK_ROWS in symbolic/beam.py): one vectorized loop."""
+    for j in range(m):
+        ux1 = wk[0, j]
+        uy1 = wk[1, j]
+        t1 = wk[2, j]
+        ux2 = wk[3, j]
+        uy2 = wk[4, j]
+        t2 = wk[5, j]
+        c = wk[6, j]
+        s = wk[7, j]
+        xr0 = (1.0/(le))
+        x0 = (xr0*xr0)
+        x1 = EI*x0
+        x2 = xr0
+        x3 = x2*(-uy1 + uy2)
+        x4 = s*x3
+        x5 = x2*(-ux1 + ux2) + 1.0
+        x6 = c*x5
+        x7 = x4 + x6 - 1.0
+        x8 = c*x3
+        x9 = -x5
+        x10 = s*x9
+        x11 = x10 + x8
+        x12 = (0.5)*le
+        x13 = EA*x7
+        x14 = c*x2
+        x15 = x13*x14
+        x16 = -2.0*GA*s*x11*x2 + 2.0*x15
+        x17 = s*x2
+        x18 = x13*x17
+        x19 = GA*x11
+        x20 = x14*x19
+        x21 = 2.0*x18 + 2.0*x20
+        x22 = 2.0*t1 - 2.0*t2
+        x23 = s*x5
+        x24 = EA*(-x23 + x8)
+        x25 = c*x9
+        x26 = GA*(x25 - x4)
+        x27 = x11*x26 + x24*x7
+        x28 = (c*c)
+        x29 = 2.0*x0
+        x30 = EA*x29
+        x31 = (s*s)
+        x32 = GA*x29
+        x33 = x28*x30 + x31*x32
+        x34 = x12*x33
+        x35 = c*s
+        x36 = x30*x35 - x32*x35
+        x37 = x12*x36
+        x38 = x28*x32 + x30*x31
+        x39 = x12*x38
+        x40 = x18 + x20
+        x41 = -x14*x24 + x17*x26 + x40
+        x42 = x12*x41
+        x43 = x15 - x17*x19
+        x44 = x14*x26 + x17*x24 + x43
+        x45 = -x12*x44
+        x46 = 2.0*x1
+        x47 = (0.5)*x8
+        x48 = -0.5*x23 + x47
+        x49 = (0.5)*x4
+        x50 = (0.5)*x25 - x49
+        x51 = x13*(-x49 - 0.5*x6) + x19*(-0.5*x10 - x47) + x24*x48 + x26*x50
+        x52 = x12*(x46 + x51)
+        x53 = -x12*x36
+        x54 = 2.0*x17
+        x55 = GA*x50
+        wk[8, j] = x12*(EA*(x7*x7) + GA*(x11*x11) + x1*((-t1 + t2)*(-t1 + t2)))
+        wk[9, j] = -x12*x16
+        wk[10, j] = -x12*x21
+        wk[11, j] = x12*(x1*x22 + x27)
+        wk[12, j] = x12*x16
+        wk[13, j] = x12*x21
+        wk[14, j] = x12*(-x1*x22 + x27)
+        wk[15, j] = x34
+        wk[16, j] = x37
+        wk[17, j] = x39
+        wk[18, j] = x42
+        wk[19, j] = x45
+        wk[20, j] = x52
+        wk[21, j] = -x12*x33
+        wk[22, j] = x53
+        wk[23, j] = x12*(2.0*EA*c*x2*x48 - x40 - x54*x55)
+        wk[24, j] = x34
+        wk[25, j] = x53
+        wk[26, j] = -x12*x38
+        wk[27, j] = x12*(EA*x48*x54 + 2.0*x14*x55 + x43)
+        wk[28, j] = x37
+        wk[29, j] = x39
+        wk[30, j] = x42
+        wk[31, j] = x45
+        wk[32, j] = x12*(-x46 + x51)
+        wk[33, j] = -x12*x41
+        wk[34, j] = x12*x44
+        wk[35, j] = x52
 
 
 @njit(cache=True, error_model="numpy")
@@ -568,3 +667,108 @@ def beam_rigid_energy_residual_tangent(le, EA, EI, ux1, uy1, t1, ux2, uy2, t2, e
     k[34] = x74
     k[35] = x72
     return
+
+
+@njit(cache=True, error_model="numpy")
+def beam_rigid_block(wk, m, le, EA, EI):
+    """Energy, residual and lower tangent of shear-rigid (penalty) elements j < m from their DOFs, cos θ_m, sin θ_m in the rows of wk (see BLOCK_ROWS in symbolic/beam.py): one vectorized loop."""
+    for j in range(m):
+        ux1 = wk[0, j]
+        uy1 = wk[1, j]
+        t1 = wk[2, j]
+        ux2 = wk[3, j]
+        uy2 = wk[4, j]
+        t2 = wk[5, j]
+        c = wk[6, j]
+        s = wk[7, j]
+        xr0 = (1.0/(le))
+        x0 = (xr0*xr0)
+        x1 = EI*x0
+        x2 = xr0
+        x3 = x2*(-uy1 + uy2)
+        x4 = s*x3
+        x5 = x2*(-ux1 + ux2) + 1.0
+        x6 = c*x5
+        x7 = x4 + x6 - 1.0
+        x8 = c*x3
+        x9 = -x5
+        x10 = s*x9
+        x11 = x10 + x8
+        x12 = 1000.0*x1
+        x13 = (0.5)*le
+        x14 = EA*x7
+        x15 = x14*x2
+        x16 = c*x15
+        x17 = (xr0*xr0*xr0)
+        x18 = -2000.0*EI*s*x11*x17 + 2.0*x16
+        x19 = s*x15
+        x20 = 2000.0*EI
+        x21 = x11*x17
+        x22 = c*x20*x21 + 2.0*x19
+        x23 = 2.0*t1 - 2.0*t2
+        x24 = s*x5
+        x25 = EA*(-x24 + x8)
+        x26 = c*x9
+        x27 = x26 - x4
+        x28 = x12*x27
+        x29 = x11*x28 + x25*x7
+        x30 = (c*c)
+        x31 = 2.0*EA
+        x32 = x0*x31
+        x33 = (s*s)
+        x34 = x20*(xr0*xr0*xr0*xr0)
+        x35 = x30*x32 + x33*x34
+        x36 = x13*x35
+        x37 = c*s
+        x38 = x32*x37 - x34*x37
+        x39 = x13*x38
+        x40 = x30*x34 + x32*x33
+        x41 = x13*x40
+        x42 = x2*x25
+        x43 = x17*x27
+        x44 = 1000.0*EI
+        x45 = s*x44
+        x46 = c*x44
+        x47 = x19 + x21*x46
+        x48 = -c*x42 + x43*x45 + x47
+        x49 = x13*x48
+        x50 = x16 - x21*x45
+        x51 = s*x42 + x43*x46 + x50
+        x52 = -x13*x51
+        x53 = 2.0*x1
+        x54 = (0.5)*x8
+        x55 = -0.5*x24 + x54
+        x56 = (0.5)*x4
+        x57 = (0.5)*x26 - x56
+        x58 = x11*x12*(-0.5*x10 - x54) + x14*(-x56 - 0.5*x6) + x25*x55 + x28*x57
+        x59 = x13*(x53 + x58)
+        x60 = -x13*x38
+        x61 = x17*x20*x57
+        wk[8, j] = x13*(EA*(x7*x7) + x1*((-t1 + t2)*(-t1 + t2)) + (x11*x11)*x12)
+        wk[9, j] = -x13*x18
+        wk[10, j] = -x13*x22
+        wk[11, j] = x13*(x1*x23 + x29)
+        wk[12, j] = x13*x18
+        wk[13, j] = x13*x22
+        wk[14, j] = x13*(-x1*x23 + x29)
+        wk[15, j] = x36
+        wk[16, j] = x39
+        wk[17, j] = x41
+        wk[18, j] = x49
+        wk[19, j] = x52
+        wk[20, j] = x59
+        wk[21, j] = -x13*x35
+        wk[22, j] = x60
+        wk[23, j] = x13*(2.0*EA*c*x2*x55 - s*x61 - x47)
+        wk[24, j] = x36
+        wk[25, j] = x60
+        wk[26, j] = -x13*x40
+        wk[27, j] = x13*(c*x61 + s*x2*x31*x55 + x50)
+        wk[28, j] = x39
+        wk[29, j] = x41
+        wk[30, j] = x49
+        wk[31, j] = x52
+        wk[32, j] = x13*(-x53 + x58)
+        wk[33, j] = -x13*x48
+        wk[34, j] = x13*x51
+        wk[35, j] = x59

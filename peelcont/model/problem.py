@@ -69,8 +69,7 @@ class PeelingProblem:
         self._u = np.empty(n)
         self._R = np.empty(n)
         self._band = np.empty((BANDWIDTH + 1, n))
-        self._re = np.empty(6)
-        self._ke = np.empty(36)
+        self._wb = np.empty((36, self.mesh.n_elements))  # the beam's, a column per element
         self._energy = np.empty(2)
         n_q = self.mesh.gauss_xi.size  # the adhesion's work arrays, a column per point
         self._wk = np.empty((10, n_q))
@@ -114,7 +113,7 @@ class PeelingProblem:
         return self._assemble_fn(
             self.mesh.element_length, self.y0, u, *(stiffness or self.stiffness),
             self.mesh.gauss_xi, self.mesh.gauss_w, *self.adhesion_params, self.cutoff,
-            R, band, self._re, self._ke, self._energy if energy is None else energy,
+            R, band, self._energy if energy is None else energy, self._wb,
             self._wk, self._which, self._series)
 
     def energies_full(self, u):

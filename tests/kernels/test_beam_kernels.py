@@ -153,3 +153,36 @@ def test_shear_rigid_element_suppresses_shear():
     e_rigid = gen.beam_rigid_energy(le, EA, EI, *q)
     assert relerr(e_flex, le / 2 * GA * gam**2) <= 1e-12
     assert relerr(e_rigid, le / 2 * SHEAR_PENALTY * EI / le**2 * gam**2) <= 1e-12
+
+
+@pytest.mark.parametrize("shear", [True, False])
+@pytest.mark.parametrize("E", [E0 / 30, E0, 1e6 * E0])
+def test_block_kernel_matches_mpmath_at_every_column(shear, E):
+    """``beam_<tag>_block`` (the vectorized kernel the assembly calls, cos θ_m and sin θ_m
+    given) gives each column's energy, residual and lower tangent as the 50-digit
+    reference does; columns past m are left alone."""
+    from symbolic.beam import BLOCK_OUT
+
+    tag = "reissner" if shear else "rigid"
+    block = getattr(gen, f"beam_{tag}_block")
+    ref = beam_reference(shear)
+    rng = np.random.default_rng(5)
+    le = 0.667
+    stiff = stiffness(E, shear=shear)
+    m = 25
+    wb = np.full((36, m + 2), np.nan)
+    states = [random_state(rng, le) for _ in range(m)]
+    for j, q in enumerate(states):
+        wb[:6, j] = q
+        tm = 0.5 * q[2] + 0.5 * q[5]
+        wb[6, j], wb[7, j] = math.cos(tm), math.sin(tm)
+    block(wb, m, le, *stiff)
+    assert np.all(np.isnan(wb[BLOCK_OUT:, m:]))
+    low = [(a, b) for a in range(6) for b in range(a + 1)]
+    for j, q in enumerate(states):
+        e_ref, r_ref, k_ref = ref(le, *stiff, *q)
+        k_ref = np.asarray(k_ref, dtype=float).reshape(6, 6)
+        assert relerr(wb[BLOCK_OUT, j], e_ref, 1e-300) <= 1e-12
+        assert relerr(wb[BLOCK_OUT + 1:BLOCK_OUT + 7, j], r_ref, 1e-300) <= 1e-12
+        assert relerr(wb[BLOCK_OUT + 7:, j], np.array([k_ref[a, b] for a, b in low]),
+                      1e-300) <= 1e-12
