@@ -6,13 +6,13 @@ traffic, no Python, no branching. This module gives the two factors.
 
 **Operations of one iteration** (:func:`newton_iteration_flops`), by part:
 
-- *beam*: one ``beam_reissner_energy_residual_tangent`` call per element plus the
-  scatter of its residual (6) and lower tangent (21 entries) into the band and the sum
-  of its energy;
-- *adhesion*: one ``adhesion_full`` call per Gauss point on [0, L_c] (closed-form
-  branch: the series branch for sections near vertical is not taken on the stable
-  branch) plus the interpolation of (r_M, θ), the weighted scatter of its gradient
-  and Hessian and the weighted sum of its energy;
+- *beam*: one column of ``beam_reissner_block`` per element (its energy, residual and
+  lower tangent) plus the scatter of its residual (6) and lower tangent (21 entries)
+  into the band and the sum of its energy;
+- *adhesion*: one column of ``adhesion_full_block`` per Gauss point on [0, L_c]
+  (closed form: the series branch for sections near vertical is not taken on the
+  stable branch) plus the interpolation of (r_M, θ), the weighted scatter of its
+  gradient and Hessian and the weighted sum of its energy;
 - *factorization*: banded LDLᵀ of the free tangent, n = 3 (elements + 1) − 2 unknowns,
   half-bandwidth kd = 5;
 - *solves*: two banded solves with that factor (the bordered corrector solves for R and
@@ -161,6 +161,8 @@ class _Counter:
             return self._op("compare", ("cmp",) + tuple(keys))
         if isinstance(node, ast.Tuple):
             return ("tuple",) + tuple(self.expr(x) for x in node.elts)
+        if isinstance(node, ast.Subscript):  # an input read from a block kernel's rows
+            return ("arg", ast.unparse(node))
         raise ValueError(f"unexpected syntax in a kernel: {ast.unparse(node)}")
 
     def block(self, statements, take_if: bool):
@@ -179,6 +181,9 @@ class _Counter:
             elif isinstance(st, ast.If):
                 self.expr(st.test)
                 if take_if and self.block(st.body, take_if):
+                    return True
+            elif isinstance(st, ast.For):  # a block kernel: one column, one point's work
+                if self.block(st.body, take_if):
                     return True
             else:
                 raise ValueError(f"unexpected statement in a kernel: {ast.unparse(st)}")
@@ -275,8 +280,8 @@ def newton_iteration_flops(elements: int = ELEMENTS, gauss_points: int = GAUSS_P
     from peelcont._generated import adhesion as gen_adh
     from peelcont._generated import beam as gen_beam
 
-    beam_k = kernel_operations(gen_beam.beam_reissner_energy_residual_tangent)
-    adh_k = kernel_operations(gen_adh.adhesion_full)
+    beam_k = kernel_operations(gen_beam.beam_reissner_block)
+    adh_k = kernel_operations(gen_adh.adhesion_full_block)
     points = adhesion_points(elements, gauss_points)
     n = 3 * (elements + 1) - PRESCRIBED
     ops = {
@@ -289,8 +294,7 @@ def newton_iteration_flops(elements: int = ELEMENTS, gauss_points: int = GAUSS_P
     ops["total"] = ops["assembly"] + ops["factorization"] + ops["solves"]
     out = {part: flops(c) for part, c in ops.items()}
     out.update(operations=ops, n=n, points=points,
-               kernels={"beam_reissner_energy_residual_tangent": beam_k,
-                        "adhesion_full": adh_k})
+               kernels={"beam_reissner_block": beam_k, "adhesion_full_block": adh_k})
     return out
 
 

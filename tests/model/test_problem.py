@@ -126,7 +126,7 @@ def test_point_values_and_terminal_point_are_the_separate_calls(control):
 @pytest.mark.parametrize("flags,variant,unused", [
     ("adhesion.section_rotation=false", "assemble_reissner_adhesion_flat", "adhesion_full"),
     ("beam.shear=false", "assemble_rigid_adhesion_full",
-     "beam_reissner_energy_residual_tangent"),
+     "beam_reissner_block"),
 ])
 def test_a_run_compiles_only_the_kernels_it_uses(flags, variant, unused):
     code = (
