@@ -676,6 +676,11 @@ def _why(parts: dict) -> dict:
     at_floor = snap["linearizations"] * fl["floor"]["total"]
     prod = parts["peer"][f"production_{DEFAULT_EIGENVALUES}"]
     prod_floor = prod["linearizations"] / prod["points"] * per_element * prod["elements"]
+    # the same per point with only the measured LDLᵀ and bordered solve of each iteration
+    # (scaled linearly to the peer's mesh)
+    lin_solve = (prod["linearizations"] / prod["points"]
+                 * (it["factorization"] + it["bordered_solve"]) * prod["elements"]
+                 / it["elements"])
     t1 = parts["table1"][str(max(WORKERS))]
     t1_iterations = [b["linearizations"] for b in t1["branches"]]
     slowest = max(t1["branches"], key=lambda b: b["linearizations"])
@@ -688,7 +693,10 @@ def _why(parts: dict) -> dict:
                           f"{1e6 * fl['floor']['total']:.1f} µs = {at_floor:.2f} s",
         "peer_speedup": f"with every iteration at the floor: "
                         f"{parts['peer']['peer']['per_point'] / prod_floor:.1f} × "
-                        f"({prod['linearizations'] / prod['points']:.2f} iterations per point)",
+                        f"({prod['linearizations'] / prod['points']:.2f} iterations per "
+                        f"point); with an assembly that cost nothing, the factorization "
+                        f"and bordered solve alone as measured: "
+                        f"{parts['peer']['peer']['per_point'] / lin_solve:.0f} ×",
         "iteration_vs_floor": f"numerical parts {fl['ratio']['total']:.2f} × the floor; "
                               f"Python overhead {100 * it['python'] / it['engine']:.0f} % "
                               f"of the iteration",
