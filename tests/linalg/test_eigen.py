@@ -271,13 +271,21 @@ def test_lapack_fallback_of_a_large_matrix_gives_no_vectors(monkeypatch):
     assert lowest_eigenpairs(small, k)[1].shape == (k, 90)
 
 
+def _forbid_cold_path(monkeypatch):
+    """Make the cold path of lowest_eigenpairs raise, to see that a warm start answered."""
+    import peelcont.linalg.eigen as eig_mod
+
+    def no_cold(*args, **kwargs):
+        raise AssertionError("went cold")
+
+    monkeypatch.setattr(eig_mod, "_cold", no_cold)
+
+
 def test_a_guess_on_the_wrong_pairs_falls_back_to_the_second_guess(monkeypatch):
     """A start whose block (the k wanted rows and the two guard rows) spans eigenvectors
     0, 1, 3, 4, 5 exactly is an invariant subspace: it converges at once onto pairs 0, 1,
     3; the count rejects them (λ_2 lies below), and the second start, the true lowest
     vectors slightly perturbed, is tried warm before any cold solve."""
-    import peelcont.linalg.eigen as eig_mod
-
     A = beam_like(300, seed=21)
     ab = banded(A, 5)
     w, V = np.linalg.eigh(A)
@@ -286,10 +294,7 @@ def test_a_guess_on_the_wrong_pairs_falls_back_to_the_second_guess(monkeypatch):
     rng = np.random.default_rng(5)
     near = V[:, :3].T + 1e-4 * rng.standard_normal((3, 300))
 
-    def no_cold(*args, **kwargs):
-        raise AssertionError("went cold")
-
-    monkeypatch.setattr(eig_mod, "_cold", no_cold)
+    _forbid_cold_path(monkeypatch)
     values, vectors = lowest_eigenpairs(ab, 3, lt=lt, negative=neg, guess=wrong,
                                         second_guess=near)
     check_pairs(ab, values, vectors, 3, 1e-14 * band_norm_inf(ab))
@@ -302,17 +307,12 @@ def test_a_guess_on_the_wrong_pairs_falls_back_to_the_second_guess(monkeypatch):
 def test_the_same_array_as_both_guesses_is_one_warm_start(monkeypatch):
     """Passing the previous vectors as guess and as second_guess (no extrapolation was
     possible) starts warm from them once (not never)."""
-    import peelcont.linalg.eigen as eig_mod
-
     A = beam_like(300, seed=11)
     _, guess = lowest_eigenpairs(banded(A, 5), 3)
     ab = banded(A + 1e-3 * (beam_like(300, 12) - beam_like(300, 13)), 5)
     lt, neg = factor(ab)
 
-    def no_cold(*args, **kwargs):
-        raise AssertionError("went cold")
-
-    monkeypatch.setattr(eig_mod, "_cold", no_cold)
+    _forbid_cold_path(monkeypatch)
     values, vectors = lowest_eigenpairs(ab, 3, lt=lt, negative=neg, guess=guess,
                                         second_guess=guess)
     check_pairs(ab, values, vectors, 3, 1e-14 * band_norm_inf(ab))
