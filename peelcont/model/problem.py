@@ -191,7 +191,10 @@ class PeelingProblem:
         Kinematic control: P = ∂Π/∂λ, so dP = K_{λq}·dq + K_{λλ} dλ (the driven DOF's
         tangent column and diagonal). Force control: δ = f·u, so dδ = f·dq.
         """
-        lin = self._assemble(q, lam)
+        return self._rate(self._assemble(q, lam), dq, dlam)
+
+    def _rate(self, lin, dq, dlam) -> float:
+        """:meth:`reaction_rate` from the linearization ``lin`` of :meth:`_assemble`."""
         if self.control.driven >= 0:
             return float(lin[3] @ dq + lin[5] * dlam)
         return float(self._load_free @ dq)
@@ -200,12 +203,7 @@ class PeelingProblem:
         """(energies(q, λ), reaction(q, λ), reaction_rate(q, λ, dq, dλ)) in one call: the
         engine's evaluation of a solved state, which it has just linearized."""
         lin = self._assemble(q, lam)
-        energies = self.energies(q, lam)
-        if self.control.driven >= 0:
-            rate = float(lin[3] @ dq + lin[5] * dlam)
-        else:
-            rate = float(self._load_free @ dq)
-        return energies, lin[4], rate
+        return self.energies(q, lam), lin[4], self._rate(lin, dq, dlam)
 
     def force_scale(self) -> float:
         """Typical nodal force [N/m], so that the Newton tolerance is relative.
