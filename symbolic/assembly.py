@@ -177,6 +177,12 @@ def variants():
 
 def render() -> str:
     """The body of ``peelcont/_generated/assembly.py`` after the header."""
+    from symbolic import adhesion, beam
+
+    # the loops above write and read the block kernels' rows by number
+    assert adhesion.BLOCK_ROWS == {"rM": 0, "th": 1, "c": 2, "s": 3}
+    assert adhesion.BLOCK_OUT == 4
+    assert list(beam.BLOCK_ROWS.values()) == list(range(8)) and beam.BLOCK_OUT == 8
     beam_names = sorted({n for rt, e in BEAMS.values() for n in (rt.split("(")[0], e.split("(")[0])})
     adh_names = sorted({n for s in COMBINATIONS for n in (s, f"{s}_energy", f"{s}_block")})
     out = ["import math", "", "import numpy as np", "from numba import njit", "",

@@ -1,5 +1,5 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/assembly.py.
-# source sha256 symbolic/assembly.py: fa912e1d8d538d7b66141fceea2cf0f08185d72b3771c65e6d1dbae7bf88dec4
+# source sha256 symbolic/assembly.py: 8601bb3f06759925e9cc923f5b213c753248a803d53168251bab38d6e12a2400
 # source sha256 symbolic/codegen.py: 0847aebf023d1bd8882c48e17fc4c5f59d6e9c9b604a3021ac60056be4353884
 # Edit symbolic/assembly.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/assembly.py (see its docstring)."""
