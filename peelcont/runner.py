@@ -34,16 +34,13 @@ class OutputError(PeelcontError):
 
 def options_from_scene(scene, checkpoint_path=None):
     """The engine's :class:`ContinuationOptions` from a scene's ``[continuation]`` and
-    ``[output]`` sections."""
+    ``[output]`` sections (:meth:`peelcont.scene.Continuation.option_values`; the
+    options a scene does not state keep ``ContinuationOptions``'s defaults)."""
     from peelcont.continuation import ContinuationOptions
 
-    c, o = scene.continuation, scene.output
+    o = scene.output
     return ContinuationOptions(
-        initial_step=c.initial_step, min_step=c.min_step, max_step=c.max_step,
-        max_lambda_step=c.max_lambda_step, target_iterations=c.target_iterations,
-        max_iterations=c.max_iterations, tolerance=c.tolerance, max_steps=c.max_steps,
-        lambda_max=c.lambda_max, lambda_min=c.lambda_min, stop=c.stop,
-        lambda_weight=c.lambda_weight, n_eigenvalues=c.eigenvalues,
+        **scene.continuation.option_values(),
         state_stride=max(o.state_stride, 1),
         checkpoint_every=o.checkpoint_every if checkpoint_path else 0,
         checkpoint_path=str(checkpoint_path) if checkpoint_path else None)

@@ -17,6 +17,7 @@ import dataclasses
 import math
 from dataclasses import dataclass, field
 
+from peelcont.defaults import CONTINUATION_DEFAULTS as _DEFAULT
 from peelcont.errors import PeelcontError
 
 #: What ends a branch besides failure and ``max_steps``:
@@ -53,50 +54,72 @@ def _inf_to_str(v):
 class ContinuationOptions:
     """Settings of :class:`peelcont.continuation.Stepper`.
 
+    The options a scene can state take their defaults from
+    :data:`peelcont.defaults.CONTINUATION_DEFAULTS`, the same values as the scene's
+    ``[continuation]`` section: ``ContinuationOptions()`` and a scene that states
+    nothing trace alike.
+
     Parameters
     ----------
     initial_step : float
-        First arc-length step (clipped to ``max_step``). The step then adapts, so this
-        only matters for the first few points.
+        First arc-length step (clipped to ``max_step``), in the scaled norm below. The
+        step then adapts, so this only matters for the first few points. Default 0.05.
     min_step : float
         The run fails (status "failed") when the step has to fall below this: a step that
         small means the corrector cannot follow the branch, and going on would only
-        hide the problem.
+        hide the problem. It also floors the length the increment test of ``tolerance``
+        is relative to. Default 1e-7.
     max_step : float
-        Upper bound on the arc-length step; the main guard for resolution along smooth
-        parts, where Newton would happily take very long steps.
+        Upper bound on the arc-length step. The arc length is the scaled 2-norm over
+        every unknown, so on a beam of many elements one step of modest Δλ already
+        measures several units: ``max_lambda_step``, not this bound, then sets the output
+        density (on the gecko strip Δu = 0.25 nm is about 3; a bound of 2 cost its
+        branch 50 % more points). Default 50.
     max_lambda_step : float
-        Cap on |Δλ| between consecutive points ("dense output": e.g. Δu ≤ 0.25 nm for the
-        paper's curves). The predictor aims at 0.97 of the cap so the corrected point
-        rarely exceeds it; one that does is rejected and retried shorter, so the cap holds
-        strictly.
+        Cap on |Δλ| between consecutive points ("dense output", in the unit of λ: Δu ≤
+        0.25 nm for the paper's curves, docs/theory.md §3). The predictor aims at 0.97 of
+        the cap so the corrected point rarely exceeds it; one that does is rejected and
+        retried shorter, so the cap holds strictly. Default 0.25.
     target_iterations : int
         Newton iterations per step the step control aims at: fewer → the step grows
         (up to ``max_growth``), more → it shrinks. A handful keeps the predictor inside
         Newton's quadratic basin with a margin, which is what prevents branch jumps.
+        Default 4.
     max_iterations : int
-        Newton iterations before a step is rejected and retried shorter.
+        Newton iterations before a step is rejected and retried shorter. Default 15.
     tolerance : float
-        Newton stops when ``‖R‖∞ <= tolerance · force_scale`` (the problem's typical
-        residual entry, default 1) *and* the error estimate of the state, the last
-        correction times its contraction factor (Deuflhard's θ·‖δx‖), is at most
-        ``tolerance`` times the step length: the first test asks for equilibrium, the
-        second for a converged state (small residuals can hide a soft direction).
+        What a converged point satisfies, both of: the residual's largest entry
+        ``‖R(q, λ)‖∞ <= tolerance · force_scale`` (the problem's typical nodal force,
+        1 if it states none), and the Newton correction computed at that iterate,
+        ``‖(δq, δλ)‖_W <= tolerance · max(h, min_step)``, measured in the scaled
+        arc-length 2-norm above and relative to the step h (or to the bracketing step
+        while a special point is located): the first asks for equilibrium, the second
+        for a converged state, since small residuals can hide a soft direction. The
+        correction estimates the accepted iterate's error (the next one's is of its
+        square). An iterate whose correction has stalled at rounding level
+        (≤ 100 ε ‖(q, λ)‖_W after two iterations) is accepted too. The initial state is
+        polished to the residual test alone. Default 1e-8: on the gecko branches
+        (E/E0 = 0.1, 1, 1e4) it changes the peak force, snap-off point and peeling work
+        by less than 2e-9 relative against 1e-10, far below their discretization error
+        (2.5e-4 at 300 elements, ``peelcont study accuracy-cost``).
     max_steps : int
         Accepted steps before the run stops (status "finished", stop reason
-        "max_steps").
+        "max_steps"). Default 100000.
     lambda_max, lambda_min : float
         The branch ends where λ leaves [lambda_min, lambda_max]; the crossing point is
-        located and becomes the last point.
+        located and becomes the last point. Defaults 400 and 0 (in the unit of λ; for
+        the gecko strip 400 nm is twice its length, and below its starting value λ = 0
+        a branch has left the physical range: the pulled end below its initial height).
+        ``math.inf`` / ``-math.inf`` remove a bound.
     stop : str
-        One of :data:`STOP_CONDITIONS`.
+        One of :data:`STOP_CONDITIONS`. Default "detached".
     lambda_weight : float
         w_λ in the arc-length norm. For a kinematic control with λ a length, 1 is
-        natural; a larger weight makes steps shorter in λ relative to q.
+        natural; a larger weight makes steps shorter in λ relative to q. Default 1.
     n_eigenvalues : int
-        Lowest eigenvalues of K_qq reported at every accepted point (0: none). LAPACK's
-        banded eigensolver costs O(n² kd) (6 ms at n = 900), so this is opt-in; the
-        near-singular points need at least 1.
+        Lowest eigenvalues of K_qq reported at every accepted point (0: none). Stability
+        comes from the inertia of the factorization whatever this is; the near-singular
+        points need at least 1, and 0 saves the banded eigensolver. Default 3.
     max_retries : int
         Rejections allowed for one step before the run fails.
     jump_factor : float
@@ -182,19 +205,19 @@ class ContinuationOptions:
         the sign instead makes the largest scaled component of the tangent positive.)
     """
 
-    initial_step: float = 0.05
-    min_step: float = 1e-10
-    max_step: float = 5.0
-    max_lambda_step: float = math.inf
-    target_iterations: int = 4
-    max_iterations: int = 15
-    tolerance: float = 1e-10
-    max_steps: int = 20000
-    lambda_max: float = math.inf
-    lambda_min: float = -math.inf
-    stop: str = "detached"
-    lambda_weight: float = 1.0
-    n_eigenvalues: int = 0
+    initial_step: float = _DEFAULT["initial_step"]
+    min_step: float = _DEFAULT["min_step"]
+    max_step: float = _DEFAULT["max_step"]
+    max_lambda_step: float = _DEFAULT["max_lambda_step"]
+    target_iterations: int = _DEFAULT["target_iterations"]
+    max_iterations: int = _DEFAULT["max_iterations"]
+    tolerance: float = _DEFAULT["tolerance"]
+    max_steps: int = _DEFAULT["max_steps"]
+    lambda_max: float = _DEFAULT["lambda_max"]
+    lambda_min: float = _DEFAULT["lambda_min"]
+    stop: str = _DEFAULT["stop"]
+    lambda_weight: float = _DEFAULT["lambda_weight"]
+    n_eigenvalues: int = _DEFAULT["n_eigenvalues"]
     max_retries: int = 12
     jump_factor: float = 0.3
     max_angle: float = 0.5

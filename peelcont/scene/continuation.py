@@ -1,7 +1,8 @@
 """The ``[continuation]`` section: options of the arc-length engine, as a scene states them.
 
 Only types and ranges are checked here; what the numbers do is the engine's
-business (SPEC §8). Step lengths are measured in the engine's scaled norm,
+business (SPEC §8), and their defaults are the engine's too (one table,
+:mod:`peelcont.defaults`). Step lengths are measured in the engine's scaled norm,
 ‖(Δu, ℓ Δθ, w Δλ)‖, with displacements in nm, rotations multiplied by the length
 ℓ = ``rotation_length`` and Δλ by ``lambda_weight``: without the scaling a step
 would mix nm and rad and its size would depend on the units.
@@ -9,18 +10,31 @@ would mix nm and rad and its size would depend on the units.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
+from peelcont.defaults import CONTINUATION_DEFAULTS as _DEFAULT
+from peelcont.defaults import SCENE_OPTION_NAMES
 from peelcont.scene.parameter import SceneValueError, choice, integer, real
 from peelcont.scene.section import Section
 
 STOPS = ("detached", "snap-off", "lambda_max")
 """Allowed values of ``continuation.stop``."""
 
+SCENE_ONLY = ("rotation_length",)
+"""Keys of the section that are not engine options: the problem's, read by the model."""
+
 
 @dataclass(frozen=True)
 class Continuation(Section):
     """Pseudo-arclength continuation options of a scene (SPEC §8).
+
+    Every key but ``rotation_length`` is an option of
+    :class:`peelcont.continuation.ContinuationOptions` under the same name
+    (``eigenvalues`` is ``n_eigenvalues``) with the same default, taken from
+    :data:`peelcont.defaults.CONTINUATION_DEFAULTS`; what each option bounds and why its
+    default is what it is, is documented there. :meth:`option_values` maps a section
+    onto the options. Here only types and ranges are checked.
 
     Parameters
     ----------
@@ -31,11 +45,7 @@ class Continuation(Section):
         Smallest arc-length step before the run fails, ``min_step > 0``.
         Default 1e-7.
     max_step : float
-        Largest arc-length step, ``max_step >= min_step``. Default 50. The arc length
-        is the scaled 2-norm over every DOF, so one step of the gecko strip at
-        Δu = 0.25 nm already measures about 3: the ``max_lambda_step`` cap, not this
-        one, sets the output density (a bound of 2 cost the default branch 50 % more
-        points).
+        Largest arc-length step, ``max_step >= min_step``. Default 50.
     max_lambda_step : float
         Cap on |Δλ| per step, for dense output of the curve, ``> 0``; in nm for
         displacement control, rad for rotation, N/m for force. Default 0.25
@@ -47,11 +57,9 @@ class Continuation(Section):
         Newton iterations after which a step is rejected and shortened,
         ``max_iterations >= 2``. Default 15.
     tolerance : float
-        Newton tolerance on the relative residual and on the corrector's last
-        increment relative to the step, ``0 < tolerance < 1``. Default 1e-8: on the
-        gecko branches (E/E0 = 0.1, 1, 1e4) it changes the peak force, snap-off point
-        and peeling work by less than 2e-9 relative against 1e-10, far below their
-        discretization error (2.5e-4 at 300 elements, ``studies/accuracy_cost.py``).
+        Newton tolerance on the largest residual entry relative to the problem's force
+        scale and on the last correction relative to the step, ``0 < tolerance < 1``.
+        Default 1e-8.
     max_steps : int
         Continuation steps after which the run stops, ``max_steps >= 1``.
         Default 100000.
@@ -71,6 +79,8 @@ class Continuation(Section):
     rotation_length : float or None
         Length ℓ in nm that multiplies rotations in the arc-length norm,
         ``rotation_length > 0``; None (key absent): the strip height. Default None.
+        A property of the problem's norm, not an engine option (see
+        :attr:`peelcont.scene.Scene.rotation_length`).
     lambda_weight : float
         Weight w of Δλ in the arc-length norm (nm per unit of λ),
         ``lambda_weight > 0``. Default 1.0.
@@ -89,27 +99,40 @@ class Continuation(Section):
 
     section_name = "continuation"
 
-    initial_step: float = real(0.05, "first arc-length step (scaled norm)", "nm", gt=0,
-                               relation="min_step <= initial_step <= max_step")
-    min_step: float = real(1e-7, "smallest arc-length step", "nm", gt=0)
-    max_step: float = real(50.0, "largest arc-length step", "nm", gt=0,
+    initial_step: float = real(_DEFAULT["initial_step"], "first arc-length step (scaled norm)",
+                               "nm", gt=0, relation="min_step <= initial_step <= max_step")
+    min_step: float = real(_DEFAULT["min_step"], "smallest arc-length step", "nm", gt=0)
+    max_step: float = real(_DEFAULT["max_step"], "largest arc-length step", "nm", gt=0,
                            relation="max_step >= min_step")
-    max_lambda_step: float = real(0.25, "cap on |d lambda| per step, in the unit of lambda",
-                                  gt=0)
-    target_iterations: int = integer(4, "Newton iterations the step control aims at", ge=1,
+    max_lambda_step: float = real(_DEFAULT["max_lambda_step"],
+                                  "cap on |d lambda| per step, in the unit of lambda", gt=0)
+    target_iterations: int = integer(_DEFAULT["target_iterations"],
+                                     "Newton iterations the step control aims at", ge=1,
                                      relation="target_iterations <= max_iterations")
-    max_iterations: int = integer(15, "Newton iterations before a step is rejected", ge=2)
-    tolerance: float = real(1e-8, "Newton tolerance, relative residual", gt=0, lt=1)
-    max_steps: int = integer(100000, "continuation steps at most", ge=1)
-    lambda_max: float = real(400.0, "stop when lambda exceeds it, in the unit of lambda", gt=0)
-    lambda_min: float = real(0.0, "stop when lambda falls below it, in the unit of lambda",
-                             le=0)
-    stop: str = choice("detached", "what ends the run", STOPS)
+    max_iterations: int = integer(_DEFAULT["max_iterations"],
+                                  "Newton iterations before a step is rejected", ge=2)
+    tolerance: float = real(_DEFAULT["tolerance"],
+                            "Newton tolerance, relative residual and correction", gt=0, lt=1)
+    max_steps: int = integer(_DEFAULT["max_steps"], "continuation steps at most", ge=1)
+    lambda_max: float = real(_DEFAULT["lambda_max"],
+                             "stop when lambda exceeds it, in the unit of lambda", gt=0)
+    lambda_min: float = real(_DEFAULT["lambda_min"],
+                             "stop when lambda falls below it, in the unit of lambda", le=0)
+    stop: str = choice(_DEFAULT["stop"], "what ends the run", STOPS)
     rotation_length: float | None = real(None, "length multiplying rotations in the norm",
                                          "nm", gt=0, optional=True,
                                          absent="the strip height")
-    lambda_weight: float = real(1.0, "weight of d lambda in the norm", gt=0)
-    eigenvalues: int = integer(3, "lowest eigenvalues reported per point", ge=0, le=10)
+    lambda_weight: float = real(_DEFAULT["lambda_weight"], "weight of d lambda in the norm",
+                                gt=0)
+    eigenvalues: int = integer(_DEFAULT["n_eigenvalues"], "lowest eigenvalues reported per point",
+                               ge=0, le=10)
+
+    def option_values(self) -> dict:
+        """The section's engine options as ``ContinuationOptions`` keyword arguments:
+        every key but ``rotation_length`` (the problem's norm), under its option name."""
+        return {SCENE_OPTION_NAMES.get(name, name): value
+                for name, value in dataclasses.asdict(self).items()
+                if name not in SCENE_ONLY}
 
     def _check_relations(self) -> None:
         if self.max_step < self.min_step:

@@ -7,14 +7,15 @@ import math
 import numpy as np
 import pytest
 
-from peelcont.continuation import Branch, ContinuationOptions, continuation
+from peelcont.continuation import Branch, continuation
+from tests.continuation.options_exact import exact_options
 from tests.problems.adhesive_spring import AdhesiveSpring
 from tests.continuation.test_checkpoint import assert_identical
 
 
 @pytest.fixture(scope="module")
 def branch():
-    return continuation(AdhesiveSpring(), ContinuationOptions(n_eigenvalues=2, state_stride=4,
+    return continuation(AdhesiveSpring(), exact_options(n_eigenvalues=2, state_stride=4,
                                                               max_lambda_step=0.1))
 
 
@@ -83,6 +84,6 @@ def test_empty_branch_of_a_failed_start():
 
     class Outside(Barrier):
         q0 = np.array([3.0])
-    b = continuation(Outside(), ContinuationOptions())
+    b = continuation(Outside(), exact_options())
     assert len(b) == 0 and math.isnan(b.peak_reaction) and b.snap_off is None
     b.plot()  # does not raise

@@ -3,8 +3,9 @@
 import numpy as np
 import pytest
 
-from peelcont.continuation import (CheckpointError, ContinuationOptions, Stepper,
+from peelcont.continuation import (CheckpointError, Stepper,
                                    continuation)
+from tests.continuation.options_exact import exact_options
 from tests.problems.adhesive_spring import AdhesiveSpring
 from tests.problems.multi_fold import Embedded, MultiFold
 
@@ -36,7 +37,7 @@ def assert_identical(a, b):
 ], ids=["embedded-multi-fold", "adhesive-spring"])
 def test_resume_is_bit_identical(tmp_path, make, stop_after):
     ck = tmp_path / "run.ck.npz"
-    opts = ContinuationOptions(lambda_max=13.0, n_eigenvalues=2, state_stride=3,
+    opts = exact_options(lambda_max=13.0, n_eigenvalues=2, state_stride=3,
                                checkpoint_every=5, checkpoint_path=str(ck))
     reference = continuation(make(), opts)
     # a run that stops (is killed) after some steps, leaving its last checkpoint behind
@@ -51,7 +52,7 @@ def test_resume_is_bit_identical(tmp_path, make, stop_after):
 
 def test_resume_after_interrupt_and_after_max_steps(tmp_path):
     ck = tmp_path / "ck.npz"
-    opts = ContinuationOptions(lambda_max=13.0, checkpoint_every=1000, checkpoint_path=str(ck))
+    opts = exact_options(lambda_max=13.0, checkpoint_every=1000, checkpoint_path=str(ck))
     reference = continuation(MultiFold(), opts)
     short = continuation(MultiFold(), opts.with_changes(max_steps=20))
     assert short.stop_reason == "max_steps"
@@ -64,7 +65,7 @@ def test_resume_after_interrupt_and_after_max_steps(tmp_path):
 
 def test_resume_rejects_other_options_and_problems(tmp_path):
     ck = tmp_path / "ck.npz"
-    opts = ContinuationOptions(max_steps=3, checkpoint_every=1, checkpoint_path=str(ck))
+    opts = exact_options(max_steps=3, checkpoint_every=1, checkpoint_path=str(ck))
     continuation(MultiFold(), opts)
     with pytest.raises(CheckpointError, match="max_step"):
         Stepper.resume(MultiFold(), ck, opts.with_changes(max_step=1.0))
@@ -77,6 +78,6 @@ def test_resume_rejects_other_options_and_problems(tmp_path):
 
 def test_checkpoint_leaves_no_temporary_files(tmp_path):
     ck = tmp_path / "ck.npz"
-    continuation(MultiFold(), ContinuationOptions(max_steps=10, checkpoint_every=2,
+    continuation(MultiFold(), exact_options(max_steps=10, checkpoint_every=2,
                                                   checkpoint_path=str(ck)))
     assert [p.name for p in tmp_path.iterdir()] == ["ck.npz"]

@@ -17,7 +17,8 @@ import math
 import numpy as np
 import pytest
 
-from peelcont.continuation import ContinuationOptions, continuation
+from peelcont.continuation import continuation
+from tests.continuation.options_exact import exact_options
 from tests.problems.catalog import SPECIAL
 
 VARIANTS = {
@@ -47,7 +48,7 @@ def tol_min(b) -> dict:
 
 def run(problem, **changes):
     base = {"lambda_max": problem.lambda_max, "max_step": 0.2, "n_eigenvalues": 1}
-    opts = ContinuationOptions(**{**base, **changes})
+    opts = exact_options(**{**base, **changes})
     return continuation(problem, opts)
 
 

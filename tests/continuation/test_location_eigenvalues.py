@@ -13,14 +13,15 @@ import math
 import numpy as np
 import pytest
 
-from peelcont.continuation import ContinuationOptions, continuation
+from peelcont.continuation import continuation
+from tests.continuation.options_exact import exact_options
 from peelcont.continuation import special_points as spm
 from peelcont.linalg.banded import banded_to_dense
 from tests.problems.multi_fold import Embedded, MultiFold
 
 
 def _run(problem, **kw):
-    opts = ContinuationOptions(lambda_max=problem.lambda_max, max_step=0.2, **kw)
+    opts = exact_options(lambda_max=problem.lambda_max, max_step=0.2, **kw)
     return continuation(problem, opts)
 
 

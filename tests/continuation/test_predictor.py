@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from peelcont.continuation import ContinuationOptions, continuation
+from tests.continuation.options_exact import exact_options
 from peelcont.continuation.point import Point
 from peelcont.continuation.pseudo_arclength import (PseudoArclength, extrapolated_eigenvectors,
                                                     hermite_weights)
@@ -71,7 +72,7 @@ def helix_point(s):
 
 
 def _algorithm(**changes):
-    return PseudoArclength(_Metric2(), ContinuationOptions(**changes))
+    return PseudoArclength(_Metric2(), exact_options(**changes))
 
 
 def _error(algo, h, m):
@@ -129,7 +130,7 @@ def test_hermite_is_the_default_and_costs_fewer_linearizations():
     p = MultiFold(lambda_max=13.0)
     runs = {}
     for predictor in ("hermite", "quadratic"):
-        b = continuation(p, ContinuationOptions(lambda_max=13.0, max_lambda_step=0.05,
+        b = continuation(p, exact_options(lambda_max=13.0, max_lambda_step=0.05,
                                                 predictor=predictor))
         assert b.success
         assert max(p.path_error(b.state(i), b.lam[i]) for i in b.state_indices) <= 1e-9

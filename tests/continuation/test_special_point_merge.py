@@ -5,7 +5,8 @@ import random
 
 import numpy as np
 
-from peelcont.continuation import ContinuationOptions, continuation
+from peelcont.continuation import continuation
+from tests.continuation.options_exact import exact_options
 from peelcont.continuation.special_points import SpecialPoint
 from peelcont.continuation.stepper import _merged
 from tests.problems.multi_fold import MultiFold
@@ -36,7 +37,7 @@ def test_merge_is_the_stable_sort():
 
 
 def test_branch_special_points_are_in_branch_order():
-    b = continuation(MultiFold(lambda_max=13.0), ContinuationOptions(lambda_max=13.0,
+    b = continuation(MultiFold(lambda_max=13.0), exact_options(lambda_max=13.0,
                                                                     max_step=0.2))
     keys = [sp.sort_key for sp in b.special_points]
     assert len(keys) >= 9 and keys == sorted(keys)

@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from peelcont.continuation import ContinuationOptions, Stepper, continuation
+from peelcont.continuation import Stepper, continuation
+from tests.continuation.options_exact import exact_options
 from tests.problems.adhesive_spring import AdhesiveSpring
 from tests.problems.domain import Barrier, FoldStart
 from tests.problems.multi_fold import MultiFold
@@ -15,7 +16,7 @@ from tests.problems.snap_through import SnapThrough1D
 
 def test_step_iteration_status_and_counters():
     p = MultiFold(lambda_max=3.0)
-    st = Stepper(p, ContinuationOptions(lambda_max=3.0))
+    st = Stepper(p, exact_options(lambda_max=3.0))
     assert st.status == "running" and st.n_points == 1
     pts = list(st)
     assert st.status == "finished" and st.stop_reason == "lambda_max"
@@ -32,7 +33,7 @@ def test_step_iteration_status_and_counters():
 
 def test_progress_callback_sees_every_point():
     seen = []
-    b = continuation(MultiFold(lambda_max=5.0), ContinuationOptions(lambda_max=5.0),
+    b = continuation(MultiFold(lambda_max=5.0), exact_options(lambda_max=5.0),
                      progress=seen.append)
     assert [s.index for s in seen] == list(range(1, len(b)))
     assert any("snap-off" in s.special_points for s in seen)
@@ -41,7 +42,7 @@ def test_progress_callback_sees_every_point():
 
 def test_stop_after_snap_off():
     p = AdhesiveSpring()
-    b = continuation(p, ContinuationOptions(stop="snap-off"))
+    b = continuation(p, exact_options(stop="snap-off"))
     assert b.stop_reason == "snap-off" and b.success
     assert b.snap_off is not None and b.snap_off.index == len(b) - 2
     assert b.lam[-1] < p.expected[2].lam + 2  # stopped right after it
@@ -49,19 +50,19 @@ def test_stop_after_snap_off():
 
 def test_terminal_ends_branch_unless_stop_lambda_max():
     p = AdhesiveSpring()
-    b = continuation(p, ContinuationOptions())
+    b = continuation(p, exact_options())
     assert b.stop_reason == "detached" and b.state(len(b) - 1)[0] > 5
-    b2 = continuation(AdhesiveSpring(), ContinuationOptions(stop="lambda_max", lambda_max=8.0))
+    b2 = continuation(AdhesiveSpring(), exact_options(stop="lambda_max", lambda_max=8.0))
     assert b2.stop_reason == "lambda_max" and b2.lam[-1] == pytest.approx(8.0, abs=1e-12)
 
 
 def test_max_steps():
-    b = continuation(MultiFold(), ContinuationOptions(max_steps=5))
+    b = continuation(MultiFold(), exact_options(max_steps=5))
     assert b.stop_reason == "max_steps" and len(b) == 6
 
 
 def test_lambda_cap_is_strict():
-    b = continuation(MultiFold(lambda_max=6.0), ContinuationOptions(lambda_max=6.0,
+    b = continuation(MultiFold(lambda_max=6.0), exact_options(lambda_max=6.0,
                                                                     max_lambda_step=0.1))
     assert np.abs(np.diff(b.lam)).max() <= 0.1 * (1 + 1e-12)
     assert b.counters.rejected_steps <= len(b) // 10
@@ -69,7 +70,7 @@ def test_lambda_cap_is_strict():
 
 def test_failure_is_reported_not_raised():
     # Newton allowed one iteration with a tiny tolerance cannot converge
-    b = continuation(MultiFold(), ContinuationOptions(max_iterations=1, target_iterations=1,
+    b = continuation(MultiFold(), exact_options(max_iterations=1, target_iterations=1,
                                                       tolerance=1e-15, max_retries=3))
     assert b.status == "failed" and not b.success
     assert "retries" in b.message or "min_step" in b.message
@@ -78,7 +79,7 @@ def test_failure_is_reported_not_raised():
 
 def test_domain_is_never_left():
     p = Barrier()
-    b = continuation(p, ContinuationOptions(lambda_max=50.0, max_step=5.0, initial_step=2.0))
+    b = continuation(p, exact_options(lambda_max=50.0, max_step=5.0, initial_step=2.0))
     assert b.success and b.lam[-1] == pytest.approx(50.0)
     assert b.state(len(b) - 1)[0] == pytest.approx(50 / 51, rel=1e-12)
     assert b.counters.rejected_steps > 0  # predictors past q = 1 were cut
@@ -86,7 +87,7 @@ def test_domain_is_never_left():
 
 def test_start_exactly_at_a_fold():
     p = FoldStart()
-    opts = ContinuationOptions(lambda_max=4.0, n_eigenvalues=1)
+    opts = exact_options(lambda_max=4.0, n_eigenvalues=1)
     b = continuation(p, opts)
     assert b.success
     q = b.states[:, 0]
@@ -99,7 +100,7 @@ def test_start_exactly_at_a_fold():
 
 def test_initial_direction():
     p = MultiFold(lambda_max=13.0)
-    b = continuation(p, ContinuationOptions(initial_direction=-1, lambda_min=-6.0))
+    b = continuation(p, exact_options(initial_direction=-1, lambda_min=-6.0))
     assert b.stop_reason == "lambda_min" and b.lam[-1] == pytest.approx(-6.0, abs=1e-12)
     assert b.special("fold") and b.snap_off.lam == pytest.approx(-p.snap_off.lam, abs=1e-9)
 
@@ -109,7 +110,7 @@ def test_unstable_start_has_no_snap_off():
     class Late(Pitchfork):
         lam0 = 3.0
         q0 = np.array([0.0, 1.5])
-    b = continuation(Late(), ContinuationOptions(lambda_max=4.0))
+    b = continuation(Late(), exact_options(lambda_max=4.0))
     assert b.snap_off is None and b.inertia[0] == 1
     assert math.isnan(b.peeling_work) and "unstable" in b.peeling_work_until
 
@@ -123,7 +124,7 @@ def test_user_events_are_located():
         return point.q[0] - 2.2
     stop_at_q.terminal = True
     stop_at_q.kind = "q=2.2"
-    b = continuation(SnapThrough1D(), ContinuationOptions(lambda_max=1.0),
+    b = continuation(SnapThrough1D(), exact_options(lambda_max=1.0),
                      events=[half, stop_at_q])
     # λ = 0.5 is above the first fold (0.385): it is crossed once, after the second fold
     halves = b.special("lambda-half")
@@ -141,7 +142,7 @@ def test_keyboard_interrupt_returns_partial_branch(tmp_path):
                 raise KeyboardInterrupt
             return super().linearize(q, lam)
     ck = tmp_path / "ck.npz"
-    b = continuation(Impatient(), ContinuationOptions(checkpoint_every=1000,
+    b = continuation(Impatient(), exact_options(checkpoint_every=1000,
                                                       checkpoint_path=str(ck)))
     assert b.status == "interrupted" and not b.success and len(b) > 2
     assert ck.exists()  # the state at interruption was checkpointed
@@ -151,7 +152,7 @@ def test_keyboard_interrupt_returns_partial_branch(tmp_path):
 def test_interrupt_inside_the_commit_leaves_no_half_committed_point(monkeypatch):
     from peelcont.continuation import state as state_module
 
-    stepper = Stepper(MultiFold(), ContinuationOptions())
+    stepper = Stepper(MultiFold(), exact_options())
     for _ in range(5):
         stepper.step()
     st = stepper.state
@@ -179,10 +180,10 @@ def test_interrupt_inside_the_commit_leaves_no_half_committed_point(monkeypatch)
 def test_invalid_initial_state_gives_failed_branch():
     class Bad(MultiFold):
         q0 = np.array([0.3])  # not an equilibrium at λ = 0, but Newton can fix it
-    b = continuation(Bad(), ContinuationOptions(max_steps=3))
+    b = continuation(Bad(), exact_options(max_steps=3))
     assert b.success and abs(b.reaction[0]) < 1e-10
 
     class Outside(Barrier):
         q0 = np.array([2.0])
-    b = continuation(Outside(), ContinuationOptions())
+    b = continuation(Outside(), exact_options())
     assert b.status == "failed" and "domain" in b.message and len(b) == 0

@@ -4,7 +4,8 @@ closed forms; quadrature order."""
 import numpy as np
 import pytest
 
-from peelcont.continuation import ContinuationOptions, continuation
+from peelcont.continuation import continuation
+from tests.continuation.options_exact import exact_options
 from peelcont.continuation.work import hermite_work, relative_difference
 from tests.problems.adhesive_spring import AdhesiveSpring
 from tests.problems.multi_fold import Embedded, MultiFold
@@ -26,7 +27,7 @@ def test_hermite_rule_is_exact_for_cubics(deg):
 
 def test_adhesive_peeling_work_matches_closed_form():
     p = AdhesiveSpring()
-    b = continuation(p, ContinuationOptions(max_step=0.05, n_eigenvalues=1))
+    b = continuation(p, exact_options(max_step=0.05, n_eigenvalues=1))
     exact = p.peeling_work_exact()
     assert b.peeling_work_until == "snap-off"
     assert b.peeling_work_energy == pytest.approx(exact, rel=1e-12)
@@ -40,7 +41,7 @@ def test_adhesive_peeling_work_matches_closed_form():
 
 def test_spring_truss_peeling_work_matches_closed_form():
     p = VonMisesSpring()
-    b = continuation(p, ContinuationOptions(lambda_max=p.lambda_max, max_step=0.025))
+    b = continuation(p, exact_options(lambda_max=p.lambda_max, max_step=0.025))
     hf = p.h_at(p.L0 * p.a ** 2 / (1 + p.ks / (2 * p.k)))
     exact = p.exact_energy_at_h(hf) - p.exact_energy_at_h(p.h0)
     assert b.peeling_work_energy == pytest.approx(exact, rel=1e-9)
@@ -54,7 +55,7 @@ def test_energy_identity_along_whole_branch_converges_at_fourth_order(make):
     for ms in (0.1, 0.05):
         p = make()
         # steps set by max_step alone (no reaction guard): the quadrature's order shows
-        b = continuation(p, ContinuationOptions(lambda_max=min(p.lambda_max, 6.0),
+        b = continuation(p, exact_options(lambda_max=min(p.lambda_max, 6.0),
                                                 max_step=ms, max_angle=0.2,
                                                 reaction_tolerance=1.0))
         E = b.energies["total"]
@@ -65,7 +66,7 @@ def test_energy_identity_along_whole_branch_converges_at_fourth_order(make):
 
 def test_load_control_work_is_lambda_d_reaction():
     p = SnapThrough1D()
-    b = continuation(p, ContinuationOptions(lambda_max=1.0, max_step=0.025))
+    b = continuation(p, exact_options(lambda_max=1.0, max_step=0.025))
     q = b.reaction[-1]
     assert b.work[-1] == pytest.approx(p.exact_energy(q) - p.exact_energy(0.0), rel=1e-7)
     so = b.snap_off
