@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from peelcont.errors import PeelcontError
+from peelcont.api import OutputError, require_checkpoint
 
 log = logging.getLogger(__name__)
 
@@ -26,10 +26,6 @@ log = logging.getLogger(__name__)
 SUMMARY_KEYS = ("status", "peak_force", "peak_u", "snap_off_u", "snap_off_force",
                 "peeling_work", "peeling_work_energy", "points", "newton_iterations",
                 "wall_time")
-
-
-class OutputError(PeelcontError):
-    """The output folder cannot be used."""
 
 
 def options_from_scene(scene, checkpoint_path=None):
@@ -189,40 +185,17 @@ def _prepare_output(path: Path) -> None:
 
 
 def run_scene(scene, out=None, *, plot=True, progress=None, resume=False):
-    """Trace ``scene`` and (if ``out``) write its files. Returns ``(branch, problem, summary)``.
+    """Trace ``scene`` with :func:`peelcont.api.trace_scene` and (if ``out``) write its
+    files. Returns ``(branch, problem, summary)``.
 
     ``progress`` is called with each accepted point's
     :class:`~peelcont.continuation.Progress`, or, if it has an ``attach`` method, first
     attached to the problem (the terminal progress bar uses that for units).
     """
-    from peelcont.continuation import continuation
-    from peelcont.model import PeelingProblem
+    from peelcont.api import trace_scene
 
-    problem = PeelingProblem(scene)
-    problem.initial_state()  # compiles the kernels outside the continuation's clock
-    if progress is not None and hasattr(progress, "attach"):
-        progress.attach(problem)
-    ckpt = None
-    if out is not None:
-        out = Path(out)
-        ckpt = out / f"{scene.name}.checkpoint"
-    if resume and (ckpt is None or not ckpt.exists()):
-        raise OutputError(f"--resume: no checkpoint {ckpt} to resume from (a finished run "
-                          "removes its checkpoint)")
-    options = options_from_scene(scene, ckpt)
-    branch = continuation(problem, options, progress=progress, events=problem.terminal_events(),
-                          resume=ckpt if resume else None)
-    summary = summarize(branch, problem)
-    if out is not None:
-        from peelcont.io import atomic_write_text
-        from peelcont.scene import scene_to_toml
-        branch.save(out, scene.name)
-        atomic_write_text(out / f"{scene.name}.scene.toml", scene_to_toml(scene))
-        if plot and len(branch) > 1:
-            write_plot(branch, problem, out / f"{scene.name}.png")
-        if branch.status == "finished" and ckpt.exists():
-            ckpt.unlink()  # the branch files hold everything; keep checkpoints to resume only
-    return branch, problem, summary
+    traced = trace_scene(scene, out=out, plot=plot, progress=progress, resume=resume)
+    return traced.branch, traced.problem, summarize(traced.branch, traced.problem)
 
 
 def write_plot(branch, problem, path):
@@ -252,9 +225,8 @@ def run_command(args) -> int:
 
     scene = load_scene(args.scene, args.overrides)
     out = Path(args.out) if args.out else Path(scene.name)
-    if args.resume and not (out / f"{scene.name}.checkpoint").exists():
-        raise OutputError(f"--resume: no checkpoint {out / (scene.name + '.checkpoint')} to "
-                          "resume from (a finished run removes its checkpoint)")
+    if args.resume:
+        require_checkpoint(out / f"{scene.name}.checkpoint")
     _prepare_output(out)
     bar = _ProgressBar()
     t0 = time.perf_counter()

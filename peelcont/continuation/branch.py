@@ -261,3 +261,9 @@ class Branch:
         """
         from peelcont.continuation.plot import plot_branch
         return plot_branch(self, ax=ax, **kwargs)
+
+    def to_dataframe(self):
+        """The points as a table: a pandas DataFrame, else a numpy record array
+        (:func:`peelcont.continuation.table.branch_table`)."""
+        from peelcont.continuation.table import branch_table
+        return branch_table(self)

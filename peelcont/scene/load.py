@@ -10,17 +10,18 @@ from __future__ import annotations
 import os
 import re
 import tomllib
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
 from peelcont.errors import SceneError
 from peelcont.scene.builtin_scenes import builtin_names, builtin_text
-from peelcont.scene.mapping import scene_from_dict
+from peelcont.scene.mapping import scene_from_dict, scene_to_dict
 from peelcont.scene.overrides import Override, apply_overrides, parse_override
 from peelcont.scene.parameter import SceneValueError
 from peelcont.scene.scene import Scene
 from peelcont.scene.suggest import did_you_mean
+from peelcont.scene.toml_literal import toml_literal
 
 DEFAULT_SCENE = "gecko"
 """The scene used when none is named."""
@@ -65,21 +66,23 @@ def _read_source(source: str | os.PathLike | None) -> tuple[str, str, str]:
                      f"{', '.join(names)}")
 
 
-def load_scene(source: str | os.PathLike | None = None,
-               overrides: Iterable[str] = ()) -> Scene:
+def load_scene(source: str | os.PathLike | Scene | None = None,
+               overrides: Iterable[str] | Mapping[str, Any] = ()) -> Scene:
     """Load, override and validate a scene.
 
     Parameters
     ----------
-    source : str, path or None
+    source : Scene, str, path or None
+        A :class:`Scene`: that scene (overridden, if overrides are given).
         None: the built-in ``gecko`` scene. A string naming an existing file, or
         any path object: that TOML file (its name defaults to the file name
         without extension). A string ending in ``.toml`` or containing a ``/``
         that is not a file: an error. Otherwise the name of a built-in scene
         (see :func:`~peelcont.scene.builtin_scenes.builtin_names`).
-    overrides : iterable of str
+    overrides : iterable of str, or mapping
         ``section.key=value`` strings, applied in order (see
         :mod:`peelcont.scene.overrides`); also ``name=...`` and ``description=...``.
+        A mapping ``{"material.E": 20}`` means the same as ``["material.E=20"]``.
 
     Returns
     -------
@@ -92,13 +95,18 @@ def load_scene(source: str | os.PathLike | None = None,
         column), unknown section or key, malformed override, wrong type or value
         out of range. The message is one line and names the key path.
     """
-    text, label, default_name = _read_source(source)
-    try:
-        document = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise SceneError(f"{label}: invalid TOML: {_one_line(exc)}") from None
+    if isinstance(source, Scene):
+        document, label, default_name = scene_to_dict(source), f"scene {source.name}", source.name
+    else:
+        text, label, default_name = _read_source(source)
+        try:
+            document = tomllib.loads(text)
+        except tomllib.TOMLDecodeError as exc:
+            raise SceneError(f"{label}: invalid TOML: {_one_line(exc)}") from None
     if isinstance(overrides, str):
         overrides = (overrides,)
+    elif isinstance(overrides, Mapping):
+        overrides = [f"{path}={toml_literal(value)}" for path, value in overrides.items()]
     parsed = [parse_override(text) for text in (overrides or ())]
     return _validate(apply_overrides(document, parsed), parsed, label, default_name)
 
