@@ -17,7 +17,7 @@ import dataclasses
 import math
 from dataclasses import dataclass, field
 
-from peelcont.defaults import CONTINUATION_DEFAULTS as _DEFAULT
+from peelcont.defaults import CoreOptions
 from peelcont.errors import PeelcontError
 
 #: What ends a branch besides failure and ``max_steps``:
@@ -51,13 +51,13 @@ def _inf_to_str(v):
 
 
 @dataclass(frozen=True)
-class ContinuationOptions:
+class ContinuationOptions(CoreOptions):
     """Settings of :class:`peelcont.continuation.Stepper`.
 
-    The options a scene can state take their defaults from
-    :data:`peelcont.defaults.CONTINUATION_DEFAULTS`, the same values as the scene's
-    ``[continuation]`` section: ``ContinuationOptions()`` and a scene that states
-    nothing trace alike.
+    The options a scene can state (``initial_step`` … ``n_eigenvalues``) are declared,
+    with their defaults, by :class:`peelcont.defaults.CoreOptions`, from which the scene's
+    ``[continuation]`` section takes its defaults too: ``ContinuationOptions()`` and a
+    scene that states nothing trace alike. They come first, in the order below.
 
     Parameters
     ----------
@@ -205,19 +205,6 @@ class ContinuationOptions:
         the sign instead makes the largest scaled component of the tangent positive.)
     """
 
-    initial_step: float = _DEFAULT["initial_step"]
-    min_step: float = _DEFAULT["min_step"]
-    max_step: float = _DEFAULT["max_step"]
-    max_lambda_step: float = _DEFAULT["max_lambda_step"]
-    target_iterations: int = _DEFAULT["target_iterations"]
-    max_iterations: int = _DEFAULT["max_iterations"]
-    tolerance: float = _DEFAULT["tolerance"]
-    max_steps: int = _DEFAULT["max_steps"]
-    lambda_max: float = _DEFAULT["lambda_max"]
-    lambda_min: float = _DEFAULT["lambda_min"]
-    stop: str = _DEFAULT["stop"]
-    lambda_weight: float = _DEFAULT["lambda_weight"]
-    n_eigenvalues: int = _DEFAULT["n_eigenvalues"]
     max_retries: int = 12
     jump_factor: float = 0.3
     max_angle: float = 0.5
