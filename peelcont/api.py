@@ -27,10 +27,6 @@ from peelcont.errors import PeelcontError
 log = logging.getLogger(__name__)
 
 
-class OutputError(PeelcontError):
-    """The output folder cannot be used."""
-
-
 @dataclass(eq=False)
 class TracedScene:
     """A scene, its problem and the branch traced on it.
@@ -53,6 +49,10 @@ class TracedScene:
     branch: object
     ended_by: str
     wall_time: float
+
+
+class OutputError(PeelcontError):
+    """The output folder cannot be used."""
 
 
 def trace(scene=None, overrides=None, *, out=None, progress=None, **kw):
@@ -102,9 +102,10 @@ def trace_scene(scene=None, overrides=None, *, out=None, progress=None, options=
     events : sequence, optional
         Events located along the branch besides the problem's terminal events.
     until : callable, optional
-        ``until(stepper, point) -> str or None``, asked after every accepted point: a
-        string ends the stepping there, with that reason as ``ended_by`` (the branch's
-        status is then "running": it was stopped, not finished).
+        ``until(stepper, point) -> str or None``, asked at every accepted point, the
+        initial one first (not again on resume): a string ends the stepping there, with
+        that reason as ``ended_by`` (the branch's status is then "running": it was
+        stopped, not finished). A study also collects what it needs of each point here.
     resume : bool
         Continue from the checkpoint ``NAME.checkpoint`` in ``out``.
     plot : bool
@@ -157,6 +158,8 @@ def _step(problem, options, events, progress, until, resume):
     try:
         stepper = (Stepper.resume(problem, resume, options, events=events) if resume
                    else Stepper(problem, options, events=events))
+        if until is not None and stepper.point is not None and not resume:
+            reason = until(stepper, stepper.point)
         while stepper.status == "running" and reason is None:
             point = stepper.step()
             if progress is not None:

@@ -58,11 +58,11 @@ def build_parser() -> argparse.ArgumentParser:
     _add_scene_args(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
-    p = sub.add_parser("study", help="run one study of studies/")
+    p = sub.add_parser("study", help="run one study (figure or table of the paper)")
     p.add_argument("name", nargs="?", default=None, help="study name")
     p.add_argument("--list", action="store_true", help="list the studies")
     p.add_argument("--quick", action="store_true", help="coarse settings, seconds")
-    p.add_argument("--out", default=None, help="output folder (default: studies/output)")
+    p.add_argument("--out", default=None, help="output folder (default: the current folder)")
     return parser
 
 

@@ -1,71 +1,54 @@
-"""``peelcont study``: find, list and run the studies of the repository's ``studies/``.
+"""``peelcont study``: find, list and run the studies of :mod:`peelcont.studies`.
 
-A study is a script ``studies/NAME_WITH_UNDERSCORES.py`` that reproduces one figure or
-table. It is found by reading (not importing) every ``studies/*.py`` and keeping those
-that define, at module level,
-
-- ``NAME``: a string literal, the study's command-line name (``partial-work-radius`` for
-  ``partial_work_radius.py``);
-- a docstring whose first line names the figure or table it reproduces (shown by
-  ``--list``), the rest stating the parameters;
-- ``run(quick: bool = False) -> dict``: computes, never plots nor writes. The dict is
-  JSON-serialisable without NaN and holds at least ``"key"``, the study's key numbers
-  (what a test asserts and what this command prints); ``quick`` selects the coarse
-  module-level parameters, which must run in seconds;
-- ``write(result, out_dir=None) -> list[Path]``: writes ``NAME.csv``, ``NAME.json`` and
-  ``NAME.png`` into ``out_dir`` (default ``studies/output``), each atomically;
-- ``main(argv=None)``: the script's entry point, with ``--quick`` and ``--out``.
-
-``studies/_common.py`` provides the writers, the output folder, a figure and ``main``.
-Files without ``NAME`` and ``run`` (helpers starting with ``_``, ``benchmark_*`` and
-other scripts) are not studies, whatever their name. Reading the files with :mod:`ast`
-keeps ``--list`` cheap and free of side effects: a study is imported only to run it.
-
-The studies live next to the package in the source tree, so they exist only in an
-editable install (or a checkout); otherwise :class:`StudyError` says so.
+The studies are modules of the package (their contract is in :mod:`peelcont.studies`),
+so they are found in any installation, editable or not, without the source tree. A
+study is found by reading (not importing) every ``peelcont/studies/*.py`` and keeping
+those that define ``NAME`` (a string literal) and ``run`` at module level; modules whose
+name starts with ``_`` are helpers. Reading the files with :mod:`ast` keeps ``--list``
+cheap and free of side effects: a study is imported only to run it.
 """
 
 from __future__ import annotations
 
 import ast
-import importlib.util
-import sys
+import importlib
+import importlib.resources
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
-import peelcont
 from peelcont.errors import PeelcontError
+
+#: The package holding the studies.
+PACKAGE = "peelcont.studies"
 
 
 class StudyError(PeelcontError, LookupError):
-    """No studies folder, an unknown study name, or two studies with one name."""
+    """An unknown study name, or two studies with one name."""
 
 
 @dataclass(frozen=True)
 class StudyInfo:
-    """A study found in ``studies/``: its name, file and the first line of its docstring."""
+    """A study of :mod:`peelcont.studies`: its name, module, file and the first line of
+    its docstring."""
 
     name: str
+    module: str
     path: Path
     summary: str
 
 
-def studies_dir() -> Path:
-    """The repository's ``studies/`` folder, next to the installed package's folder."""
-    path = Path(peelcont.__file__).resolve().parent.parent / "studies"
-    if not path.is_dir():
-        raise StudyError(f"no studies folder at {path}: the studies ship with the source "
-                         "tree only; install peelcont from a checkout with pip install -e .")
-    return path
+def studies_dir():
+    """The folder of :mod:`peelcont.studies`, wherever the package is installed."""
+    return importlib.resources.files(PACKAGE)
 
 
 def default_output_dir() -> Path:
-    """Where ``peelcont study`` writes unless told otherwise: ``studies/output``."""
-    return studies_dir() / "output"
+    """Where ``peelcont study`` writes unless told otherwise: the current folder."""
+    return Path.cwd()
 
 
-def _inspect(path: Path) -> StudyInfo | None:
+def _inspect(path) -> StudyInfo | None:
     """The study defined in ``path``, or None if it defines no ``NAME`` and ``run``."""
     tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
     name, has_run = None, False
@@ -81,13 +64,18 @@ def _inspect(path: Path) -> StudyInfo | None:
     if name is None or not has_run:
         return None
     doc = ast.get_docstring(tree) or ""
-    return StudyInfo(name=name, path=path, summary=doc.strip().splitlines()[0] if doc else "")
+    stem = path.name[:-len(".py")]
+    return StudyInfo(name=name, module=f"{PACKAGE}.{stem}", path=path,
+                     summary=doc.strip().splitlines()[0] if doc else "")
 
 
 def discover() -> dict[str, StudyInfo]:
-    """Every study of ``studies/``, by name, in file-name order."""
+    """Every study of :mod:`peelcont.studies`, by name, in file-name order."""
     found: dict[str, StudyInfo] = {}
-    for path in sorted(studies_dir().glob("*.py")):
+    files = sorted((p for p in studies_dir().iterdir()
+                    if p.name.endswith(".py") and not p.name.startswith("_")),
+                   key=lambda p: p.name)
+    for path in files:
         info = _inspect(path)
         if info is None:
             continue
@@ -99,32 +87,13 @@ def discover() -> dict[str, StudyInfo]:
 
 
 def load_study(name: str):
-    """Import the study ``name`` and return its module.
-
-    The studies folder goes on ``sys.path`` (so ``import _common`` works as it does when
-    the file runs as a script); the module is registered under a private name, so a
-    study called like an installed package cannot shadow it or be shadowed.
-    """
+    """Import the study ``name`` and return its module."""
     studies = discover()
     if name not in studies:
         known = ", ".join(studies) or "none"
-        raise StudyError(f"unknown study {name!r}; known studies: {known}")
-    path = studies[name].path
-    folder = str(path.parent)
-    if folder not in sys.path:
-        sys.path.insert(0, folder)
-    module_name = f"_peelcont_study_{path.stem}"
-    if module_name in sys.modules:
-        return sys.modules[module_name]
-    spec = importlib.util.spec_from_file_location(module_name, path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[module_name] = module
-    try:
-        spec.loader.exec_module(module)
-    except BaseException:
-        del sys.modules[module_name]
-        raise
-    return module
+        raise StudyError(f"unknown study {name!r}; known studies: {known} (the benchmarks "
+                         "are scripts of a source checkout: python studies/benchmark.py)")
+    return importlib.import_module(studies[name].module)
 
 
 def format_study_list(studies: dict[str, StudyInfo]) -> str:
@@ -152,7 +121,8 @@ def study_command(args) -> int:
 
     Without a name (or with ``--list``) it lists the studies. Otherwise it runs the study,
     writes its files (into ``args.out`` if the parser provides it, else
-    :func:`default_output_dir`) and prints its key numbers and the run time.
+    :func:`default_output_dir`, the current folder) and prints its key numbers and the
+    run time.
     """
     if args.list or args.name is None:
         print(format_study_list(discover()))

@@ -81,7 +81,8 @@ the measurement that bounds it (mostly: the same iterations, each at the floor).
 smaller meshes and fewer repeats: its numbers check the machinery, not the targets, so
 its target rows say ``quick`` instead.
 
-Run: ``peelcont study benchmark [--quick]`` or ``python studies/benchmark.py [--quick]
+Run (from a source checkout: the peer needs its ``symbolic`` package, and this is a
+developer's tool, not a study): ``python studies/benchmark.py [--quick]
 [--out DIR]``; prints the table, writes ``benchmark.json`` (the table as rows, the key
 numbers, the machine), ``benchmark.csv`` (the table) and ``benchmark.png`` (the split
 of an iteration and the scaling) to ``studies/output``.
@@ -114,12 +115,16 @@ _ROOT = str(Path(__file__).resolve().parent.parent)
 if _ROOT not in sys.path:
     sys.path.append(_ROOT)
 
-from _common import figure, output_dir, write_csv, write_json, write_png  # noqa: E402
-from benchmark_floor import measured_flop_rate, newton_iteration_flops  # noqa: E402
-from benchmark_peer import DU as PEER_DU  # noqa: E402
-from benchmark_peer import run_peer  # noqa: E402
+from peelcont.studies._common import (figure, output_dir, write_csv, write_json,  # noqa: E402
+                                      write_png)
+from studies.benchmark_floor import measured_flop_rate, newton_iteration_flops  # noqa: E402
+from studies.benchmark_peer import DU as PEER_DU  # noqa: E402
+from studies.benchmark_peer import run_peer  # noqa: E402
 
 log = logging.getLogger(__name__)
+
+#: Default output folder: ``studies/output`` of the checkout.
+OUTPUT = Path(__file__).resolve().parent / "output"
 
 NAME = "benchmark"
 
@@ -994,7 +999,7 @@ def plot(result):
 
 def write(result, out_dir=None):
     """Write benchmark.csv (the table), benchmark.json (everything) and benchmark.png."""
-    out = output_dir(out_dir)
+    out = output_dir(OUTPUT if out_dir is None else out_dir)
     summary = {k: v for k, v in result.items() if k != "table"}
     return [write_csv(out / f"{NAME}.csv", result["table"]),
             write_json(out / f"{NAME}.json", summary),

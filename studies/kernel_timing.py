@@ -19,6 +19,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+from peelcont.io import atomic_write_text
+
 OUTPUT = Path(__file__).resolve().parent / "output"
 
 #: kernel → (module, arguments as source, number of trailing output arrays)
@@ -105,9 +107,7 @@ def main(argv=None) -> int:
     for name, r in res.items():
         print(f"{name:38s} {r['cold']:16.2f} {r['python'] * 1e6:18.3f} {r['jitted'] * 1e6:18.3f}")
     OUTPUT.mkdir(exist_ok=True)
-    tmp = OUTPUT / "kernel_timing.json.tmp"
-    tmp.write_text(json.dumps(res, indent=2))
-    os.replace(tmp, OUTPUT / "kernel_timing.json")
+    atomic_write_text(OUTPUT / "kernel_timing.json", json.dumps(res, indent=2))
     return 0
 
 

@@ -82,6 +82,9 @@ def test_until_options_and_events_reach_the_stepper():
     traced = trace_scene("gecko", SMALL, options={"n_eigenvalues": 1},
                          until=lambda stepper, point: "enough" if stepper.n_points >= 4 else None)
     assert traced.ended_by == "enough" and len(traced.branch) == 4
+    # asked at the initial point too: a reason there ends the branch before any step
+    first = trace_scene("gecko", SMALL, until=lambda stepper, point: "at once")
+    assert first.ended_by == "at once" and len(first.branch) == 1
     assert traced.branch.lowest_eigenvalues.shape[1] == 1
     assert traced.problem.scene is traced.scene and traced.scene.mesh.elements == 30
 

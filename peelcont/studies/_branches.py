@@ -4,7 +4,8 @@ A :class:`Strip` is the gecko scene (SPEC §3) with E = ``E_ratio`` E0 and
 A_H = ``A_ratio`` A_H0 on a mesh of ``elements`` elements. Two traces of its
 displacement-controlled branch (SPEC §8, the scene's Δu ≤ 0.25 nm; the inertia of the
 LDLᵀ factorization decides stability at no extra cost, eigenvalues are traced only when
-the strip asks for them), and a re-solve:
+the strip asks for them), both by :func:`peelcont.api.trace_scene`, so a branch ends
+where ``peelcont run`` ends the same scene, and a re-solve:
 
 :func:`trace_to_snap_off`
     from u = 0 to a little past the snap-off point: on along the unstable branch after
@@ -13,12 +14,12 @@ the strip asks for them), and a re-solve:
     peak);
 :func:`trace_whole`
     from u = 0 through every fold until the branch returns to u = 0 (the scene's
-    ``lambda_min``), the strip detaches, or the strip turns over: stands vertical on
-    its free end and rolls over its pulled end (the free end, frictionless, slides past
-    x = L). Beyond that point the branch retraces the mirror images of the states before
-    it, at the same u and energy (measured: the E ≥ 3 E0 branches return through them
-    to the flat strip, folds in reverse order), so it carries nothing new, and a search
-    along it would find the snap-off state's own mirror image as a "later" state;
+    ``lambda_min``), the strip detaches, or it stands on its free end (the problem's
+    terminal event ``standing_on_end``, docs/theory.md §9), short of turning over: rolling
+    over its pulled end, the strip would retrace the mirror images of the states
+    before it, at the same u and energy (measured: the E ≥ 3 E0 branches return through
+    them to the flat strip, folds in reverse order), so that part carries nothing new, and
+    a search along it would find the snap-off state's own mirror image as a "later" state;
 :func:`state_at`
     the equilibrium at an exact u, by plain Newton (:func:`peelcont.model.newton_at`)
     from the nearest kept state of a given part of a branch.
@@ -29,24 +30,20 @@ are not: only ``snap-energy`` uses them, and they are long (a whole E0/10 branch
 600 elements keeps 70 MB of states).
 
 :func:`shape_numbers` and :func:`draw_shapes` describe and draw deformed strips
-(Figs 7 and 9). Nothing here writes files or creates figures; the studies import it as
-``_branches`` (see ``_common``).
+(Figs 7 and 9). Nothing here writes files or creates figures.
 """
 
 from __future__ import annotations
 
 import functools
 import math
-import time
 from dataclasses import dataclass
 
 import numpy as np
 
-from peelcont.continuation import Stepper
+from peelcont.api import trace_scene
 from peelcont.linalg import lowest_eigenvalues
 from peelcont.model import PeelingProblem, newton_at
-from peelcont.runner import options_from_scene
-from peelcont.scene import load_scene
 
 #: Young's modulus E0 [GPa] and Hamaker constant A_H0 [GPa·nm³] of the reference strip
 #: (SPEC §3); the gecko scene's values.
@@ -124,58 +121,35 @@ def fig8a_strip(ratio: float, elements: int = 300, **changes) -> Strip:
                  eigenvalues=1 if ratio >= NEAR_SINGULAR_FROM else 0, **changes)
 
 
-def _stepper(strip: Strip, stop: str, events=None):
-    """The strip's problem and a stepper on it; ``events(problem)`` gives extra events."""
-    scene = load_scene("gecko", strip.overrides(stop))
-    problem = PeelingProblem(scene)
-    problem.initial_state()  # compiles (or loads) the kernels outside the clock
-    options = options_from_scene(scene).with_changes(n_eigenvalues=strip.eigenvalues)
-    return problem, Stepper(problem, options, events=events(problem) if events else ())
+def _trace(strip: Strip, stop: str, until=None):
+    """The strip's branch by :func:`peelcont.api.trace_scene`, the pipeline of
+    ``peelcont run`` (with the problem's terminal events)."""
+    return trace_scene("gecko", strip.overrides(stop),
+                       options={"n_eigenvalues": strip.eigenvalues}, until=until)
+
+
+def _past_snap_off(stepper, point):
+    """``until`` of :func:`trace_to_snap_off`: :data:`PAST_FRACTION` past the snap-off."""
+    snap = next((sp for sp in stepper.state.special_points if sp.kind == "snap-off"), None)
+    if snap is not None and (point.arc_length - snap.arc_length
+                             >= PAST_FRACTION * max(snap.lam, 1.0)):
+        return "past snap-off"
+    return None
 
 
 @functools.cache
 def trace_to_snap_off(strip: Strip) -> Trace:
     """The branch from u = 0 to :data:`PAST_FRACTION` past its snap-off point (module
     docstring); ``ended_by`` says why it ended ("past snap-off", "lambda_max", …)."""
-    problem, stepper = _stepper(strip, "detached")
-    start = time.perf_counter()
-    ended_by = ""
-    while stepper.status == "running":
-        point = stepper.step()
-        snap = next((sp for sp in stepper.state.special_points if sp.kind == "snap-off"),
-                    None)
-        if snap is not None and (point.arc_length - snap.arc_length
-                                 >= PAST_FRACTION * max(snap.lam, 1.0)):
-            ended_by = "past snap-off"
-            break
-    branch = stepper.result()
-    return Trace(strip, problem, branch, time.perf_counter() - start,
-                 ended_by or stepper.stop_reason or stepper.status)
-
-
-def _turned_over(problem):
-    """Test function of the turn-over: x(L) − x(0) of the axis, > 0 while the free end
-    lies on the substrate side of the pulled end, 0 when the strip stands vertical."""
-
-    def turned_over(point):
-        x, _, _ = problem.deformed_axis(point.q, point.lam)
-        return float(x[-1] - x[0])
-
-    turned_over.terminal = True
-    turned_over.direction = -1
-    return turned_over
+    t = _trace(strip, "detached", _past_snap_off)
+    return Trace(strip, t.problem, t.branch, t.wall_time, t.ended_by)
 
 
 def trace_whole(strip: Strip) -> Trace:
     """The whole branch from u = 0 (module docstring); ``ended_by`` is the engine's stop
-    reason ("lambda_min", "detached", "turned_over", …) or "failed"."""
-    problem, stepper = _stepper(strip, "detached", lambda p: [_turned_over(p)])
-    start = time.perf_counter()
-    while stepper.status == "running":
-        stepper.step()
-    branch = stepper.result()
-    ended_by = stepper.stop_reason if stepper.status == "finished" else stepper.status
-    return Trace(strip, problem, branch, time.perf_counter() - start, ended_by)
+    reason ("lambda_min", "detached", "standing_on_end", …) or "failed"."""
+    t = _trace(strip, "detached")
+    return Trace(strip, t.problem, t.branch, t.wall_time, t.ended_by)
 
 
 def stable_part(branch) -> int:

@@ -1,14 +1,15 @@
-"""What every study shares: its output folder, atomic writers, a figure, a ``main``.
+"""What every study shares: its output folder, its writers, a figure, a ``main``.
 
-A study (see :mod:`peelcont.studies_cli` for the contract) computes a result dict in
+A study (see :mod:`peelcont.studies` for the contract) computes a result dict in
 ``run`` and hands it to :func:`write_study`, which writes ``NAME.csv`` (the result's
 ``table``), ``NAME.json`` (everything else) and ``NAME.png`` (its plot). Every file is
-written to a temporary file in the destination folder and moved into place with
-``os.replace``, so an interrupted study never leaves a truncated file behind and a
-reader never sees a half-written one.
+written with :mod:`peelcont.io`'s atomic writers, so an interrupted study never leaves a
+truncated file behind and a reader never sees a half-written one. Unlike
+:func:`peelcont.io.atomic_write_json`, which writes a non-finite number as null, a
+study's JSON and CSV refuse one: a study's numbers are its result, and a NaN in them is
+a failure to report, not a value.
 
-Nothing here knows about peeling; it is imported as ``_common`` because the studies run
-as plain scripts (``python studies/NAME.py``), with their own folder on ``sys.path``.
+Nothing here knows about peeling.
 """
 
 from __future__ import annotations
@@ -18,52 +19,23 @@ import csv
 import io
 import json
 import math
-import os
 import time
-import uuid
 from pathlib import Path
 
+from peelcont.io import atomic_open, atomic_write_text
 from peelcont.studies_cli import format_key_numbers
-
-#: Default output folder of every study.
-OUTPUT = Path(__file__).resolve().parent / "output"
 
 
 def output_dir(out=None) -> Path:
-    """The folder ``out`` (default :data:`OUTPUT`), created if missing."""
-    path = OUTPUT if out is None else Path(out)
+    """The folder ``out`` (default: the current folder), created if missing."""
+    path = Path.cwd() if out is None else Path(out)
     path.mkdir(parents=True, exist_ok=True)
     return path
 
 
-def _replace_atomically(path: Path, write) -> Path:
-    """Call ``write(binary_file)`` on a temporary file next to ``path``, then rename it.
-
-    The temporary file is opened like any new file (so it gets the usual permissions
-    of the umask) under a name no other writer uses.
-    """
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.{uuid.uuid4().hex[:8]}.tmp")
-    try:
-        with open(tmp, "xb") as f:
-            write(f)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
-    return path
-
-
-def write_text(path, text: str) -> Path:
-    """Write ``text`` (UTF-8) to ``path`` atomically."""
-    return _replace_atomically(path, lambda f: f.write(text.encode("utf-8")))
-
-
 def write_json(path, obj) -> Path:
     """Write ``obj`` as indented JSON atomically; NaN or infinity is an error."""
-    return write_text(path, json.dumps(obj, indent=2, allow_nan=False) + "\n")
+    return atomic_write_text(path, json.dumps(obj, indent=2, allow_nan=False) + "\n")
 
 
 def write_csv(path, columns: dict) -> Path:
@@ -80,7 +52,7 @@ def write_csv(path, columns: dict) -> Path:
     writer.writerow(names)
     for row in zip(*(columns[n] for n in names)):
         writer.writerow([_cell(v) for v in row])
-    return write_text(path, buffer.getvalue())
+    return atomic_write_text(path, buffer.getvalue())
 
 
 def _cell(value):
@@ -94,7 +66,9 @@ def _cell(value):
 
 def write_png(path, fig, dpi: int = 120) -> Path:
     """Save the matplotlib figure ``fig`` as PNG atomically."""
-    return _replace_atomically(path, lambda f: fig.savefig(f, format="png", dpi=dpi))
+    with atomic_open(path, "wb") as f:
+        fig.savefig(f, format="png", dpi=dpi)
+    return Path(path)
 
 
 def figure(ncols: int = 1, nrows: int = 1, *, width: float = 5.0, height: float = 4.0):
@@ -133,7 +107,8 @@ def study_main(module_doc: str, run, write, argv=None) -> int:
     """The ``main`` of a study script: parse ``--quick`` and ``--out``, run, write, print."""
     parser = argparse.ArgumentParser(description=module_doc.strip().splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="coarse settings, seconds")
-    parser.add_argument("--out", default=None, help=f"output folder (default {OUTPUT})")
+    parser.add_argument("--out", default=None,
+                        help="output folder (default: the current folder)")
     args = parser.parse_args(argv)
     start = time.perf_counter()
     result = run(quick=args.quick)

@@ -3,7 +3,7 @@ per value of the other, with the SPEC §6 check value starred."""
 
 from __future__ import annotations
 
-from _common import figure
+from peelcont.studies._common import figure
 
 
 def plot_partial_works(result, x_key: str, xlabel: str, families, family_label):

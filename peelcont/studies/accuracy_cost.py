@@ -53,11 +53,9 @@ import sys
 
 import numpy as np
 
-from _common import figure, study_main, write_study
-from peelcont.continuation import continuation
-from peelcont.model import PeelingProblem
-from peelcont.runner import options_from_scene
+from peelcont import api
 from peelcont.scene import load_scene
+from peelcont.studies._common import figure, study_main, write_study
 
 NAME = "accuracy-cost"
 
@@ -133,23 +131,23 @@ def _overrides(setting):
 
 
 class Measurement:
-    """One setting's problem (kernels compiled once), its results and its wall times."""
+    """One setting's scene, its results and its wall times (of the continuation alone:
+    each trace builds its problem and compiles, or loads, the kernels before its clock
+    starts)."""
 
     def __init__(self, setting):
         self.setting = setting
-        scene = load_scene("gecko", _overrides(setting))
-        self.problem = PeelingProblem(scene)
-        self.problem.initial_state()
-        self.options = options_from_scene(scene).with_changes(
-            n_eigenvalues=setting["eigenvalues"],
-            location_tolerance=setting["location_tolerance"],
-            reaction_tolerance=setting["reaction_tolerance"], state_stride=10**6)
+        self.scene = load_scene("gecko", _overrides(setting))
+        self.options = {"n_eigenvalues": setting["eigenvalues"],
+                        "location_tolerance": setting["location_tolerance"],
+                        "reaction_tolerance": setting["reaction_tolerance"],
+                        "state_stride": 10**6}
         self.times = []
         self.result = None
 
     def trace(self):
         """Trace the gecko branch to snap-off once more; keeps the first run's results."""
-        branch = continuation(self.problem, self.options)
+        branch = api.trace(self.scene, options=self.options)
         self.times.append(branch.wall_time)
         if self.result is None:
             self.result = _results(branch)

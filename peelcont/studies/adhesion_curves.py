@@ -39,9 +39,10 @@ import sys
 
 import numpy as np
 
-from _branches import (A_H0, E0, Strip, branch_numbers, cell, fig8a_strip, rounded,
-                       stability_pieces, stable_part, state_at, trace_to_snap_off)
-from _common import figure, study_main, write_study
+from peelcont.studies._branches import (A_H0, E0, Strip, branch_numbers, cell, fig8a_strip,
+                                        rounded, stability_pieces, stable_part, state_at,
+                                        trace_to_snap_off)
+from peelcont.studies._common import figure, study_main, write_study
 
 NAME = "adhesion-curves"
 

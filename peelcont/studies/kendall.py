@@ -13,7 +13,8 @@ w∞/(Eh) = 1.5e-3 and the ratio is within 1 % of γ beyond about 45°.
 
 Run: ``peelcont study kendall [--quick]`` or ``python studies/kendall.py [--quick]
 [--out DIR]``; writes ``kendall.csv`` (one row per angle), ``kendall.json`` (key
-numbers) and ``kendall.png`` to ``studies/output``.
+numbers) and ``kendall.png`` into the ``--out`` folder (by default the current folder;
+the script's default is ``studies/output``).
 """
 
 from __future__ import annotations
@@ -23,8 +24,8 @@ import sys
 
 import numpy as np
 
-from _common import figure, study_main, write_study
 from peelcont.analytic import kendall_force, work_of_adhesion
+from peelcont.studies._common import figure, study_main, write_study
 
 NAME = "kendall"
 

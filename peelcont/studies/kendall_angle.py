@@ -45,14 +45,12 @@ import sys
 
 import numpy as np
 
-from _common import figure, study_main, write_study
 from peelcont.analytic import (kendall_force, max_tension_gap, work_of_adhesion,
                                work_of_adhesion_finite_h)
-from peelcont.continuation import Stepper
-from peelcont.model import PeelingProblem
-from peelcont.runner import options_from_scene
+from peelcont.api import trace_scene
 from peelcont.scene import load_scene
-from pure_bending import front_position
+from peelcont.studies._common import figure, study_main, write_study
+from peelcont.studies.pure_bending import front_position
 
 NAME = "kendall-angle"
 
@@ -94,25 +92,21 @@ def peel(angle_deg, elements=None, max_step=None):
     overrides = [f"loading.angle={angle_deg!r}"]
     if elements is not None:
         overrides.append(f"mesh.elements={elements}")
-    scene = load_scene("kendall-angle", overrides)
-    problem = PeelingProblem(scene)
-    problem.initial_state()
     changes = {"n_eigenvalues": 0, "locate": ("snap-off",), "state_stride": 10**6}
     if max_step is not None:
         changes["max_step"] = max_step
-    options = options_from_scene(scene).with_changes(**changes)
+    scene = load_scene("kendall-angle", overrides)
     gap = max_tension_gap(scene.adhesion.r0)
-    stepper = Stepper(problem, options)
-    p = stepper.point
-    lam, delta, front = [p.lam], [p.reaction], [front_position(problem, p.q, p.lam, gap)]
-    while stepper.status == "running":
-        p = stepper.step()
+    lam, delta, front = [], [], []
+
+    def watch(stepper, p):
         lam.append(p.lam)
         delta.append(p.reaction)
-        front.append(front_position(problem, p.q, p.lam, gap))
-        if front[-1] < FRONT_STOP:
-            break
-    return problem, stepper.result(), np.array(lam), np.array(delta), np.array(front)
+        front.append(front_position(stepper.problem, p.q, p.lam, gap))
+        return "front passed" if front[-1] < FRONT_STOP else None
+
+    traced = trace_scene(scene, options=changes, until=watch)
+    return traced.problem, traced.branch, np.array(lam), np.array(delta), np.array(front)
 
 
 def angle_result(angle_deg, elements, max_step):

@@ -40,13 +40,11 @@ import time
 import numpy as np
 from scipy.optimize import minimize_scalar
 
-from _common import figure, study_main, write_study
 from peelcont.analytic import (kendall_force, rigid_free_rotation, rigid_free_strip,
                                work_of_adhesion, work_of_adhesion_finite_h)
-from peelcont.continuation import Stepper
-from peelcont.model import PeelingProblem, newton_at
-from peelcont.runner import options_from_scene
-from peelcont.scene import load_scene
+from peelcont.api import trace_scene
+from peelcont.model import newton_at
+from peelcont.studies._common import figure, study_main, write_study
 
 NAME = "max-force"
 
@@ -81,35 +79,30 @@ def elements_for(ratio, soft_elements=SOFT_ELEMENTS):
     return max(MIN_ELEMENTS, 4 * math.ceil(n / 4 - 1e-9))
 
 
-def _problem(ratio, elements):
-    scene = load_scene("gecko", [f"material.E={E0 * ratio!r}", f"mesh.elements={elements}",
-                                 'continuation.stop="snap-off"'])
-    problem = PeelingProblem(scene)
-    problem.initial_state()  # compile / load the kernels outside the clock
-    options = options_from_scene(scene).with_changes(
-        n_eigenvalues=0, locate=("fold", "snap-off"), state_stride=10**6)
-    return problem, options
-
-
 def trace(ratio, elements, drop=DROP):
     """Trace the branch of EI/EI0 = ``ratio`` until the force falls ``drop`` below its
     running maximum (None: to snap-off). Returns the accepted (u, P) and the
     neighbourhood of the largest force: its state and the u of the points either side."""
-    problem, options = _problem(ratio, elements)
-    stepper = Stepper(problem, options)
-    us, forces = [stepper.point.lam], [stepper.point.reaction]
-    best = 0
-    best_q = stepper.point.q.copy()
-    while stepper.status == "running":
-        point = stepper.step()
+    us, forces, best = [], [], [0, None]  # best: index of the largest force, its state
+
+    def watch(stepper, point):
         us.append(point.lam)
         forces.append(point.reaction)
-        if point.reaction > forces[best]:
-            best, best_q = len(forces) - 1, point.q.copy()
-        if drop is not None and point.reaction < (1.0 - drop) * forces[best]:
-            break
-    branch = stepper.result()
-    return problem, branch, np.array(us), np.array(forces), best, best_q
+        if best[1] is None:  # the initial point
+            best[1] = point.q.copy()
+            return None
+        if point.reaction > forces[best[0]]:
+            best[:] = [len(forces) - 1, point.q.copy()]
+        if drop is not None and point.reaction < (1.0 - drop) * forces[best[0]]:
+            return "force dropped"
+        return None
+
+    traced = trace_scene("gecko", [f"material.E={E0 * ratio!r}", f"mesh.elements={elements}",
+                                   'continuation.stop="snap-off"'],
+                         options={"n_eigenvalues": 0, "locate": ("fold", "snap-off"),
+                                  "state_stride": 10**6}, until=watch)
+    return (traced.problem, traced.branch, np.array(us), np.array(forces), best[0],
+            best[1])
 
 
 def refine_maximum(problem, us, forces, best, best_q):

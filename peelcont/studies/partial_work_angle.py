@@ -24,8 +24,8 @@ import sys
 import numpy as np
 from scipy.optimize import brentq
 
-from _common import figure, study_main, write_study
 from peelcont.analytic import partial_work, work_of_adhesion
+from peelcont.studies._common import figure, study_main, write_study
 
 NAME = "partial-work-angle"
 

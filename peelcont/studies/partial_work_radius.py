@@ -23,9 +23,9 @@ import sys
 import numpy as np
 from scipy.optimize import brentq
 
-from _common import study_main, write_study
-from _partial_work import plot_partial_works
 from peelcont.analytic import partial_work, work_of_adhesion
+from peelcont.studies._common import study_main, write_study
+from peelcont.studies._partial_work import plot_partial_works
 
 NAME = "partial-work-radius"
 

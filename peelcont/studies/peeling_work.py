@@ -36,9 +36,9 @@ from __future__ import annotations
 
 import sys
 
-from _branches import A_H0, FIG8A_RATIOS, cell, fig8a_strip, trace_to_snap_off
-from _common import figure, study_main, write_study
 from peelcont.analytic import limit_work, work_of_adhesion_finite_h
+from peelcont.studies._branches import A_H0, FIG8A_RATIOS, cell, fig8a_strip, trace_to_snap_off
+from peelcont.studies._common import figure, study_main, write_study
 
 NAME = "peeling-work"
 

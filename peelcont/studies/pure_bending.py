@@ -31,13 +31,10 @@ import sys
 
 import numpy as np
 
-from _common import figure, study_main, write_study
 from peelcont.analytic import (max_tension_gap, pure_bending_moment, pure_bending_radius,
                                work_of_adhesion, work_of_adhesion_finite_h)
-from peelcont.continuation import continuation
-from peelcont.model import PeelingProblem
-from peelcont.runner import options_from_scene
-from peelcont.scene import load_scene
+from peelcont.api import trace_scene
+from peelcont.studies._common import figure, study_main, write_study
 
 NAME = "pure-bending"
 
@@ -74,14 +71,12 @@ def front_position(problem, q, lam, gap):
 
 def bend(elements, max_lambda_step=None):
     """The rotation-controlled branch on ``elements`` elements, with the front per point."""
-    scene = load_scene("pure-bending", [f"mesh.elements={elements}"])
-    problem = PeelingProblem(scene)
-    problem.initial_state()
     changes = {"n_eigenvalues": 0}
     if max_lambda_step is not None:
         changes["max_lambda_step"] = max_lambda_step
-    branch = continuation(problem, options_from_scene(scene).with_changes(**changes))
-    gap = max_tension_gap(scene.adhesion.r0)
+    traced = trace_scene("pure-bending", [f"mesh.elements={elements}"], options=changes)
+    problem, branch = traced.problem, traced.branch
+    gap = max_tension_gap(traced.scene.adhesion.r0)
     front = np.array([front_position(problem, branch.state(i), branch.lam[i], gap)
                       for i in branch.state_indices])
     return branch, front

@@ -27,7 +27,6 @@ import sys
 
 import numpy as np
 
-from _common import figure, study_main, write_study
 from peelcont.analytic import (
     free_rotation_force,
     free_strip_branch,
@@ -35,6 +34,7 @@ from peelcont.analytic import (
     rigid_free_rotation,
     rigid_free_strip,
 )
+from peelcont.studies._common import figure, study_main, write_study
 
 NAME = "rigid-limits"
 

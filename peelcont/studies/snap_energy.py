@@ -64,9 +64,9 @@ from dataclasses import asdict
 
 import numpy as np
 
-from _branches import (FIG8A_RATIOS, Strip, cell, rounded, stability_pieces, state_at,
-                       trace_whole)
-from _common import study_main, write_study
+from peelcont.studies._branches import (FIG8A_RATIOS, Strip, cell, rounded,
+                                        stability_pieces, state_at, trace_whole)
+from peelcont.studies._common import study_main, write_study
 
 NAME = "snap-energy"
 

@@ -33,10 +33,10 @@ from __future__ import annotations
 import sys
 from dataclasses import asdict
 
-from _branches import (draw_shapes, fig8a_strip, shape_numbers, stable_part, state_at,
-                       trace_to_snap_off)
-from _common import figure, study_main, write_study
 from peelcont.analytic import pure_bending_radius, work_of_adhesion
+from peelcont.studies._branches import (draw_shapes, fig8a_strip, shape_numbers,
+                                        stable_part, state_at, trace_to_snap_off)
+from peelcont.studies._common import figure, study_main, write_study
 
 NAME = "soft-stiff-shapes"
 

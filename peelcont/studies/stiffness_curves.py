@@ -45,10 +45,11 @@ import math
 import sys
 from dataclasses import asdict
 
-from _branches import (A_H0, E0, FIG8A_RATIOS, branch_numbers, cell, fig8a_strip, rounded,
-                       stability_pieces, stable_part, trace_to_snap_off)
-from _common import figure, study_main, write_study
 from peelcont.analytic import kendall_force, rigid_free_strip, work_of_adhesion
+from peelcont.studies._branches import (A_H0, E0, FIG8A_RATIOS, branch_numbers, cell,
+                                        fig8a_strip, rounded, stability_pieces, stable_part,
+                                        trace_to_snap_off)
+from peelcont.studies._common import figure, study_main, write_study
 
 NAME = "stiffness-curves"
 

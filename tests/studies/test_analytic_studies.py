@@ -13,8 +13,11 @@ import csv
 import functools
 import json
 import math
+import os
+import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -24,6 +27,9 @@ from peelcont.cli import main
 
 from ..analytic.spec_values import PARTIAL_WORK_CHECK, SPEC_TABLE, assert_matches_spec
 from tests.studies.contract import assert_follows_contract
+
+#: The source checkout these tests run in (its studies/ holds the scripts).
+REPOSITORY = Path(__file__).resolve().parents[2]
 
 ANALYTIC = ("kendall", "partial-work-radius", "partial-work-height", "partial-work-angle",
             "rigid-limits")
@@ -218,12 +224,25 @@ def test_study_command_honours_out(tmp_path, capsys):
 
 
 def test_study_script_runs_standalone(tmp_path):
-    script = studies_cli.studies_dir() / "kendall.py"
+    """The repository's thin script runs the package's study."""
+    script = REPOSITORY / "studies" / "kendall.py"
     proc = subprocess.run([sys.executable, str(script), "--quick", "--out", str(tmp_path)],
                           capture_output=True, text=True, timeout=120, check=False)
     assert proc.returncode == 0, proc.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["kendall.csv", "kendall.json",
                                                          "kendall.png"]
+
+
+def test_every_study_has_its_script():
+    """One runnable script per study in the repository's studies/, and no script of a
+    study the package does not have."""
+    scripts = {p.stem for p in (REPOSITORY / "studies").glob("*.py")
+               if "script_main(" in p.read_text(encoding="utf-8")}
+    assert scripts == {info.path.stem for info in studies_cli.discover().values()}
+    for name, info in studies_cli.discover().items():
+        text = (REPOSITORY / "studies" / info.path.name).read_text(encoding="utf-8")
+        assert f'script_main("{name}", __file__)' in text
+        assert text.splitlines()[0] == '"""' + info.summary
 
 
 def test_unknown_study_is_one_line_error(capsys):
@@ -235,11 +254,33 @@ def test_unknown_study_is_one_line_error(capsys):
     assert all(name in err for name in ANALYTIC)
 
 
-def test_missing_studies_folder_is_one_line_error(tmp_path, monkeypatch, capsys):
-    monkeypatch.setattr(peelcont, "__file__", str(tmp_path / "site" / "peelcont" / "__init__.py"))
-    assert main(["study", "--list"]) == 2
-    err = capsys.readouterr().err
-    assert len(err.splitlines()) == 1 and "no studies folder" in err
+def test_studies_are_found_in_an_installed_package_without_the_source_tree(tmp_path):
+    """Only the package, copied into a fresh folder (no studies/ next to it, no checkout on
+    the path): ``peelcont study`` lists the studies from the package and writes a study's
+    files into the current folder."""
+    site, work = tmp_path / "site", tmp_path / "work"
+    shutil.copytree(Path(peelcont.__file__).parent, site / "peelcont",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    work.mkdir()
+    env = {**os.environ, "PYTHONPATH": str(site)}
+
+    def cli(*args):
+        return subprocess.run([sys.executable, "-m", "peelcont.cli", *args], cwd=work,
+                              env=env, capture_output=True, text=True, timeout=300,
+                              check=False)
+
+    where = subprocess.run([sys.executable, "-c", "import peelcont; print(peelcont.__file__)"],
+                           cwd=work, env=env, capture_output=True, text=True, check=True)
+    assert Path(where.stdout.strip()).parent == site / "peelcont"
+    listed = cli("study", "--list")
+    assert listed.returncode == 0, listed.stderr
+    assert {line.split()[0] for line in listed.stdout.splitlines()} == set(
+        studies_cli.discover())
+    ran = cli("study", "kendall", "--quick")
+    assert ran.returncode == 0, ran.stderr
+    assert sorted(p.name for p in work.iterdir()) == ["kendall.csv", "kendall.json",
+                                                     "kendall.png"]
+    assert not (site / "peelcont" / "studies" / "output").exists()
 
 
 def test_discovery_keeps_only_modules_with_name_and_run(tmp_path, monkeypatch):
@@ -263,8 +304,7 @@ def test_discovery_keeps_only_modules_with_name_and_run(tmp_path, monkeypatch):
 
 
 def test_writers_refuse_nan_and_leave_nothing(tmp_path):
-    studies_cli.load_study("kendall")  # puts studies/ on sys.path
-    import _common
+    from peelcont.studies import _common
 
     with pytest.raises(ValueError):
         _common.write_json(tmp_path / "x.json", {"a": math.nan})
@@ -273,3 +313,14 @@ def test_writers_refuse_nan_and_leave_nothing(tmp_path):
     with pytest.raises(ValueError):
         _common.write_csv(tmp_path / "x.csv", {"a": [1.0], "b": [1.0, 2.0]})
     assert list(tmp_path.iterdir()) == []
+
+
+def test_study_files_get_the_umask_permissions(tmp_path):
+    """peelcont.io's atomic files are created like any new file (readable by others under
+    the usual umask), not private to the user as a temporary file would be."""
+    from peelcont.studies import _common
+
+    mask = os.umask(0)
+    os.umask(mask)
+    path = _common.write_json(tmp_path / "x.json", {"a": 1})
+    assert path.stat().st_mode & 0o777 == 0o666 & ~mask

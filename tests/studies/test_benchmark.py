@@ -14,8 +14,7 @@ import math
 import pytest
 
 from peelcont import studies_cli
-
-bench = studies_cli.load_study("benchmark")
+from studies import benchmark as bench
 
 TINY = bench.Settings(repeats=1, long_repeats=1, elements=30, micro_rounds=3, calls=20,
                       sample_states=2, table1_elements=20, memory_elements=(30,),
@@ -72,10 +71,10 @@ def result(parts):
     return bench.assemble(parts, TINY, True, bench.machine())
 
 
-def test_study_follows_the_contract():
-    info = studies_cli.discover()["benchmark"]
-    assert info.path.name == "benchmark.py" and bench.NAME == "benchmark"
-    assert info.summary == bench.__doc__.strip().splitlines()[0]
+def test_script_has_the_study_shape_but_is_not_a_study():
+    """A developer's script of the checkout (it needs the repository's ``symbolic``):
+    shaped like a study, but not one of the installed ``peelcont study`` list."""
+    assert bench.NAME == "benchmark" and "benchmark" not in studies_cli.discover()
     for attribute in ("run", "write", "main"):
         assert callable(getattr(bench, attribute))
 

@@ -6,7 +6,7 @@ pure-bending radius, the Lennard-Jones potential V of S5), SPEC §4's boundary
 conditions, the statics of the unloaded arm, the scaling identity between Figs 8a and
 8b, and the energy identity of a conservative system (SPEC §8). No number is a study's
 earlier output pasted in. The quick runs share their traced branches within the session
-(``studies/_branches.py`` caches them), so the module costs about 20 s.
+(``peelcont/studies/_branches.py`` caches them), so the module costs about 20 s.
 """
 
 from __future__ import annotations
@@ -50,9 +50,8 @@ def quick(name):
 
 
 def branches():
-    """The studies' shared helper module (importable once a study is loaded)."""
-    studies_cli.load_study("shapes")
-    import _branches
+    """The studies' shared helper module."""
+    from peelcont.studies import _branches
 
     return _branches
 
