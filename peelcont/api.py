@@ -118,6 +118,8 @@ def trace_scene(scene=None, overrides=None, *, out=None, progress=None, options=
     checkpoint = None if out is None else Path(out) / f"{scene.name}.checkpoint"
     if resume:
         require_checkpoint(checkpoint)
+    if out is not None:
+        Path(out).mkdir(parents=True, exist_ok=True)  # checkpoints go there while stepping
     problem = PeelingProblem(scene)
     problem.initial_state()  # compiles the kernels outside the continuation's clock
     if progress is not None and hasattr(progress, "attach"):

@@ -128,3 +128,13 @@ def test_record_array_without_pandas(spring_branch, monkeypatch):
                                   values)
     np.testing.assert_array_equal(table.lam, spring_branch.lam)
     assert table.stable.dtype == bool and "eigenvalue_0" in header
+
+
+def test_out_is_created_and_holds_the_run_files(tmp_path):
+    """A folder that does not exist yet is created before the first checkpoint is due;
+    a finished run removes its checkpoint."""
+    out = tmp_path / "new" / "E20"
+    branch = peelcont.trace("gecko", {**SMALL, "output.checkpoint_every": 2}, out=out)
+    assert branch.status == "finished"
+    assert {p.name for p in out.iterdir()} == {
+        "gecko.npz", "gecko.csv", "gecko.json", "gecko.scene.toml", "gecko.png"}
