@@ -14,6 +14,7 @@ import math
 import sys
 
 from peelcont.errors import PeelcontError
+from peelcont.verify import command as _verify
 
 EXIT_USAGE = 2
 
@@ -63,6 +64,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--list", action="store_true", help="list the studies")
     p.add_argument("--quick", action="store_true", help="coarse settings, seconds")
     p.add_argument("--out", default=None, help="output folder (default: studies/output)")
+    _verify.add_parser(sub)
     return parser
 
 
@@ -116,6 +118,7 @@ _COMMANDS = {
     "check": _cmd_check,
     "analytic": _cmd_analytic,
     "study": _cmd_study,
+    "verify": _verify.run,
 }
 
 
