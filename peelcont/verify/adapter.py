@@ -167,7 +167,7 @@ class ModelAdapter:
         branch, _, _ = run_scene(scene, None, plot=False)
         idx = np.asarray(branch.state_indices, dtype=int)
         return (np.asarray(branch.lam, dtype=float)[idx], np.asarray(branch.states, dtype=float),
-                f"{branch.status} ({branch.stop_reason})")
+                f"{branch.status} ({branch.stop_reason or branch.message})")
 
     def load_branch(self, directory, stem: str):
         """(lam, states, status) of the branch ``stem`` saved by ``peelcont run`` in

@@ -11,8 +11,8 @@ branch rarely visits (docs/theory.md §5):
     others; the axial stretch is 0.5 and 2. The thick-film kernels (``upper_face`` off)
     have no finite energy at a vertical section, so for them the sections stop at 88°.
 ``compressed``
-    The bottom face below the equilibrium gap r_eq, down to 0.6 r0 (strong repulsion),
-    with small rotations.
+    The bottom face at 0.6 r0 … 0.8 r0, over half of the adhesive part below the
+    equilibrium gap r_eq = 0.637 r0 (repulsion), with small rotations.
 ``large-rotation``, ``large-rotation-mirror``
     Sections turned by ±100° … ±179° (the strip upside down), stretch 2 and 0.5.
 
@@ -169,7 +169,7 @@ def stress_states(view):
         vertical = np.radians(80.0 + 8.0 * s)
     else:
         vertical = np.radians(90.0 + 10.0 * t**3)  # 80° … 100°, densest at 90°
-    compressed_gap = r0 * (MIN_GAP + 0.4 * s**2)  # 0.6 r0 … 1.0 r0, mostly below r_eq
+    compressed_gap = r0 * (MIN_GAP + 0.2 * s**3)  # 0.6 r0 … 0.8 r0, over half below r_eq
     compressed_gap = compressed_gap + np.maximum(X - view.adhesive_length, 0.0) * 0.05
     large = np.radians(100.0 + 79.0 * s)  # 100° … 179°
     return [
