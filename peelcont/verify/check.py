@@ -64,7 +64,8 @@ def pick_points(n: int, points: int) -> list:
     return sorted(set(int(i) for i in idx if i > 0))
 
 
-def verify_scene(scene, *, points=None, branch=None, options=None, on_state=None):
+def verify_scene(scene, *, points=None, branch=None, options=None, on_start=None,
+                 on_state=None):
     """Check a scene's gradient and tangents by finite differences.
 
     Parameters
@@ -77,6 +78,9 @@ def verify_scene(scene, *, points=None, branch=None, options=None, on_state=None
         Output folder of ``peelcont run`` whose saved branch supplies the states;
         None: trace the branch (to snap-off) with the scene's settings.
     options : VerifyOptions, optional
+    on_start : callable, optional
+        Called with a one-line description of the run once the inputs are read (a bad
+        ``branch`` raises before it).
     on_state : callable, optional
         Called with each :class:`StateReport` as soon as it is done.
 
@@ -102,14 +106,19 @@ def verify_scene(scene, *, points=None, branch=None, options=None, on_state=None
     view = adapter.view
     stem = branch_stem(branch, scene.name) if branch is not None else None
 
-    states = []
-    q0, lam0 = adapter.initial_state()
-    states.append(State("initial", "initial", q0, lam0))
     source = "none"
     if stem is not None:
         lam, qs, _ = adapter.load_branch(branch, stem)
         source = f"saved: {os.fspath(branch)}"
-    elif options.points > 0:
+    if on_start is not None:
+        on_start(f"verify {scene.name}: {view.n_dofs} DOFs ({view.free_dofs.size} free); "
+                 f"central differences at η = {', '.join(f'{e:g}' for e in options.steps)} "
+                 f"(times each DOF's size), tolerance {options.tolerance:g}; errors of the "
+                 "total/adhesion part")
+    states = []
+    q0, lam0 = adapter.initial_state()
+    states.append(State("initial", "initial", q0, lam0))
+    if stem is None and options.points > 0:
         lam, qs, status = adapter.trace_branch()
         source = f"traced: {status}"
     if stem is not None or options.points > 0:

@@ -66,10 +66,8 @@ def run(args) -> int:
         raise VerifyOptionError(f"--points {args.points}: must be an integer >= 0")
     options = VerifyOptions(points=points, stress=not args.no_stress)
     scene = _scene(args)
-    print(f"verify {scene.name}: central differences at η = "
-          f"{', '.join(f'{e:g}' for e in options.steps)} (times each DOF's size), "
-          f"tolerance {options.tolerance:g}; errors of the total/adhesion part", flush=True)
     report = verify_scene(scene, branch=args.branch, options=options,
+                          on_start=lambda text: print(text, flush=True),
                           on_state=lambda s: print(s.line(), flush=True))
     print(report.verdict())
     if args.json:

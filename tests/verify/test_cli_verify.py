@@ -32,7 +32,7 @@ def test_lines_verdict_and_json(capsys):
     assert {"vertical", "compressed", "large-rotation"} <= set(names)
     assert summary["worst"]["error"] <= summary["tolerance"]
     assert lines[-2].startswith("verify gecko: pass")
-    assert lines[0].startswith("verify gecko: central differences")
+    assert lines[0].startswith("verify gecko: 75 DOFs (73 free); central differences")
     state_lines = lines[1:-2]
     assert len(state_lines) == len(names)
     assert all(line.startswith("pass ") for line in state_lines)
