@@ -9,6 +9,7 @@ this file is the one to adapt.
 
 from __future__ import annotations
 
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -135,6 +136,11 @@ class ModelAdapter:
         """R(q, λ) of the free DOFs, as the engine sees it (dead load included)."""
         return np.array(self.problem.residual(q, lam), dtype=float)
 
+    def admissible(self, q, lam) -> bool:
+        """False where a quadrature point penetrates or a kernel is not finite (the
+        residual is then finite but not the derivative of anything)."""
+        return bool(self.problem.admissible(q, lam))
+
     def dR_dlam(self, q, lam) -> np.ndarray:
         return np.array(self.problem.dR_dlam(q, lam), dtype=float)
 
@@ -178,7 +184,7 @@ class ModelAdapter:
                 lam = np.asarray(data["lam"], dtype=float)
                 idx = np.asarray(data["state_indices"], dtype=int)
                 states = np.asarray(data["states"], dtype=float)
-        except (OSError, KeyError, ValueError) as exc:
+        except (OSError, KeyError, ValueError, EOFError, zipfile.BadZipFile) as exc:
             raise BranchInputError(f"--branch {directory}: cannot read {path.name} "
                                    f"({exc})") from None
         n = self.view.free_dofs.size

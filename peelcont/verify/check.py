@@ -135,7 +135,7 @@ def verify_scene(scene, *, points=None, branch=None, options=None, on_start=None
             on_state(rep)
         reports.append(rep)
     return VerifyReport(scene.name, view.n_dofs, int(view.free_dofs.size), options.steps,
-                        options.tolerance, source, reports)
+                        options.tolerance, source, reports, options.points)
 
 
 def check_state(adapter, state, options) -> StateReport:
@@ -170,7 +170,8 @@ def check_state(adapter, state, options) -> StateReport:
     for part in PARTS:
         pc = parts[part]
         checks.append(Check("gradient", part, pc.gradient, tol))
-        outside = (pc.outside_band.error >= pc.tangent.error and pc.tangent.error > 0)
+        w = pc.tangent
+        outside = w.row >= 0 and w.column >= 0 and abs(w.row - w.column) > view.bandwidth
         checks.append(Check("tangent", part, pc.tangent, tol, outside_band=outside))
 
     # ∂R/∂λ of the engine's free system, against its residual differenced in λ
@@ -181,6 +182,8 @@ def check_state(adapter, state, options) -> StateReport:
         x_scale = parts["total"].gradient_scale / float(a[0])
 
     def residual(lam):
+        if not adapter.admissible(state.q, lam):
+            return None
         r = adapter.residual(state.q, lam)
         return r if np.all(np.isfinite(r)) else None
 

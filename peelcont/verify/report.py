@@ -10,6 +10,11 @@ from peelcont.verify.finite_difference import EntryError
 _COMPONENT = ("u_x", "u_y", "θ")
 
 
+def _num(x):
+    """A float for JSON: None where not finite."""
+    return float(x) if x is not None and math.isfinite(x) else None
+
+
 def dof_name(i: int) -> str:
     """``node 12 u_y`` for global DOF 37."""
     return f"node {i // 3} {_COMPONENT[i % 3]}"
@@ -63,9 +68,8 @@ class Check:
     def summary(self) -> dict:
         w = self.worst
         return {"check": self.name, "part": self.part,
-                "error": w.error if math.isfinite(w.error) else None,
-                "row": w.row, "column": w.column,
-                "step": w.step if math.isfinite(w.step) else None,
+                "error": _num(w.error), "row": w.row, "column": w.column,
+                "step": _num(w.step),
                 "entry": self.entry(), "tolerance": self.tolerance, "passed": self.passed}
 
 
@@ -129,10 +133,12 @@ class StateReport:
 
     def summary(self) -> dict:
         ex = self.exercised
-        return {"state": self.name, "kind": self.kind, "lambda": self.lam,
+        return {"state": self.name, "kind": self.kind, "lambda": _num(self.lam),
                 "passed": self.passed, "admissible": self.admissible,
-                "min_gap_r0": ex.min_gap_r0, "below_equilibrium_points": ex.below_equilibrium,
-                "max_rotation_deg": ex.max_rotation_deg, "stretch": list(ex.stretch),
+                "min_gap_r0": _num(ex.min_gap_r0),
+                "below_equilibrium_points": ex.below_equilibrium,
+                "max_rotation_deg": _num(ex.max_rotation_deg),
+                "stretch": [_num(x) for x in ex.stretch],
                 "series_points": ex.series_points, "cutoff_skipped_points": ex.skipped_points,
                 "checks": [c.summary() for c in self.checks]}
 
@@ -152,6 +158,8 @@ class VerifyReport:
         Where the branch states come from (``traced: <status>``, ``saved: DIR`` or
         ``none``).
     states : list of StateReport
+    points : int
+        Branch states asked for (fewer are checked if the branch has fewer points).
     """
 
     scene: str
@@ -161,6 +169,16 @@ class VerifyReport:
     tolerance: float
     branch: str
     states: list
+    points: int = 0
+
+    @property
+    def branch_states(self) -> int:
+        return sum(s.kind == "branch" for s in self.states)
+
+    def _shortfall(self) -> str:
+        n = self.branch_states
+        return "" if n >= self.points else \
+            f"; only {n} of {self.points} branch states (branch {self.branch})"
 
     @property
     def passed(self) -> bool:
@@ -193,7 +211,8 @@ class VerifyReport:
         if self.passed:
             s, c = self.worst()
             return (f"verify {self.scene}: pass ({n} states; worst {c.name} ({c.part}) "
-                    f"{c.worst.error:.1e} <= {c.tolerance:g} at {s.name}, {c.entry()})")
+                    f"{c.worst.error:.1e} <= {c.tolerance:g} at {s.name}, {c.entry()})"
+                    f"{self._shortfall()}")
         fails = self.failures()
         if not fails:
             return f"verify {self.scene}: FAIL (no state checked)"
@@ -201,7 +220,8 @@ class VerifyReport:
         first = ("state not admissible" if c is None else
                  f"{c.name} ({c.part}) {c.worst.error:.2e} > {c.tolerance:g} at {c.entry()}")
         bad = len({id(st) for st, _ in fails})
-        return f"verify {self.scene}: FAIL ({bad} of {n} states; first: {first}, state {s.name})"
+        return (f"verify {self.scene}: FAIL ({bad} of {n} states; first: {first}, state "
+                f"{s.name}){self._shortfall()}")
 
     def format(self) -> str:
         head = (f"verify {self.scene}: {self.n_dofs} DOFs ({self.n_free} free), branch "
@@ -219,7 +239,8 @@ class VerifyReport:
         return {"scene": self.scene, "verdict": "pass" if self.passed else "fail",
                 "passed": self.passed, "n_dofs": self.n_dofs, "n_free": self.n_free,
                 "steps": list(self.steps), "tolerance": self.tolerance,
-                "branch": self.branch, "worst": w,
+                "branch": self.branch, "branch_states": self.branch_states,
+                "branch_states_asked": self.points, "worst": w,
                 "failures": [{"state": s.name, **(c.summary() if c else
                                                    {"check": "admissible"})}
                              for s, c in self.failures()],

@@ -92,3 +92,19 @@ def test_every_builtin_scene_passes_with_the_defaults(name, capsys):
     assert main(["verify", name, "--json"]) == 0
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert summary["verdict"] == "pass" and len(summary["states"]) == 1 + 4 + 5
+
+
+def test_a_corrupt_branch_file_is_refused(cwd, capsys):
+    (cwd / "res").mkdir()
+    (cwd / "res" / "gecko.npz").write_bytes(b"not a zip")
+    assert main(["verify", "gecko", "--branch", "res"]) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and len(err.strip().splitlines()) == 1
+    assert "--branch res: cannot read gecko.npz" in err
+
+
+def test_branch_points_are_spread_and_end_at_the_last():
+    from peelcont.verify.check import pick_points
+    assert pick_points(101, 4) == [25, 50, 75, 100]
+    assert pick_points(3, 5) == [1, 2]  # fewer points than asked: each once
+    assert pick_points(1, 3) == [] and pick_points(50, 0) == []

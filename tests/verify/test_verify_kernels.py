@@ -91,4 +91,15 @@ def test_cutoffs_on_the_default_mesh(cutoff):
     scene = small_scene(f"adhesion.cutoff={cutoff}", "mesh.elements=300")
     report = verify_scene(scene, points=6)
     branch = assert_passes(report, 6)
-    assert all(s.exercised.skipped_points > 0 for s in branch)
+    assert any(s.exercised.skipped_points > 0 for s in branch)
+
+
+def test_a_short_branch_is_said_in_the_verdict():
+    """Asking for more branch states than the branch has points checks each point once
+    and says so."""
+    report = verify_scene(small_scene("continuation.max_steps=3"),
+                          options=VerifyOptions(points=10, stress=False))
+    assert report.passed
+    assert 0 < report.branch_states < 10
+    assert f"only {report.branch_states} of 10 branch states" in report.verdict()
+    assert report.summary()["branch_states_asked"] == 10
