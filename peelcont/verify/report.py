@@ -140,6 +140,7 @@ class StateReport:
                 "max_rotation_deg": _num(ex.max_rotation_deg),
                 "stretch": [_num(x) for x in ex.stretch],
                 "series_points": ex.series_points, "cutoff_skipped_points": ex.skipped_points,
+                "cutoff_margin_nm": _num(ex.cutoff_margin),
                 "checks": [c.summary() for c in self.checks]}
 
 

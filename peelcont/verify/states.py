@@ -79,6 +79,10 @@ class Exercised:
         kernel is the full one).
     skipped_points : int
         Quadrature points beyond the cutoff.
+    cutoff_margin : float
+        Smallest distance of a quadrature point's gap from the cutoff [nm] (inf without
+        one). The hard cutoff makes R jump where a point crosses it: a margin below the
+        finite-difference steps (about 1e-2 … 1e-8 of min(r0, ℓ)) explains a failure.
     """
 
     min_gap_r0: float
@@ -87,14 +91,15 @@ class Exercised:
     stretch: tuple
     series_points: int
     skipped_points: int
+    cutoff_margin: float = math.inf
 
     def describe(self) -> str:
         s = (f"gap>={self.min_gap_r0:.2f}r0 |θ|<={self.max_rotation_deg:.0f}° "
              f"stretch {self.stretch[0]:.2f}-{self.stretch[1]:.2f}")
         if self.series_points:
             s += f" series:{self.series_points}"
-        if self.skipped_points:
-            s += f" cut:{self.skipped_points}"
+        if math.isfinite(self.cutoff_margin):
+            s += f" cut:{self.skipped_points} (closest {self.cutoff_margin:.1e} nm off)"
         return s
 
 
@@ -134,7 +139,9 @@ def exercised(view, u) -> Exercised:
         below_equilibrium=int(np.count_nonzero(evaluated & (gap < view.r_eq))),
         max_rotation_deg=float(np.degrees(np.abs(u[:, 2]).max())),
         stretch=(float(stretch.min()), float(stretch.max())),
-        series_points=series, skipped_points=int(np.count_nonzero(~evaluated)))
+        series_points=series, skipped_points=int(np.count_nonzero(~evaluated)),
+        cutoff_margin=(float(np.abs(gap - view.cutoff).min())
+                       if math.isfinite(view.cutoff) and gap.size else math.inf))
 
 
 def _state(view, theta, gap, stretch):

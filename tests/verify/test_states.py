@@ -80,3 +80,17 @@ def test_stress_states_are_admissible_and_reach_their_ranges(combo, control):
         assert lo == pytest.approx(s, rel=1e-3) and hi < 1.1 * s  # |x'| ≥ s: the lift adds
     if sr and not uf:  # the thick film is not defined at a vertical section
         assert np.degrees(np.abs(states["vertical"][2::3])).max() < 89.0
+
+
+def test_the_distance_to_a_cutoff_is_reported():
+    """The hard cutoff makes R jump where a quadrature point crosses it; the state line
+    says how close the nearest point is (a failure at a margin below the FD steps is that
+    jump, not a wrong tangent)."""
+    ad = ModelAdapter(small_scene("adhesion.cutoff=0.28"))
+    u = dict(stress_states(ad.view))["compressed"]
+    ex = exercised(ad.view, u)
+    gaps = _quadrature_points(ad.view, u)[:, 2]
+    assert ex.cutoff_margin == pytest.approx(np.abs(gaps - 0.28).min(), rel=1e-12)
+    assert ex.skipped_points == int((gaps > 0.28).sum()) > 0
+    assert "closest" in ex.describe()
+    assert math.isinf(exercised(ModelAdapter(small_scene()).view, u).cutoff_margin)
