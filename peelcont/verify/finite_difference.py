@@ -53,7 +53,9 @@ which the law varies (at the smallest gap checked, 0.6 r0, ``ℓ_f ≈ 0.6 r0 / 
 For κ up to 1e4 some pair in 1e-2 … 1e-8 is good to ~1e-8. The largest κ met is at
 near-vertical sections of a stiff strip, where the closed-form adhesion divides
 differences of V by cos θ (docs/theory.md §5): the measured worst correct-tangent error
-there is 1.3e-7 (an E = 1e6·E0 strip standing on its end), everywhere else below 3e-8.
+there is 1.3e-7 (an E = 1e6·E0 strip of 30 elements standing on its end); over the 8
+kernel combinations, Gauss points 1 and 16, a 10 nm cutoff, E/E0 = 1/30 … 1e6 and the
+built-in scenes it is at most 1.8e-8 elsewhere (``python -m peelcont.verify.survey``).
 Why 1e-6 is strict enough: an entry wrong by 2e-6 of its column's scale fails, while a
 wrong formula errs by O(1) of an entry; entries below 1e-6 of their column do not
 change a Newton step measurably. The same tolerance serves the gradient (one
