@@ -2,19 +2,22 @@
 
 A :class:`Branch` is always returned, whatever happened (STYLE 5): a finished branch, a
 failed one up to the failure, an interrupted one up to the last accepted point. It holds
-per-point arrays, the special points, a selection of state vectors, status and message,
-the work counters and the peeling work both ways. ``save``/``load`` write and read three
-files, each atomically:
+the per-point arrays (named once, in :mod:`~peelcont.continuation.fields`), the special
+points, a selection of state vectors, status and message and the work counters: generic
+fields only. A model's post-processing (``problem.result``) may return a subclass with
+its own results, e.g. :class:`peelcont.model.PeelingBranch`. ``save``/``load`` write
+and read three files, each atomically:
 
 ``STEM.npz``   every array, the kept states and the special points' states;
 ``STEM.csv``   the curve, one row per accepted point, for spreadsheets and plots;
-``STEM.json``  the summary: status, peak, snap-off point, peeling work, counters, special
-               points and the options used.
+``STEM.json``  the summary: status, counters, special points, the fields' descriptions
+               and the options used (and a subclass's results).
 """
 
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import json
 import math
@@ -24,12 +27,16 @@ from pathlib import Path
 import numpy as np
 
 from peelcont.continuation.counters import Counters
+from peelcont.continuation.fields import (EIGENVALUE_PREFIX, ENERGY_PREFIX, FIELDS,
+                                          POINT_FIELDS, STORED, VALUE_PREFIX, descriptions)
 from peelcont.continuation.special_points import SpecialPoint
 from peelcont.io import atomic_save_npz, atomic_write_json, atomic_write_text, jsonable, load_npz
 
-#: Per-point arrays of a branch, in CSV column order after ``index``.
-POINT_ARRAYS = ("lam", "reaction", "arc_length", "stable", "inertia", "newton_iterations",
-                "step", "work", "tangent_lambda", "reaction_rate", "det_sign")
+#: Per-point arrays of a branch, in CSV column order after ``index`` (from the schema).
+POINT_ARRAYS = tuple(f.name for f in POINT_FIELDS)
+
+#: npz key prefixes of the named columns.
+_NPZ_ENERGY, _NPZ_VALUE = "energy__", "value__"
 
 
 @dataclass(eq=False)
@@ -38,21 +45,12 @@ class Branch:
 
     Attributes
     ----------
-    lam, reaction, arc_length : (N,) ndarray
-        Control parameter, its conjugate reaction, pseudo-arclength from the start.
-    tangent_lambda, reaction_rate : (N,) ndarray
-        dλ/ds and d(reaction)/ds along the unit tangent.
-    inertia : (N,) ndarray of int
-        Negative eigenvalues of K_qq; ``stable = inertia == 0``.
-    det_sign : (N,) ndarray of int
-        Sign of the bordered determinant (branch-point test function).
-    newton_iterations : (N,) ndarray of int
-    step : (N,) ndarray
-        Arc-length step that reached each point (0 for the first).
-    work : (N,) ndarray
-        Work of the control from the start (∫ reaction dλ for a kinematic control,
-        ∫ λ d(reaction) for a load), Hermite quadrature.
+    lam, reaction, arc_length, tangent_lambda, reaction_rate, inertia, det_sign,
+    newton_iterations, step, work : (N,) ndarray
+        The per-point fields (:data:`peelcont.continuation.fields.POINT_FIELDS` says what
+        each is); ``stable = inertia == 0``.
     energies : dict of str to (N,) ndarray
+        Empty for a problem without energies.
     lowest_eigenvalues : (N, k) ndarray
         k = ``n_eigenvalues`` (nan where not computed).
     special_points : list of SpecialPoint
@@ -69,11 +67,8 @@ class Branch:
         kernels before the first step).
     control_kind : str
     options : dict
-    peeling_work, peeling_work_energy, peeling_work_trapezoid : float
-        See :func:`peelcont.continuation.work.peeling_work`.
-    work_relative_difference : float
-    work_agreement : bool
-    peeling_work_until : str
+    values : dict of str to (N,) ndarray
+        The problem's named per-point values (``Linearization.values``).
     """
 
     lam: np.ndarray
@@ -98,12 +93,7 @@ class Branch:
     wall_time: float
     control_kind: str
     options: dict = field(default_factory=dict)
-    peeling_work: float = math.nan
-    peeling_work_energy: float = math.nan
-    peeling_work_trapezoid: float = math.nan
-    work_relative_difference: float = math.nan
-    work_agreement: bool = False
-    peeling_work_until: str = "none"
+    values: dict = field(default_factory=dict)
 
     # --- derived quantities ---------------------------------------------------------
 
@@ -123,34 +113,9 @@ class Branch:
     def stable(self) -> np.ndarray:
         return self.inertia == 0
 
-    @property
-    def snap_off(self) -> SpecialPoint | None:
-        """The first loss of stability along the branch, or None."""
-        return next((sp for sp in self.special_points if sp.kind == "snap-off"), None)
-
     def special(self, kind: str) -> list:
         """Special points of one kind, in arc-length order."""
         return [sp for sp in self.special_points if sp.kind == kind]
-
-    def _peak(self):
-        best_p, best_l = -math.inf, math.nan
-        if len(self):
-            i = int(np.argmax(self.reaction))
-            best_p, best_l = float(self.reaction[i]), float(self.lam[i])
-        for sp in self.special("reaction-max"):
-            if sp.reaction > best_p:
-                best_p, best_l = sp.reaction, sp.lam
-        return best_p, best_l
-
-    @property
-    def peak_reaction(self) -> float:
-        """Largest reaction on the branch (accepted points and located maxima)."""
-        return self._peak()[0] if len(self) else math.nan
-
-    @property
-    def peak_lambda(self) -> float:
-        """λ at :attr:`peak_reaction`."""
-        return self._peak()[1] if len(self) else math.nan
 
     def state(self, index: int) -> np.ndarray:
         """q at point ``index`` (must be one of ``state_indices``)."""
@@ -160,35 +125,38 @@ class Branch:
                            f"{self.state_indices[:10].tolist()}...")
         return self.states[hits[0]]
 
+    def generic_fields(self) -> dict:
+        """The :class:`Branch` fields of this branch, by name (to build a subclass)."""
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(Branch)}
+
     # --- summaries and files ----------------------------------------------------------
 
     def summary(self) -> dict:
         """JSON-safe summary (what ``STEM.json`` holds)."""
-        so = self.snap_off
         return jsonable({
             "status": self.status, "success": self.success, "message": self.message,
             "stop_reason": self.stop_reason, "control_kind": self.control_kind,
-            "points": len(self), "peak_reaction": self.peak_reaction,
-            "peak_lambda": self.peak_lambda,
-            "snap_off": None if so is None else so.summary(),
-            "snap_off_lambda": None if so is None else so.lam,
-            "snap_off_reaction": None if so is None else so.reaction,
-            "peeling_work": self.peeling_work, "peeling_work_energy": self.peeling_work_energy,
-            "peeling_work_trapezoid": self.peeling_work_trapezoid,
-            "work_relative_difference": self.work_relative_difference,
-            "work_agreement": self.work_agreement,
-            "peeling_work_until": self.peeling_work_until,
+            "points": len(self), **self._results(),
             "counters": self.counters.to_dict(), "wall_time": self.wall_time,
             "special_points": [sp.summary() for sp in self.special_points],
-            "options": self.options,
+            "fields": descriptions(), "options": self.options,
         })
 
+    def _results(self) -> dict:
+        """A subclass's results, in the summary after ``points`` (none here)."""
+        return {}
+
+    @classmethod
+    def _results_from_summary(cls, summary: dict) -> dict:
+        """The constructor arguments of :meth:`_results` read back (none here)."""
+        return {}
+
     def _arrays(self) -> dict:
-        arrays = {name: np.asarray(getattr(self, name)) for name in POINT_ARRAYS
-                  if name != "stable"}
+        arrays = {name: np.asarray(getattr(self, name)) for name in STORED}
         arrays["lowest_eigenvalues"] = self.lowest_eigenvalues
-        for k, v in self.energies.items():
-            arrays[f"energy__{k}"] = np.asarray(v, dtype=float)
+        for prefix, named in ((_NPZ_ENERGY, self.energies), (_NPZ_VALUE, self.values)):
+            for k, v in named.items():
+                arrays[f"{prefix}{k}"] = np.asarray(v, dtype=float)
         arrays["state_indices"] = self.state_indices
         arrays["states"] = self.states
         n = self.states.shape[1] if self.states.ndim == 2 else 0
@@ -196,24 +164,31 @@ class Branch:
                                     if self.special_points else np.empty((0, n)))
         return arrays
 
+    def _columns(self):
+        """(header, columns, kinds) of the CSV: the schema's fields, then the named
+        columns (energies, point values, eigenvalues)."""
+        k = self.lowest_eigenvalues.shape[1] if self.lowest_eigenvalues.ndim == 2 else 0
+        header = ["index", *POINT_ARRAYS]
+        cols = [getattr(self, name) for name in POINT_ARRAYS]
+        kinds = [FIELDS[name].kind for name in POINT_ARRAYS]
+        for prefix, named in ((ENERGY_PREFIX, self.energies), (VALUE_PREFIX, self.values)):
+            header += [f"{prefix}{e}" for e in named]
+            cols += list(named.values())
+            kinds += ["float"] * len(named)
+        header += [f"{EIGENVALUE_PREFIX}{j}" for j in range(k)]
+        cols += [self.lowest_eigenvalues[:, j] for j in range(k)]
+        kinds += ["float"] * k
+        return header, cols, kinds
+
     def csv_text(self) -> str:
         """The curve as CSV: one row per accepted point."""
         buf = io.StringIO()
         w = csv.writer(buf, lineterminator="\n")
-        ekeys = list(self.energies)
-        k = self.lowest_eigenvalues.shape[1] if self.lowest_eigenvalues.ndim == 2 else 0
-        w.writerow(["index", *POINT_ARRAYS, *[f"energy_{e}" for e in ekeys],
-                    *[f"eigenvalue_{j}" for j in range(k)]])
-        cols = [getattr(self, name) for name in POINT_ARRAYS]
+        header, cols, kinds = self._columns()
+        w.writerow(header)
         for i in range(len(self)):
-            row = [i]
-            for name, col in zip(POINT_ARRAYS, cols):
-                v = col[i]
-                row.append(int(v) if name in ("stable", "inertia", "newton_iterations",
-                                              "det_sign") else repr(float(v)))
-            row += [repr(float(self.energies[e][i])) for e in ekeys]
-            row += [repr(float(x)) for x in self.lowest_eigenvalues[i]] if k else []
-            w.writerow(row)
+            w.writerow([i] + [repr(float(c[i])) if kind == "float" else int(c[i])
+                              for c, kind in zip(cols, kinds)])
         return buf.getvalue()
 
     def save(self, directory, stem: str = "branch") -> dict:
@@ -229,30 +204,27 @@ class Branch:
 
     @classmethod
     def load(cls, directory, stem: str = "branch") -> "Branch":
-        """Read a branch written by :meth:`save`."""
+        """Read a branch written by :meth:`save` (a subclass reads its results too)."""
         d = Path(directory)
         arrays = load_npz(d / f"{stem}.npz")
         summary = json.loads((d / f"{stem}.json").read_text(encoding="utf-8"))
-
-        def num(x):
-            return math.nan if x is None else float(x)
-
         specials = [SpecialPoint.from_summary(s, arrays["special_states"][i])
                     for i, s in enumerate(summary["special_points"])]
-        energies = {k[len("energy__"):]: v for k, v in arrays.items() if k.startswith("energy__")}
-        return cls(**{name: arrays[name] for name in POINT_ARRAYS if name != "stable"},
-                   energies=energies, lowest_eigenvalues=arrays["lowest_eigenvalues"],
+
+        def named(prefix):
+            return {k[len(prefix):]: v for k, v in arrays.items() if k.startswith(prefix)}
+
+        wall = summary["wall_time"]
+        return cls(**{name: arrays[name] for name in STORED},
+                   energies=named(_NPZ_ENERGY), values=named(_NPZ_VALUE),
+                   lowest_eigenvalues=arrays["lowest_eigenvalues"],
                    special_points=specials, state_indices=arrays["state_indices"],
                    states=arrays["states"], status=summary["status"],
                    message=summary["message"], stop_reason=summary["stop_reason"],
                    counters=Counters.from_dict(summary["counters"]),
-                   wall_time=num(summary["wall_time"]), control_kind=summary["control_kind"],
-                   options=summary["options"], peeling_work=num(summary["peeling_work"]),
-                   peeling_work_energy=num(summary["peeling_work_energy"]),
-                   peeling_work_trapezoid=num(summary["peeling_work_trapezoid"]),
-                   work_relative_difference=num(summary["work_relative_difference"]),
-                   work_agreement=bool(summary["work_agreement"]),
-                   peeling_work_until=summary["peeling_work_until"])
+                   wall_time=math.nan if wall is None else float(wall),
+                   control_kind=summary["control_kind"], options=summary["options"],
+                   **cls._results_from_summary(summary))
 
     def plot(self, ax=None, **kwargs):
         """Reaction against λ: stable parts solid, unstable dashed, special points marked.

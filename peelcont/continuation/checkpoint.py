@@ -20,7 +20,7 @@ from peelcont.continuation.special_points import SpecialPoint
 from peelcont.continuation.state import ContinuationState, History
 from peelcont.io import atomic_save_npz, load_npz
 
-FORMAT = "peelcont-checkpoint-1"
+FORMAT = "peelcont-checkpoint-2"  # 2: once-events spent, named point values
 
 
 class CheckpointError(ValueError):
@@ -45,6 +45,8 @@ def save_checkpoint(path, state: ContinuationState, options: ContinuationOptions
     arrays["h_eig_counts"] = np.array([e.size for e in h.eigenvalues], dtype=np.int64)
     for k, v in h.energies.items():
         arrays[f"h_energy__{k}"] = np.asarray(v, dtype=float)
+    for k, v in h.values.items():
+        arrays[f"h_value__{k}"] = np.asarray(v, dtype=float)
     idx = sorted(h.states)
     arrays["h_state_indices"] = np.array(idx, dtype=np.int64)
     arrays["h_states"] = (np.array([h.states[i] for i in idx]) if idx
@@ -60,9 +62,9 @@ def save_checkpoint(path, state: ContinuationState, options: ContinuationOptions
     meta = {"format": FORMAT, "options": options.to_dict(),
             "problem": problem_fingerprint(problem), "counters": state.counters.to_dict(),
             "status": state.status, "message": state.message,
-            "stop_reason": state.stop_reason, "snap_off_armed": state.snap_off_armed,
+            "stop_reason": state.stop_reason, "spent": list(state.spent),
             "initial_stable": state.initial_stable, "n_recent": len(state.recent),
-            "energy_keys": list(h.energies),
+            "energy_keys": list(h.energies), "value_keys": list(h.values),
             "special_points": [sp.summary() for sp in state.special_points]}
     arrays["meta"] = np.array(json.dumps(meta))
     atomic_save_npz(path, arrays, compressed=False)
@@ -95,6 +97,7 @@ def load_checkpoint(path, problem=None):
     eig = data["h_eigenvalues"]
     h.eigenvalues = [np.array(eig[i, :c]) for i, c in enumerate(data["h_eig_counts"])]
     h.energies = {k: [float(v) for v in data[f"h_energy__{k}"]] for k in meta["energy_keys"]}
+    h.values = {k: [float(v) for v in data[f"h_value__{k}"]] for k in meta["value_keys"]}
     h.states = {int(i): np.array(q) for i, q in zip(data["h_state_indices"], data["h_states"])}
     recent = [Point.from_arrays(data, f"r{i}_") for i in range(meta["n_recent"])]
     specials = [SpecialPoint.from_summary(s, data["sp_states"][i])
@@ -104,7 +107,7 @@ def load_checkpoint(path, problem=None):
                               counters=Counters.from_dict(meta["counters"]),
                               status=meta["status"], message=meta["message"],
                               stop_reason=meta["stop_reason"],
-                              snap_off_armed=bool(meta["snap_off_armed"]),
+                              spent=list(meta["spent"]),
                               initial_stable=bool(meta["initial_stable"]),
                               mu_max=float(data["mu_max"]),
                               reaction_scale=float(data["reaction_scale"]),

@@ -1,22 +1,43 @@
-"""Test functions of special points, as event objects (the idea of scipy's ``solve_ivp``
-events: a callable with ``terminal`` and ``direction`` attributes).
+"""Everything special on a branch is an :class:`Event`: a test function, a locate rule,
+a terminal flag (the idea of scipy's ``solve_ivp`` events, extended).
 
-An event is a scalar test function ψ of a solved :class:`~peelcont.continuation.point.
-Point` that changes sign where the special point is. The stepper checks every accepted
-step for a sign change (``crossed``) and then locates the root on the branch re-solved at
-intermediate arc lengths (:mod:`~peelcont.continuation.special_points`).
+An event has a scalar test function ψ of a solved :class:`~peelcont.continuation.point.
+Point` and one of three **locate rules** (``Event.locate``):
 
-=================  ===================================  =================================
-event              test function ψ                      special point (SPEC §8)
-=================  ===================================  =================================
-FoldEvent          dλ/ds (λ-part of the unit tangent)   fold in λ (K_qq singular)
-BranchPointEvent   crossing eigenvalue μ_m of K_qq;     simple branch point: det of the
-                   detected by the sign of det of the   bordered matrix changes sign while
-                   bordered matrix                      dλ/ds keeps it
-ReactionExtremum   d(reaction)/ds                       peak (or valley) of the reaction
-SnapOffEvent       lowest eigenvalue μ_0                first loss of stability
-LambdaBound        λ − bound                            end of the branch (terminal)
-=================  ===================================  =================================
+``"root"``
+    ψ changes sign between two accepted points (``crossed``); the root is located on the
+    branch re-solved at intermediate arc lengths (:mod:`~peelcont.continuation.
+    special_points`, Brent's method).
+``"minimum"``
+    A positive local minimum of ψ over two steps, located by safeguarded parabolic
+    interpolation (the near-singular points).
+``"point"``
+    A condition of an accepted point (``ψ(point) > 0``): nothing to locate, the point
+    where it first holds is the event (a problem's end of the branch, e.g. a strip that
+    is detached).
+
+``terminal`` events end the branch: a terminal root ends it *at the root* (the branch's
+last point is the located state) unless ``ends_at_root`` is False (then at the end of
+the step that holds it, e.g. "stop at the first loss of stability"); a terminal
+condition ends it at the accepted point. ``once`` events fire at most once per branch
+(and only if :meth:`Event.armed` at the start). Every located or bracketed root and
+minimum with ``record`` is reported in the one list ``Branch.special_points`` with its
+``status`` "located" or "bracketed".
+
+=======================  ==================================  ==============================
+event                    test function ψ                     special point (SPEC §8)
+=======================  ==================================  ==============================
+FoldEvent                dλ/ds (λ-part of the unit tangent)  fold in λ (K_qq singular)
+BranchPointEvent         crossing eigenvalue μ_m of K_qq;    simple branch point: det of
+                         detected by the sign of det of the  the bordered matrix changes
+                         bordered matrix                     sign while dλ/ds keeps it
+ReactionExtremumEvent    d(reaction)/ds                      peak (or valley) of the
+                                                             reaction
+StabilityLossEvent       lowest eigenvalue μ_0               first loss of stability
+NearSingularEvent        lowest eigenvalue μ_0 (minimum)     near-singular point
+LambdaBoundEvent         λ − bound                           end of the branch (terminal)
+StopCondition            a problem's condition               end of the branch (terminal)
+=======================  ==================================  ==============================
 
 Why the branch-point test is a determinant *sign* but its location uses an eigenvalue:
 det M of the bordered matrix [[K, R_λ], [tᵀW², w_λ² t_λ]] is, up to a positive factor,
@@ -28,12 +49,13 @@ test function with a simple root at the same point.
 
 User events: any callable ``f(point) -> float`` with optional attributes ``kind`` (str),
 ``terminal`` (bool) and ``direction`` (+1: only increasing crossings, −1: only
-decreasing, 0: both) can be passed to the stepper; its roots are located and recorded
-like the built-in ones.
+decreasing, 0: both) is wrapped in a :class:`UserEvent`; its roots are located and
+recorded like the built-in ones. A problem's own events come from ``problem.events()``.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from abc import ABC, abstractmethod
 
@@ -43,28 +65,67 @@ def _sign(v: float) -> int:
 
 
 class Event(ABC):
-    """Base class: ψ(point), a sign-change detector, and the kind of point it produces.
+    """Base class: ψ(point), its locate rule, and what the event does to the branch.
 
     Attributes
     ----------
     kind : str
         Kind of the special point (a subclass may refine it per crossing).
+    locate : str
+        "root", "minimum" or "point" (see the module docstring).
     terminal : bool
-        If True the branch ends at the located root.
+        If True the branch ends at the event.
+    ends_at_root : bool
+        For a terminal root: the branch ends at the located root (True) or at the end of
+        the step that holds it (False).
+    once : bool
+        The event fires at most once per branch.
     direction : int
         +1, −1 or 0 (see module docstring).
     record : bool
         Whether located roots become entries of ``Branch.special_points``.
+    stop_message : str
+        The branch's message when it ends at this event ("" : a generic one).
     """
 
     kind = "event"
+    locate = "root"
     terminal = False
+    ends_at_root = True
+    once = False
     direction = 0
     record = True
+    stop_message = ""
 
     @abstractmethod
     def __call__(self, point) -> float:
         """ψ at a solved point."""
+
+    def armed(self, start) -> bool:
+        """Whether a ``once`` event can still fire on a branch that starts at ``start``."""
+        return True
+
+    @property
+    def stop_reason(self) -> str:
+        """The branch's ``stop_reason`` when it ends at this event."""
+        return self.kind
+
+    def message(self) -> str:
+        return self.stop_message or f"the problem reports: {self.kind}"
+
+    def locatable(self, a, b) -> bool:
+        """False if the root cannot be located in this step (reported bracketed)."""
+        return True
+
+    def estimate(self, a, b, metric):
+        """A first guess of the root's σ in the step a → b, or None."""
+        return None
+
+    def find(self, a, b, ctx, found):
+        """The special point of the step a → b (the locate rule of a root event);
+        ``found`` are the special points already found in the step."""
+        from peelcont.continuation.special_points import locate_root
+        return locate_root(self, a, b, ctx)
 
     def noise(self, a, b) -> float:
         """|ψ| below this at both ends is rounding, not a sign change."""
@@ -182,13 +243,43 @@ class BranchPointEvent(Event):
         return "branch-point", ""
 
 
-class SnapOffEvent(Event):
-    """First loss of stability: the inertia of K_qq leaves 0 (the stepper arms it once)."""
+class StabilityLossEvent(Event):
+    """The first loss of stability: the inertia of K_qq leaves 0 (once per branch, and
+    only if the branch starts stable).
 
-    kind = "snap-off"
+    When the inertia rises by one in a step that holds exactly one located fold or
+    branch point, the loss of stability *is* that point (on a regular branch K_qq is
+    singular only at folds and branch points: if K φ = 0 then φᵀR_λ t_λ = 0, so either
+    t_λ = 0, a fold, or φᵀR_λ = 0 and [K R_λ] is rank deficient, a branch point), and it
+    is recorded as such (same state, no extra solves). Otherwise it is located on its
+    own as the root of the lowest eigenvalue.
+
+    Parameters
+    ----------
+    kind : str
+        The name of the point (``ContinuationOptions.locate`` calls it "snap-off").
+    terminal : bool
+        End the branch at the end of the step that holds it.
+    tolerance : float
+        Arc-length tolerance within which it coincides with a fold or branch point
+        located on its own.
+    """
+
+    once = True
+    ends_at_root = False
+
+    def __init__(self, kind: str = "stability-loss", terminal: bool = False,
+                 tolerance: float = 0.0):
+        self.kind = kind
+        self.terminal = bool(terminal)
+        self.tolerance = float(tolerance)
+        self.stop_message = f"the {kind} point (first loss of stability) is located"
 
     def __call__(self, point) -> float:
         return 1.0 if point.inertia == 0 else -1.0
+
+    def armed(self, start) -> bool:
+        return bool(start.stable)
 
     def crossed(self, a, b) -> bool:
         return a.inertia == 0 and b.inertia > 0
@@ -198,6 +289,86 @@ class SnapOffEvent(Event):
 
     def test_function(self, a, b, ctx):
         return lambda p: ctx.eigenvalue(p, 0)
+
+    def find(self, a, b, ctx, found):
+        partners = [sp for sp in found if sp.kind in ("fold", "branch-point")]
+        if len(partners) == 1 and partners[0].located and b.inertia == a.inertia + 1:
+            sp = partners[0]
+            return dataclasses.replace(sp, kind=self.kind, coincides_with=sp.kind,
+                                       order=sp.arc_length, state=sp.state.copy(),
+                                       energies=dict(sp.energies), detail="")
+        point = super().find(a, b, ctx, found)
+        for sp in partners:
+            if abs(sp.arc_length - point.arc_length) <= \
+                    1e3 * self.tolerance + sp.precision + point.precision:
+                point.coincides_with = sp.kind
+                point.order = sp.arc_length
+                break
+        return point
+
+
+class NearSingularEvent(Event):
+    """A positive local minimum of the lowest eigenvalue μ_0 on the stable branch: a near
+    miss of a fold (locate rule "minimum", over the two steps around the discrete
+    minimum).
+
+    Parameters
+    ----------
+    ratio : float or None
+        Only minima below ``ratio`` times the largest μ_0 seen so far (and at the
+        neighbours) count; None: every positive minimum.
+    """
+
+    kind = "near-singular"
+    locate = "minimum"
+
+    def __init__(self, ratio):
+        self.ratio = ratio
+
+    def __call__(self, point) -> float:
+        return point.lowest_eigenvalue
+
+    def detected(self, p0, p1, p2, mu_max: float) -> bool:
+        """True if the accepted p0, p1, p2 (stable, with eigenvalues) bracket a minimum."""
+        if not (p0.stable and p1.stable and p2.stable):
+            return False
+        if not (p0.eigenvalues.size and p1.eigenvalues.size and p2.eigenvalues.size):
+            return False
+        m0, m1, m2 = (float(p.eigenvalues[0]) for p in (p0, p1, p2))
+        if not (m1 < m0 and m1 <= m2 and m1 > 0):
+            return False
+        return self.ratio is None or m1 <= self.ratio * max(mu_max, m0, m2)
+
+    def find_minimum(self, p0, p1, p2, ctx):
+        from peelcont.continuation.special_points import locate_minimum
+        return locate_minimum(p0, p1, p2, ctx)
+
+
+class StopCondition(Event):
+    """A condition of an accepted point that ends the branch there (locate rule
+    "point"): ``test(point)`` true. ``ContinuationOptions.stop = "lambda_max"`` ignores
+    the problem's stop conditions.
+
+    Parameters
+    ----------
+    kind : str
+        The branch's ``stop_reason`` when it ends here.
+    test : callable
+        ``test(point) -> bool``.
+    message : str, optional
+    """
+
+    locate = "point"
+    terminal = True
+    record = False
+
+    def __init__(self, kind: str, test, message: str = ""):
+        self.kind = kind
+        self.test = test
+        self.stop_message = message
+
+    def __call__(self, point) -> float:
+        return 1.0 if self.test(point) else -1.0
 
 
 class LambdaBoundEvent(Event):
@@ -210,6 +381,11 @@ class LambdaBoundEvent(Event):
         self.bound = float(bound)
         self.direction = direction
         self.kind = "lambda-max" if direction > 0 else "lambda-min"
+        self.stop_message = f"lambda reached {self.stop_reason}"
+
+    @property
+    def stop_reason(self) -> str:
+        return self.kind.replace("-", "_")
 
     def __call__(self, point) -> float:
         return point.lam - self.bound

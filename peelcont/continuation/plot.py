@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from peelcont.continuation.fields import FIELDS
+
 #: Marker per special-point kind (hollow when only bracketed).
 MARKERS = {"snap-off": ("*", "C3", 14), "fold": ("o", "C1", 7),
            "branch-point": ("s", "C2", 7), "reaction-max": ("^", "C4", 8),
@@ -48,8 +50,8 @@ def _polylines(branch):
     return lines
 
 
-def plot_branch(branch, ax=None, *, color="C0", label=None, xlabel="λ", ylabel="reaction",
-                special=True):
+def plot_branch(branch, ax=None, *, color="C0", label=None, xlabel=FIELDS["lam"].label,
+                ylabel=FIELDS["reaction"].label, special=True):
     """Draw ``branch`` on ``ax`` (a new Figure's axes if None) and return the axes.
 
     Parameters

@@ -52,6 +52,8 @@ class Point:
         "ldlt" or "lu" (the LU fallback was needed at this point).
     deflated : int
         Pivots deflated in the tangent solve (> 0 next to an exact fold).
+    values : dict of str to float
+        The problem's named per-point values (``Linearization.values``).
     """
 
     q: np.ndarray
@@ -70,6 +72,7 @@ class Point:
     arc_length: float = 0.0
     factorization: str = "ldlt"
     deflated: int = 0
+    values: dict = field(default_factory=dict)
 
     @property
     def stable(self) -> bool:
@@ -95,7 +98,9 @@ class Point:
                                          dtype=np.int64),
                f"{prefix}energy_keys": np.array(json.dumps(list(self.energies))),
                f"{prefix}energy_values": np.array(list(self.energies.values()), dtype=float),
-               f"{prefix}factorization": np.array(self.factorization)}
+               f"{prefix}factorization": np.array(self.factorization),
+               f"{prefix}value_keys": np.array(json.dumps(list(self.values))),
+               f"{prefix}value_values": np.array(list(self.values.values()), dtype=float)}
         return out
 
     @classmethod
@@ -106,6 +111,9 @@ class Point:
         vals = data[f"{prefix}energy_values"]
         kw = {k: float(v) for k, v in zip(cls._SCALARS, scal)}
         kw.update({k: int(v) for k, v in zip(cls._INTS, ints)})
+        if f"{prefix}value_keys" in data:
+            kw["values"] = {k: float(v) for k, v in zip(
+                json.loads(str(data[f"{prefix}value_keys"])), data[f"{prefix}value_values"])}
         return cls(q=np.array(data[f"{prefix}q"]), tq=np.array(data[f"{prefix}tq"]),
                    eigenvalues=np.array(data[f"{prefix}eigenvalues"]),
                    eigenvectors=(np.array(data[f"{prefix}eigenvectors"])

@@ -1,50 +1,43 @@
-"""The problem protocol: what the continuation engine needs from a physics model.
+"""The problem protocol: what the continuation engine needs from a model, in one record.
 
-The engine traces the solution set of R(q, λ) = 0 for a conservative system with total
-potential Π(q, λ), R = ∂Π/∂q (SPEC §8). It needs the residual, the symmetric tangent
-K_qq in banded storage, ∂R/∂λ, the stored energy and the reaction conjugate to λ, and
-nothing else: no mesh, no beams. :class:`Problem` lists the required members;
-:func:`reaction_rate`, :func:`terminal_reason` and :func:`force_scale` give the defaults
-of the optional hooks.
+The engine traces the solution set of R(q, λ) = 0 (for a conservative system
+R = ∂Π/∂q, SPEC §8). Everything it asks of a state comes from **one call**,
+``problem.linearize(q, λ)``, which returns a :class:`Linearization`: whether the state is
+admissible, the residual, the tangent K = ∂R/∂q in banded storage, ∂R/∂λ, and, only if
+the problem has them, its energies, its reaction (the quantity conjugate to λ) with the
+reaction's gradient, and named per-point values. Besides that the engine reads a static
+description (``size``, ``bandwidth``, ``control_kind``, ``norm_weights()``,
+``force_scale()``), the start ``initial_state()``, the problem's own special points
+``events()`` and its post-processing ``result(branch)``. Nothing is looked up by name
+and nothing is optional at the engine's side: :class:`ContinuationProblem` gives every
+member but ``size``, ``initial_state`` and ``linearize`` a documented default. A user
+subclasses it (or implements all of :class:`Problem`); ``docs/protocol.md`` shows a
+complete example (``examples/bratu.py``).
 
-Required members
-----------------
-``size``, ``bandwidth``, ``control_kind``, ``initial_state()``, ``residual(q, λ)``,
-``linearize(q, λ)``, ``dR_dlam(q, λ)``, ``energies(q, λ)``, ``reaction(q, λ)``,
-``norm_weights()``, ``admissible(q, λ)`` — see :class:`Problem`.
-
-Optional hooks (looked up with ``getattr``; a problem may omit them)
-----------------------------------------------------------------------
-``terminal(q, λ) -> str | None``
-    A reason string when the problem declares the branch complete (e.g. "detached").
-    Default: never.
-``terminal_point(point) -> str | None``
-    The same decision for a solved :class:`~peelcont.continuation.point.Point`, from
-    the energies and reaction stored in it (no re-evaluation of its state). Default:
-    ``terminal(point.q, point.lam)``.
-``point_values(q, λ, dq, dλ) -> (energies, reaction, reaction_rate)``
-    ``energies(q, λ)``, ``reaction(q, λ)`` and ``reaction_rate(q, λ, dq, dλ)`` of one
-    solved state in one call. Default: the three calls.
-``reaction_rate(q, λ, dq, dλ) -> float``
-    The directional derivative of the reaction along (dq, dλ). It is the test function
-    of reaction extrema and the slope used by the Hermite work integral. Default: a
-    central difference of :meth:`Problem.reaction` along the direction (about 1e-10
-    relative accuracy, two extra reaction evaluations per point). For a kinematic
-    control P = ∂Π/∂λ, so the exact rate is ``dR_dlam(q, λ) · dq + ∂²Π/∂λ² dλ``, which a
-    model can usually return at no cost.
-``linearize_all(q, λ) -> (admissible, R, ab, ∂R/∂λ, max|R|)``
-    Everything one Newton iteration needs from one call (``max|R|`` nan if R is not
-    finite); the arrays may be the problem's own, which the engine does not modify.
-    Default: ``admissible``, then ``linearize`` and ``dR_dlam``.
-``force_scale() -> float``
-    A typical magnitude of the residual entries (a nodal force of the problem), so that
-    ``ContinuationOptions.tolerance`` is relative: Newton stops when
-    ``‖R‖∞ <= tolerance · force_scale``. Default: 1.0 (a problem in O(1) units, SPEC §2).
+What the optional parts of the record switch on
+-----------------------------------------------
+``energies`` (with ``"total"``)
+    The energy identity: the work of the control along the branch equals the change of
+    ``energies["total"]`` (a model's post-processing compares them). Without it nothing
+    about energy is reported.
+``reaction``
+    The reaction curve, the work of the control (``Branch.work``) and reaction extrema.
+    Without it (nan) these are simply not reported.
+``reaction_gradient``, ``reaction_dlam``
+    The reaction's rate along a direction (dq, dλ) is
+    ``reaction_gradient · dq + reaction_dlam · dλ``: the test function of reaction
+    extrema and the slope of the Hermite work integral, at no extra cost. Without the
+    gradient the engine takes a central difference of the reaction along the unit
+    tangent (two more ``linearize`` calls per accepted point, about 1e-10 relative).
+    For a kinematic control P = ∂Π/∂λ, so ``reaction_gradient = dR_dlam`` and
+    ``reaction_dlam = ∂²Π/∂λ²``.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
 import numpy as np
@@ -53,22 +46,85 @@ import numpy as np
 CONTROL_KINDS = ("kinematic", "load")
 
 
+@dataclass(frozen=True, slots=True)
+class Linearization:
+    """Everything the engine needs from one state (q, λ), from one evaluation.
+
+    Attributes
+    ----------
+    admissible : bool
+        False outside the problem's domain (penetration, a kernel that is not finite).
+        The engine never uses the other fields of an inadmissible record: it cuts the
+        step. The arrays may then be None.
+    residual : (n,) ndarray
+        R(q, λ).
+    tangent : (kd + 1, n) ndarray
+        K = ∂R/∂q, symmetric, in LAPACK lower banded storage: ``tangent[i - j, j] =
+        K[i, j]`` for ``0 <= i - j <= kd``.
+    dR_dlam : (n,) ndarray
+        ∂R/∂λ.
+    residual_norm : float, optional
+        max |R_i| if the problem has it at hand (nan if an entry is not finite); the
+        engine computes it when None.
+    energies : mapping of str to float, optional
+        Stored-energy parts; ``"total"`` is the energy whose change equals the work of
+        the control. None: the problem has no energy.
+    reaction : float
+        The quantity conjugate to λ (see ``control_kind``); nan: none.
+    reaction_gradient : (n,) ndarray, optional
+        ∂reaction/∂q (see the module docstring); None: a finite difference is used.
+    reaction_dlam : float
+        ∂reaction/∂λ.
+    values : mapping of str to float, optional
+        Named per-point values of the problem (reported with the point, and as the
+        branch's ``values``).
+
+    Notes
+    -----
+    The record is immutable and the engine keeps it while it needs the state (a step's
+    end, a point being located): the problem must hand out arrays it does not change
+    afterwards (new arrays per call, or arrays it never writes again).
+
+    Transitional: ``R, ab = problem.linearize(q, lam)`` of the former protocol still
+    unpacks (residual, tangent); new code reads the fields.
+    """
+
+    admissible: bool
+    residual: np.ndarray | None = None
+    tangent: np.ndarray | None = None
+    dR_dlam: np.ndarray | None = None
+    residual_norm: float | None = None
+    energies: Mapping | None = None
+    reaction: float = math.nan
+    reaction_gradient: np.ndarray | None = None
+    reaction_dlam: float = 0.0
+    values: Mapping | None = None
+
+    def __iter__(self):
+        return iter((self.residual, self.tangent))
+
+    def reaction_rate(self, dq, dlam: float) -> float:
+        """The reaction's rate along (dq, dλ) from its gradient (nan without one)."""
+        if self.reaction_gradient is None or not math.isfinite(self.reaction):
+            return math.nan
+        return float(self.reaction_gradient @ dq + self.reaction_dlam * dlam)
+
+
 @runtime_checkable
 class Problem(Protocol):
-    """A conservative equilibrium problem R(q, λ) = ∂Π/∂q = 0 with a banded tangent.
+    """The protocol: a parametrized equilibrium problem R(q, λ) = 0 with a banded tangent.
 
     Attributes
     ----------
     size : int
         Number of unknowns n = len(q).
     bandwidth : int
-        Half-bandwidth kd of K_qq (5 for the beam with node-wise ordering).
+        Half-bandwidth kd of K (0 for a diagonal, n − 1 for a dense tangent).
     control_kind : str
-        ``"kinematic"``: λ is a prescribed displacement or rotation, the reaction is the
-        force conjugate to it, and the work done on the system is ∫ reaction dλ.
-        ``"load"``: λ is the magnitude of a dead load, the reaction is the displacement
-        along the load, and the work is ∫ λ d(reaction). Either way the work equals the
-        change of ``energies(...)["total"]`` along an equilibrium path.
+        ``"kinematic"``: λ is a prescribed displacement, the reaction is the force
+        conjugate to it, the work done on the system is ∫ reaction dλ. ``"load"``: λ is
+        the magnitude of a dead load, the reaction is the displacement along it, the
+        work is ∫ λ d(reaction).
     """
 
     size: int
@@ -76,83 +132,77 @@ class Problem(Protocol):
     control_kind: str
 
     def initial_state(self) -> tuple[np.ndarray, float]:
-        """An equilibrium (q0, λ0) to start from, already solved by the problem."""
+        """An equilibrium (q0, λ0) to start from (polished by Newton at fixed λ0 if its
+        residual is above the tolerance)."""
 
-    def residual(self, q: np.ndarray, lam: float) -> np.ndarray:
-        """R(q, λ) = ∂Π/∂q, shape (n,)."""
-
-    def linearize(self, q: np.ndarray, lam: float) -> tuple[np.ndarray, np.ndarray]:
-        """(R, ab): the residual and K_qq = ∂R/∂q in LAPACK lower symmetric banded storage,
-        ``ab.shape == (kd + 1, n)``, ``ab[i - j, j] = K[i, j]`` for ``i >= j``. The engine
-        does not modify either array but keeps no reference past the next call."""
-
-    def dR_dlam(self, q: np.ndarray, lam: float) -> np.ndarray:
-        """∂R/∂λ, shape (n,)."""
-
-    def energies(self, q: np.ndarray, lam: float) -> dict:
-        """Stored-energy parts; must contain ``"total"``, the energy whose change equals the
-        work of the control (for a kinematic control Π_int + Π_c)."""
-
-    def reaction(self, q: np.ndarray, lam: float) -> float:
-        """The quantity conjugate to λ (see ``control_kind``)."""
+    def linearize(self, q: np.ndarray, lam: float) -> Linearization:
+        """The :class:`Linearization` at (q, λ)."""
 
     def norm_weights(self) -> np.ndarray:
-        """Per-unknown scales of the arc-length norm, shape (n,): 1 for lengths, a length
-        for rotations, so that every component of the step is measured in one unit."""
+        """Per-unknown scales of the arc-length norm, shape (n,)."""
 
-    def admissible(self, q: np.ndarray, lam: float) -> bool:
-        """False outside the problem's domain (e.g. penetration of the substrate). The
-        engine never evaluates the residual at an inadmissible state: it cuts the step."""
+    def force_scale(self) -> float:
+        """Typical magnitude of a residual entry: Newton stops when
+        ``‖R‖∞ <= tolerance · force_scale``."""
+
+    def events(self) -> list:
+        """The problem's own :class:`~peelcont.continuation.events.Event` s (special
+        points and stop conditions it defines)."""
+
+    def result(self, branch):
+        """The problem's post-processing of a traced branch (returns a Branch)."""
+
+
+class ContinuationProblem:
+    """Base class of a problem: defaults for everything but the physics.
+
+    A subclass sets ``size`` and ``bandwidth`` (and ``control_kind`` where the default
+    does not fit) and implements :meth:`initial_state` and :meth:`linearize`.
+    """
+
+    control_kind: str = "kinematic"
+
+    def initial_state(self):
+        raise NotImplementedError("a problem implements initial_state() -> (q0, lam0)")
+
+    def linearize(self, q, lam) -> Linearization:
+        raise NotImplementedError("a problem implements linearize(q, lam) -> Linearization")
+
+    def norm_weights(self) -> np.ndarray:
+        """Default: 1 for every unknown (the unknowns share one unit)."""
+        return np.ones(int(self.size))
+
+    def force_scale(self) -> float:
+        """Default: 1.0 (a residual of O(1) entries)."""
+        return 1.0
+
+    def events(self) -> list:
+        """Default: none."""
+        return []
+
+    def result(self, branch):
+        """Default: the branch as the engine traced it."""
+        return branch
+
+
+_MEMBERS = ("size", "bandwidth", "control_kind", "initial_state", "linearize",
+            "norm_weights", "force_scale", "events", "result")
 
 
 def validate_problem(problem) -> None:
     """Raise TypeError/ValueError early if ``problem`` does not meet the protocol."""
-    missing = [name for name in ("size", "bandwidth", "control_kind", "initial_state",
-                                 "residual", "linearize", "dR_dlam", "energies",
-                                 "reaction", "norm_weights", "admissible")
-               if not hasattr(problem, name)]
+    missing = [name for name in _MEMBERS if not hasattr(problem, name)]
     if missing:
-        raise TypeError(f"problem lacks {', '.join(missing)} of the continuation protocol")
+        raise TypeError(f"problem lacks {', '.join(missing)} of the continuation protocol "
+                        f"(subclass peelcont.continuation.ContinuationProblem for defaults)")
     if problem.control_kind not in CONTROL_KINDS:
         raise ValueError(f"control_kind must be one of {CONTROL_KINDS}, "
                          f"got {problem.control_kind!r}")
     if int(problem.size) < 1 or int(problem.bandwidth) < 0:
         raise ValueError("problem.size must be >= 1 and problem.bandwidth >= 0")
-
-
-def terminal_reason(problem, q, lam, point=None):
-    """``problem.terminal(q, λ)`` if the problem defines it, else None; with the solved
-    ``point`` of (q, λ), ``problem.terminal_point(point)`` if defined."""
-    if point is not None:
-        fn = getattr(problem, "terminal_point", None)
-        if fn is not None:
-            return fn(point)
-    fn = getattr(problem, "terminal", None)
-    return None if fn is None else fn(q, lam)
-
-
-def point_values(problem, q, lam, dq, dlam):
-    """(energies dict, reaction, reaction rate along (dq, dλ)) of a solved state:
-    ``problem.point_values`` if defined, else :meth:`Problem.energies`,
-    :meth:`Problem.reaction` and :func:`reaction_rate`."""
-    fn = getattr(problem, "point_values", None)
-    if fn is not None:
-        energies, reaction, rate = fn(q, lam, dq, dlam)
-        return dict(energies), float(reaction), float(rate)
-    energies = {k: float(v) for k, v in problem.energies(q, lam).items()}
-    return (energies, float(problem.reaction(q, lam)),
-            float(reaction_rate(problem, q, lam, dq, dlam)))
-
-
-def force_scale(problem) -> float:
-    """``problem.force_scale()`` if defined and positive, else 1.0."""
-    fn = getattr(problem, "force_scale", None)
-    if fn is None:
-        return 1.0
-    s = float(fn())
+    s = float(problem.force_scale())
     if not (s > 0 and math.isfinite(s)):
         raise ValueError(f"problem.force_scale() must be positive and finite, got {s}")
-    return s
 
 
 #: Relative step of the central difference in :func:`reaction_rate` (≈ eps^(1/3), the
@@ -160,30 +210,28 @@ def force_scale(problem) -> float:
 FD_STEP = 6e-6
 
 
-def reaction_rate(problem, q, lam, dq, dlam) -> float:
-    """Directional derivative of the reaction along (dq, dλ).
+def reaction_rate(problem, lin: Linearization, q, lam, dq, dlam) -> float:
+    """The reaction's rate along (dq, dλ) at the state of ``lin``.
 
-    Uses ``problem.reaction_rate`` when present; otherwise a central difference with
-    step ``FD_STEP · max(1, ‖(q, λ)‖∞) / ‖(dq, dλ)‖∞``, one-sided if a perturbed state is
-    not admissible.
+    From the record's gradient when it has one; otherwise a central difference of the
+    reaction with step ``FD_STEP · max(1, ‖(q, λ)‖∞) / ‖(dq, dλ)‖∞`` (one-sided where a
+    perturbed state is not admissible); nan without a reaction.
     """
-    fn = getattr(problem, "reaction_rate", None)
-    if fn is not None:
-        return float(fn(q, lam, dq, dlam))
+    if not math.isfinite(lin.reaction):
+        return math.nan
+    if lin.reaction_gradient is not None:
+        return lin.reaction_rate(dq, dlam)
     dnorm = max(float(np.max(np.abs(dq))) if dq.size else 0.0, abs(dlam))
     if dnorm == 0.0:
         return 0.0
     xnorm = max(1.0, float(np.max(np.abs(q))) if q.size else 0.0, abs(lam))
     eps = FD_STEP * xnorm / dnorm
-    qp, lp = q + eps * dq, lam + eps * dlam
-    qm, lm = q - eps * dq, lam - eps * dlam
-    ok_p = problem.admissible(qp, lp)
-    ok_m = problem.admissible(qm, lm)
-    if ok_p and ok_m:
-        return (problem.reaction(qp, lp) - problem.reaction(qm, lm)) / (2 * eps)
-    p0 = problem.reaction(q, lam)
-    if ok_p:
-        return (problem.reaction(qp, lp) - p0) / eps
-    if ok_m:
-        return (p0 - problem.reaction(qm, lm)) / eps
+    plus = problem.linearize(q + eps * dq, lam + eps * dlam)
+    minus = problem.linearize(q - eps * dq, lam - eps * dlam)
+    if plus.admissible and minus.admissible:
+        return (plus.reaction - minus.reaction) / (2 * eps)
+    if plus.admissible:
+        return (plus.reaction - lin.reaction) / eps
+    if minus.admissible:
+        return (lin.reaction - minus.reaction) / eps
     return math.nan

@@ -37,7 +37,7 @@ from numba import njit
 from peelcont.continuation.arclength import ArcLengthMetric, max_abs_or_nan
 from peelcont.continuation.counters import Counters
 from peelcont.continuation.point import Point
-from peelcont.continuation.problem import force_scale, point_values
+from peelcont.continuation.problem import reaction_rate
 from peelcont.linalg import factor_symmetric_banded, solve_bordered
 from peelcont.linalg.bordered import factor_solve_bordered
 from peelcont.linalg.eigen import lowest_eigenpairs
@@ -241,21 +241,24 @@ ROUNDING_FLOOR = 100.0
 class CorrectorResult:
     """Outcome of one Newton solve.
 
-    ``converged`` with the state (q, λ), the residual and tangent evaluated there (``R``,
-    ``ab``), the factorization of that tangent with the bordered system it solved
-    (``fact``, ``Rl`` = ∂R/∂λ there), and the number of corrections; otherwise ``reason``
-    says why not.
+    ``converged`` with the state (q, λ), the problem's :class:`~peelcont.continuation.
+    problem.Linearization` there (``lin``), the factorization of its tangent with the
+    bordered system it solved (``fact``), and the number of corrections; otherwise
+    ``reason`` says why not.
     """
 
     converged: bool
     q: np.ndarray | None = None
     lam: float = math.nan
-    R: np.ndarray | None = None
-    ab: np.ndarray | None = None
+    lin: object = None
     iterations: int = 0
     reason: str = ""
     fact: object = None
-    Rl: np.ndarray | None = None
+
+    @property
+    def ab(self):
+        """The tangent K at the converged state (banded)."""
+        return self.lin.tangent
 
 
 class PseudoArclength:
@@ -275,15 +278,21 @@ class PseudoArclength:
         if self.metric.weights.shape != (self.n,):
             raise ValueError(f"norm_weights() has shape {self.metric.weights.shape}, "
                              f"expected ({self.n},)")
-        self.force_scale = force_scale(problem)
+        self.force_scale = float(problem.force_scale())
         self._zeros = np.zeros(self.n)
 
     # --- linear algebra with bookkeeping --------------------------------------------
 
     def linearize(self, q, lam, counters: Counters):
+        """The problem's :class:`Linearization` at (q, λ), counted."""
         counters.linearizations += 1
-        R, ab = self.problem.linearize(q, lam)
-        return np.asarray(R, dtype=float), np.asarray(ab, dtype=float)
+        return self.problem.linearize(q, lam)
+
+    @staticmethod
+    def residual_norm(lin) -> float:
+        """max |R| of an admissible record (nan if not finite)."""
+        r = lin.residual_norm
+        return float(max_abs_or_nan(lin.residual)) if r is None else float(r)
 
     def factor(self, ab, counters: Counters):
         counters.factorizations += 1
@@ -382,8 +391,6 @@ class PseudoArclength:
             Start other than the tangent predictor.
         """
         opts = self.options
-        problem = self.problem
-        fast = getattr(problem, "linearize_all", None)
         if q is None:
             q, lam = self.predict(base, h)
         c, d = self.metric.border(base.tq, base.tl)
@@ -391,24 +398,19 @@ class PseudoArclength:
         itol = opts.tolerance * max(h_ref, opts.min_step)
         dx = math.inf
         for it in range(opts.max_iterations + 1):
-            if fast is not None:
-                counters.linearizations += 1
-                ok, R, ab, Rl, rnorm = fast(q, lam)
-            else:
-                ok = problem.admissible(q, lam)
-                if ok:
-                    R, ab = self.linearize(q, lam, counters)
-                    Rl = np.asarray(problem.dR_dlam(q, lam), dtype=float)
-                    rnorm = float(max_abs_or_nan(R))
-            if not ok:
+            lin = self.linearize(q, lam, counters)
+            if not lin.admissible:
                 return CorrectorResult(False, iterations=it, reason=(
                     "predictor outside the problem's domain" if it == 0
                     else "Newton iterate outside the problem's domain"))
+            R = lin.residual
+            rnorm = self.residual_norm(lin)
             if not math.isfinite(rnorm):
                 return CorrectorResult(False, iterations=it, reason="non-finite residual")
             g = self.metric.constraint(c, d, base.q, base.lam, q, lam, h)
             try:
-                fact, sol = self.factor_bordered(ab, Rl, c, d, -R, -g, counters)
+                fact, sol = self.factor_bordered(lin.tangent, lin.dR_dlam, c, d, -R, -g,
+                                                 counters)
             except FloatingPointError:
                 return CorrectorResult(False, iterations=it, reason="non-finite tangent")
             if not sol.finite:
@@ -424,7 +426,7 @@ class PseudoArclength:
                     it >= 2 and dx <= ROUNDING_FLOOR * _EPS * max(1.0, self.metric.norm(q, lam))):
                 if not rnorm <= rtol:
                     logger.debug("corrector stopped at rounding level: |R| = %.3g", rnorm)
-                return CorrectorResult(True, q, lam, R, ab, it, fact=fact, Rl=Rl)
+                return CorrectorResult(True, q, lam, lin, it, fact=fact)
             if it == opts.max_iterations:
                 break
             if it >= 1 and dx > dx_prev and dx > itol:
@@ -437,27 +439,27 @@ class PseudoArclength:
 
     # --- solved points ----------------------------------------------------------------
 
-    def evaluate(self, q, lam, R, ab, border_q, border_l, counters: Counters, *,
+    def evaluate(self, q, lam, lin, border_q, border_l, counters: Counters, *,
                  n_eigenvalues: int, iterations: int = 0, step: float = 0.0,
                  arc_length: float = 0.0, orient=None, strict: bool = False,
-                 guess: np.ndarray | None = None, fact=None, Rl=None):
+                 guess: np.ndarray | None = None, fact=None):
         """Factor K at a converged state and build its :class:`Point`.
 
-        The tangent solves [[K, R_λ], [border_qᵀ, border_l]] τ = [0; 1]. With the border
-        taken from the previous tangent (W²t_q, w_λ² t_λ), τ is oriented by continuity.
-        ``orient`` (a callable on the unit tangent returning ±1) overrides the sign, for
-        the first point. ``fact`` (with ``Rl``), the corrector's factorization of K at
-        this state, saves factoring it again. Returns None if the tangent solve is not
-        finite (or, with ``strict``, if the bordered matrix is singular to working
-        precision).
+        ``lin`` is the problem's linearization at (q, λ). The tangent solves
+        [[K, R_λ], [border_qᵀ, border_l]] τ = [0; 1]. With the border taken from the
+        previous tangent (W²t_q, w_λ² t_λ), τ is oriented by continuity. ``orient`` (a
+        callable on the unit tangent returning ±1) overrides the sign, for the first
+        point. ``fact``, the corrector's factorization of K at this state, saves factoring
+        it again. Returns None if the tangent solve is not finite (or, with ``strict``,
+        if the bordered matrix is singular to working precision).
         """
         try:
             if fact is None:
-                Rl = np.asarray(self.problem.dR_dlam(q, lam), dtype=float)
-                fact, sol = self.factor_bordered(ab, Rl, border_q, border_l, self._zeros,
-                                                 1.0, counters)
+                fact, sol = self.factor_bordered(lin.tangent, lin.dR_dlam, border_q,
+                                                 border_l, self._zeros, 1.0, counters)
             else:
-                sol = self.bordered(fact, Rl, border_q, border_l, self._zeros, 1.0, counters)
+                sol = self.bordered(fact, lin.dR_dlam, border_q, border_l, self._zeros,
+                                    1.0, counters)
         except FloatingPointError:
             return None
         if not sol.finite or (strict and sol.singular):
@@ -469,12 +471,14 @@ class PseudoArclength:
         # sign(α) is the branch-point test function, independent of the border used.
         along = float(np.dot(border_q, tq) + border_l * tl)
         det_sign = int(sol.det_sign * (1 if along > 0 else -1))
-        eig, vecs = self.eigenpairs(ab, fact, n_eigenvalues, guess, counters)
-        energies, reaction, rate = point_values(self.problem, q, lam, tq, tl)
-        if "total" not in energies:
-            raise KeyError("problem.energies() must contain 'total'")
+        eig, vecs = self.eigenpairs(lin.tangent, fact, n_eigenvalues, guess, counters)
+        energies = {} if lin.energies is None else dict(lin.energies)
+        if energies and "total" not in energies:
+            raise KeyError("a Linearization's energies must contain 'total'")
         return Point(q=np.array(q, dtype=float), lam=float(lam), tq=tq, tl=float(tl),
-                     reaction=reaction, reaction_rate=rate, energies=energies,
+                     reaction=float(lin.reaction),
+                     reaction_rate=reaction_rate(self.problem, lin, q, lam, tq, tl),
+                     energies=energies, values={} if lin.values is None else dict(lin.values),
                      inertia=int(fact.negative_count), det_sign=det_sign,
                      eigenvalues=eig, eigenvectors=vecs, newton_iterations=int(iterations),
                      step=float(step), arc_length=float(arc_length),
@@ -557,11 +561,11 @@ class PseudoArclength:
         if not res.converged:
             return None, res
         c, d = self.metric.border(base.tq, base.tl)
-        point = self.evaluate(res.q, res.lam, res.R, res.ab, c, d, counters,
+        point = self.evaluate(res.q, res.lam, res.lin, c, d, counters,
                               n_eigenvalues=n_eigenvalues, iterations=res.iterations,
                               step=h, arc_length=base.arc_length + h,
                               guess=base.eigenvectors if base.eigenvectors.size else None,
-                              fact=res.fact, Rl=res.Rl)
+                              fact=res.fact)
         if point is None:
             res.converged = False
             res.reason = "singular bordered matrix at the converged point"
@@ -591,11 +595,11 @@ class PseudoArclength:
         if q.shape != (self.n,):
             raise ValueError(f"initial_state() returned q of shape {q.shape}, expected "
                              f"({self.n},)")
-        if not problem.admissible(q, lam):
+        lin = self.linearize(q, lam, counters)
+        if not lin.admissible:
             raise ValueError("the initial state is outside the problem's domain")
-        R, ab = self.linearize(q, lam, counters)
-        if not float(np.max(np.abs(R))) <= opts.tolerance * self.force_scale:
-            q, R, ab = self._polish(q, lam, R, ab, counters)
+        if not self.residual_norm(lin) <= opts.tolerance * self.force_scale:
+            q, lin = self._polish(q, lam, lin, counters)
         direction = opts.initial_direction
         tiny = 1e-12
 
@@ -607,33 +611,32 @@ class PseudoArclength:
             return direction if scaled[k] > 0 else -direction
 
         e_q = np.zeros(self.n)
-        point = self.evaluate(q, lam, R, ab, e_q, 1.0, counters, n_eigenvalues=n_eigenvalues,
+        point = self.evaluate(q, lam, lin, e_q, 1.0, counters, n_eigenvalues=n_eigenvalues,
                               orient=orient, strict=True)
         if point is None:
-            fact = self.factor(ab, counters)
+            fact = self.factor(lin.tangent, counters)
             phi = fact.null_vector()
-            point = self.evaluate(q, lam, R, ab, phi, 0.0, counters,
+            point = self.evaluate(q, lam, lin, phi, 0.0, counters,
                                   n_eigenvalues=n_eigenvalues, orient=orient, strict=True)
         if point is None:
             raise ValueError("no tangent at the initial state: [K, dR/dlam] is rank deficient")
         return point
 
-    def _polish(self, q, lam, R, ab, counters):
+    def _polish(self, q, lam, lin, counters):
         """Newton at fixed λ (the start of a step of length 0 with border e_λ)."""
         opts = self.options
         rtol = opts.tolerance * self.force_scale
         e_q = np.zeros(self.n)
         for it in range(opts.max_iterations):
-            fact = self.factor(ab, counters)
-            Rl = np.asarray(self.problem.dR_dlam(q, lam), dtype=float)
-            sol = self.bordered(fact, Rl, e_q, 1.0, -R, 0.0, counters)
+            fact = self.factor(lin.tangent, counters)
+            sol = self.bordered(fact, lin.dR_dlam, e_q, 1.0, -lin.residual, 0.0, counters)
             counters.newton_iterations += 1
             q = q + sol.x
-            if not self.problem.admissible(q, lam):
+            lin = self.linearize(q, lam, counters)
+            if not lin.admissible:
                 break
-            R, ab = self.linearize(q, lam, counters)
-            if float(np.max(np.abs(R))) <= rtol:
+            if self.residual_norm(lin) <= rtol:
                 logger.info("initial state polished by %d Newton iterations", it + 1)
-                return q, R, ab
+                return q, lin
         raise ValueError("the initial state is not an equilibrium and Newton at fixed "
                          "lambda did not converge")

@@ -208,8 +208,7 @@ class LocationContext:
             raise LocationFailed(res.reason)
         known[sigma] = point
         if n_eig < self.n_eigenvalues:
-            # (the tangent is the problem's buffer, which the next assembly overwrites)
-            self._results[id(point)] = (point, base, res.ab.copy(), res.fact)
+            self._results[id(point)] = (point, base, res.ab, res.fact)
             self._starts[id(point)] = (point, base, sigma, h_ref, start)
             if len(self._results) > RESULTS_KEPT:  # bounded memory on a fine mesh
                 del self._results[next(iter(self._results))]
@@ -259,7 +258,7 @@ class LocationContext:
             return float(point.eigenvalues[m])
         key = (id(point), m)
         if key not in self._eig:
-            _, ab = self.algorithm.linearize(point.q, point.lam, self.counters)
+            ab = self.algorithm.linearize(point.q, point.lam, self.counters).tangent
             self.counters.eigen_solves += 1
             self._eig[key] = (point, float(eigenvalue_range(ab, m, m)[0]))
         return self._eig[key][1]
@@ -285,7 +284,7 @@ def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
     kind, detail = event.classify(a, b)
     h = b.step
     tol = ctx.options.location_tolerance
-    if hasattr(event, "locatable") and not event.locatable(a, b):
+    if not event.locatable(a, b):
         return _bracketed(kind, a, b, "inertia changes by more than one in the step",
                           detail)
     psi = event.test_function(a, b, ctx)
@@ -310,8 +309,7 @@ def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
             # does not change sign (a start exactly at its root, e.g. at a fold)
             raise LocationFailed("the re-evaluated test function keeps its sign")
         lo, hi = 0.0, h
-        guess = event.estimate(a, b, ctx.algorithm.metric) if hasattr(event, "estimate") \
-            else None
+        guess = event.estimate(a, b, ctx.algorithm.metric)
         if guess is not None and tol < guess < h - tol:
             # one evaluation at the interpolant's root narrows the bracket to the side of
             # the sign change, where Brent's first secant step lands next to the root

@@ -40,6 +40,7 @@ class History:
     work: list = field(default_factory=list)
     eigenvalues: list = field(default_factory=list)
     energies: dict = field(default_factory=dict)
+    values: dict = field(default_factory=dict)  # the problem's named per-point values
     states: dict = field(default_factory=dict)  # point index -> q (rows of _chunk arrays)
     _chunk: np.ndarray | None = field(default=None, repr=False, compare=False)
     _used: int = field(default=0, repr=False, compare=False)
@@ -65,13 +66,8 @@ class History:
         self.step.append(point.step)
         self.work.append(work)
         self.eigenvalues.append(np.asarray(point.eigenvalues, dtype=float))
-        for k, v in point.energies.items():
-            if k not in self.energies:
-                self.energies[k] = [math.nan] * i
-            self.energies[k].append(v)
-        for k, vals in self.energies.items():
-            if len(vals) < i + 1:
-                vals.append(math.nan)
+        _append_named(self.energies, point.energies, i)
+        _append_named(self.values, point.values, i)
         if keep_state:
             self.keep_state(i, point.q)
 
@@ -122,10 +118,11 @@ class History:
         """Drop every point from index ``n`` on (undoes :meth:`append`)."""
         for name in self.SCALARS + self.INTS + ("eigenvalues",):
             del getattr(self, name)[n:]
-        for k in list(self.energies):
-            del self.energies[k][n:]
-            if n == 0:
-                del self.energies[k]
+        for named in (self.energies, self.values):
+            for k in list(named):
+                del named[k][n:]
+                if n == 0:
+                    del named[k]
         for i in [i for i in self.states if i >= n]:
             del self.states[i]
             self._where.pop(i, None)
@@ -137,6 +134,18 @@ class History:
         for i, e in enumerate(self.eigenvalues):
             out[i, :e.size] = e
         return out
+
+
+def _append_named(columns: dict, new: dict, i: int) -> None:
+    """Append the named values ``new`` of point ``i`` to ``columns`` (name -> list), nan
+    where a name is missing on either side."""
+    for k, v in new.items():
+        if k not in columns:
+            columns[k] = [math.nan] * i
+        columns[k].append(v)
+    for vals in columns.values():
+        if len(vals) < i + 1:
+            vals.append(math.nan)
 
 
 @dataclass
@@ -153,9 +162,9 @@ class ContinuationState:
     special_points : list of SpecialPoint
     counters : Counters
     status, message, stop_reason : str
-    snap_off_armed : bool
-        True while the first loss of stability is still to be found (the initial state
-        was stable and no snap-off has been seen).
+    spent : list of str
+        Kinds of the ``once`` events that can no longer fire (fired, or not armed at the
+        start).
     initial_stable : bool
     mu_max : float
         Largest lowest-eigenvalue seen on a stable point (near-singular criterion).
@@ -173,7 +182,7 @@ class ContinuationState:
     status: str = "running"
     message: str = ""
     stop_reason: str = ""
-    snap_off_armed: bool = True
+    spent: list = field(default_factory=list)
     initial_stable: bool = True
     mu_max: float = -math.inf
     reaction_scale: float = 0.0

@@ -13,7 +13,9 @@ Three measurements of an accepted step drive the next one:
 
 The smallest factor wins, clipped to [1/2, max_growth]: a step never grows by more than
 ``max_growth`` (a sudden long step is how branch jumps start) and never collapses by
-more than half on an *accepted* step. Rejected steps are cut by :data:`REJECT_FACTOR`.
+more than half on an *accepted* step. Rejected steps are cut by :data:`REJECT_FACTOR`
+(:func:`judge` says by how much for each guard). An accepted step's next step is also
+bounded by the resolution of the reaction (:func:`step_after`).
 Finally the step is capped by ``max_step`` and, for dense output, so that the predicted
 |Δλ| = h |t_λ| stays at 0.97 · ``max_lambda_step``.
 """
@@ -21,6 +23,7 @@ Finally the step is capped by ``max_step`` and, for dense output, so that the pr
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 #: Step cut after a rejected step (no convergence, guard violated, inadmissible state).
 REJECT_FACTOR = 0.5
@@ -64,3 +67,133 @@ def next_step(h: float, iterations: int, distance: float, angle: float, options)
     f = min(f_it, f_pred, f_ang, options.max_growth)
     f = max(f, MIN_FACTOR)
     return h * f
+
+
+# --- measurements of a solved step and the rules they drive -------------------------------
+
+#: A step that needs refining (a special point it could not locate) is cut by
+#: :data:`REJECT_FACTOR` only while the cut step stays this many times ``min_step``.
+REFINE_MARGIN = 16.0
+
+
+@dataclass(frozen=True)
+class StepMeasure:
+    """What the guards and the step control measure of a solved step a → b.
+
+    Attributes
+    ----------
+    distance : float
+        Scaled distance between the tangent predictor and the converged point.
+    cosine : float
+        ⟨t_a, t_b⟩_W.
+    angle : float
+        Angle between the two unit tangents [rad].
+    backward : float
+        :func:`backward_ratio`.
+    dlam : float
+        |λ_b − λ_a|.
+    reaction_error : float
+        :func:`reaction_resolution`.
+    """
+
+    distance: float
+    cosine: float
+    angle: float
+    backward: float
+    dlam: float
+    reaction_error: float
+
+
+def measure(metric, a, b, h: float, predicted, reaction_scale: float) -> StepMeasure:
+    """:class:`StepMeasure` of the step a → b of length h; ``predicted`` = (q, λ) of the
+    tangent predictor."""
+    qp, lp = predicted
+    cosine = metric.inner(a.tq, a.tl, b.tq, b.tl)
+    return StepMeasure(distance=metric.norm(b.q - qp, b.lam - lp), cosine=cosine,
+                       angle=math.acos(min(1.0, max(-1.0, cosine))),
+                       backward=backward_ratio(metric, a, b), dlam=abs(b.lam - a.lam),
+                       reaction_error=reaction_resolution(metric, a, b, h, reaction_scale,
+                                                          cosine))
+
+
+@dataclass(frozen=True)
+class Rejection:
+    """Why a solved step is rejected, the step to retry with, and whether the solved end
+    lies on the branch (a retry inside it starts from its interpolant)."""
+
+    reason: str
+    step: float
+    on_branch: bool = False
+
+
+def judge(m: StepMeasure, h: float, options) -> Rejection | None:
+    """The guards of a solved step: None if it passes, else the :class:`Rejection`.
+
+    The branch-jump guards (distance from the predictor, backward ratio), the turn of the
+    tangent, the resolution of the reaction (cut by the O(h³) error estimate) and the Δλ
+    cap (cut to land just inside it), in this order.
+    """
+    if m.distance > options.jump_factor * h or not m.backward <= options.jump_factor:
+        return Rejection(f"branch-jump guard: converged point {m.distance:.3g} from the "
+                         f"predictor (step {h:.3g}), backward ratio {m.backward:.3g}",
+                         h * REJECT_FACTOR)
+    if m.angle > options.max_angle:
+        return Rejection(f"tangent turned by {m.angle:.3g} rad in one step", h * REJECT_FACTOR)
+    tol = options.reaction_tolerance
+    if m.reaction_error > tol:
+        return Rejection(f"reaction unresolved: relative error {m.reaction_error:.3g} in one "
+                         f"step", h * max(REJECT_FACTOR, 0.9 * (tol / m.reaction_error) ** (1 / 3)),
+                         on_branch=True)
+    cap = options.max_lambda_step
+    if m.dlam > cap * (1.0 + 1e-12):
+        return Rejection(f"|dlambda| = {m.dlam:.6g} above max_lambda_step",
+                         h * min(REJECT_FACTOR * 1.9, LAMBDA_CAP_MARGIN * cap / m.dlam),
+                         on_branch=True)
+    return None
+
+
+def can_refine(h: float, options) -> bool:
+    """Whether a step holding an unlocated special point may still be cut to resolve it."""
+    return h * REJECT_FACTOR >= REFINE_MARGIN * options.min_step
+
+
+def step_after(h: float, iterations: int, m: StepMeasure, options) -> float:
+    """The step after an accepted step h: :func:`next_step`, and no longer than the
+    O(h³) estimate of the reaction's resolution allows for half the tolerance."""
+    out = next_step(h, iterations, m.distance, m.angle, options)
+    if m.reaction_error > 0:
+        out = min(out, h * max(0.5, (0.5 * options.reaction_tolerance / m.reaction_error)
+                               ** (1 / 3)))
+    return out
+
+
+def backward_ratio(metric, a, b) -> float:
+    """d_b / h_b of the *backward* predictor from b along −t_b to a.
+
+    The forward guard says b lies near a's tangent line; this one says a lies near b's
+    (and behind it: h_b > 0). On a resolved smooth arc both ratios are ≈ κh/2. A step that
+    jumped across a pair of folds onto a parallel part of the branch can pass the forward
+    test and the tangent-turn test (the tangents at both ends are nearly parallel) but
+    not this one. Returns inf if a is not behind b.
+    """
+    dq, dl = b.q - a.q, b.lam - a.lam
+    hb = metric.inner(b.tq, b.tl, dq, dl)
+    if not hb > 0:
+        return math.inf
+    rq, rl = dq - hb * b.tq, dl - hb * b.tl
+    return metric.norm(rq, rl) / hb
+
+
+def reaction_resolution(metric, a, b, h: float, scale: float = 0.0, c=None) -> float:
+    """Relative trapezoid error of ∫ P' dσ over the step a → b of pseudo-arclength h (see
+    ``ContinuationOptions.reaction_tolerance``), relative to the larger of |P| at the ends
+    and ``scale`` (the largest |P| so far, so that a reaction crossing zero is not asked
+    for relative accuracy); 0 when the slopes are unknown (a problem without a reaction).
+    ``c`` is ⟨t_a, t_b⟩_W if the caller has it."""
+    if h <= 0 or not (math.isfinite(a.reaction_rate) and math.isfinite(b.reaction_rate)):
+        return 0.0
+    c = metric.inner(a.tq, a.tl, b.tq, b.tl) if c is None else c
+    c = c if c > 0 else 1.0
+    err = abs(b.reaction - a.reaction - 0.5 * h * (a.reaction_rate + b.reaction_rate / c))
+    scale = max(abs(a.reaction), abs(b.reaction), scale)
+    return err / scale if scale > 0 else 0.0

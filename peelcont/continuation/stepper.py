@@ -37,15 +37,16 @@ from peelcont.continuation.branch import Branch
 from peelcont.continuation.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
 from peelcont.continuation.counters import Counters
 from peelcont.continuation.events import (BranchPointEvent, Event, FoldEvent, LambdaBoundEvent,
-                                          ReactionExtremumEvent, SnapOffEvent, UserEvent)
+                                          NearSingularEvent, ReactionExtremumEvent,
+                                          StabilityLossEvent, UserEvent)
 from peelcont.continuation.options import ContinuationOptions
-from peelcont.continuation.problem import terminal_reason, validate_problem
+from peelcont.continuation.problem import validate_problem
 from peelcont.continuation.pseudo_arclength import PseudoArclength, extrapolated_eigenvectors
-from peelcont.continuation.special_points import (LocationContext, locate_minimum,
-                                                  locate_root)
+from peelcont.continuation.special_points import LocationContext
 from peelcont.continuation.state import RECENT, ContinuationState
-from peelcont.continuation.step_control import REJECT_FACTOR, capped_step, next_step
-from peelcont.continuation.work import peeling_work, segment_work
+from peelcont.continuation.step_control import (REJECT_FACTOR, can_refine, capped_step, judge,
+                                                measure, reaction_resolution, step_after)
+from peelcont.continuation.work import segment_work
 
 logger = logging.getLogger(__name__)
 
@@ -90,9 +91,10 @@ class Stepper:
         "running", "finished", "failed" or "interrupted".
     message : str
     stop_reason : str
-        "snap-off", "lambda_max", "lambda_min", "max_steps", a terminal reason of the
-        problem ("detached"), a terminal user event's kind, or "" while running / on
-        failure.
+        The ``stop_reason`` of the event that ended the branch ("snap-off" for the first
+        loss of stability under ``stop = "snap-off"``, "lambda_max", "lambda_min", a
+        problem's or user's terminal event's kind), "max_steps", or "" while running /
+        on failure.
     counters : Counters
 
     Examples
@@ -109,28 +111,43 @@ class Stepper:
         self.problem = problem
         self.options = options if options is not None else ContinuationOptions()
         self.algorithm = PseudoArclength(problem, self.options)
-        self._user_events = [e if isinstance(e, Event) else UserEvent(e) for e in events]
+        self._given_events = list(events)
         self._build_events()
         self.state = _state if _state is not None else self._start()
 
     # --- construction -------------------------------------------------------------------
 
     def _build_events(self):
-        locate = self.options.locate
-        self._events = []
-        if "fold" in locate:
-            self._events.append(FoldEvent())
-        if "branch-point" in locate:
-            self._events.append(BranchPointEvent())
-        if "reaction-extremum" in locate:
-            self._events.append(ReactionExtremumEvent())
-        self._events += [e for e in self._user_events if not e.terminal]
-        self._terminal_events = [e for e in self._user_events if e.terminal]
-        if math.isfinite(self.options.lambda_max):
-            self._terminal_events.append(LambdaBoundEvent(self.options.lambda_max, +1))
-        if math.isfinite(self.options.lambda_min):
-            self._terminal_events.append(LambdaBoundEvent(self.options.lambda_min, -1))
-        self._snap_event = SnapOffEvent()
+        """All events of the run, by role: built-in ones from ``options.locate``, the
+        problem's own (``problem.events()``), the user's, and the λ bounds."""
+        opts = self.options
+        locate = opts.locate
+        builtin = [cls() for kind, cls in (("fold", FoldEvent),
+                                           ("branch-point", BranchPointEvent),
+                                           ("reaction-extremum", ReactionExtremumEvent))
+                   if kind in locate]
+        problem_events = list(self.problem.events())
+        seen = {id(e) for e in problem_events}
+        own = [e if isinstance(e, Event) else UserEvent(e) for e in problem_events]
+        user = [e if isinstance(e, Event) else UserEvent(e) for e in self._given_events
+                if id(e) not in seen]
+        bounds = [LambdaBoundEvent(b, d) for b, d in ((opts.lambda_max, +1),
+                                                      (opts.lambda_min, -1))
+                  if math.isfinite(b)]
+        late = []
+        if "snap-off" in locate:
+            late.append(StabilityLossEvent("snap-off", terminal=opts.stop == "snap-off",
+                                           tolerance=opts.location_tolerance))
+        if "near-singular" in locate and opts.n_eigenvalues > 0:
+            late.append(NearSingularEvent(opts.near_singular_ratio))
+        events = builtin + user + own + bounds + late
+        if opts.stop == "lambda_max":  # only the λ bounds end the branch
+            events = [e for e in events if e.locate != "point"]
+        self.events = events
+        self._ends = [e for e in events if e.locate == "root" and e.terminal and e.ends_at_root]
+        self._roots = [e for e in events if e.locate == "root" and e not in self._ends]
+        self._minima_events = [e for e in events if e.locate == "minimum"]
+        self._conditions = [e for e in events if e.locate == "point"]
 
     def _start(self) -> ContinuationState:
         opts = self.options
@@ -144,15 +161,17 @@ class Stepper:
                                      status="failed", message=f"initial state: {exc}",
                                      wall_time=time.perf_counter() - t0)
         st = ContinuationState(recent=[p0], next_step=opts.initial_step, counters=counters)
-        st.history.append(p0, 0.0, keep_state=True)
+        # the work of the control from the start: none without a reaction
+        st.history.append(p0, 0.0 if math.isfinite(p0.reaction) else math.nan,
+                          keep_state=True)
         st.initial_stable = p0.stable
-        st.snap_off_armed = p0.stable and "snap-off" in opts.locate
+        st.spent = [e.kind for e in self.events if e.once and not e.armed(p0)]
         if p0.stable and p0.eigenvalues.size:
             st.mu_max = float(p0.eigenvalues[0])
-        st.reaction_scale = abs(float(p0.reaction))
+        if math.isfinite(p0.reaction):
+            st.reaction_scale = abs(float(p0.reaction))
         if not p0.stable:
-            logger.info("the initial state is unstable (inertia %d): no snap-off point",
-                        p0.inertia)
+            logger.info("the initial state is unstable (inertia %d)", p0.inertia)
         if not opts.lambda_min <= p0.lam <= opts.lambda_max:
             st.status, st.stop_reason = "finished", "lambda bounds"
             st.message = f"the initial lambda = {p0.lam} is outside [lambda_min, lambda_max]"
@@ -254,163 +273,150 @@ class Stepper:
         self._checkpoint(force=True)
 
     def _step_impl(self):
-        st, opts, algo = self.state, self.options, self.algorithm
-        metric = algo.metric
+        """Try steps from the current point, shorter after each rejection, until one is
+        accepted (:meth:`_accept`) or the step falls below ``min_step`` or the retries run
+        out (:meth:`_fail`)."""
+        st, opts = self.state, self.options
         cur = st.current
-        prev = st.recent[-2] if len(st.recent) >= 2 else None
         local = Counters()
-        h = st.next_step
-        reason = ""
-        accepted = None
-        refinements = 0
-        inside = None  # the last converged, on-branch but rejected end of this step
+        trial = _Trial(h=st.next_step)
         for attempt in range(opts.max_retries + 1):
             if attempt:
-                logger.debug("step rejected at lambda = %.10g: %s", cur.lam, reason)
-            h = capped_step(h, cur.tl, opts)
+                logger.debug("step rejected at lambda = %.10g: %s", cur.lam, trial.reason)
+            h = capped_step(trial.h, cur.tl, opts)
             if h < opts.min_step:
                 self._fail(local, f"step {h:.3g} below min_step = {opts.min_step:g} at "
-                                  f"lambda = {cur.lam:.10g} (last rejection: {reason})")
+                                  f"lambda = {cur.lam:.10g} (last rejection: {trial.reason})")
                 return
-            # eigenpairs only once the step has passed the guards below; a retry inside a
-            # step that converged on the branch (rejected for resolution only) starts
-            # from the interpolant of that step
-            start = None if inside is None or not h < inside.step else \
-                algo.interpolate(cur, inside, h)
-            point, res = algo.solve_step(cur, h, h, local, n_eigenvalues=0, previous=prev,
-                                         history=st.recent, start=start)
-            if point is None:
-                reason = res.reason
-                local.rejected_steps += 1
-                h *= REJECT_FACTOR
-                continue
-            qp, lp = algo.predict(cur, h)
-            dist = metric.norm(point.q - qp, point.lam - lp)
-            cosang = metric.inner(cur.tq, cur.tl, point.tq, point.tl)
-            angle = math.acos(min(1.0, max(-1.0, cosang)))
-            dlam = abs(point.lam - cur.lam)
-            back = _backward_ratio(metric, cur, point)
-            if dist > opts.jump_factor * h or not back <= opts.jump_factor:
-                reason = (f"branch-jump guard: converged point {dist:.3g} from the predictor "
-                          f"(step {h:.3g}), backward ratio {back:.3g}")
-                local.rejected_steps += 1
-                h *= REJECT_FACTOR
-                continue
-            if angle > opts.max_angle:
-                reason = f"tangent turned by {angle:.3g} rad in one step"
-                local.rejected_steps += 1
-                h *= REJECT_FACTOR
-                continue
-            r_err = _reaction_resolution(metric, cur, point, h, st.reaction_scale, cosang)
-            if r_err > opts.reaction_tolerance:
-                reason = f"reaction unresolved: relative error {r_err:.3g} in one step"
-                local.rejected_steps += 1
-                inside = point
-                h *= max(REJECT_FACTOR, 0.9 * (opts.reaction_tolerance / r_err) ** (1 / 3))
-                continue
-            if dlam > opts.max_lambda_step * (1.0 + 1e-12):
-                reason = f"|dlambda| = {dlam:.6g} above max_lambda_step"
-                local.rejected_steps += 1
-                inside = point
-                h *= min(REJECT_FACTOR * 1.9, 0.97 * opts.max_lambda_step / dlam)
-                continue
-            if opts.n_eigenvalues > 0:
-                point = algo.add_eigenpairs(
-                    point, res, opts.n_eigenvalues, extrapolated_eigenvectors(st.recent, h),
-                    local, second_guess=cur.eigenvectors if cur.eigenvectors.size else None)
-            found = self._special_points(cur, point, local)
-            unresolved = [sp for sp in found[0] if not sp.located]
-            if unresolved and refinements < MAX_REFINEMENTS and h * REJECT_FACTOR >= \
-                    16 * opts.min_step:
-                # a special point that cannot be located in this step (two crossings,
-                # a jump of the test function: an unresolved fold) → resolve it better
-                refinements += 1
-                reason = f"refining: {unresolved[0].kind} {unresolved[0].detail}"
-                local.rejected_steps += 1
-                h *= REJECT_FACTOR
-                continue
-            accepted = point
-            break
-        if accepted is None:
-            self._fail(local, f"no acceptable step after {opts.max_retries} retries at "
-                              f"lambda = {cur.lam:.10g}: {reason}")
-            return
-        self._accept(cur, accepted, h, dist, angle, local, found, cosang)
+            solved = self._try_step(cur, h, trial, local)
+            if solved is not None:
+                self._accept(cur, solved, local)
+                return
+            local.rejected_steps += 1
+        self._fail(local, f"no acceptable step after {opts.max_retries} retries at "
+                          f"lambda = {cur.lam:.10g}: {trial.reason}")
 
-    def _special_points(self, cur, new, local: Counters):
-        """Detect and locate the special points of the step cur → new.
+    def _try_step(self, cur, h: float, trial: "_Trial", local: Counters):
+        """Solve the step of length h from ``cur`` and pass it through the guards and the
+        location of its special points: the :class:`_Solved` step, or None with
+        ``trial`` set to the reason and the step of the retry."""
+        st, algo = self.state, self.algorithm
+        # eigenpairs only once the step has passed the guards; a retry inside a step that
+        # converged on the branch (rejected for resolution only) starts from the
+        # interpolant of that step
+        inside = trial.inside
+        start = algo.interpolate(cur, inside, h) if inside is not None and h < inside.step \
+            else None
+        prev = st.recent[-2] if len(st.recent) >= 2 else None
+        point, res = algo.solve_step(cur, h, h, local, n_eigenvalues=0, previous=prev,
+                                     history=st.recent, start=start)
+        if point is None:
+            return trial.reject(res.reason, h * REJECT_FACTOR)
+        m = measure(algo.metric, cur, point, h, algo.predict(cur, h), st.reaction_scale)
+        rejection = judge(m, h, self.options)
+        if rejection is not None:
+            return trial.reject(rejection.reason, rejection.step,
+                                point if rejection.on_branch else inside)
+        point = self._with_eigenpairs(point, res, h, local)
+        found = self._special_points(cur, point, local)
+        unresolved = [sp for sp in found.specials if not sp.located]
+        if unresolved and trial.refinements < MAX_REFINEMENTS and can_refine(h, self.options):
+            # a special point that cannot be located in this step (two crossings, a jump
+            # of the test function: an unresolved fold) → resolve it better
+            trial.refinements += 1
+            return trial.reject(f"refining: {unresolved[0].kind} {unresolved[0].detail}",
+                                h * REJECT_FACTOR, inside)
+        return _Solved(point, h, m, found)
 
-        Returns (specials, end, end_reason, snap): ``end`` is ``new`` or the located root
-        of a terminal event (a λ bound) that ends the branch inside the step.
-        """
-        st, opts = self.state, self.options
-        ctx = LocationContext(self.algorithm, local, opts)
-        specials = []
-        end_reason = ""
-        # 1. terminal events (λ bounds, terminal user events): the earliest ends the branch
-        ends = []
-        for ev in self._terminal_events:
-            if ev.crossed(cur, new):
-                sp = locate_root(ev, cur, new, ctx)
-                ends.append((sp.sigma, ev, sp))
-        end = new
+    def _with_eigenpairs(self, point, res, h: float, local: Counters):
+        """``point`` with its lowest eigenpairs (if any are asked for), warm-started from
+        the extrapolated eigenvectors of the last points."""
+        n = self.options.n_eigenvalues
+        if n <= 0:
+            return point
+        cur = self.state.current
+        return self.algorithm.add_eigenpairs(
+            point, res, n, extrapolated_eigenvectors(self.state.recent, h), local,
+            second_guess=cur.eigenvectors if cur.eigenvectors.size else None)
+
+    def _special_points(self, cur, new, local: Counters) -> "_Found":
+        """Detect and locate the special points of the step cur → new: first the terminal
+        roots (the earliest ends the branch inside the step), then the other root events
+        on the (possibly shortened) step."""
+        ctx = LocationContext(self.algorithm, local, self.options)
+        specials, end, end_event = [], new, None
+        ends = [(ev, ev.find(cur, new, ctx, ())) for ev in self._ends if ev.crossed(cur, new)]
         if ends:
-            sigma, ev, sp = min(ends, key=lambda e: e[0])
+            end_event, sp = min(ends, key=lambda e: e[1].sigma)
             if sp.sigma > 0:
                 end = sp.point
-            end_reason = ev.kind.replace("-", "_") if isinstance(ev, LambdaBoundEvent) \
-                else ev.kind
-            if ev.record:
+            if end_event.record:
                 specials.append(sp)
-        # 2. special points on the (possibly shortened) step
-        for ev in self._events:
+        fired = []
+        for ev in self._roots:
+            if ev.once and ev.kind in self.state.spent:
+                continue
             if ev.crossed(cur, end):
-                specials.append(locate_root(ev, cur, end, ctx))
-        snap = None
-        if st.snap_off_armed and self._snap_event.crossed(cur, end):
-            snap = self._snap_off(cur, end, specials, ctx)
-            specials.append(snap)
-        return specials, end, end_reason, snap
+                specials.append(ev.find(cur, end, ctx, specials))
+                fired.append(ev)
+        return _Found(specials, end, end_event, fired)
 
-    def _accept(self, cur, new, h, dist, angle, local: Counters, found, cosang=None):
-        st, opts, algo = self.state, self.options, self.algorithm
+    def _minima(self, cur, end, ctx) -> list:
+        """Minimum events (near-singular points) around ``cur``: over the step before it
+        and the step to ``end``."""
+        st = self.state
+        if len(st.recent) < 2:
+            return []
+        p0 = st.recent[-2]
         index = st.n_points - 1  # of cur
-        specials, end, end_reason, snap = found
-        ctx = LocationContext(algo, local, opts)
+        out = []
+        for ev in self._minima_events:
+            if ev.detected(p0, cur, end, st.mu_max):
+                sp = ev.find_minimum(p0, cur, end, ctx)
+                base = p0 if sp.index < 0 else cur
+                sp.work = st.history.work[index + sp.index] + segment_work(
+                    base, sp.point, sp.sigma, self.algorithm.metric, self.problem.control_kind)
+                sp.index = index + sp.index
+                out.append(sp)
+        return out
+
+    def _accept(self, cur, solved: "_Solved", local: Counters):
+        """Record the special points of an accepted step with their work, commit the point
+        (:meth:`_commit`), then check the stop conditions."""
+        st, algo = self.state, self.algorithm
+        found, m = solved.found, solved.measure
+        end = found.end
         kind = self.problem.control_kind
         w_cur = st.history.work[-1]
-        for sp in specials:
+        index = st.n_points - 1  # of cur
+        for sp in found.specials:
             sp.index = index
             sp.work = w_cur + segment_work(cur, sp.point, sp.sigma, algo.metric, kind)
-        # 3. near-singular point: a positive local minimum of μ_0 at cur
-        if len(st.recent) >= 2 and "near-singular" in opts.locate and opts.n_eigenvalues > 0:
-            sp = self._near_singular(st.recent[-2], cur, end, ctx)
-            if sp is not None:
-                base = st.recent[-2] if sp.index < 0 else cur
-                sp.work = st.history.work[index + sp.index] + segment_work(
-                    base, sp.point, sp.sigma, algo.metric, kind)
-                sp.index = index + sp.index
-                specials.append(sp)
+        specials = found.specials + self._minima(
+            cur, end, LocationContext(algo, local, self.options))
         for sp in specials:
             sp.point = None  # done with it: a branch may have hundreds of special points
-        # 4. commit (all or nothing with respect to Ctrl-C)
-        c_end = cosang if end is new else None  # ⟨t_cur, t_end⟩_W, if already known
+        if end is not solved.point:
+            m = dataclasses.replace(m, reaction_error=reaction_resolution(
+                algo.metric, cur, end, end.step, st.reaction_scale))
+        c_end = m.cosine if end is solved.point else None  # ⟨t_cur, t_end⟩_W, if known
         work_end = w_cur + segment_work(cur, end, end.step, algo.metric, kind, c_end)
-        i_new = st.n_points
-        keep = (i_new % opts.state_stride == 0) or end_reason != ""
-        next_h = next_step(h, end.newton_iterations, dist, angle, opts)
-        r_err = _reaction_resolution(algo.metric, cur, end, end.step, st.reaction_scale,
-                                     c_end)
-        if r_err > 0:
-            # the O(h³) error estimate: aim at half the tolerance next time
-            next_h = min(next_h, h * max(0.5, (0.5 * opts.reaction_tolerance / r_err) ** (1 / 3)))
         local.steps += 1
-        # Commit the point. A Ctrl-C (KeyboardInterrupt) arriving inside the commit is
-        # undone before it propagates, so the state is never half-committed (cheaper
-        # than swapping the SIGINT handler at every point).
+        self._commit(end, work_end, specials, step_after(solved.h, end.newton_iterations, m,
+                                                         self.options),
+                     found.fired, local, keep_state=found.end_event is not None)
+        self._stop(found, end)
+
+    def _commit(self, end, work_end, specials, next_h, fired, local, keep_state):
+        """Commit an accepted point. A Ctrl-C (KeyboardInterrupt) arriving inside the
+        commit is undone before it propagates, so the state is never half-committed
+        (cheaper than swapping the SIGINT handler at every point)."""
+        st, opts = self.state, self.options
+        i_new = st.n_points
+        keep = keep_state or (i_new % opts.state_stride == 0)
         n_before = len(st.history)
         saved = (st.special_points, st.recent, st.mu_max, st.next_step, st.reaction_scale,
-                 st.counters.copy(), st.snap_off_armed)
+                 st.counters.copy(), st.spent)
         try:
             st.history.append(end, work_end, keep_state=keep)
             st.special_points = _merged(st.special_points, specials)
@@ -418,71 +424,37 @@ class Stepper:
             if end.stable and end.eigenvalues.size:
                 st.mu_max = max(st.mu_max, float(end.eigenvalues[0]))
             st.next_step = next_h
-            st.reaction_scale = max(st.reaction_scale, abs(float(end.reaction)))
+            if math.isfinite(end.reaction):
+                st.reaction_scale = max(st.reaction_scale, abs(float(end.reaction)))
             st.counters.add(local)
-            if snap is not None:
-                st.snap_off_armed = False
+            st.spent = st.spent + [ev.kind for ev in fired if ev.once]
         except KeyboardInterrupt:
             st.history.truncate(n_before)
             (st.special_points, st.recent, st.mu_max, st.next_step, st.reaction_scale,
-             st.counters, st.snap_off_armed) = saved
+             st.counters, st.spent) = saved
             raise
-        # 5. stop conditions
-        done = ""
-        if end_reason:
-            done = end_reason
-        elif opts.stop != "lambda_max":
-            t = terminal_reason(self.problem, end.q, end.lam, end)
-            if t:
-                done = str(t)
-        if not done and opts.stop == "snap-off" and snap is not None:
-            done = "snap-off"
-        if not done and st.counters.steps >= opts.max_steps:
-            done = "max_steps"
-        if done:
-            st.status, st.stop_reason = "finished", done
-            st.message = _STOP_MESSAGES.get(done, f"the problem reports: {done}")
-            st.history.keep_state(i_new, end.q)
-            logger.info("continuation finished (%s) after %d points", done, st.n_points)
-        self._checkpoint(force=bool(done))
 
-    def _snap_off(self, cur, end, specials, ctx):
-        """The first loss of stability in the step from cur to end.
-
-        On a regular branch K_qq is singular only at folds and branch points (if K φ = 0
-        then φᵀR_λ t_λ = 0: either t_λ = 0, a fold, or φᵀR_λ = 0 and [K R_λ] is rank
-        deficient, a branch point). So when the inertia rises by one in a step that holds
-        exactly one located fold or branch point, the snap-off point *is* that point and
-        is recorded as such (same state, no extra solves). Otherwise it is located on its
-        own as the root of the lowest eigenvalue of K_qq.
-        """
-        partners = [sp for sp in specials if sp.kind in ("fold", "branch-point")]
-        if len(partners) == 1 and partners[0].located and end.inertia == cur.inertia + 1:
-            sp = partners[0]
-            return dataclasses.replace(sp, kind="snap-off", coincides_with=sp.kind,
-                                       order=sp.arc_length, state=sp.state.copy(),
-                                       energies=dict(sp.energies), detail="")
-        snap = locate_root(self._snap_event, cur, end, ctx)
-        tol = self.options.location_tolerance
-        for sp in partners:
-            if abs(sp.arc_length - snap.arc_length) <= 1e3 * tol + sp.precision + snap.precision:
-                snap.coincides_with = sp.kind
-                snap.order = sp.arc_length
-                break
-        return snap
-
-    def _near_singular(self, p0, p1, p2, ctx):
-        if not (p0.stable and p1.stable and p2.stable):
-            return None
-        if not (p0.eigenvalues.size and p1.eigenvalues.size and p2.eigenvalues.size):
-            return None
-        m0, m1, m2 = (float(p.eigenvalues[0]) for p in (p0, p1, p2))
-        if not (m1 < m0 and m1 <= m2 and m1 > 0):
-            return None
-        ratio = self.options.near_singular_ratio
-        if ratio is not None and m1 > ratio * max(self.state.mu_max, m0, m2):
-            return None
-        return locate_minimum(p0, p1, p2, ctx)
+    def _stop(self, found: "_Found", end):
+        """The stop conditions after a commit, first match wins: a terminal root that
+        ended the step, a stop condition of the end point, a terminal event found in the
+        step, ``max_steps``."""
+        st = self.state
+        event = found.end_event
+        if event is None:
+            event = next((ev for ev in self._conditions if ev(end) > 0), None)
+        if event is None:
+            event = next((ev for ev in found.fired if ev.terminal), None)
+        if event is not None:
+            done, message = event.stop_reason, event.message()
+        elif st.counters.steps >= self.options.max_steps:
+            done, message = "max_steps", "the maximum number of steps is reached"
+        else:
+            self._checkpoint()
+            return
+        st.status, st.stop_reason, st.message = "finished", done, message
+        st.history.keep_state(st.n_points - 1, end.q)
+        logger.info("continuation finished (%s) after %d points", done, st.n_points)
+        self._checkpoint(force=True)
 
     def _checkpoint(self, force: bool = False):
         opts = self.options
@@ -507,28 +479,59 @@ class Stepper:
 
     # --- the result ------------------------------------------------------------------------
 
-    def result(self) -> Branch:
-        """The branch so far (a snapshot if still running)."""
+    def result(self):
+        """The branch so far (a snapshot if still running), as the problem's
+        post-processing ``problem.result`` makes it (a :class:`Branch` or a subclass)."""
         st = self.state
         h = st.history
         idx, states = h.take_states(int(self.problem.size))
-        pw = peeling_work(h, st.special_points, self.problem.control_kind,
-                          self.options.work_tolerance)
-        return Branch(lam=np.array(h.lam), reaction=np.array(h.reaction),
-                      arc_length=np.array(h.arc_length),
-                      tangent_lambda=np.array(h.tangent_lambda),
-                      reaction_rate=np.array(h.reaction_rate),
-                      inertia=np.array(h.inertia, dtype=np.int64),
-                      det_sign=np.array(h.det_sign, dtype=np.int64),
-                      newton_iterations=np.array(h.newton_iterations, dtype=np.int64),
-                      step=np.array(h.step), work=np.array(h.work),
-                      energies={k: np.array(v) for k, v in h.energies.items()},
-                      lowest_eigenvalues=h.eigenvalue_matrix(),
-                      special_points=list(st.special_points), state_indices=idx,
-                      states=states, status=st.status, message=st.message,
-                      stop_reason=st.stop_reason, counters=Counters(**st.counters.to_dict()),
-                      wall_time=st.wall_time, control_kind=self.problem.control_kind,
-                      options=self.options.to_dict(), **pw)
+        arrays = {name: np.array(getattr(h, name)) for name in h.SCALARS}
+        arrays.update({name: np.array(getattr(h, name), dtype=np.int64) for name in h.INTS})
+        branch = Branch(**arrays, energies={k: np.array(v) for k, v in h.energies.items()},
+                        values={k: np.array(v) for k, v in h.values.items()},
+                        lowest_eigenvalues=h.eigenvalue_matrix(),
+                        special_points=list(st.special_points), state_indices=idx,
+                        states=states, status=st.status, message=st.message,
+                        stop_reason=st.stop_reason,
+                        counters=Counters(**st.counters.to_dict()), wall_time=st.wall_time,
+                        control_kind=self.problem.control_kind, options=self.options.to_dict())
+        return self.problem.result(branch)
+
+
+@dataclass
+class _Trial:
+    """The retries of one step: the step to try, why the last try was rejected, the last
+    solved end that lay on the branch, and the refinements spent."""
+
+    h: float
+    reason: str = ""
+    inside: object = None
+    refinements: int = 0
+
+    def reject(self, reason: str, h: float, inside=None):
+        self.reason, self.h, self.inside = reason, h, inside
+        return None
+
+
+@dataclass
+class _Found:
+    """The special points of a step, its end (shortened by a terminal root), the
+    terminal root's event that ended it (or None) and the root events that fired."""
+
+    specials: list
+    end: object
+    end_event: object
+    fired: list
+
+
+@dataclass
+class _Solved:
+    """An accepted step: the solved end, its length, measures and special points."""
+
+    point: object
+    h: float
+    measure: object
+    found: _Found
 
 
 def _merged(points: list, new: list) -> list:
@@ -549,46 +552,6 @@ def _merged(points: list, new: list) -> list:
 
 def _sort_key(sp):
     return sp.sort_key
-
-
-def _backward_ratio(metric, a, b) -> float:
-    """d_b / h_b of the *backward* predictor from b along −t_b to a.
-
-    The forward guard says b lies near a's tangent line; this one says a lies near b's
-    (and behind it: h_b > 0). On a resolved smooth arc both ratios are ≈ κh/2. A step that
-    jumped across a pair of folds onto a parallel part of the branch can pass the forward
-    test and the tangent-turn test (the tangents at both ends are nearly parallel) but
-    not this one. Returns inf if a is not behind b.
-    """
-    dq, dl = b.q - a.q, b.lam - a.lam
-    hb = metric.inner(b.tq, b.tl, dq, dl)
-    if not hb > 0:
-        return math.inf
-    rq, rl = dq - hb * b.tq, dl - hb * b.tl
-    return metric.norm(rq, rl) / hb
-
-
-def _reaction_resolution(metric, a, b, h: float, scale: float = 0.0, c=None) -> float:
-    """Relative trapezoid error of ∫ P' dσ over the step a → b of pseudo-arclength h (see
-    ``ContinuationOptions.reaction_tolerance``), relative to the larger of |P| at the ends
-    and ``scale`` (the largest |P| so far, so that a reaction crossing zero is not asked
-    for relative accuracy); 0 when the slopes are unknown. ``c`` is ⟨t_a, t_b⟩_W if the
-    caller has it."""
-    if h <= 0 or not (math.isfinite(a.reaction_rate) and math.isfinite(b.reaction_rate)):
-        return 0.0
-    c = metric.inner(a.tq, a.tl, b.tq, b.tl) if c is None else c
-    c = c if c > 0 else 1.0
-    err = abs(b.reaction - a.reaction - 0.5 * h * (a.reaction_rate + b.reaction_rate / c))
-    scale = max(abs(a.reaction), abs(b.reaction), scale)
-    return err / scale if scale > 0 else 0.0
-
-
-_STOP_MESSAGES = {
-    "snap-off": "the snap-off point (first loss of stability) is located",
-    "lambda_max": "lambda reached lambda_max",
-    "lambda_min": "lambda reached lambda_min",
-    "max_steps": "the maximum number of steps is reached",
-}
 
 
 def continuation(problem, options: ContinuationOptions | None = None, *, progress=None,

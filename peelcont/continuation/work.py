@@ -1,11 +1,12 @@
-r"""Work of the control along the branch, and the energy identity it must satisfy.
+r"""Work of the control along the branch (the quadrature; the energy identity it must
+satisfy is a model's post-processing, e.g. :class:`peelcont.model.PeelingBranch`).
 
 For a kinematic control the work done on the system is W = ∫ P dλ (P the reaction); for
 a dead load it is W = ∫ λ dP (P the displacement along the load). Because the system is
 conservative, W between two equilibria equals the change of the stored energy
-``energies["total"]`` (SPEC §8: W_peel = Π(snap-off) − Π(initial)). The engine computes
-both and compares them; their difference measures the quadrature error of W and the
-consistency of the problem's energy, reaction and residual.
+``energies["total"]`` (SPEC §8: W_peel = Π(snap-off) − Π(initial)); their difference
+measures the quadrature error of W and the consistency of the problem's energy, reaction
+and residual.
 
 Quadrature: on each step the branch is parametrized by the pseudo-arclength σ ∈ [0, h]
 of that step, σ(x) = ⟨t_a, x − x_a⟩_W. Both f (the integrand) and g (the integrator)
@@ -18,8 +19,6 @@ two peeling-work values agree to ~1e-8 at the paper's output density (Δu = 0.25
 """
 
 from __future__ import annotations
-
-import math
 
 import numpy as np
 
@@ -88,49 +87,3 @@ def relative_difference(a: float, b: float) -> float:
     """|a − b| / max(|a|, |b|) (0 if both vanish)."""
     scale = max(abs(a), abs(b))
     return 0.0 if scale == 0.0 else abs(a - b) / scale
-
-
-def peeling_work(history, special_points, control_kind: str, tolerance: float) -> dict:
-    """The peeling work up to the snap-off point, both ways (SPEC §8).
-
-    * ``peeling_work``: the Hermite integral of the control's work along the stable branch
-      from the start to the *located* snap-off point (not to the last grid point);
-    * ``peeling_work_energy``: ``energies["total"]`` at the snap-off state minus at the
-      initial state;
-    * ``work_relative_difference`` and ``work_agreement`` (difference <= tolerance).
-
-    Without a snap-off point the stable part from the start ends at the last point before
-    the inertia first becomes positive, or at the end of the branch if it never does
-    (``peeling_work_until`` says which). If the initial state is already unstable there is
-    no stable part and the values are nan.
-    """
-    n = len(history)
-    total = history.energies.get("total", [])
-    out = {"peeling_work": math.nan, "peeling_work_energy": math.nan,
-           "peeling_work_trapezoid": math.nan, "work_relative_difference": math.nan,
-           "work_agreement": False, "peeling_work_until": "none"}
-    if n == 0 or history.inertia[0] != 0:
-        out["peeling_work_until"] = "none (the initial state is unstable)" if n else "none"
-        return out
-    snap = next((sp for sp in special_points if sp.kind == "snap-off"), None)
-    if snap is not None:
-        w = snap.work
-        we = snap.energies["total"] - total[0]
-        last = snap.index
-        until = "snap-off" if snap.located else "snap-off (bracketed)"
-        lam_end, p_end = snap.lam, snap.reaction
-    else:
-        unstable = [i for i in range(n) if history.inertia[i] != 0]
-        last = (unstable[0] - 1) if unstable else n - 1
-        w = history.work[last]
-        we = total[last] - total[0]
-        until = "last stable point" if unstable else "end of branch"
-        lam_end, p_end = history.lam[last], history.reaction[last]
-    lam = list(history.lam[:last + 1]) + ([lam_end] if snap is not None else [])
-    P = list(history.reaction[:last + 1]) + ([p_end] if snap is not None else [])
-    rel = relative_difference(w, we)
-    out.update(peeling_work=float(w), peeling_work_energy=float(we),
-               peeling_work_trapezoid=trapezoid_work(lam, P, control_kind),
-               work_relative_difference=float(rel), work_agreement=bool(rel <= tolerance),
-               peeling_work_until=until)
-    return out

@@ -52,10 +52,10 @@ def solve_initial(problem, max_iterations: int = 50, tol: float = 1e-13) -> Init
     q = np.zeros(problem.size)
     scale = None
     for it in range(1, max_iterations + 1):
-        ok = problem.admissible(q, 0.0)
-        if not ok:
+        lin = problem.linearize(q, 0.0)
+        if not lin.admissible:
             raise EquilibriumError("initial Newton left the admissible domain (penetration)")
-        R, ab = problem.linearize(q, 0.0)
+        R, ab = lin.residual, lin.tangent
         if scale is None:
             scale = max(float(np.abs(ab[0]).max()), 1e-300)
         try:
@@ -95,7 +95,8 @@ def newton_at(problem, lam: float, q_start, max_iterations: int = 30, tol: float
     q = np.array(q_start, dtype=float)
     kd = problem.bandwidth
     for it in range(1, max_iterations + 1):
-        R, ab = problem.linearize(q, lam)
+        lin = problem.linearize(q, lam)
+        R, ab = lin.residual, lin.tangent
         full = np.zeros((2 * kd + 1, ab.shape[1]))
         full[kd:] = ab
         for d in range(1, kd + 1):

@@ -12,7 +12,10 @@ import math
 
 import numpy as np
 
+from peelcont.continuation.events import StopCondition
+from peelcont.continuation.problem import ContinuationProblem, Linearization
 from peelcont.model import assembly
+from peelcont.model.branch import PeelingBranch
 from peelcont.model.boundary import make_control
 from peelcont.model.kernels import assembly_variant
 from peelcont.model.mesh import BANDWIDTH, TH, UX, UY, Mesh
@@ -22,8 +25,9 @@ from peelcont.model.mesh import BANDWIDTH, TH, UX, UY, Mesh
 DETACHED_FRACTION = 1e-4
 
 
-class PeelingProblem:
-    """Residual, tangent, energies and reaction of one scene.
+class PeelingProblem(ContinuationProblem):
+    """Residual, tangent, energies and reaction of one scene (the continuation protocol,
+    :mod:`peelcont.continuation.problem`).
 
     Parameters
     ----------
@@ -75,11 +79,7 @@ class PeelingProblem:
         self._wk = np.empty((10, n_q))
         self._which = np.empty(n_q, dtype=np.int64)
         self._series = np.empty(n_q, dtype=np.int64)
-        self._lin_energy = None
-        self._key = None
-        self._lin = None
-        self._energy_key = None
-        self._energy_value = None
+        self._events = None
         self._initial = None
         self._pi_c0 = None
 
@@ -122,88 +122,82 @@ class PeelingProblem:
             self.mesh.element_length, self.y0, u, *self.stiffness,
             self.mesh.gauss_xi, self.mesh.gauss_w, *self.adhesion_params, self.cutoff)
 
-    def _assemble(self, q, lam):
-        """(admissible, R, ab, ∂R/∂λ, reaction, K_λλ, max|R|) at (q, λ), cached for the
-        last state: the engine asks for the parts of one state in several calls."""
+    def linearize(self, q, lam) -> Linearization:
+        """The engine's :class:`~peelcont.continuation.problem.Linearization` at (q, λ),
+        from one assembly: admissibility, R, K_qq in lower banded storage (6, n), ∂R/∂λ
+        (the tangent's column of the driven DOF, or −(load direction)), the energies of
+        the same pass, the reaction and its gradient.
+
+        Reaction and its rate: under a kinematic control P = ∂Π/∂λ, so
+        dP = K_{λq}·dq + K_{λλ} dλ (the driven DOF's tangent column and diagonal); under
+        force control δ = f·u, so dδ = f·dq.
+        """
         q = np.asarray(q, dtype=float)
         lam = float(lam)
         if q.shape != (self.size,):
             raise ValueError(f"q has shape {q.shape}, expected ({self.size},)")
-        key = self._key
-        if (key is not None and key[1] == lam and q.ndim == 1
-                and assembly.same_values(key[0], q)):
-            return self._lin
         u = self._u
         finite = assembly.scatter_state(q, lam, self.free_dofs, self.control.driven, u)
         ok, _ = self.assemble_full(u, self._R, self._band)
-        # the energies of the same pass, for energies() at this state (an accepted
-        # point is a state the corrector linearized at)
-        self._lin_energy = (float(self._energy[0]), float(self._energy[1])) if ok else None
+        if not (ok and finite):
+            return Linearization(admissible=False)
         nf = self.size
         R, ab, col = np.empty(nf), np.empty((BANDWIDTH + 1, nf)), np.empty(nf)
         rmax = assembly.extract_free(self._R, self._band, self.free_of, self.free_dofs,
                                      self._regular, self.control.driven, R, ab, col)
+        driven = self.control.driven
         if self._load_free is not None:
             R -= lam * self._load_free
-            col = -self._load_free.copy()
+            col = -self._load_free
             rmax = float(np.max(np.abs(R))) if np.all(np.isfinite(R)) else math.nan
-        reaction = (float(self._R[self.control.driven]) if self.control.driven >= 0
-                    else float(u @ self.control.load))
-        k_pp = float(self._band[0, self.control.driven]) if self.control.driven >= 0 else 0.0
-        self._key = (q.copy(), lam)
-        self._lin = (bool(ok and finite), R, ab, col, reaction, k_pp, float(rmax))
-        return self._lin
+        pi_int, pi_c = float(self._energy[0]), float(self._energy[1])
+        energies = {"internal": pi_int, "adhesion": pi_c, "total": pi_int + pi_c}
+        if driven >= 0:
+            return Linearization(True, R, ab, col, float(rmax), energies,
+                                 float(self._R[driven]), col, float(self._band[0, driven]))
+        reaction = float(u @ self.control.load)
+        energies["load"] = -lam * reaction
+        energies["potential"] = energies["total"] + energies["load"]
+        return Linearization(True, R, ab, col, float(rmax), energies, reaction,
+                             self._load_free, 0.0)
 
-    def linearize_all(self, q, lam):
-        """(admissible, R, ab, ∂R/∂λ, max|R|) in one assembly, the engine's fast path.
-
-        The arrays are the cache's own (no copies): the caller must not modify them.
-        ``max|R|`` is nan if an entry of R is not finite.
-        """
-        ok, R, ab, col, _, _, rmax = self._assemble(q, lam)
-        return ok, R, ab, col, rmax
+    # --- conveniences (one assembly each; the engine calls only linearize) -------------
 
     def full_residual(self, q, lam) -> np.ndarray:
         """∂(Π_int + Π_c)/∂u over all nodal DOFs, prescribed ones included [N/m, nN]."""
-        self._assemble(q, lam)
+        self.linearize(q, lam)
         return self._R.copy()
-
-    def linearize(self, q, lam):
-        """Residual R(q, λ) and tangent K_qq in lower banded storage (6, n)."""
-        _, R, ab = self._assemble(q, lam)[:3]
-        return R.copy(), ab.copy()
 
     def residual(self, q, lam) -> np.ndarray:
         """R(q, λ) = ∂Π/∂q of the free DOFs (minus the dead load for force control)."""
-        return self._assemble(q, lam)[1].copy()
+        return self.linearize(q, lam).residual
 
     def dR_dlam(self, q, lam) -> np.ndarray:
         """∂R/∂λ: the tangent's column of the driven DOF, or −(load direction)."""
-        return self._assemble(q, lam)[3].copy()
+        return self.linearize(q, lam).dR_dlam
 
     def reaction(self, q, lam) -> float:
         """Conjugate of λ: P [N/m], M [nN] or δ [nm] (see :mod:`peelcont.model.boundary`)."""
-        return self._assemble(q, lam)[4]
+        return self.linearize(q, lam).reaction
 
-    def reaction_rate(self, q, lam, dq, dlam) -> float:
-        """Exact directional derivative of the reaction along (dq, dλ).
+    def admissible(self, q, lam) -> bool:
+        """False where a quadrature point penetrates (r1 ≤ 0) or a kernel is not finite."""
+        return self.linearize(q, lam).admissible
 
-        Kinematic control: P = ∂Π/∂λ, so dP = K_{λq}·dq + K_{λλ} dλ (the driven DOF's
-        tangent column and diagonal). Force control: δ = f·u, so dδ = f·dq.
-        """
-        return self._rate(self._assemble(q, lam), dq, dlam)
-
-    def _rate(self, lin, dq, dlam) -> float:
-        """:meth:`reaction_rate` from the linearization ``lin`` of :meth:`_assemble`."""
-        if self.control.driven >= 0:
-            return float(lin[3] @ dq + lin[5] * dlam)
-        return float(self._load_free @ dq)
-
-    def point_values(self, q, lam, dq, dlam):
-        """(energies(q, λ), reaction(q, λ), reaction_rate(q, λ, dq, dλ)) in one call: the
-        engine's evaluation of a solved state, which it has just linearized."""
-        lin = self._assemble(q, lam)
-        return self.energies(q, lam), lin[4], self._rate(lin, dq, dlam)
+    def energies(self, q, lam) -> dict:
+        """Π_int (S2), Π_c (S7) and their sum "total" [nJ/m]; for force control also the
+        potential of the dead load and the total potential. Also at an inadmissible
+        state (from the energy kernels)."""
+        lin = self.linearize(q, lam)
+        if lin.admissible:
+            return dict(lin.energies)
+        pi_int, pi_c, _ = self.energies_full(self._u)
+        out = {"internal": float(pi_int), "adhesion": float(pi_c),
+               "total": float(pi_int + pi_c)}
+        if self.control.load is not None:
+            out["load"] = -float(lam) * float(self._u @ self.control.load)
+            out["potential"] = out["total"] + out["load"]
+        return out
 
     def force_scale(self) -> float:
         """Typical nodal force [N/m], so that the Newton tolerance is relative.
@@ -220,35 +214,6 @@ class PeelingProblem:
         stiff = max(self.stiffness[0], self.stiffness[2] / le**2)
         floor = 8.0 * np.finfo(float).eps * stiff / self.scene.continuation.tolerance
         return max(le * t_min, floor)
-
-    def admissible(self, q, lam) -> bool:
-        """False where a quadrature point penetrates (r1 ≤ 0) or a kernel is not finite."""
-        return self._assemble(q, lam)[0]
-
-    def energies(self, q, lam) -> dict:
-        """Π_int (S2), Π_c (S7) and their sum "total" [nJ/m]; for force control also the
-        potential of the dead load and the total potential."""
-        q = np.asarray(q, dtype=float)
-        key = self._energy_key
-        if (key is not None and key[1] == lam and q.ndim == 1
-                and assembly.same_values(key[0], q)):
-            return dict(self._energy_value)  # the engine asks twice per point
-        # the assembly of the state has the energies: that of the last linearization,
-        # or a new one (which also serves the reaction the engine asks for next); the
-        # energy kernels only where the assembly finds the state inadmissible
-        self._assemble(q, lam)
-        u = self._u  # the state's nodal displacements, as that assembly scattered them
-        if self._lin_energy is not None:
-            pi_int, pi_c = self._lin_energy
-        else:
-            pi_int, pi_c, _ = self.energies_full(u)
-        out = {"internal": float(pi_int), "adhesion": float(pi_c),
-               "total": float(pi_int + pi_c)}
-        if self.control.load is not None:
-            out["load"] = -float(lam * (u @ self.control.load))
-            out["potential"] = out["total"] + out["load"]
-        self._energy_key, self._energy_value = (q.copy(), lam), dict(out)
-        return out
 
     def norm_weights(self) -> np.ndarray:
         """1 for displacements, ``rotation_length`` (default h) for rotations."""
@@ -272,48 +237,57 @@ class PeelingProblem:
         self.initial_state()
         return self._initial
 
+    def events(self):
+        """The peeling model's own events (built once; the engine adds them itself):
+
+        ``detached`` (a stop condition): the adhesion energy is below
+        :data:`DETACHED_FRACTION` of its initial value and (kinematic control) the
+        reaction is below that fraction of the work of adhesion's scale. Under force
+        control a detached strip is a free body whose load has nothing left to pull
+        against, so the adhesion energy alone decides.
+
+        ``standing_on_end`` (a terminal root, under displacement control only): the
+        horizontal offset x(L) − x(0) of the axis falling to half the strip height: the
+        strip then stands (within 1.5° for the gecko strip) vertically on its free end,
+        below the pulled end. There every section is near θ = π/2, the end face bears on
+        the substrate — contact the beam model does not represent (adhesion acts on the
+        bottom face over X ∈ [0, L_c] only) — and stiff strips meet the exactly vertical
+        state, a symmetric bifurcation whose mirror branch only retraces states already
+        passed; the corrector then stalls there (SPEC §9's vertical sections).
+        """
+        if self._events is None:
+            self._events = [StopCondition("detached", self._detached)]
+            if self.control.name == "displacement":
+                self._events.append(self._standing_on_end_event())
+        return list(self._events)
+
     def terminal_events(self):
-        """Located events that end a branch (passed to the engine by the runner).
+        """Transitional: the terminal roots among :meth:`events` (the same objects, which
+        the engine does not add twice). Callers need not pass them any more."""
+        return [e for e in self.events() if not isinstance(e, StopCondition)]
 
-        Under displacement control: ``standing_on_end``, the horizontal offset
-        x(L) − x(0) of the axis falling to half the strip height: the strip then stands
-        (within 1.5° for the gecko strip) vertically on its free end, below the pulled
-        end. There every section is near θ = π/2, the end face bears on the substrate —
-        contact the beam model does not represent (adhesion acts on the bottom face over
-        X ∈ [0, L_c] only) — and stiff strips meet the exactly vertical state, a
-        symmetric bifurcation whose mirror branch only retraces states already passed;
-        the corrector then stalls there (SPEC §9's vertical sections)."""
-        if self.control.name != "displacement":
-            return []
-
+    def _standing_on_end_event(self):
         def standing_on_end(point):
             u = self.full_displacement(point.q, point.lam)
             return float(self.mesh.X[-1] + u[self.mesh.dof(-1, UX)] - u[UX] - 0.5 * self.h)
 
         standing_on_end.terminal = True
         standing_on_end.direction = -1
-        return [standing_on_end]
+        return standing_on_end
 
-    def terminal(self, q, lam):
-        """"detached" once the adhesion energy is below DETACHED_FRACTION of its initial
-        value and (kinematic control) the reaction is below that fraction of the work of
-        adhesion's scale. Under force control a detached strip is a free body whose load
-        has nothing left to pull against, so the adhesion energy alone decides."""
-        return self._detached(self.energies(q, lam)["adhesion"],
-                              lambda: self.reaction(q, lam))
-
-    def terminal_point(self, point):
-        """:meth:`terminal` of a solved point, from its stored energies and reaction."""
-        return self._detached(point.energies["adhesion"], lambda: point.reaction)
-
-    def _detached(self, pi_c: float, reaction) -> str | None:
+    def _detached(self, point) -> bool:
+        """The ``detached`` condition of a solved point, from its stored energies and
+        reaction (see :meth:`events`)."""
         self.initial_state()
         scale = abs(self._pi_c0)
+        pi_c = point.energies["adhesion"]
         if self.control.kind != "kinematic":
-            return "detached" if abs(pi_c) <= DETACHED_FRACTION * scale else None
+            return abs(pi_c) <= DETACHED_FRACTION * scale
         force_scale = scale / self.scene.geometry.adhesive_length
-        if abs(pi_c) <= DETACHED_FRACTION * scale and \
-                abs(reaction()) <= 10 * DETACHED_FRACTION * force_scale * \
-                (1.0 if self.control.name == "displacement" else self.scene.geometry.length):
-            return "detached"
-        return None
+        lever = 1.0 if self.control.name == "displacement" else self.scene.geometry.length
+        return bool(abs(pi_c) <= DETACHED_FRACTION * scale and
+                    abs(point.reaction) <= 10 * DETACHED_FRACTION * force_scale * lever)
+
+    def result(self, branch) -> PeelingBranch:
+        """The peeling results of a traced branch (:class:`PeelingBranch`)."""
+        return PeelingBranch.from_branch(branch, self)

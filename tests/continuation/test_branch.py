@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from peelcont.continuation import Branch, ContinuationOptions, continuation
+from peelcont.model import PeelingBranch
 from tests.problems.adhesive_spring import AdhesiveSpring
 from tests.continuation.test_checkpoint import assert_identical
 
@@ -37,8 +38,10 @@ def test_save_load_round_trip(tmp_path, branch):
     paths = branch.save(tmp_path / "out", "peel")
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == \
         ["peel.csv", "peel.json", "peel.npz"]
-    loaded = Branch.load(tmp_path / "out", "peel")
+    loaded = PeelingBranch.load(tmp_path / "out", "peel")
     assert_identical(branch, loaded)
+    generic = Branch.load(tmp_path / "out", "peel")  # the generic fields alone
+    assert type(generic) is Branch and generic.lam.tobytes() == branch.lam.tobytes()
     assert loaded.work_agreement == branch.work_agreement
     assert loaded.peeling_work_until == branch.peeling_work_until
     assert loaded.options == branch.options

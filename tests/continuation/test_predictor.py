@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 
-from peelcont.continuation import ContinuationOptions, continuation
+from peelcont.continuation import ContinuationOptions, ContinuationProblem, continuation
 from peelcont.continuation.point import Point
 from peelcont.continuation.pseudo_arclength import (PseudoArclength, extrapolated_eigenvectors,
                                                     hermite_weights)
@@ -42,15 +42,12 @@ def test_weights_reproduce_polynomials_of_degree_2m_minus_1(nodes):
     assert abs(wv @ np.polyval(c, s) + wt @ np.polyval(np.polyder(c), s) - 1.0) > 1e-3
 
 
-class _Metric2:
-    """Just what PseudoArclength needs to build: two unknowns q, unit weights."""
+class _Metric2(ContinuationProblem):
+    """Just what PseudoArclength needs to build: two unknowns q, the default unit weights
+    and force scale."""
 
     size = 2
     bandwidth = 1
-    control_kind = "kinematic"
-
-    def norm_weights(self):
-        return np.ones(2)
 
 
 R_HELIX, C_HELIX = 2.0, 0.6  # radius, pitch: x(s) = (R cos ωs, R sin ωs, c ωs)

@@ -84,43 +84,56 @@ def test_norm_weights_scale_rotations_by_the_height():
     assert np.array_equal(w, full[p.free_dofs])
 
 
+def _solved(p, q, lam):
+    """What the engine's stop conditions read of a solved point."""
+    from types import SimpleNamespace
+
+    lin = p.linearize(q, lam)
+    return SimpleNamespace(q=q, lam=lam, energies=dict(lin.energies), reaction=lin.reaction)
+
+
+def _detached(p):
+    return next(e for e in p.events() if e.kind == "detached")
+
+
 def test_detached_strip_is_terminal_and_adhered_is_not():
     p = problem(elements=40)
     q, lam = p.initial_state()
-    assert p.terminal(q, lam) is None
+    detached = _detached(p)
+    assert detached.locate == "point" and detached.terminal
+    assert detached(_solved(p, q, lam)) < 0
     u = p.full_displacement(q, lam).reshape(-1, 3)
     u[:, 1] += 1000.0
     lifted = u.ravel()
-    assert p.terminal(lifted[p.free_dofs], lifted[p.control.driven]) == "detached"
+    assert detached(_solved(p, lifted[p.free_dofs], lifted[p.control.driven])) > 0
 
 
 @pytest.mark.parametrize("control", ["displacement", "rotation", "force"])
-def test_point_values_and_terminal_point_are_the_separate_calls(control):
-    """The engine's one-call hooks give what energies(), reaction(), reaction_rate()
-    and terminal() give for the same state."""
-    from types import SimpleNamespace
-
+def test_the_linearization_record_is_the_separate_calls(control):
+    """The one record of a state gives what residual(), dR_dlam(), energies(),
+    reaction() and the reaction's rate give for it, and the detached condition reads the
+    energies and reaction stored in a solved point."""
     p = problem(control, elements=24)
     rng = np.random.default_rng(29)
     q, lam = deformed_state(p, rng)
     dq, dlam = rng.standard_normal(p.size), 0.3
-    p.linearize(q, lam)
-    energies, reaction, rate = p.point_values(q, lam, dq, dlam)
-    assert energies == p.energies(q, lam)
-    assert reaction == p.reaction(q, lam)
-    assert rate == p.reaction_rate(q, lam, dq, dlam)
+    lin = p.linearize(q, lam)
+    assert lin.admissible and lin.residual_norm == np.abs(lin.residual).max()
+    assert dict(lin.energies) == p.energies(q, lam)
+    assert lin.reaction == p.reaction(q, lam)
+    assert np.array_equal(lin.residual, p.residual(q, lam))
+    assert np.array_equal(lin.dR_dlam, p.dR_dlam(q, lam))
+    rate = float(lin.dR_dlam @ dq + lin.reaction_dlam * dlam) if p.control.driven >= 0 \
+        else float(p.control.load[p.free_dofs] @ dq)
+    assert lin.reaction_rate(dq, dlam) == rate
     q0, lam0 = p.initial_state()
     u = p.full_displacement(q0, lam0).reshape(-1, 3)
     u[:, 1] += 1000.0
     lifted = u.ravel()
     lam1 = lifted[p.control.driven] if p.control.driven >= 0 else lam0
-    for qq, ll in ((q0, lam0), (q, lam), (lifted[p.free_dofs], lam1)):
-        point = SimpleNamespace(q=qq, lam=ll, energies=p.energies(qq, ll),
-                                reaction=p.reaction(qq, ll))
-        assert p.terminal_point(point) == p.terminal(qq, ll)
-    assert p.terminal_point(SimpleNamespace(
-        energies=p.energies(lifted[p.free_dofs], lam1),
-        reaction=p.reaction(lifted[p.free_dofs], lam1))) == "detached"
+    detached = _detached(p)
+    assert detached(_solved(p, q0, lam0)) < 0
+    assert detached(_solved(p, lifted[p.free_dofs], lam1)) > 0
 
 
 @pytest.mark.parametrize("flags,variant,unused", [
@@ -154,7 +167,7 @@ def test_reaction_rate_is_the_directional_derivative(control):
     dq, dlam = rng.standard_normal(p.size), 0.7
     t = 1e-6
     fd = (p.reaction(q + t * dq, lam + t * dlam) - p.reaction(q - t * dq, lam - t * dlam)) / (2 * t)
-    assert math.isclose(p.reaction_rate(q, lam, dq, dlam), fd, rel_tol=1e-6)
+    assert math.isclose(p.linearize(q, lam).reaction_rate(dq, dlam), fd, rel_tol=1e-6)
 
 
 def test_force_scale_follows_adhesion_and_the_stiffness_round_off_floor():

@@ -9,7 +9,7 @@ pulling force P = k(1 + λ − q) = V'(q) peaks at the inflection V'' = 0, q = 3
 P = 2ε/(3√3); the path has limit points in λ where V''(q) = −k (roots of a closed-form
 function, found to machine precision by brentq): the first is the snap-off point (the
 particle jumps off), the second the end of the unstable branch. The peeling work up to
-the snap-off point is Π(snap-off) − Π(0). ``terminal`` reports "detached" once q > 5.
+the snap-off point is Π(snap-off) − Π(0). Its stop condition "detached" holds once q > 5.
 """
 
 import math
@@ -17,6 +17,7 @@ import math
 import numpy as np
 import scipy.optimize
 
+from peelcont.continuation import StopCondition
 from tests.problems.base import DenseProblem, Expected
 
 
@@ -57,8 +58,8 @@ class AdhesiveSpring(DenseProblem):
     def admissible(self, q, lam):
         return bool(np.all(np.isfinite(q)) and math.isfinite(lam) and q[0] > 0)
 
-    def terminal(self, q, lam):
-        return "detached" if q[0] > 5.0 else None
+    def events(self):
+        return [StopCondition("detached", lambda point: point.q[0] > 5.0)]
 
     # exact answers ----------------------------------------------------------------------
     lambda_max = math.inf

@@ -1,4 +1,14 @@
-"""Common machinery of the exact test problems: dense derivatives → banded protocol."""
+"""Common machinery of the exact test problems: dense derivatives → the public protocol.
+
+Each problem subclasses :class:`DenseProblem`, which is a
+:class:`peelcont.continuation.ContinuationProblem`: it writes its physics with a dense
+gradient and Hessian (n is tiny) and this class turns them into the engine's one
+:class:`~peelcont.continuation.Linearization` per state, exactly as a user's problem
+would. Every exact problem is conservative with an energy and a reaction, so it opts
+into the peeling model's post-processing (:class:`peelcont.model.PeelingBranch`): the
+work up to the first loss of stability and the energy identity hold for any such
+problem.
+"""
 
 from __future__ import annotations
 
@@ -6,7 +16,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from peelcont.continuation import ContinuationProblem, Linearization
 from peelcont.linalg import dense_to_banded
+from peelcont.model import PeelingBranch
 
 
 @dataclass(frozen=True)
@@ -19,13 +31,15 @@ class Expected:
     eigenvalue: float = float("nan")
 
 
-class DenseProblem:
+class DenseProblem(ContinuationProblem):
     """A problem written with dense gradient and Hessian (n is tiny), exposed through
     the engine's banded protocol. Subclasses define ``energy``, ``gradient``,
-    ``hessian``, ``dR_dlam``, ``reaction`` and the exact answers.
+    ``hessian``, ``dR_dlam``, ``reaction`` (optionally ``reaction_gradient``, else the
+    engine differentiates the reaction numerically), ``admissible`` and the exact
+    answers; ``stop`` (a condition of a solved point) ends the branch where it holds.
 
-    It also counts its residual evaluations and asserts admissibility on every one of
-    them: the engine must never evaluate outside the domain.
+    It counts its evaluations and never evaluates outside the domain: there
+    :meth:`linearize` returns an inadmissible record and counts it in ``outside``.
     """
 
     control_kind = "kinematic"
@@ -34,31 +48,40 @@ class DenseProblem:
 
     def __init__(self):
         self.evaluations = 0
+        self.outside = 0
 
     # protocol -------------------------------------------------------------------------
     def initial_state(self):
         return self.q0.copy(), float(self.lam0)
 
-    def _check(self, q, lam):
-        self.evaluations += 1
+    def linearize(self, q, lam):
+        q, lam = np.asarray(q, float), float(lam)
         if not self.admissible(q, lam):
-            raise AssertionError(f"evaluated outside the domain at q={q}, lam={lam}")
+            self.outside += 1
+            return Linearization(admissible=False)
+        self.evaluations += 1
+        grad = self.reaction_gradient(q, lam)
+        return Linearization(True, self.gradient(q, lam),
+                             dense_to_banded(self.hessian(q, lam), self.bandwidth),
+                             np.asarray(self.dR_dlam(q, lam), float),
+                             energies={"total": float(self.energy(q, lam))},
+                             reaction=float(self.reaction(q, lam)),
+                             reaction_gradient=None if grad is None else grad[0],
+                             reaction_dlam=0.0 if grad is None else float(grad[1]))
+
+    def result(self, branch):
+        return PeelingBranch.from_branch(branch, self)
+
+    # dense helpers (tests of the fixtures use them) ------------------------------------
+    def reaction_gradient(self, q, lam):
+        """(∂reaction/∂q, ∂reaction/∂λ), or None (a finite difference is used)."""
+        return None
 
     def residual(self, q, lam):
-        self._check(q, lam)
         return self.gradient(np.asarray(q, float), float(lam))
-
-    def linearize(self, q, lam):
-        self._check(q, lam)
-        q = np.asarray(q, float)
-        return (self.gradient(q, float(lam)),
-                dense_to_banded(self.hessian(q, float(lam)), self.bandwidth))
 
     def energies(self, q, lam):
         return {"total": float(self.energy(np.asarray(q, float), float(lam)))}
-
-    def norm_weights(self):
-        return np.ones(self.size)
 
     def admissible(self, q, lam):
         return bool(np.all(np.isfinite(q)) and np.isfinite(lam))

@@ -51,9 +51,9 @@ class MultiFold(DenseProblem):
     def reaction(self, q, lam):
         return float(self.k * (lam - q[0]))
 
-    def reaction_rate(self, q, lam, dq, dlam):
-        """Exact directional derivative (the optional protocol hook)."""
-        return float(self.k * (dlam - dq[0]))
+    def reaction_gradient(self, q, lam):
+        """Exact (∂P/∂q, ∂P/∂λ) (the record's optional reaction gradient)."""
+        return np.array([-self.k]), self.k
 
     # exact answers ----------------------------------------------------------------------
     def lam_of(self, x):
