@@ -118,29 +118,12 @@ def _hermite_predict(w2, wl2, h, m, q0, l0, t0, u0, q1, l1, t1, u1, q2, l2, t2, 
             a2 += w * t0[i] * (q2[i] - q0[i])
             b2 += w * t0[i] * t2[i]
     s = np.zeros(3)
-    a = np.array([0.0, a1, a2])
-    b = np.array([1.0, k01, b2])
-    used = 1
-    for j, (chord2, cos) in enumerate(((c01, k01), (c12, k12))):
-        if j + 1 >= m or not (cos > 0.0 and chord2 > 0.0):
-            break
-        half = 0.5 * math.acos(min(1.0, cos))
-        arc = math.sqrt(chord2)
-        if half > 1e-8:
-            arc *= half / math.sin(half)
-        s[j + 1] = s[j] - arc
-        used = j + 2
-    if used < 2:
-        return used, l0
-    m = used
+    m = _hermite_nodes(c01, k01, c12, k12, m, s)
+    if m < 2:
+        return m, l0
     wv, wt, dwv, dwt = np.empty(3), np.empty(3), np.empty(3), np.empty(3)
-    # σ where ⟨t₀, x(σ) − x₀⟩_W = h: one Newton step from σ = h (residual O(h³))
-    _hermite_basis(s, m, h, wv, wt, dwv, dwt)
-    g, dg = -h, 0.0
-    for j in range(m):
-        g += wv[j] * a[j] + wt[j] * b[j]
-        dg += dwv[j] * a[j] + dwt[j] * b[j]
-    sigma = h - g / dg if dg > 0.0 else h
+    sigma = _hermite_sigma(s, m, h, np.array([0.0, a1, a2]), np.array([1.0, k01, b2]),
+                           wv, wt, dwv, dwt)
     _hermite_basis(s, m, sigma, wv, wt, dwv, dwt)
     v1, s0, s1 = wv[1], wt[0], wt[1]
     v2, s2 = (wv[2], wt[2]) if m > 2 else (0.0, 0.0)
@@ -154,6 +137,38 @@ def _hermite_predict(w2, wl2, h, m, q0, l0, t0, u0, q1, l1, t1, u1, q2, l2, t2, 
     for i in range(n):  # onto the constraint to rounding
         out[i] -= g * t0[i]
     return m, lam - g * u0
+
+
+@njit(cache=True)
+def _hermite_nodes(c01, k01, c12, k12, m, s):
+    """Arc lengths s_j ≤ 0 of the m points (into ``s``) from the squared chords c and
+    the cosines k between neighbours: chord × (θ/2)/sin(θ/2) (exact on a circle).
+    Returns how many points are usable (a turn by more than a right angle, or a
+    coincident point, ends the list)."""
+    used = 1
+    for j, (chord2, cos) in enumerate(((c01, k01), (c12, k12))):
+        if j + 1 >= m or not (cos > 0.0 and chord2 > 0.0):
+            break
+        half = 0.5 * math.acos(min(1.0, cos))
+        arc = math.sqrt(chord2)
+        if half > 1e-8:
+            arc *= half / math.sin(half)
+        s[j + 1] = s[j] - arc
+        used = j + 2
+    return used
+
+
+@njit(cache=True)
+def _hermite_sigma(s, m, h, a, b, wv, wt, dwv, dwt):
+    """σ where the Hermite polynomial through the nodes s crosses ⟨t₀, x(σ) − x₀⟩_W = h
+    (``a``, ``b``: ⟨t₀, x_j − x₀⟩ and ⟨t₀, t_j⟩): one Newton step from σ = h (residual
+    O(h³))."""
+    _hermite_basis(s, m, h, wv, wt, dwv, dwt)
+    g, dg = -h, 0.0
+    for j in range(m):
+        g += wv[j] * a[j] + wt[j] * b[j]
+        dg += dwv[j] * a[j] + dwt[j] * b[j]
+    return h - g / dg if dg > 0.0 else h
 
 
 #: Overlap |⟨v_new, v_old⟩| every eigenvector must keep with its predecessor for the
@@ -393,29 +408,16 @@ class PseudoArclength:
         opts = self.options
         if q is None:
             q, lam = self.predict(base, h)
-        c, d = self.metric.border(base.tq, base.tl)
+        border = self.metric.border(base.tq, base.tl)
         rtol = opts.tolerance * self.force_scale
         itol = opts.tolerance * max(h_ref, opts.min_step)
         dx = math.inf
         for it in range(opts.max_iterations + 1):
             lin = self.linearize(q, lam, counters)
-            if not lin.admissible:
-                return CorrectorResult(False, iterations=it, reason=(
-                    "predictor outside the problem's domain" if it == 0
-                    else "Newton iterate outside the problem's domain"))
-            R = lin.residual
-            rnorm = self.residual_norm(lin)
-            if not math.isfinite(rnorm):
-                return CorrectorResult(False, iterations=it, reason="non-finite residual")
-            g = self.metric.constraint(c, d, base.q, base.lam, q, lam, h)
-            try:
-                fact, sol = self.factor_bordered(lin.tangent, lin.dR_dlam, c, d, -R, -g,
-                                                 counters)
-            except FloatingPointError:
-                return CorrectorResult(False, iterations=it, reason="non-finite tangent")
-            if not sol.finite:
-                return CorrectorResult(False, iterations=it, reason="singular bordered matrix")
-            dq, dl = sol.x, float(sol.y[0])
+            step = self._correction(base, h, border, q, lam, lin, it, counters)
+            if isinstance(step, str):
+                return CorrectorResult(False, iterations=it, reason=step)
+            fact, dq, dl, rnorm = step
             dx_prev, dx = dx, self.metric.norm(dq, dl)
             # The Newton correction from this iterate estimates its error (the next
             # iterate's error is O(dx²)): the iterate is accepted when its residual and
@@ -436,6 +438,26 @@ class PseudoArclength:
             lam = lam + dl
         return CorrectorResult(False, iterations=opts.max_iterations,
                                reason=f"no convergence in {opts.max_iterations} iterations")
+
+    def _correction(self, base, h, border, q, lam, lin, it, counters):
+        """The Newton correction of iterate ``it`` at (q, λ) with its linearization:
+        (factorization, δq, δλ, max|R|), or the reason why there is none."""
+        if not lin.admissible:
+            return ("predictor outside the problem's domain" if it == 0
+                    else "Newton iterate outside the problem's domain")
+        rnorm = self.residual_norm(lin)
+        if not math.isfinite(rnorm):
+            return "non-finite residual"
+        c, d = border
+        g = self.metric.constraint(c, d, base.q, base.lam, q, lam, h)
+        try:
+            fact, sol = self.factor_bordered(lin.tangent, lin.dR_dlam, c, d, -lin.residual,
+                                             -g, counters)
+        except FloatingPointError:
+            return "non-finite tangent"
+        if not sol.finite:
+            return "singular bordered matrix"
+        return fact, sol.x, float(sol.y[0]), rnorm
 
     # --- solved points ----------------------------------------------------------------
 

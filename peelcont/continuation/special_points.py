@@ -283,7 +283,6 @@ def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
     """
     kind, detail = event.classify(a, b)
     h = b.step
-    tol = ctx.options.location_tolerance
     if not event.locatable(a, b):
         return _bracketed(kind, a, b, "inertia changes by more than one in the step",
                           detail)
@@ -302,47 +301,14 @@ def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
 
     f0 = np.sign(memo[0.0][0])
     try:
-        if memo[0.0][0] == 0.0 or memo[h][0] == 0.0:
-            raise LocationFailed("test function is zero at an end of the step")
-        if np.sign(memo[0.0][0]) == np.sign(memo[h][0]):
-            # detected from the points' stored signs, but the re-evaluated test function
-            # does not change sign (a start exactly at its root, e.g. at a fold)
-            raise LocationFailed("the re-evaluated test function keeps its sign")
-        lo, hi = 0.0, h
-        guess = event.estimate(a, b, ctx.algorithm.metric)
-        if guess is not None and tol < guess < h - tol:
-            # one evaluation at the interpolant's root narrows the bracket to the side of
-            # the sign change, where Brent's first secant step lands next to the root
-            if f(guess) == 0.0:
-                lo = hi = guess
-            elif np.sign(f(guess)) == f0:
-                lo = guess
-            else:
-                hi = guess
-        converged, iters = True, 0
-        if lo == hi:
-            root = lo
-        else:
-            root, iters, converged = brent_root(f, lo, hi, f(lo), f(hi), tol,
-                                                ctx.options.max_location_iterations)
-        if root not in memo:
-            f(root)
+        root, iters, status, why = _root(event, a, b, f, memo, ctx)
         lo, hi = _bracket(memo, f0)
-        value, point = memo[root]
-        status = "located" if converged else "bracketed"
-        why = "" if converged else "root finder did not converge"
-        scale = max(abs(memo[0.0][0]), abs(memo[h][0]))
-        if status == "located" and lo != hi and \
-                min(abs(memo[lo][0]), abs(memo[hi][0])) > JUMP_FRACTION * scale:
-            # a sign change without a small value: the re-solved branch jumps there
-            status, why = "bracketed", "test function jumps across the final bracket"
     except LocationFailed as exc:
         lo, hi = _bracket(memo, f0)
         # report the better end of the bracket
-        s_best = lo if abs(memo[lo][0]) <= abs(memo[hi][0]) else hi
-        value, point = memo[s_best]
-        root = s_best
+        root = lo if abs(memo[lo][0]) <= abs(memo[hi][0]) else hi
         status, why, iters = "bracketed", f"location failed: {exc}", 0
+    value, point = memo[root]
     if 0.0 < root < h:
         # the reported state with the eigenvalues its evaluation skipped (~5 evaluations
         # per root; an eigensolve costs about two linearizations)
@@ -356,6 +322,44 @@ def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
                       iterations=iters, point=point, sigma=float(root))
     logger.debug("%s %s at lambda=%.12g (precision %.2g)", kind, status, sp.lam, sp.precision)
     return sp
+
+
+def _root(event, a, b, f, memo, ctx):
+    """The root finding of :func:`locate_root` on the evaluated test function ``f`` (its
+    values so far in ``memo``): (σ, iterations, status, why not located). Raises
+    :class:`LocationFailed` where the end values admit no root."""
+    h, tol = b.step, ctx.options.location_tolerance
+    f0 = np.sign(memo[0.0][0])
+    if memo[0.0][0] == 0.0 or memo[h][0] == 0.0:
+        raise LocationFailed("test function is zero at an end of the step")
+    if f0 == np.sign(memo[h][0]):
+        # detected from the points' stored signs, but the re-evaluated test function
+        # does not change sign (a start exactly at its root, e.g. at a fold)
+        raise LocationFailed("the re-evaluated test function keeps its sign")
+    lo, hi = 0.0, h
+    guess = event.estimate(a, b, ctx.algorithm.metric)
+    if guess is not None and tol < guess < h - tol:
+        # one evaluation at the interpolant's root narrows the bracket to the side of
+        # the sign change, where Brent's first secant step lands next to the root
+        if f(guess) == 0.0:
+            lo = hi = guess
+        elif np.sign(f(guess)) == f0:
+            lo = guess
+        else:
+            hi = guess
+    converged, iters, root = True, 0, lo
+    if lo != hi:
+        root, iters, converged = brent_root(f, lo, hi, f(lo), f(hi), tol,
+                                            ctx.options.max_location_iterations)
+    f(root)
+    lo, hi = _bracket(memo, f0)
+    if not converged:
+        return root, iters, "bracketed", "root finder did not converge"
+    scale = max(abs(memo[0.0][0]), abs(memo[h][0]))
+    if lo != hi and min(abs(memo[lo][0]), abs(memo[hi][0])) > JUMP_FRACTION * scale:
+        # a sign change without a small value: the re-solved branch jumps there
+        return root, iters, "bracketed", "test function jumps across the final bracket"
+    return root, iters, "located", ""
 
 
 def _bracketed(kind, a, b, why, detail=""):
@@ -463,24 +467,10 @@ def parabolic_minimum(f, a, b, c, fa, fb, fc, tol: float, max_iter: int):
     while max(x - a, c - x) > 2.0 * tol:
         if it >= max_iter:
             return x, it, False
-        larger_right = c - x > x - a
-        toward = tol if larger_right else -tol
-        if confirm:  # the minimum is within tol on that side: test the other side
-            d = toward
-        else:
-            r, q = (x - w) * (fx - fv), (x - v) * (fx - fw)
-            den = 2.0 * (q - r)
-            u = x - ((x - v) * q - (x - w) * r) / den if den != 0.0 else math.nan
-            if abs(u - x) < tol or abs(last) <= 2.0 * tol or \
-                    abs(fw - fx) <= FLAT_RELATIVE * abs(fx):
-                # the vertex is the best point, or the last step was already that small,
-                # or the two best values agree to the resolution of f (the vertices then
-                # follow its rounding): close the bracket
-                d = toward
-            elif a + tol < u < c - tol and abs(u - x) < 0.5 * abs(before_last):
-                d = u - x
-            else:
-                d = _GOLDEN * ((c - x) if larger_right else (a - x))
+        toward = tol if c - x > x - a else -tol
+        # the minimum within tol on that side (confirm): test the other side
+        d = toward if confirm else _minimum_step(a, c, x, fx, w, fw, v, fv, tol, last,
+                                                 before_last)
         before_last, last = last, d
         u = x + d
         fu = f(u)
@@ -502,6 +492,24 @@ def parabolic_minimum(f, a, b, c, fa, fb, fc, tol: float, max_iter: int):
             elif fu <= fv or v == x or v == w:
                 v, fv = u, fu
     return x, it, True
+
+
+def _minimum_step(a, c, x, fx, w, fw, v, fv, tol, last, before_last):
+    """The step of :func:`parabolic_minimum` from its best point x (bracket (a, c), the
+    next best w and v): to the parabola's vertex, a golden section, or ``tol`` into the
+    larger part to close the bracket."""
+    larger_right = c - x > x - a
+    r, q = (x - w) * (fx - fv), (x - v) * (fx - fw)
+    den = 2.0 * (q - r)
+    u = x - ((x - v) * q - (x - w) * r) / den if den != 0.0 else math.nan
+    if abs(u - x) < tol or abs(last) <= 2.0 * tol or abs(fw - fx) <= FLAT_RELATIVE * abs(fx):
+        # the vertex is the best point, or the last step was already that small, or the
+        # two best values agree to the resolution of f (the vertices then follow its
+        # rounding): close the bracket
+        return tol if larger_right else -tol
+    if a + tol < u < c - tol and abs(u - x) < 0.5 * abs(before_last):
+        return u - x
+    return _GOLDEN * ((c - x) if larger_right else (a - x))
 
 
 def locate_minimum(p0, p1, p2, ctx: LocationContext) -> SpecialPoint:
@@ -533,17 +541,7 @@ def locate_minimum(p0, p1, p2, ctx: LocationContext) -> SpecialPoint:
         memo[sigma] = (v, p)
         return v
 
-    status, why, iters = "located", "", 0
-    try:
-        s_min, iters, converged = parabolic_minimum(
-            f, -h1, 0.0, h2, memo[-h1][0], memo[0.0][0], memo[h2][0],
-            0.5 * ctx.options.minimum_tolerance * (h1 + h2),
-            ctx.options.max_location_iterations)  # (a bracket of ± 2 tol: ± the fraction)
-        if not converged:
-            status, why = "bracketed", "minimizer did not converge"
-    except LocationFailed as exc:
-        s_min = 0.0
-        status, why = "bracketed", f"location failed: {exc}"
+    s_min, iters, status, why = _minimum(f, memo, h1, h2, ctx.options)
     value, point = memo[s_min]
     left = max((s for s in memo if s < s_min), default=s_min)
     right = min((s for s in memo if s > s_min), default=s_min)
@@ -562,3 +560,18 @@ def locate_minimum(p0, p1, p2, ctx: LocationContext) -> SpecialPoint:
                         energies=dict(point.energies), state=point.q.copy(), detail=why,
                         iterations=iters, point=point,
                         sigma=float(h1 + s_min if s_min < 0 else s_min))
+
+
+def _minimum(f, memo, h1, h2, options):
+    """:func:`parabolic_minimum` of ``f`` over [−h1, h2] from the three accepted points
+    in ``memo``: (σ of the minimum, evaluations, status, why not located)."""
+    try:
+        s_min, iters, converged = parabolic_minimum(
+            f, -h1, 0.0, h2, memo[-h1][0], memo[0.0][0], memo[h2][0],
+            0.5 * options.minimum_tolerance * (h1 + h2),
+            options.max_location_iterations)  # (a bracket of ± 2 tol: ± the fraction)
+    except LocationFailed as exc:
+        return 0.0, 0, "bracketed", f"location failed: {exc}"
+    if not converged:
+        return s_min, iters, "bracketed", "minimizer did not converge"
+    return s_min, iters, "located", ""
