@@ -152,6 +152,12 @@ def judge(m: StepMeasure, h: float, options) -> Rejection | None:
     return None
 
 
+def cut(h: float) -> float:
+    """The retry after a step that failed (no convergence, outside the domain) or holds a
+    special point to resolve better."""
+    return h * REJECT_FACTOR
+
+
 def can_refine(h: float, options) -> bool:
     """Whether a step holding an unlocated special point may still be cut to resolve it."""
     return h * REJECT_FACTOR >= REFINE_MARGIN * options.min_step

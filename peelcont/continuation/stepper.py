@@ -44,8 +44,8 @@ from peelcont.continuation.problem import validate_problem
 from peelcont.continuation.pseudo_arclength import PseudoArclength, extrapolated_eigenvectors
 from peelcont.continuation.special_points import LocationContext
 from peelcont.continuation.state import RECENT, ContinuationState
-from peelcont.continuation.step_control import (REJECT_FACTOR, can_refine, capped_step, judge,
-                                                measure, reaction_resolution, step_after)
+from peelcont.continuation.step_control import (can_refine, capped_step, cut, judge, measure,
+                                                reaction_resolution, step_after)
 from peelcont.continuation.work import segment_work
 
 logger = logging.getLogger(__name__)
@@ -311,7 +311,7 @@ class Stepper:
         point, res = algo.solve_step(cur, h, h, local, n_eigenvalues=0, previous=prev,
                                      history=st.recent, start=start)
         if point is None:
-            return trial.reject(res.reason, h * REJECT_FACTOR)
+            return trial.reject(res.reason, cut(h))
         m = measure(algo.metric, cur, point, h, algo.predict(cur, h), st.reaction_scale)
         rejection = judge(m, h, self.options)
         if rejection is not None:
@@ -325,7 +325,7 @@ class Stepper:
             # of the test function: an unresolved fold) → resolve it better
             trial.refinements += 1
             return trial.reject(f"refining: {unresolved[0].kind} {unresolved[0].detail}",
-                                h * REJECT_FACTOR, inside)
+                                cut(h), inside)
         return _Solved(point, h, m, found)
 
     def _with_eigenpairs(self, point, res, h: float, local: Counters):

@@ -20,6 +20,9 @@ def assert_identical(a, b):
     assert a.energies.keys() == b.energies.keys()
     for k in a.energies:
         assert a.energies[k].tobytes() == b.energies[k].tobytes()
+    assert a.values.keys() == b.values.keys()
+    for k in a.values:
+        assert a.values[k].tobytes() == b.values[k].tobytes()
     assert len(a.special_points) == len(b.special_points)
     for s, t in zip(a.special_points, b.special_points):
         assert s.summary() == t.summary()
