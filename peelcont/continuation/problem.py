@@ -7,7 +7,7 @@ admissible, the residual, the tangent K = ∂R/∂q in banded storage, ∂R/∂�
 the problem has them, its energies, its reaction (the quantity conjugate to λ) with the
 reaction's gradient, and named per-point values. Besides that the engine reads a static
 description (``size``, ``bandwidth``, ``control_kind``, ``norm_weights()``,
-``force_scale()``), the start ``initial_state()``, the problem's own special points
+``force_scale()``, ``residual_floor()``), the start ``initial_state()``, the problem's own special points
 ``events()`` and its post-processing ``result(branch)``. Nothing is looked up by name
 and nothing is optional at the engine's side: :class:`ContinuationProblem` gives every
 member but ``size``, ``initial_state`` and ``linearize`` a documented default. A user
@@ -143,7 +143,11 @@ class Problem(Protocol):
 
     def force_scale(self) -> float:
         """Typical magnitude of a residual entry: Newton stops when
-        ``‖R‖∞ <= tolerance · force_scale``."""
+        ``‖R‖∞ <= max(tolerance · force_scale, residual_floor)``."""
+
+    def residual_floor(self) -> float:
+        """The absolute round-off level of the residual entries, below which no
+        tolerance is asked to go (0: none)."""
 
     def events(self) -> list:
         """The problem's own :class:`~peelcont.continuation.events.Event` s (special
@@ -176,6 +180,10 @@ class ContinuationProblem:
         """Default: 1.0 (a residual of O(1) entries)."""
         return 1.0
 
+    def residual_floor(self) -> float:
+        """Default: 0.0 (the tolerance alone decides)."""
+        return 0.0
+
     def events(self) -> list:
         """Default: none."""
         return []
@@ -186,7 +194,7 @@ class ContinuationProblem:
 
 
 _MEMBERS = ("size", "bandwidth", "control_kind", "initial_state", "linearize",
-            "norm_weights", "force_scale", "events", "result")
+            "norm_weights", "force_scale", "residual_floor", "events", "result")
 
 
 def validate_problem(problem) -> None:
@@ -203,6 +211,9 @@ def validate_problem(problem) -> None:
     s = float(problem.force_scale())
     if not (s > 0 and math.isfinite(s)):
         raise ValueError(f"problem.force_scale() must be positive and finite, got {s}")
+    f = float(problem.residual_floor())
+    if not (f >= 0 and math.isfinite(f)):
+        raise ValueError(f"problem.residual_floor() must be >= 0 and finite, got {f}")
 
 
 #: Relative step of the central difference in :func:`reaction_rate` (≈ eps^(1/3), the

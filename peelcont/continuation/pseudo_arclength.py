@@ -294,6 +294,10 @@ class PseudoArclength:
             raise ValueError(f"norm_weights() has shape {self.metric.weights.shape}, "
                              f"expected ({self.n},)")
         self.force_scale = float(problem.force_scale())
+        #: Newton's residual test: ‖R‖∞ <= tolerance · force_scale, but never below the
+        #: problem's round-off floor of its residual entries.
+        self.residual_tolerance = max(options.tolerance * self.force_scale,
+                                      float(problem.residual_floor()))
         self._zeros = np.zeros(self.n)
 
     # --- linear algebra with bookkeeping --------------------------------------------
@@ -409,7 +413,7 @@ class PseudoArclength:
         if q is None:
             q, lam = self.predict(base, h)
         border = self.metric.border(base.tq, base.tl)
-        rtol = opts.tolerance * self.force_scale
+        rtol = self.residual_tolerance
         itol = opts.tolerance * max(h_ref, opts.min_step)
         dx = math.inf
         for it in range(opts.max_iterations + 1):
@@ -620,7 +624,7 @@ class PseudoArclength:
         lin = self.linearize(q, lam, counters)
         if not lin.admissible:
             raise ValueError("the initial state is outside the problem's domain")
-        if not self.residual_norm(lin) <= opts.tolerance * self.force_scale:
+        if not self.residual_norm(lin) <= self.residual_tolerance:
             q, lin = self._polish(q, lam, lin, counters)
         direction = opts.initial_direction
         tiny = 1e-12
@@ -647,7 +651,7 @@ class PseudoArclength:
     def _polish(self, q, lam, lin, counters):
         """Newton at fixed λ (the start of a step of length 0 with border e_λ)."""
         opts = self.options
-        rtol = opts.tolerance * self.force_scale
+        rtol = self.residual_tolerance
         e_q = np.zeros(self.n)
         for it in range(opts.max_iterations):
             fact = self.factor(lin.tangent, counters)

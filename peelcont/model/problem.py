@@ -200,20 +200,19 @@ class PeelingProblem(ContinuationProblem):
         return out
 
     def force_scale(self) -> float:
-        """Typical nodal force [N/m], so that the Newton tolerance is relative.
-
-        The larger of the adhesive force on one element at the maximum tension,
-        ``ℓ |T_min|`` (SPEC §6), and the round-off floor of the internal forces of a
-        stiff strip: their entries carry an absolute error of about ``ε · max(EA, EI/ℓ²)``
-        (the strains are differences of O(1) numbers), which a tolerance must not ask to
-        beat — with the scene's tolerance, ``64 ε max(EA, EI/ℓ²) / tol``.
-        """
+        """Typical nodal force [N/m], so that the Newton tolerance is relative: the
+        adhesive force on one element at the maximum tension, ``ℓ |T_min|`` (SPEC §6)."""
         a = self.scene.adhesion
         t_min = math.sqrt(5.0) * a.hamaker / (9.0 * math.pi * a.r0**3)
+        return self.mesh.element_length * t_min
+
+    def residual_floor(self) -> float:
+        """The round-off floor of the internal forces of a stiff strip [N/m]: their
+        entries carry an absolute error of about ``ε · max(EA, EI/ℓ²)`` (the strains are
+        differences of O(1) numbers), which a tolerance must not ask to beat:
+        ``8 ε max(EA, EI/ℓ²)``."""
         le = self.mesh.element_length
-        stiff = max(self.stiffness[0], self.stiffness[2] / le**2)
-        floor = 8.0 * np.finfo(float).eps * stiff / self.scene.continuation.tolerance
-        return max(le * t_min, floor)
+        return 8.0 * np.finfo(float).eps * max(self.stiffness[0], self.stiffness[2] / le**2)
 
     def norm_weights(self) -> np.ndarray:
         """1 for displacements, ``rotation_length`` (default h) for rotations."""

@@ -21,7 +21,8 @@ def check(branch, problem):
     assert branch.status == "finished", branch.message
     assert no_nan(branch)
     # every accepted point is an equilibrium to the engine's tolerance
-    tol = problem.scene.continuation.tolerance * problem.force_scale()
+    tol = max(problem.scene.continuation.tolerance * problem.force_scale(),
+              problem.residual_floor())
     for i in np.linspace(0, len(branch) - 1, 15).astype(int):
         if i in set(branch.state_indices.tolist()):
             R = problem.residual(branch.state(i), float(branch.lam[i]))

@@ -171,11 +171,23 @@ def test_reaction_rate_is_the_directional_derivative(control):
 
 
 def test_force_scale_follows_adhesion_and_the_stiffness_round_off_floor():
+    """The force scale is the adhesive force on one element; the residual floor, the
+    round-off of a stiff strip's internal forces, takes over in Newton's test where it
+    is larger than tolerance · force scale."""
+    from peelcont.continuation import ContinuationOptions
+    from peelcont.continuation.pseudo_arclength import PseudoArclength
+
     soft = problem(elements=300)
     le = 200 / 300
     t_min = math.sqrt(5) * 0.1 / (9 * math.pi * 0.4**3)  # SPEC §6: 0.123570 GPa
     assert math.isclose(soft.force_scale(), le * t_min, rel_tol=1e-12)
+    tol = soft.scene.continuation.tolerance
+    opts = ContinuationOptions(tolerance=tol)
+    assert PseudoArclength(soft, opts).residual_tolerance == tol * soft.force_scale()
     stiff = problem(elements=300, material={"E": 2e6})
     EI = 2e6 * 1000 / 12
-    floor = 8 * np.finfo(float).eps * EI / le**2 / stiff.scene.continuation.tolerance
-    assert math.isclose(stiff.force_scale(), floor, rel_tol=1e-12)
+    floor = 8 * np.finfo(float).eps * EI / le**2
+    assert math.isclose(stiff.residual_floor(), floor, rel_tol=1e-12)
+    assert math.isclose(stiff.force_scale(), le * t_min, rel_tol=1e-12)
+    assert floor > tol * stiff.force_scale()
+    assert PseudoArclength(stiff, opts).residual_tolerance == stiff.residual_floor()
