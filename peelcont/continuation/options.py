@@ -215,93 +215,12 @@ class ContinuationOptions:
     initial_direction: int = 1
 
     def __post_init__(self):
-        def fail(name, what):
-            raise OptionsError(f"continuation.{name} = {getattr(self, name)!r}: {what}")
+        _coerce_numbers(self)
+        _check_ranges(self)
+        _check_choices(self)
 
-        floats = ("initial_step", "min_step", "max_step", "max_lambda_step", "tolerance",
-                  "lambda_max", "lambda_min", "lambda_weight", "jump_factor", "max_angle",
-                  "max_growth", "location_tolerance", "work_tolerance", "reaction_tolerance",
-                  "minimum_tolerance")
-        for name in floats:
-            v = getattr(self, name)
-            if isinstance(v, str):
-                try:
-                    v = float(v)
-                except ValueError:
-                    fail(name, "must be a number")
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or math.isnan(v):
-                fail(name, "must be a number")
-            object.__setattr__(self, name, float(v))
-        ints = ("target_iterations", "max_iterations", "max_steps", "n_eigenvalues",
-                "max_retries", "state_stride", "checkpoint_every", "max_location_iterations",
-                "initial_direction")
-        for name in ints:
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int):
-                if isinstance(v, float) and v.is_integer():
-                    object.__setattr__(self, name, int(v))
-                else:
-                    fail(name, "must be an integer")
-        positive = ("initial_step", "min_step", "max_step", "max_lambda_step", "tolerance",
-                    "lambda_weight", "jump_factor", "max_angle", "location_tolerance",
-                    "work_tolerance", "reaction_tolerance", "minimum_tolerance")
-        for name in positive:
-            if not getattr(self, name) > 0:
-                fail(name, "must be > 0")
-        for name in ("initial_step", "min_step", "max_step", "tolerance", "lambda_weight",
-                     "jump_factor", "max_angle", "location_tolerance", "work_tolerance"):
-            if not math.isfinite(getattr(self, name)):
-                fail(name, "must be finite")
-        if not self.min_step <= self.max_step:
-            fail("min_step", f"must be <= max_step = {self.max_step}")
-        if not self.min_step <= self.initial_step:
-            fail("initial_step", f"must be >= min_step = {self.min_step}")
-        if not self.tolerance < 1:
-            fail("tolerance", "must be < 1 (it is relative)")
-        if not self.minimum_tolerance < 1:
-            fail("minimum_tolerance", "must be < 1 (it is relative)")
-        if not self.max_angle < math.pi:
-            fail("max_angle", "must be < pi")
-        if not self.max_growth >= 1.0 or not math.isfinite(self.max_growth):
-            fail("max_growth", "must be a finite number >= 1")
-        if not 1 <= self.target_iterations <= self.max_iterations:
-            fail("target_iterations", "must lie in [1, max_iterations]")
-        for name in ("max_steps", "state_stride", "max_location_iterations"):
-            if getattr(self, name) < 1:
-                fail(name, "must be >= 1")
-        for name in ("n_eigenvalues", "max_retries", "checkpoint_every"):
-            if getattr(self, name) < 0:
-                fail(name, "must be >= 0")
-        if not self.lambda_min < self.lambda_max:
-            fail("lambda_min", f"must be < lambda_max = {self.lambda_max}")
-        if self.stop not in STOP_CONDITIONS:
-            fail("stop", f"must be one of {', '.join(STOP_CONDITIONS)}")
-        if self.bordered_solver not in BORDERED_SOLVERS:
-            fail("bordered_solver", f"must be one of {', '.join(BORDERED_SOLVERS)}")
-        if self.predictor not in PREDICTORS:
-            fail("predictor", f"must be one of {', '.join(PREDICTORS)}")
-        if self.factorization not in FACTORIZATIONS:
-            fail("factorization", f"must be one of {', '.join(FACTORIZATIONS)}")
-        if self.initial_direction not in (1, -1):
-            fail("initial_direction", "must be +1 or -1")
-        if self.checkpoint_every > 0 and not self.checkpoint_path:
-            fail("checkpoint_path", "is required when checkpoint_every > 0")
-        if self.checkpoint_path is not None:
-            object.__setattr__(self, "checkpoint_path", str(self.checkpoint_path))
-        if isinstance(self.locate, str):
-            object.__setattr__(self, "locate", (self.locate,))
-        locate = tuple(self.locate)
-        unknown = [k for k in locate if k not in SPECIAL_KINDS]
-        if unknown:
-            fail("locate", f"unknown kinds {unknown}; allowed: {', '.join(SPECIAL_KINDS)}")
-        object.__setattr__(self, "locate", locate)
-        if self.stop == "snap-off" and "snap-off" not in locate:
-            fail("stop", "'snap-off' needs 'snap-off' in locate")
-        if self.near_singular_ratio is not None:
-            v = self.near_singular_ratio
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0:
-                fail("near_singular_ratio", "must be > 0 or None")
-            object.__setattr__(self, "near_singular_ratio", float(v))
+    def _fail(self, name, what):
+        raise OptionsError(f"continuation.{name} = {getattr(self, name)!r}: {what}")
 
     def to_dict(self) -> dict:
         """JSON-safe dict (infinities as the strings "inf"/"-inf")."""
@@ -328,3 +247,101 @@ class ContinuationOptions:
     #: Fields that do not change the computed path (they may differ on resume).
     PATH_NEUTRAL = ("max_steps", "checkpoint_every", "checkpoint_path", "stop",
                     "lambda_max", "lambda_min")
+
+
+def _coerce_numbers(opts: ContinuationOptions) -> None:
+    """Floats and integers of the options as numbers of their type (strings of numbers,
+    integral floats accepted), or an OptionsError naming the field."""
+    floats = ("initial_step", "min_step", "max_step", "max_lambda_step", "tolerance",
+              "lambda_max", "lambda_min", "lambda_weight", "jump_factor", "max_angle",
+              "max_growth", "location_tolerance", "work_tolerance", "reaction_tolerance",
+              "minimum_tolerance")
+    for name in floats:
+        v = getattr(opts, name)
+        if isinstance(v, str):
+            try:
+                v = float(v)
+            except ValueError:
+                opts._fail(name, "must be a number")
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or math.isnan(v):
+            opts._fail(name, "must be a number")
+        object.__setattr__(opts, name, float(v))
+    ints = ("target_iterations", "max_iterations", "max_steps", "n_eigenvalues",
+            "max_retries", "state_stride", "checkpoint_every", "max_location_iterations",
+            "initial_direction")
+    for name in ints:
+        v = getattr(opts, name)
+        if isinstance(v, bool) or not isinstance(v, int):
+            if isinstance(v, float) and v.is_integer():
+                object.__setattr__(opts, name, int(v))
+            else:
+                opts._fail(name, "must be an integer")
+
+
+def _check_ranges(opts: ContinuationOptions) -> None:
+    """Every number within its range (OptionsError naming the field otherwise)."""
+    positive = ("initial_step", "min_step", "max_step", "max_lambda_step", "tolerance",
+                "lambda_weight", "jump_factor", "max_angle", "location_tolerance",
+                "work_tolerance", "reaction_tolerance", "minimum_tolerance")
+    for name in positive:
+        if not getattr(opts, name) > 0:
+            opts._fail(name, "must be > 0")
+    for name in ("initial_step", "min_step", "max_step", "tolerance", "lambda_weight",
+                 "jump_factor", "max_angle", "location_tolerance", "work_tolerance"):
+        if not math.isfinite(getattr(opts, name)):
+            opts._fail(name, "must be finite")
+    if not opts.min_step <= opts.max_step:
+        opts._fail("min_step", f"must be <= max_step = {opts.max_step}")
+    if not opts.min_step <= opts.initial_step:
+        opts._fail("initial_step", f"must be >= min_step = {opts.min_step}")
+    if not opts.tolerance < 1:
+        opts._fail("tolerance", "must be < 1 (it is relative)")
+    if not opts.minimum_tolerance < 1:
+        opts._fail("minimum_tolerance", "must be < 1 (it is relative)")
+    if not opts.max_angle < math.pi:
+        opts._fail("max_angle", "must be < pi")
+    if not opts.max_growth >= 1.0 or not math.isfinite(opts.max_growth):
+        opts._fail("max_growth", "must be a finite number >= 1")
+    if not 1 <= opts.target_iterations <= opts.max_iterations:
+        opts._fail("target_iterations", "must lie in [1, max_iterations]")
+    for name in ("max_steps", "state_stride", "max_location_iterations"):
+        if getattr(opts, name) < 1:
+            opts._fail(name, "must be >= 1")
+    for name in ("n_eigenvalues", "max_retries", "checkpoint_every"):
+        if getattr(opts, name) < 0:
+            opts._fail(name, "must be >= 0")
+    if not opts.lambda_min < opts.lambda_max:
+        opts._fail("lambda_min", f"must be < lambda_max = {opts.lambda_max}")
+
+
+def _check_choices(opts: ContinuationOptions) -> None:
+    """The choices (stop, solvers, predictor, factorization, locate, ...) among their
+    allowed values and consistent with each other."""
+    if opts.stop not in STOP_CONDITIONS:
+        opts._fail("stop", f"must be one of {', '.join(STOP_CONDITIONS)}")
+    if opts.bordered_solver not in BORDERED_SOLVERS:
+        opts._fail("bordered_solver", f"must be one of {', '.join(BORDERED_SOLVERS)}")
+    if opts.predictor not in PREDICTORS:
+        opts._fail("predictor", f"must be one of {', '.join(PREDICTORS)}")
+    if opts.factorization not in FACTORIZATIONS:
+        opts._fail("factorization", f"must be one of {', '.join(FACTORIZATIONS)}")
+    if opts.initial_direction not in (1, -1):
+        opts._fail("initial_direction", "must be +1 or -1")
+    if opts.checkpoint_every > 0 and not opts.checkpoint_path:
+        opts._fail("checkpoint_path", "is required when checkpoint_every > 0")
+    if opts.checkpoint_path is not None:
+        object.__setattr__(opts, "checkpoint_path", str(opts.checkpoint_path))
+    if isinstance(opts.locate, str):
+        object.__setattr__(opts, "locate", (opts.locate,))
+    locate = tuple(opts.locate)
+    unknown = [k for k in locate if k not in SPECIAL_KINDS]
+    if unknown:
+        opts._fail("locate", f"unknown kinds {unknown}; allowed: {', '.join(SPECIAL_KINDS)}")
+    object.__setattr__(opts, "locate", locate)
+    if opts.stop == "snap-off" and "snap-off" not in locate:
+        opts._fail("stop", "'snap-off' needs 'snap-off' in locate")
+    if opts.near_singular_ratio is not None:
+        v = opts.near_singular_ratio
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0:
+            opts._fail("near_singular_ratio", "must be > 0 or None")
+        object.__setattr__(opts, "near_singular_ratio", float(v))
