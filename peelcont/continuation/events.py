@@ -59,6 +59,8 @@ import dataclasses
 import math
 from abc import ABC, abstractmethod
 
+from peelcont.continuation.special_points import locate_minimum, locate_root
+
 
 def _sign(v: float) -> int:
     return (v > 0) - (v < 0)
@@ -124,7 +126,6 @@ class Event(ABC):
     def find(self, a, b, ctx, found):
         """The special point of the step a → b (the locate rule of a root event);
         ``found`` are the special points already found in the step."""
-        from peelcont.continuation.special_points import locate_root
         return locate_root(self, a, b, ctx)
 
     def noise(self, a, b) -> float:
@@ -340,7 +341,6 @@ class NearSingularEvent(Event):
         return self.ratio is None or m1 <= self.ratio * max(mu_max, m0, m2)
 
     def find_minimum(self, p0, p1, p2, ctx):
-        from peelcont.continuation.special_points import locate_minimum
         return locate_minimum(p0, p1, p2, ctx)
 
 
@@ -396,13 +396,17 @@ class LambdaBoundEvent(Event):
 
 
 class UserEvent(Event):
-    """Adapter for a plain callable ``f(point) -> float`` with optional attributes."""
+    """Adapter for a plain callable ``f(point) -> float``: its attributes ``kind``,
+    ``terminal`` and ``direction`` (optional), or the same as keywords."""
 
-    def __init__(self, fn):
+    def __init__(self, fn, *, kind=None, terminal=None, direction=None):
         self.fn = fn
-        self.kind = str(getattr(fn, "kind", getattr(fn, "__name__", "event")))
-        self.terminal = bool(getattr(fn, "terminal", False))
-        self.direction = int(getattr(fn, "direction", 0))
+        self.kind = str(kind if kind is not None else
+                        getattr(fn, "kind", getattr(fn, "__name__", "event")))
+        self.terminal = bool(terminal if terminal is not None else
+                             getattr(fn, "terminal", False))
+        self.direction = int(direction if direction is not None else
+                             getattr(fn, "direction", 0))
 
     def __call__(self, point) -> float:
         return float(self.fn(point))

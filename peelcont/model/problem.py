@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from peelcont.continuation.events import StopCondition
+from peelcont.continuation.events import StopCondition, UserEvent
 from peelcont.continuation.problem import ContinuationProblem, Linearization
 from peelcont.model import assembly
 from peelcont.model.branch import PeelingBranch
@@ -266,13 +266,13 @@ class PeelingProblem(ContinuationProblem):
         return [e for e in self.events() if not isinstance(e, StopCondition)]
 
     def _standing_on_end_event(self):
-        def standing_on_end(point):
-            u = self.full_displacement(point.q, point.lam)
-            return float(self.mesh.X[-1] + u[self.mesh.dof(-1, UX)] - u[UX] - 0.5 * self.h)
+        return UserEvent(self._standing_on_end, kind="standing_on_end", terminal=True,
+                         direction=-1)
 
-        standing_on_end.terminal = True
-        standing_on_end.direction = -1
-        return standing_on_end
+    def _standing_on_end(self, point) -> float:
+        """x(L) − x(0) − h/2 of the axis (see :meth:`events`)."""
+        u = self.full_displacement(point.q, point.lam)
+        return float(self.mesh.X[-1] + u[self.mesh.dof(-1, UX)] - u[UX] - 0.5 * self.h)
 
     def _detached(self, point) -> bool:
         """The ``detached`` condition of a solved point, from its stored energies and

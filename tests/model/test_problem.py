@@ -191,3 +191,21 @@ def test_force_scale_follows_adhesion_and_the_stiffness_round_off_floor():
     assert math.isclose(stiff.force_scale(), le * t_min, rel_tol=1e-12)
     assert floor > tol * stiff.force_scale()
     assert PseudoArclength(stiff, opts).residual_tolerance == stiff.residual_floor()
+
+
+def test_the_engine_adds_the_models_events_once():
+    """The peeling model's events come from problem.events(); a caller still passing
+    problem.terminal_events() (the same objects) does not get them twice."""
+    from peelcont.continuation import ContinuationOptions, Stepper
+
+    p = problem(elements=10)
+    own = p.events()
+    assert [(e.kind, e.locate, e.terminal) for e in own] == [
+        ("detached", "point", True), ("standing_on_end", "root", True)]
+    kinds = lambda st: [e.kind for e in st.events]  # noqa: E731
+    plain = Stepper(p, ContinuationOptions(max_steps=1))
+    again = Stepper(p, ContinuationOptions(max_steps=1), events=p.terminal_events())
+    assert kinds(plain) == kinds(again)
+    assert kinds(plain).count("standing_on_end") == 1 and "detached" in kinds(plain)
+    lam_max = Stepper(p, ContinuationOptions(max_steps=1, stop="lambda_max"))
+    assert "detached" not in kinds(lam_max) and "standing_on_end" in kinds(lam_max)
