@@ -1,16 +1,17 @@
 """The problem protocol: what the continuation engine needs from a model, in one record.
 
 The engine traces the solution set of R(q, λ) = 0 (for a conservative system
-R = ∂Π/∂q, SPEC §8). Everything it asks of a state comes from **one call**,
+R = ∂Π/∂q, docs/theory.md §8). Everything it asks of a state comes from **one call**,
 ``problem.linearize(q, λ)``, which returns a :class:`Linearization`: whether the state is
 admissible, the residual, the tangent K = ∂R/∂q in banded storage, ∂R/∂λ, and, only if
 the problem has them, its energies, its reaction (the quantity conjugate to λ) with the
 reaction's gradient, and named per-point values. Besides that the engine reads a static
 description (``size``, ``bandwidth``, ``control_kind``, ``norm_weights()``,
-``force_scale()``, ``residual_floor()``), the start ``initial_state()``, the problem's own special points
-``events()`` and its post-processing ``result(branch)``. Nothing is looked up by name
-and nothing is optional at the engine's side: :class:`ContinuationProblem` gives every
-member but ``size``, ``initial_state`` and ``linearize`` a documented default. A user
+``force_scale()``, ``residual_floor()``), the start ``initial_state()``, the problem's
+own special points ``events()`` and its post-processing ``result(branch)``. Nothing is
+looked up by name and nothing is optional at the engine's side:
+:class:`ContinuationProblem` gives every member but ``size``, ``bandwidth``,
+``initial_state`` and ``linearize`` a documented default. A user
 subclasses it (or implements all of :class:`Problem`); ``docs/protocol.md`` shows a
 complete example (``examples/bratu.py``).
 

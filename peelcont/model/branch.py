@@ -1,4 +1,4 @@
-"""The peeling model's post-processing of a traced branch (SPEC §8).
+"""The peeling model's post-processing of a traced branch (docs/theory.md §8).
 
 The engine traces a generic :class:`~peelcont.continuation.branch.Branch`; what a
 peeling experiment asks of it is computed here, from the branch alone:

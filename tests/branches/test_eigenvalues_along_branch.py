@@ -10,7 +10,7 @@ from tests.branches.common import traced
 
 
 def _lapack_lowest(problem, q, lam, k):
-    _, ab = problem.linearize(q, lam)
+    ab = problem.linearize(q, lam).tangent
     vals = scipy.linalg.eig_banded(ab, lower=True, eigvals_only=True, select="i",
                                    select_range=(0, k - 1))
     return vals, float(np.abs(ab).sum(axis=0).max())

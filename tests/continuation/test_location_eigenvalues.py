@@ -84,7 +84,7 @@ def test_reported_state_is_the_root_finders_state(monkeypatch, kept):
         twin = [s for s in seen if np.array_equal(s[1], sp.state)]
         assert twin, f"{sp.kind}: a reported state that the root finder never evaluated"
         assert twin[-1][3] == 0 and twin[-1][2] == sp.lam
-        _, ab = problem.linearize(sp.state, sp.lam)
+        ab = problem.linearize(sp.state, sp.lam).tangent
         exact = np.linalg.eigvalsh(banded_to_dense(ab))[0]
         assert sp.eigenvalue == pytest.approx(exact, abs=1e-10 * max(1.0, abs(exact)))
     assert all(np.isfinite(sp.eigenvalue) for sp in b.special_points)

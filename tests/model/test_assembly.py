@@ -27,7 +27,8 @@ def test_tangent_equals_finite_differences_of_residual(control, effects):
     for _ in range(3):
         q, lam = deformed_state(p, rng)
         assert p.admissible(q, lam)
-        R, ab = p.linearize(q, lam)
+        lin = p.linearize(q, lam)
+        R, ab = lin.residual, lin.tangent
         K = dense(ab)
         step = 1e-7
         K_fd = np.empty_like(K)
@@ -106,7 +107,7 @@ def test_reaction_is_energy_derivative_in_lambda(control):
 def test_tangent_is_symmetric_and_banded():
     p = problem(elements=24)
     q, lam = deformed_state(p, np.random.default_rng(14))
-    _, ab = p.linearize(q, lam)
+    ab = p.linearize(q, lam).tangent
     assert ab.shape == (6, p.size)
     K = dense(ab)
     assert np.allclose(K, K.T)

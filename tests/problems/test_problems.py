@@ -23,7 +23,8 @@ def test_derivatives_against_finite_differences(name):
     p = ALL[name]()
     h = 1e-6
     for q, lam in _states(p):
-        R, ab = p.linearize(q, lam)
+        lin = p.linearize(q, lam)
+        R, ab = lin.residual, lin.tangent
         K = banded_to_dense(ab)
         E = lambda qq, ll: p.energies(qq, ll)["total"]  # noqa: E731
         for i in range(p.size):
