@@ -449,7 +449,9 @@ class PseudoArclength:
         if not lin.admissible:
             return ("predictor outside the problem's domain" if it == 0
                     else "Newton iterate outside the problem's domain")
-        rnorm = self.residual_norm(lin)
+        rnorm = lin.residual_norm
+        if rnorm is None:
+            rnorm = float(max_abs_or_nan(lin.residual))
         if not math.isfinite(rnorm):
             return "non-finite residual"
         c, d = border
