@@ -47,7 +47,7 @@ import numpy as np
 CONTROL_KINDS = ("kinematic", "load")
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(frozen=True, init=False)
 class Linearization:
     """Everything the engine needs from one state (q, λ), from one evaluation.
 
@@ -100,6 +100,24 @@ class Linearization:
     reaction_gradient: np.ndarray | None = None
     reaction_dlam: float = 0.0
     values: Mapping | None = None
+
+    def __init__(self, admissible, residual=None, tangent=None, dR_dlam=None,
+                 residual_norm=None, energies=None, reaction=math.nan,
+                 reaction_gradient=None, reaction_dlam=0.0, values=None):
+        # One record per Newton iteration: stored into the instance dict directly,
+        # cheaper than the frozen dataclass's own __init__ (one object.__setattr__ per
+        # field); the record stays frozen (assignment raises FrozenInstanceError).
+        d = self.__dict__
+        d["admissible"] = admissible
+        d["residual"] = residual
+        d["tangent"] = tangent
+        d["dR_dlam"] = dR_dlam
+        d["residual_norm"] = residual_norm
+        d["energies"] = energies
+        d["reaction"] = reaction
+        d["reaction_gradient"] = reaction_gradient
+        d["reaction_dlam"] = reaction_dlam
+        d["values"] = values
 
     def __iter__(self):
         return iter((self.residual, self.tangent))
