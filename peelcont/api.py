@@ -176,10 +176,11 @@ def _step(problem, options, events, progress, until, resume):
 
 
 def _peeling_result(branch, problem):
-    """The peeling model's post-processing of a generic branch (snap-off point, peeling
-    work both ways): here the branch itself, which already carries them; at the merge
-    with the engine branch, ``PeelingBranch.from_branch(branch, problem)``."""
-    return branch
+    """The peeling model's post-processing of a generic branch: the snap-off point and
+    the peeling work both ways (docs/theory.md §8), as a :class:`PeelingBranch`."""
+    from peelcont.model import PeelingBranch
+
+    return PeelingBranch.from_branch(branch, problem)
 
 
 def _write(traced: TracedScene, out: Path, plot: bool, checkpoint: Path) -> None:

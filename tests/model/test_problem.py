@@ -84,43 +84,56 @@ def test_norm_weights_scale_rotations_by_the_height():
     assert np.array_equal(w, full[p.free_dofs])
 
 
+def _solved(p, q, lam):
+    """What the engine's stop conditions read of a solved point."""
+    from types import SimpleNamespace
+
+    lin = p.linearize(q, lam)
+    return SimpleNamespace(q=q, lam=lam, energies=dict(lin.energies), reaction=lin.reaction)
+
+
+def _detached(p):
+    return next(e for e in p.events() if e.kind == "detached")
+
+
 def test_detached_strip_is_terminal_and_adhered_is_not():
     p = problem(elements=40)
     q, lam = p.initial_state()
-    assert p.terminal(q, lam) is None
+    detached = _detached(p)
+    assert detached.locate == "point" and detached.terminal
+    assert detached(_solved(p, q, lam)) < 0
     u = p.full_displacement(q, lam).reshape(-1, 3)
     u[:, 1] += 1000.0
     lifted = u.ravel()
-    assert p.terminal(lifted[p.free_dofs], lifted[p.control.driven]) == "detached"
+    assert detached(_solved(p, lifted[p.free_dofs], lifted[p.control.driven])) > 0
 
 
 @pytest.mark.parametrize("control", ["displacement", "rotation", "force"])
-def test_point_values_and_terminal_point_are_the_separate_calls(control):
-    """The engine's one-call hooks give what energies(), reaction(), reaction_rate()
-    and terminal() give for the same state."""
-    from types import SimpleNamespace
-
+def test_the_linearization_record_is_the_separate_calls(control):
+    """The one record of a state gives what residual(), dR_dlam(), energies(),
+    reaction() and the reaction's rate give for it, and the detached condition reads the
+    energies and reaction stored in a solved point."""
     p = problem(control, elements=24)
     rng = np.random.default_rng(29)
     q, lam = deformed_state(p, rng)
     dq, dlam = rng.standard_normal(p.size), 0.3
-    p.linearize(q, lam)
-    energies, reaction, rate = p.point_values(q, lam, dq, dlam)
-    assert energies == p.energies(q, lam)
-    assert reaction == p.reaction(q, lam)
-    assert rate == p.reaction_rate(q, lam, dq, dlam)
+    lin = p.linearize(q, lam)
+    assert lin.admissible and lin.residual_norm == np.abs(lin.residual).max()
+    assert dict(lin.energies) == p.energies(q, lam)
+    assert lin.reaction == p.reaction(q, lam)
+    assert np.array_equal(lin.residual, p.residual(q, lam))
+    assert np.array_equal(lin.dR_dlam, p.dR_dlam(q, lam))
+    rate = float(lin.dR_dlam @ dq + lin.reaction_dlam * dlam) if p.control.driven >= 0 \
+        else float(p.control.load[p.free_dofs] @ dq)
+    assert lin.reaction_rate(dq, dlam) == rate
     q0, lam0 = p.initial_state()
     u = p.full_displacement(q0, lam0).reshape(-1, 3)
     u[:, 1] += 1000.0
     lifted = u.ravel()
     lam1 = lifted[p.control.driven] if p.control.driven >= 0 else lam0
-    for qq, ll in ((q0, lam0), (q, lam), (lifted[p.free_dofs], lam1)):
-        point = SimpleNamespace(q=qq, lam=ll, energies=p.energies(qq, ll),
-                                reaction=p.reaction(qq, ll))
-        assert p.terminal_point(point) == p.terminal(qq, ll)
-    assert p.terminal_point(SimpleNamespace(
-        energies=p.energies(lifted[p.free_dofs], lam1),
-        reaction=p.reaction(lifted[p.free_dofs], lam1))) == "detached"
+    detached = _detached(p)
+    assert detached(_solved(p, q0, lam0)) < 0
+    assert detached(_solved(p, lifted[p.free_dofs], lam1)) > 0
 
 
 @pytest.mark.parametrize("flags,variant,unused", [
@@ -154,15 +167,45 @@ def test_reaction_rate_is_the_directional_derivative(control):
     dq, dlam = rng.standard_normal(p.size), 0.7
     t = 1e-6
     fd = (p.reaction(q + t * dq, lam + t * dlam) - p.reaction(q - t * dq, lam - t * dlam)) / (2 * t)
-    assert math.isclose(p.reaction_rate(q, lam, dq, dlam), fd, rel_tol=1e-6)
+    assert math.isclose(p.linearize(q, lam).reaction_rate(dq, dlam), fd, rel_tol=1e-6)
 
 
 def test_force_scale_follows_adhesion_and_the_stiffness_round_off_floor():
+    """The force scale is the adhesive force on one element; the residual floor, the
+    round-off of a stiff strip's internal forces, takes over in Newton's test where it
+    is larger than tolerance · force scale."""
+    from peelcont.continuation import ContinuationOptions
+    from peelcont.continuation.pseudo_arclength import PseudoArclength
+
     soft = problem(elements=300)
     le = 200 / 300
     t_min = math.sqrt(5) * 0.1 / (9 * math.pi * 0.4**3)  # SPEC §6: 0.123570 GPa
     assert math.isclose(soft.force_scale(), le * t_min, rel_tol=1e-12)
+    tol = soft.scene.continuation.tolerance
+    opts = ContinuationOptions(tolerance=tol)
+    assert PseudoArclength(soft, opts).residual_tolerance == tol * soft.force_scale()
     stiff = problem(elements=300, material={"E": 2e6})
     EI = 2e6 * 1000 / 12
-    floor = 8 * np.finfo(float).eps * EI / le**2 / stiff.scene.continuation.tolerance
-    assert math.isclose(stiff.force_scale(), floor, rel_tol=1e-12)
+    floor = 8 * np.finfo(float).eps * EI / le**2
+    assert math.isclose(stiff.residual_floor(), floor, rel_tol=1e-12)
+    assert math.isclose(stiff.force_scale(), le * t_min, rel_tol=1e-12)
+    assert floor > tol * stiff.force_scale()
+    assert PseudoArclength(stiff, opts).residual_tolerance == stiff.residual_floor()
+
+
+def test_the_engine_adds_the_models_events_once():
+    """The peeling model's events come from problem.events(); a caller still passing
+    problem.terminal_events() (the same objects) does not get them twice."""
+    from peelcont.continuation import ContinuationOptions, Stepper
+
+    p = problem(elements=10)
+    own = p.events()
+    assert [(e.kind, e.locate, e.terminal) for e in own] == [
+        ("detached", "point", True), ("standing_on_end", "root", True)]
+    kinds = lambda st: [e.kind for e in st.events]  # noqa: E731
+    plain = Stepper(p, ContinuationOptions(max_steps=1))
+    again = Stepper(p, ContinuationOptions(max_steps=1), events=p.terminal_events())
+    assert kinds(plain) == kinds(again)
+    assert kinds(plain).count("standing_on_end") == 1 and "detached" in kinds(plain)
+    lam_max = Stepper(p, ContinuationOptions(max_steps=1, stop="lambda_max"))
+    assert "detached" not in kinds(lam_max) and "standing_on_end" in kinds(lam_max)
