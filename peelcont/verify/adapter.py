@@ -146,8 +146,7 @@ class ModelAdapter:
 
     def free_tangent(self, q, lam) -> np.ndarray:
         """The engine's tangent K_qq in lower banded storage (bandwidth + 1, n_free)."""
-        _, ab = self.problem.linearize(q, lam)
-        return np.array(ab, dtype=float)
+        return np.array(self.problem.linearize(q, lam).tangent, dtype=float)
 
     def initial_state(self):
         """(q, λ) of the initial equilibrium."""

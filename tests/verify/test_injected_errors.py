@@ -3,6 +3,7 @@ names the offending entry (row, column, state)."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import numpy as np
@@ -133,9 +134,10 @@ def test_a_wrong_restriction_is_named(monkeypatch):
     real = PeelingProblem.linearize
 
     def linearize(self, q, lam):
-        R, ab = real(self, q, lam)
+        lin = real(self, q, lam)
+        ab = np.array(lin.tangent)
         ab[1, 10] += 1e-6 * abs(ab[0, 10])
-        return R, ab
+        return dataclasses.replace(lin, tangent=ab)
 
     monkeypatch.setattr(PeelingProblem, "linearize", linearize)
     report = verify_scene(small_scene(), options=VerifyOptions(points=1, stress=False))
