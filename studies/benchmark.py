@@ -7,7 +7,7 @@ and the kernels loaded) unless the row says otherwise, as the median over
 
 *Per Newton iteration* (gecko scene, :attr:`Settings.elements`, states sampled along the
 stable part of the E0 branch). The engine's unit of work is one linearize–factor–solve
-cycle: every call of ``problem.linearize_all`` is followed by one LDLᵀ of K_qq and one
+cycle: every call of ``problem.linearize`` is followed by one LDLᵀ of K_qq and one
 bordered solve (a Newton correction; at the accepted iterate also the tangent, from the
 same factor), so the engine's time per iteration is its wall time over
 ``counters.linearizations`` of the
@@ -19,7 +19,7 @@ shared machine falls on all alike; differences are taken round by round):
   (:data:`NO_ADHESION_CUTOFF`) that no quadrature point is evaluated (each point's gap
   is still computed, so that little stays in this row); adhesion: the full assembly
   minus that;
-- extraction: ``linearize_all`` minus ``assemble_full`` (the state scattered to all
+- extraction: ``linearize`` minus ``assemble_full`` (the state scattered to all
   DOFs, restriction to the free DOFs, the column ∂R/∂λ and max|R|);
 - factorization: ``factor_symmetric_banded``, the numba LDLᵀ. The inertia comes with it
   (Sylvester: the negative pivots are counted while factoring), so it costs nothing
@@ -27,9 +27,9 @@ shared machine falls on all alike; differences are taken round by round):
   ``count_negative_eigenvalues``) would cost instead;
 - bordered solve: ``solve_bordered`` as the corrector calls it (both right-hand sides,
   R and ∂R/∂λ, in one fused sweep over the factor);
-- energies: ``problem.energies`` once per converged point at the state just
-  linearized, as the engine calls it (Π_int and Π_c come with that state's assembly;
-  what is left is the dict), shown per iteration (times points / linearizations);
+- energies: the engine's copy of the record's energies once per converged point (Π_int
+  and Π_c come with every linearization's assembly; what is left is the dict), shown
+  per iteration (times points / linearizations);
 - eigenvalues, per call: the 3 lowest by shift-invert Lanczos (``lowest_eigenvalues``,
   what the engine uses) and by LAPACK (``eigenvalue_range``); their share of the
   default branch is (wall with 3 eigenvalues − wall with none) / eigen solves;
@@ -367,26 +367,26 @@ def iteration_split(s: Settings, snap: dict) -> dict:
     states = []
     for i in picks:
         q, lam = branch.state(int(i)), float(branch.lam[i])
-        R, ab = problem.linearize(q, lam)
-        point = algorithm.evaluate(q, lam, R, ab, np.zeros(problem.size), 1.0, Counters(),
+        lin = problem.linearize(q, lam)
+        R, ab = lin.residual, lin.tangent
+        point = algorithm.evaluate(q, lam, lin, np.zeros(problem.size), 1.0, Counters(),
                                    n_eigenvalues=0)
         c, d = algorithm.metric.border(point.tq, point.tl)
         states.append({"q": q, "lam": lam, "u": problem.full_displacement(q, lam), "R": R,
                        "ab": ab, "fact": factor_symmetric_banded(ab),
-                       "Rl": problem.dR_dlam(q, lam), "c": c, "d": d})
+                       "Rl": lin.dR_dlam, "c": c, "d": d, "lin": lin})
     n_dofs = problem.mesh.n_dofs
     full_R, full_band = np.empty(n_dofs), np.empty((problem.bandwidth + 1, n_dofs))
     k = DEFAULT_EIGENVALUES
     parts = {
         "assembly": lambda x: problem.assemble_full(x["u"], full_R, full_band),
         "beam": lambda x: beam_only.assemble_full(x["u"], full_R, full_band),
-        "linearize": lambda x: problem.linearize_all(x["q"], x["lam"]),
+        "linearize": lambda x: problem.linearize(x["q"], x["lam"]),
         "factorization": lambda x: factor_symmetric_banded(x["ab"]),
         "bordered_solve": lambda x: solve_bordered(x["fact"], x["Rl"], x["c"], x["d"],
                                                    -x["R"], 0.0,
                                                    method=options.bordered_solver),
-        "linearize_energies": lambda x: (problem.linearize_all(x["q"], x["lam"]),
-                                         problem.energies(x["q"], x["lam"])),
+        "energies": lambda x: dict(x["lin"].energies),
     }
     rounds = {name: [] for name in parts}
     engine = []
@@ -398,8 +398,7 @@ def iteration_split(s: Settings, snap: dict) -> dict:
     t = {name: _median(times) for name, times in rounds.items()}
     t["adhesion"] = _median(np.subtract(rounds["assembly"], rounds["beam"]))
     t["extraction"] = _median(np.subtract(rounds["linearize"], rounds["assembly"]))
-    t["energies_per_point"] = _median(np.subtract(rounds["linearize_energies"],
-                                                  rounds["linearize"]))
+    t["energies_per_point"] = t["energies"]
     extras = {
         "inertia_lapack": lambda x: count_negative_eigenvalues(x["ab"]),
         "eigenvalues_lanczos": lambda x: lowest_eigenvalues(x["ab"], k),
@@ -740,7 +739,7 @@ def iteration_rows(split: dict) -> list:
             ("beam", "assembly: beam", "adhesion skipped by a tiny cutoff (gaps still computed)"),
             ("adhesion", "assembly: adhesion", "full assembly minus the beam-only one"),
             ("extraction", "state scatter and free-DOF extraction",
-             "linearize_all() minus the assembly"),
+             "linearize() minus the assembly"),
             ("factorization", "factorization (banded LDLᵀ, numba)", "inertia included"),
             ("bordered_solve", "bordered solve (R and ∂R/∂λ in one sweep)", ""),
             ("energies", "energies (once per point, per iteration)", ""),
