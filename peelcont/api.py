@@ -125,9 +125,8 @@ def trace_scene(scene=None, overrides=None, *, out=None, progress=None, options=
     if progress is not None and hasattr(progress, "attach"):
         progress.attach(problem)
     opts = _options(scene, checkpoint, options)
-    all_events = [*problem.terminal_events(), *events]
     start = time.perf_counter()
-    branch, ended_by = _step(problem, opts, all_events, progress, until,
+    branch, ended_by = _step(problem, opts, list(events), progress, until,
                              checkpoint if resume else None)
     traced = TracedScene(scene, problem, _peeling_result(branch, problem), ended_by,
                          time.perf_counter() - start)

@@ -500,7 +500,7 @@ def compare_with_production(elements: int = 40, u_values=(1.0, 2.5, 5.0), du: fl
             raise RuntimeError(f"production Newton failed at u = {k * du} nm")
         if k in wanted:
             P_prod.append(problem.reaction(q, k * du))
-            _, ab = problem.linearize(q, k * du)
+            ab = problem.linearize(q, k * du).tangent
             try:
                 cholesky_banded(ab, lower=True)
                 pd.append(True)

@@ -73,7 +73,7 @@ def test_trace_passes_the_problems_terminal_events(monkeypatch):
         ends.terminal, ends.direction = True, -1
         return [ends]
 
-    monkeypatch.setattr(PeelingProblem, "terminal_events", at_once)
+    monkeypatch.setattr(PeelingProblem, "events", at_once)
     branch = peelcont.trace("gecko", SMALL)
     assert branch.status == "finished" and branch.lam[-1] == pytest.approx(1.0, abs=1e-8)
 

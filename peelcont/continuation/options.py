@@ -89,8 +89,9 @@ class ContinuationOptions(CoreOptions):
         Newton iterations before a step is rejected and retried shorter. Default 15.
     tolerance : float
         What a converged point satisfies, both of: the residual's largest entry
-        ``‖R(q, λ)‖∞ <= tolerance · force_scale`` (the problem's typical nodal force,
-        1 if it states none), and the Newton correction computed at that iterate,
+        ``‖R(q, λ)‖∞ <= max(tolerance · force_scale, residual_floor)`` (the problem's
+        typical nodal force, 1 if it states none, and its round-off level of the
+        residual, 0 if it states none), and the Newton correction computed at that iterate,
         ``‖(δq, δλ)‖_W <= tolerance · max(h, min_step)``, measured in the scaled
         arc-length 2-norm above and relative to the step h (or to the bracketing step
         while a special point is located): the first asks for equilibrium, the second

@@ -200,9 +200,10 @@ def state_at(problem, branch, u: float, first: int = 0, last: int | None = None,
     q, converged, iterations = newton_at(problem, u, q_start)
     if not converged:
         raise RuntimeError(f"Newton at u = {u} from point {index} did not converge")
-    _, ab = problem.linearize(q, u)
-    return Equilibrium(u=float(u), q=q, reaction=float(problem.reaction(q, u)),
-                       energies=problem.energies(q, u),
+    lin = problem.linearize(q, u)
+    ab = lin.tangent
+    return Equilibrium(u=float(u), q=q, reaction=float(lin.reaction),
+                       energies=dict(lin.energies),
                        lowest_eigenvalue=float(lowest_eigenvalues(ab, 1)[0]),
                        iterations=int(iterations), start_index=index)
 
