@@ -63,6 +63,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--list", action="store_true", help="list the studies")
     p.add_argument("--quick", action="store_true", help="coarse settings, seconds")
     p.add_argument("--out", default=None, help="output folder (default: studies/output)")
+
+    from peelcont.sweep import cli as sweep_cli  # the `sweep` subcommand lives there
+    sweep_cli.add_parser(sub)
     return parser
 
 
@@ -116,6 +119,7 @@ _COMMANDS = {
     "check": _cmd_check,
     "analytic": _cmd_analytic,
     "study": _cmd_study,
+    "sweep": lambda args: args.run(args),  # set by peelcont.sweep.cli.add_parser
 }
 
 
