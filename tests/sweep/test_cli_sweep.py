@@ -43,7 +43,7 @@ def test_json_line_has_every_point_under_its_keys_and_a_rerun_reuses_them(cwd, c
     assert len(list((cwd / "s" / "points").glob("*.json"))) == 4
     assert not list((cwd / "s").rglob("*.tmp"))
     csv_lines = (cwd / "s" / "summary.csv").read_text().splitlines()
-    assert csv_lines[0].startswith("material.E,adhesion.hamaker,status,peak_force")
+    assert csv_lines[0].startswith("material.E,adhesion.hamaker,status,stop_reason,peak_force")
     assert len(csv_lines) == 5
 
     # extend the sweep: the four points are reused, the new ones computed
