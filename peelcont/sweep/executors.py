@@ -89,6 +89,9 @@ class InProcess:
     name = "in-process"
     workers = 1
 
+    def fit(self, n_tasks: int) -> None:
+        """Nothing to size: one point at a time."""
+
     def __enter__(self):
         return self
 
@@ -101,14 +104,20 @@ class InProcess:
             on_result(t.key, execute(t.scene), 1)
 
 
+def preload() -> None:
+    """Import what a point needs (numpy, scipy, numba, the model) before the first point,
+    so that a worker's start-up is not counted in its first point's time."""
+    import peelcont.model  # noqa: F401
+    import peelcont.runner  # noqa: F401
+
+
 def _worker_main(conn) -> None:
     """A pool worker: compute the points sent over ``conn`` until told to stop."""
     import signal
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the driver stops the workers
     from peelcont.sweep.point import empty_result, execute
-    import peelcont.model  # noqa: F401 - imported while waiting for the first point
-    import peelcont.runner  # noqa: F401
-
+    preload()
+    conn.send("ready")
     while True:
         try:
             task = conn.recv()
@@ -165,7 +174,27 @@ class ProcessPool:
         self._ctx = multiprocessing.get_context("spawn")
         self._pool: list[_Worker] = []
 
+    def fit(self, n_tasks: int) -> None:
+        """Start no more workers than there are points."""
+        self.workers = max(1, min(self.workers, n_tasks))
+
     def __enter__(self):
+        """Start the workers and wait until each has imported the model."""
+        from multiprocessing.connection import wait
+        try:
+            self._pool = [_Worker(self._ctx) for _ in range(self.workers)]
+            waiting = {w.conn: w for w in self._pool}
+            while waiting:
+                for conn in wait(list(waiting)):
+                    try:
+                        conn.recv()
+                    except (EOFError, OSError):
+                        raise RuntimeError(f"a sweep worker died while starting (exit "
+                                           f"code {waiting[conn].process.exitcode})") from None
+                    del waiting[conn]
+        except BaseException:
+            self.__exit__(RuntimeError)
+            raise
         return self
 
     def __exit__(self, exc_type, *exc):
@@ -184,8 +213,6 @@ class ProcessPool:
 
         pending = deque(tasks)
         attempts: Counter = Counter()
-        while len(self._pool) < min(self.workers, len(pending)):
-            self._pool.append(_Worker(self._ctx))
 
         def died(w: _Worker) -> None:
             t, w.task = w.task, None
@@ -223,10 +250,13 @@ class ProcessPool:
             for w in busy:
                 if w.conn in ready:
                     try:
-                        key, result = w.conn.recv()
+                        message = w.conn.recv()
                     except (EOFError, OSError):
                         died(w)
                         continue
+                    if message == "ready":  # a replacement worker has started
+                        continue
+                    key, result = message
                     t, w.task = w.task, None
                     on_result(key, result, attempts[key])
                 elif w.process.sentinel in ready:
@@ -245,17 +275,22 @@ class Dask:
         except ImportError:
             raise SweepError(DASK_MISSING) from None
         self.address = address
-        self.workers = workers
+        self.workers = (workers or cores()) if address == "local" else workers
         self.max_attempts = max_attempts
         self.client = None
         self.cluster = None
+
+    def fit(self, n_tasks: int) -> None:
+        """A local cluster gets no more workers than there are points."""
+        if self.address == "local" and self.workers:
+            self.workers = max(1, min(self.workers, n_tasks))
 
     def __enter__(self):
         import dask
         import distributed
 
         if self.address == "local":
-            n = self.workers or cores()
+            n = self.workers
             with dask.config.set({"distributed.scheduler.allowed-failures":
                                   self.max_attempts - 1}):
                 self.cluster = distributed.LocalCluster(
@@ -269,6 +304,7 @@ class Dask:
                 raise SweepError(f"--scheduler {self.address}: cannot connect "
                                  f"({' '.join(str(exc).split())})") from None
         self.workers = len(self.client.scheduler_info().get("workers", {})) or self.workers
+        self.client.run(preload)  # as the pool's workers do, before the first point
         return self
 
     def __exit__(self, *exc):

@@ -56,8 +56,8 @@ class SweepResult:
     wall_time : float
         Seconds from the first point handed out to the last result written.
     startup_time : float
-        Seconds to start the executor (worker processes are started lazily by the pool,
-        so this is the Dask cluster's or client's start-up).
+        Seconds to start the executor: the pool's or the cluster's worker processes, up
+        to each having imported the model (:func:`~peelcont.sweep.executors.preload`).
     """
 
     folder: Path
@@ -98,7 +98,8 @@ def _check_folder(folder: SweepFolder) -> None:
                          f"({MANIFEST}); choose a new or empty folder")
 
 
-def run_sweep(spec, out, options: SweepOptions | None = None) -> SweepResult:
+def run_sweep(spec, out, options: SweepOptions | None = None, *,
+              executor=None) -> SweepResult:
     """Run the sweep ``spec`` in folder ``out`` (module docstring).
 
     Parameters
@@ -107,6 +108,10 @@ def run_sweep(spec, out, options: SweepOptions | None = None) -> SweepResult:
     out : str or Path
         The sweep folder; created if missing.
     options : SweepOptions, optional
+    executor : optional
+        An executor of :mod:`peelcont.sweep.executors` to use instead of the one
+        ``options`` names (e.g. a one-worker :class:`ProcessPool`, which
+        ``workers=1`` does not give: that runs in this process).
 
     Returns
     -------
@@ -124,7 +129,8 @@ def run_sweep(spec, out, options: SweepOptions | None = None) -> SweepResult:
     base = spec.base_scene()
     points = [(values, scene_to_dict(scene)) for values, scene in spec.scenes()]
     keys = [scene_key(d) for _, d in points]
-    executor = make_executor(options.workers, options.scheduler, options.max_attempts)
+    if executor is None:
+        executor = make_executor(options.workers, options.scheduler, options.max_attempts)
     version = code_version()
     base_dict = scene_to_dict(base)
     now = time.strftime("%Y-%m-%dT%H:%M:%S")
@@ -183,6 +189,7 @@ def run_sweep(spec, out, options: SweepOptions | None = None) -> SweepResult:
         t0 = t_start
         try:
             if tasks:
+                executor.fit(len(tasks))
                 with executor:
                     t0 = time.perf_counter()
                     startup = t0 - t_start
