@@ -27,6 +27,8 @@ RESULT_FIELDS = (
 
 #: Point statuses. "finished" and "failed" are the continuation's own; "error" is an
 #: exception raised while tracing; "lost" a point whose worker died on every attempt.
+#: (The continuation's "interrupted", Ctrl-C in an in-process point, stops the sweep and
+#: is never recorded.)
 STATUSES = ("finished", "failed", "error", "lost")
 
 
@@ -75,6 +77,19 @@ def _clean(value):
     return value
 
 
+def _interrupted(exc: BaseException) -> bool:
+    """True if ``exc`` is Ctrl-C in disguise: a KeyboardInterrupt raised while a numba
+    function ran comes out of it as a SystemError ("returned a result with an exception
+    set") with the KeyboardInterrupt as its context."""
+    seen = set()
+    while exc is not None and id(exc) not in seen:
+        if isinstance(exc, KeyboardInterrupt):
+            return True
+        seen.add(id(exc))
+        exc = exc.__cause__ or exc.__context__
+    return False
+
+
 def empty_result(status: str, message: str) -> dict:
     """A result with every quantity absent: a point that raised or was lost."""
     out = dict.fromkeys(RESULT_FIELDS)
@@ -98,6 +113,8 @@ def execute(scene_dict: dict) -> dict:
     try:
         result = run_point(scene_from_dict(scene_dict))
     except Exception as exc:  # noqa: BLE001 - every failure of a point is recorded
+        if _interrupted(exc):
+            raise KeyboardInterrupt from exc
         where = traceback.extract_tb(exc.__traceback__)[-1]
         result = empty_result("error", f"{type(exc).__name__}: {exc} "
                                        f"({os.path.basename(where.filename)}:{where.lineno})")

@@ -170,6 +170,10 @@ def run_sweep(spec, out, options: SweepOptions | None = None, *,
         bar = SweepProgress(len(seen), len(seen) - len(tasks), enabled=options.progress)
 
         def on_result(key: str, result: dict, attempts) -> None:
+            if result.get("status") == "interrupted":
+                # Ctrl-C inside an in-process point: the continuation stopped early and
+                # returned its branch so far, which is no result of the point
+                raise KeyboardInterrupt
             if result.get("code_version") not in (None, version):
                 result = dict(result, status="error", message=(
                     f"computed by peelcont {result['code_version']} on {result['worker']}; "

@@ -140,3 +140,22 @@ def test_a_second_sweep_on_the_same_folder_refuses(tmp_path, reference):
             os.killpg(first.pid, signal.SIGKILL)
     assert first.returncode == 0, stderr
     _same_numbers(last_json(stdout), reference)
+
+
+@pytest.mark.parametrize("workers", ["2", "1"])
+def test_ctrl_c_stops_the_sweep_and_keeps_what_is_finished(tmp_path, reference, workers):
+    out = tmp_path / "s"
+    proc = popen(*ARGS, "--workers", workers, "--out", str(out))
+    try:
+        _wait_for(lambda: len(_results(out)) >= 1, what="the first result")
+        os.killpg(proc.pid, signal.SIGINT)  # Ctrl-C reaches the whole process group
+        stdout, stderr = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+    assert proc.returncode == 130
+    assert "interrupted; the finished points are in" in stderr and "Traceback" not in stderr
+    kept = _results(out)
+    assert 1 <= len(kept) < 8
+    # only finished points were written: the one cut short is no result
+    assert {json.loads(p.read_text())["result"]["status"] for p in kept} == {"finished"}
