@@ -48,6 +48,9 @@ def add_parser(subparsers) -> None:
                         "for a LocalCluster (needs pip install -e \".[dask]\")")
     p.add_argument("--out", default=None, metavar="DIR",
                    help="sweep folder (default: SCENE-sweep)")
+    p.add_argument("--point", default=None, metavar="MODULE:FUNCTION",
+                   help="compute each point with this function of the scene instead of "
+                        "tracing it like peelcont run (it returns a dict)")
     p.add_argument("--force", action="store_true",
                    help="sweep a folder made from another base scene or code version")
     p.add_argument("--retry-failed", action="store_true",
@@ -71,11 +74,11 @@ def _spec(args):
         if args.params:
             spec = spec.replace_parameters(args.params)
         spec = SweepSpec(spec.scene, spec.parameters, args.mode or spec.mode,
-                         spec.fixed + tuple(args.overrides))
+                         spec.fixed + tuple(args.overrides), args.point or spec.point)
         default_out = out or Path(args.scene).with_suffix("")
         return spec, default_out
     spec = SweepSpec.from_strings(args.scene, args.params, args.mode or "grid",
-                                  args.overrides)
+                                  args.overrides, args.point)
     return spec, None
 
 

@@ -54,10 +54,11 @@ DASK_MISSING = ('--scheduler needs dask.distributed, which is not installed: '
 
 
 class Task(NamedTuple):
-    """One point to compute: its key and its scene as a plain dict."""
+    """One point to compute: its key, its scene as a plain dict, its point function."""
 
     key: str
     scene: dict
+    point: str | None = None
 
 
 OnResult = Callable[[str, dict, "int | None"], None]
@@ -101,7 +102,7 @@ class InProcess:
     def run(self, tasks, on_result: OnResult) -> None:
         from peelcont.sweep.point import execute
         for t in tasks:
-            on_result(t.key, execute(t.scene), 1)
+            on_result(t.key, execute(t.scene, t.point), 1)
 
 
 def preload() -> None:
@@ -125,9 +126,9 @@ def _worker_main(conn) -> None:
             return  # the driver is gone
         if task is None:
             return
-        key, scene = task
+        key, scene, point = task
         try:
-            result = execute(scene)
+            result = execute(scene, point)
         except BaseException as exc:  # noqa: BLE001 - reported, never hidden
             result = empty_result("error", f"{type(exc).__name__}: {exc}")
         try:
@@ -240,7 +241,7 @@ class ProcessPool:
                     attempts[t.key] += 1
                     w.task = t
                     try:
-                        w.conn.send((t.key, t.scene))
+                        w.conn.send((t.key, t.scene, t.point))
                     except OSError:
                         died(w)
             busy = [w for w in self._pool if w.task is not None]
@@ -321,7 +322,7 @@ class Dask:
         from peelcont.sweep.point import empty_result, execute
 
         run_id = uuid.uuid4().hex[:8]
-        futures = {self.client.submit(execute, t.scene, key=f"peelcont-{t.key}-{run_id}",
+        futures = {self.client.submit(execute, t.scene, t.point, key=f"peelcont-{t.key}-{run_id}",
                                       pure=False): t for t in tasks}
         try:
             for fut in as_completed(futures):

@@ -97,12 +97,25 @@ def empty_result(status: str, message: str) -> dict:
     return out
 
 
-def execute(scene_dict: dict) -> dict:
+def resolve(point: str):
+    """The function named ``"module:function"`` (imported here, in the worker)."""
+    import importlib
+    module, _, name = point.partition(":")
+    return getattr(importlib.import_module(module), name)
+
+
+def execute(scene_dict: dict, point: str | None = None) -> dict:
     """Run one point in a worker: ``scene_dict`` is :func:`peelcont.scene.scene_to_dict`'s.
 
+    ``point`` names another point function, ``"module:function"``, called with the
+    scene instead of :func:`run_point`; it returns a dict of JSON numbers and strings
+    (``status`` "finished" unless it says otherwise; the :data:`RESULT_FIELDS` it does
+    not give are None, other keys become columns of their own). A study's row per
+    strip, say, computed the study's own way.
+
     Returns the :data:`RESULT_FIELDS` dict. An exception becomes status "error" with
-    its type and message (and the traceback's last line logged by the driver);
-    KeyboardInterrupt is not caught.
+    its type and message and the file and line it came from; KeyboardInterrupt is not
+    caught.
     """
     from peelcont.scene import scene_from_dict
     from peelcont.sweep.jit import JitMeter
@@ -111,7 +124,12 @@ def execute(scene_dict: dict) -> dict:
     t0 = time.perf_counter()
     meter = JitMeter().start()
     try:
-        result = run_point(scene_from_dict(scene_dict))
+        fn = run_point if point is None else resolve(point)
+        result = fn(scene_from_dict(scene_dict))
+        if not isinstance(result, dict):
+            raise TypeError(f"the point function {point} returned a "
+                            f"{type(result).__name__}, not a dict")
+        result = {"status": "finished", **result}
     except Exception as exc:  # noqa: BLE001 - every failure of a point is recorded
         if _interrupted(exc):
             raise KeyboardInterrupt from exc

@@ -29,7 +29,7 @@ from peelcont.sweep.executors import Task, make_executor
 from peelcont.sweep.figures import write_figures
 from peelcont.sweep.options import SweepOptions
 from peelcont.sweep.progress import SweepProgress
-from peelcont.sweep.store import FORMAT, MANIFEST, SweepFolder, scene_key
+from peelcont.sweep.store import FORMAT, MANIFEST, SweepFolder, point_key, scene_key
 from peelcont.sweep.table import as_table, make_row, write_summary
 from peelcont.sweep.version import code_version
 
@@ -128,7 +128,7 @@ def run_sweep(spec, out, options: SweepOptions | None = None, *,
     options = options or SweepOptions()
     base = spec.base_scene()
     points = [(values, scene_to_dict(scene)) for values, scene in spec.scenes()]
-    keys = [scene_key(d) for _, d in points]
+    keys = [point_key(d, spec.point) for _, d in points]
     if executor is None:
         executor = make_executor(options.workers, options.scheduler, options.max_attempts)
     version = code_version()
@@ -137,7 +137,7 @@ def run_sweep(spec, out, options: SweepOptions | None = None, *,
     manifest = {
         "format": FORMAT, "code_version": version,
         "scene": None if spec.scene is None else str(spec.scene),
-        "fixed": list(spec.fixed), "base_scene": base_dict,
+        "fixed": list(spec.fixed), "point": spec.point, "base_scene": base_dict,
         "base_scene_key": scene_key(base_dict), "mode": spec.mode,
         "parameters": {p.key: list(p.values) for p in spec.parameters},
         "points": [{"key": k, "values": v} for k, (v, _) in zip(keys, points)],
@@ -162,7 +162,7 @@ def run_sweep(spec, out, options: SweepOptions | None = None, *,
             if status in REUSABLE and not (options.retry_failed and status != "finished"):
                 results[k] = dict(record, skipped=True)
             else:
-                tasks.append(Task(k, scene))
+                tasks.append(Task(k, scene, spec.point))
         by_key = {k: (v, s) for k, (v, s) in zip(keys, points)}
         log.info("sweep of %d points in %s: %d reused, %d to compute (%s)", len(seen),
                  folder.path, len(seen) - len(tasks), len(tasks), executor.name)
@@ -180,7 +180,7 @@ def run_sweep(spec, out, options: SweepOptions | None = None, *,
                     f"this sweep runs {version}: install the same code on every worker"))
             values, scene = by_key[key]
             record = {"code_version": version, "values": values, "scene": scene,
-                      "result": result, "attempts": attempts}
+                      "point": spec.point, "result": result, "attempts": attempts}
             folder.save_result(key, record)
             results[key] = dict(record, skipped=False)
             if result["status"] != "finished":

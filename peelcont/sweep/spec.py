@@ -91,14 +91,22 @@ class SweepSpec:
     mode : {"grid", "zip"}
     fixed : tuple of str
         ``section.key=value`` overrides of the base scene (as ``--set``).
+    point : str or None
+        ``"module:function"`` computing each point from its scene instead of
+        :func:`peelcont.sweep.point.run_point` (see
+        :func:`peelcont.sweep.point.execute`); the module must be importable by the
+        workers.
     """
 
     scene: str | None
     parameters: tuple[Parameter, ...]
     mode: str = "grid"
     fixed: tuple[str, ...] = ()
+    point: str | None = None
 
     def __post_init__(self) -> None:
+        if self.point is not None:
+            check_point(self.point)
         if self.mode not in MODES:
             raise SweepError(f"sweep mode {self.mode!r}: must be one of {', '.join(MODES)}")
         if not self.parameters:
@@ -121,18 +129,20 @@ class SweepSpec:
 
     @classmethod
     def from_strings(cls, scene, params: Sequence[str], mode: str = "grid",
-                     fixed: Sequence[str] = ()) -> "SweepSpec":
+                     fixed: Sequence[str] = (), point: str | None = None) -> "SweepSpec":
         """From the command line's ``--param`` texts."""
-        return cls(scene, tuple(Parameter.parse(t) for t in params), mode, tuple(fixed))
+        return cls(scene, tuple(Parameter.parse(t) for t in params), mode, tuple(fixed),
+                   point)
 
     @classmethod
     def from_mapping(cls, scene, params: Mapping[str, Any], mode: str = "grid",
-                     fixed: Sequence[str] | Mapping[str, Any] = ()) -> "SweepSpec":
+                     fixed: Sequence[str] | Mapping[str, Any] = (),
+                     point: str | None = None) -> "SweepSpec":
         """From Python: ``{"material.E": [0.2, 2, 20]}`` or ``{"material.E": "0.2:20:3"}``."""
         parameters = tuple(Parameter.from_toml(k, v, "sweep") for k, v in params.items())
         if isinstance(fixed, Mapping):
             fixed = tuple(f"{k}={toml_literal(v)}" for k, v in fixed.items())
-        return cls(scene, parameters, mode, tuple(fixed))
+        return cls(scene, parameters, mode, tuple(fixed), point)
 
     def replace_parameters(self, params: Sequence[str]) -> "SweepSpec":
         """This sweep with ``--param`` texts added (a key given again is replaced)."""
@@ -140,7 +150,7 @@ class SweepSpec:
         for t in params:
             p = Parameter.parse(t)
             new[p.key] = p
-        return SweepSpec(self.scene, tuple(new.values()), self.mode, self.fixed)
+        return SweepSpec(self.scene, tuple(new.values()), self.mode, self.fixed, self.point)
 
     @property
     def keys(self) -> tuple[str, ...]:
@@ -180,6 +190,20 @@ class SweepSpec:
         return out
 
 
+def check_point(point: str) -> None:
+    """``point`` names an importable function ``"module:function"``, or SweepError."""
+    module, colon, name = point.partition(":") if isinstance(point, str) else ("", "", "")
+    if not (colon and module and name):
+        raise SweepError(f"--point {point}: expected MODULE:FUNCTION")
+    from peelcont.sweep.point import resolve
+    try:
+        fn = resolve(point)
+    except (ImportError, AttributeError) as exc:
+        raise SweepError(f"--point {point}: cannot import it ({exc})") from None
+    if not callable(fn):
+        raise SweepError(f"--point {point}: not a function")
+
+
 def is_sweep_file(source) -> bool:
     """True if ``source`` is a TOML file with a top-level ``[sweep]`` table."""
     if source is None:
@@ -204,7 +228,7 @@ def _flatten(table: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
     return out
 
 
-SWEEP_FILE_KEYS = ("scene", "mode", "out", "set", "parameters")
+SWEEP_FILE_KEYS = ("scene", "mode", "out", "set", "parameters", "point")
 """Keys of a sweep file's ``[sweep]`` table."""
 
 
@@ -264,6 +288,9 @@ def load_sweep_file(path) -> tuple[SweepSpec, Path | None]:
     out = table.get("out")
     if out is not None and not isinstance(out, str):
         raise SweepError(f"{where}: sweep.out must be a string")
+    point = table.get("point")
+    if point is not None and not isinstance(point, str):
+        raise SweepError(f"{where}: sweep.point must be a string MODULE:FUNCTION")
     spec = SweepSpec(scene, parameters, mode,
-                     tuple(f"{k}={toml_literal(v)}" for k, v in fixed.items()))
+                     tuple(f"{k}={toml_literal(v)}" for k, v in fixed.items()), point)
     return spec, (path.parent / out) if out else None

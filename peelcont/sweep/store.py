@@ -9,8 +9,8 @@ Layout::
     DIR/FIELD-vs-KEY.png       figures
 
 ``KEY`` is the first 16 hex digits of the SHA-256 of the point's full resolved scene
-(canonical JSON of :func:`peelcont.scene.scene_to_dict`): the same scene always has the
-same file, whichever sweep, order or grid it came from, so extending a sweep by more
+(canonical JSON of :func:`peelcont.scene.scene_to_dict`; with a point function, of the
+scene and the function's name): the same scene always has the same file, whichever sweep, order or grid it came from, so extending a sweep by more
 values reuses every point already computed. Each file is written atomically
 (:mod:`peelcont.io`) and carries a SHA-256 checksum of its content, so a truncated or
 altered file is detected and its point computed again.
@@ -54,6 +54,14 @@ def canonical(obj) -> str:
 def scene_key(scene_dict: dict) -> str:
     """The point's name: SHA-256 of its full scene's canonical JSON, 16 hex digits."""
     return hashlib.sha256(canonical(scene_dict).encode()).hexdigest()[:KEY_DIGITS]
+
+
+def point_key(scene_dict: dict, point: str | None = None) -> str:
+    """The file name of a point: :func:`scene_key`, or with a point function (which
+    computes something else from the same scene) the hash of both."""
+    if point is None:
+        return scene_key(scene_dict)
+    return scene_key({"scene": scene_dict, "point": point})
 
 
 def _checksum(record: dict) -> str:
@@ -187,7 +195,8 @@ class SweepFolder:
         try:
             record = json.loads(path.read_text(encoding="utf-8"))
             ok = (isinstance(record, dict) and record.get("checksum") == _checksum(record)
-                  and record.get("key") == key and scene_key(record["scene"]) == key
+                  and record.get("key") == key
+                  and point_key(record["scene"], record.get("point")) == key
                   and isinstance(record.get("result"), dict))
         except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError,
                 ValueError):

@@ -28,17 +28,34 @@ INT_COLUMNS = ("folds", "points", "newton_iterations", "rejected_steps", "jit_co
 
 def make_row(values: dict, result: dict, *, key: str, skipped: bool,
              attempts: int | None) -> dict:
-    """One table row from a point's swept values and result."""
+    """One table row from a point's swept values and result (a point function's own
+    fields, :func:`peelcont.sweep.point.execute`, follow :data:`COLUMNS`)."""
+    from peelcont.sweep.point import RESULT_FIELDS
     row = dict(values)
     for c in COLUMNS:
         row[c] = result.get(c)
     row.update(key=key, skipped=skipped, attempts=attempts)
+    for c, v in result.items():
+        if c not in RESULT_FIELDS and c not in row:
+            row[c] = v
     return row
+
+
+def columns_of(rows: list[dict], keys: tuple[str, ...]) -> list[str]:
+    """The swept keys, :data:`COLUMNS`, then any other field of the rows (first seen first)."""
+    columns = list(keys) + list(COLUMNS)
+    known = set(columns)
+    for r in rows:
+        for c in r:
+            if c not in known:
+                columns.append(c)
+                known.add(c)
+    return columns
 
 
 def as_table(rows: list[dict], keys: tuple[str, ...]):
     """A pandas DataFrame of ``rows`` if pandas is installed, else a numpy record array."""
-    columns = list(keys) + list(COLUMNS)
+    columns = columns_of(rows, keys)
     try:
         import pandas as pd
     except ImportError:
@@ -68,7 +85,7 @@ def as_table(rows: list[dict], keys: tuple[str, ...]):
 
 def csv_text(rows: list[dict], keys: tuple[str, ...]) -> str:
     """The table as CSV (empty cells where a value is absent)."""
-    columns = list(keys) + list(COLUMNS)
+    columns = columns_of(rows, keys)
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(columns)
