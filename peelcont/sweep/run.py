@@ -18,6 +18,7 @@ other: recorded with its message, counted in ``failed``; the others go on.
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import time
 from dataclasses import dataclass
@@ -29,7 +30,8 @@ from peelcont.sweep.executors import Task, make_executor
 from peelcont.sweep.figures import write_figures
 from peelcont.sweep.options import SweepOptions
 from peelcont.sweep.progress import SweepProgress
-from peelcont.sweep.store import FORMAT, MANIFEST, SweepFolder, point_key, scene_key
+from peelcont.sweep.store import (FORMAT, LOCK, MANIFEST, SweepFolder, point_key,
+                                  scene_key)
 from peelcont.sweep.table import as_table, make_row, write_summary
 from peelcont.sweep.version import code_version
 
@@ -145,75 +147,89 @@ def run_sweep(spec, out, options: SweepOptions | None = None, *,
     }
     folder = SweepFolder(out)
     _check_folder(folder)
+    created = not folder.path.exists()
     folder.create()
-    with folder.locked():
-        old = folder.check_manifest(manifest, force=options.force)
-        manifest["created"] = (old or {}).get("created", now)
+    try:
+        with folder.locked():
+            return _run_locked(spec, folder, options, executor, manifest, keys, points,
+                               version, now)
+    except SweepError:
+        if created:  # e.g. an unreachable scheduler: leave no empty sweep folder behind
+            _remove_empty(folder)
+        raise
+
+
+def _remove_empty(folder: SweepFolder) -> None:
+    with contextlib.suppress(OSError):
+        folder.points_dir.rmdir()  # only if empty
+        (folder.path / LOCK).unlink()
+        folder.path.rmdir()
+
+
+def _run_locked(spec, folder, options, executor, manifest, keys, points, version, now):
+    old = folder.check_manifest(manifest, force=options.force)
+    manifest["created"] = (old or {}).get("created", now)
+
+    results: dict[str, dict] = {}
+    tasks, seen = [], set()
+    for k, (values, scene) in zip(keys, points):
+        if k in seen:
+            continue  # the same scene twice (zip mode): computed once
+        seen.add(k)
+        record = folder.load_result(k, version)
+        status = record["result"].get("status") if record else None
+        if status in REUSABLE and not (options.retry_failed and status != "finished"):
+            results[k] = dict(record, skipped=True)
+        else:
+            tasks.append(Task(k, scene, spec.point))
+    by_key = {k: (v, s) for k, (v, s) in zip(keys, points)}
+    log.info("sweep of %d points in %s: %d reused, %d to compute (%s)", len(seen),
+             folder.path, len(seen) - len(tasks), len(tasks), executor.name)
+
+    def on_result(key: str, result: dict, attempts) -> None:
+        if result.get("status") == "interrupted":
+            # Ctrl-C inside an in-process point: the continuation stopped early and
+            # returned its branch so far, which is no result of the point
+            raise KeyboardInterrupt
+        if result.get("code_version") not in (None, version):
+            result = dict(result, status="error", message=(
+                f"computed by peelcont {result['code_version']} on {result['worker']}; "
+                f"this sweep runs {version}: install the same code on every worker"))
+        values, scene = by_key[key]
+        record = {"code_version": version, "values": values, "scene": scene,
+                  "point": spec.point, "result": result, "attempts": attempts}
+        folder.save_result(key, record)
+        results[key] = dict(record, skipped=False)
+        if result["status"] != "finished":
+            log.warning("point %s (%s) %s: %s", key, _describe(values),
+                        result["status"], result.get("message"))
+        bar.update(result["status"] == "finished")
+
+    startup = wall = 0.0
+    with contextlib.ExitStack() as stack:
+        if tasks:
+            executor.fit(len(tasks))
+            t_start = time.perf_counter()
+            stack.enter_context(executor)  # a scheduler that cannot be reached fails here
+            startup = time.perf_counter() - t_start
         folder.write_manifest(manifest)
-
-        results: dict[str, dict] = {}
-        tasks, seen = [], set()
-        for k, (values, scene) in zip(keys, points):
-            if k in seen:
-                continue  # the same scene twice (zip mode): computed once
-            seen.add(k)
-            record = folder.load_result(k, version)
-            status = record["result"].get("status") if record else None
-            if status in REUSABLE and not (options.retry_failed and status != "finished"):
-                results[k] = dict(record, skipped=True)
-            else:
-                tasks.append(Task(k, scene, spec.point))
-        by_key = {k: (v, s) for k, (v, s) in zip(keys, points)}
-        log.info("sweep of %d points in %s: %d reused, %d to compute (%s)", len(seen),
-                 folder.path, len(seen) - len(tasks), len(tasks), executor.name)
-
         bar = SweepProgress(len(seen), len(seen) - len(tasks), enabled=options.progress)
+        stack.callback(bar.close)
+        if tasks:
+            t0 = time.perf_counter()
+            executor.run(tasks, on_result)
+            wall = time.perf_counter() - t0
 
-        def on_result(key: str, result: dict, attempts) -> None:
-            if result.get("status") == "interrupted":
-                # Ctrl-C inside an in-process point: the continuation stopped early and
-                # returned its branch so far, which is no result of the point
-                raise KeyboardInterrupt
-            if result.get("code_version") not in (None, version):
-                result = dict(result, status="error", message=(
-                    f"computed by peelcont {result['code_version']} on {result['worker']}; "
-                    f"this sweep runs {version}: install the same code on every worker"))
-            values, scene = by_key[key]
-            record = {"code_version": version, "values": values, "scene": scene,
-                      "point": spec.point, "result": result, "attempts": attempts}
-            folder.save_result(key, record)
-            results[key] = dict(record, skipped=False)
-            if result["status"] != "finished":
-                log.warning("point %s (%s) %s: %s", key, _describe(values),
-                            result["status"], result.get("message"))
-            bar.update(result["status"] == "finished")
-
-        t_start = time.perf_counter()
-        startup = 0.0
-        t0 = t_start
-        try:
-            if tasks:
-                executor.fit(len(tasks))
-                with executor:
-                    t0 = time.perf_counter()
-                    startup = t0 - t_start
-                    executor.run(tasks, on_result)
-                    wall = time.perf_counter() - t0
-            else:
-                wall = 0.0
-        finally:
-            bar.close()
-
-        rows = [make_row(values, results[k]["result"], key=k,
-                         skipped=results[k]["skipped"], attempts=results[k].get("attempts"))
-                for k, (values, _) in zip(keys, points)]
-        result = SweepResult(folder.path, spec.keys, rows, executor.name,
-                             getattr(executor, "workers", 1) or 1, wall, startup)
-        write_summary(folder.path, rows, spec.keys, {
-            k: v for k, v in result.to_json().items() if k != "points"} | {
-            "code_version": version, "mode": spec.mode})
-        if options.figures:
-            write_figures(folder.path, rows, spec.keys, options.figures)
+    rows = [make_row(values, results[k]["result"], key=k,
+                     skipped=results[k]["skipped"], attempts=results[k].get("attempts"))
+            for k, (values, _) in zip(keys, points)]
+    result = SweepResult(folder.path, spec.keys, rows, executor.name,
+                         getattr(executor, "workers", 1) or 1, wall, startup)
+    write_summary(folder.path, rows, spec.keys, {
+        k: v for k, v in result.to_json().items() if k != "points"} | {
+        "code_version": version, "mode": spec.mode})
+    if options.figures:
+        write_figures(folder.path, rows, spec.keys, options.figures)
     return result
 
 
