@@ -43,6 +43,7 @@ def test_table1_as_a_sweep_gives_the_studys_numbers(tmp_path):
         _same(row, ref)
 
 
+@pytest.mark.slow  # the same machinery as Table 1's; max-force's own loop is slower
 def test_max_force_as_a_sweep_gives_the_studys_numbers(tmp_path):
     study = studies_cli.load_study("max-force")
     ratios = study.QUICK_RATIOS[:3]
