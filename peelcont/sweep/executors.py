@@ -190,8 +190,10 @@ class ProcessPool:
                     try:
                         conn.recv()
                     except (EOFError, OSError):
-                        raise RuntimeError(f"a sweep worker died while starting (exit "
-                                           f"code {waiting[conn].process.exitcode})") from None
+                        raise SweepError(
+                            f"a sweep worker died while starting (exit code "
+                            f"{waiting[conn].process.exitcode}); run with --workers 1 to "
+                            "see why") from None
                     del waiting[conn]
         except BaseException:
             self.__exit__(RuntimeError)

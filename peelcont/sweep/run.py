@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from peelcont.scene import scene_to_dict
-from peelcont.sweep.errors import SweepError
+from peelcont.sweep.errors import SweepBusyError, SweepError
 from peelcont.sweep.executors import Task, make_executor
 from peelcont.sweep.figures import write_figures
 from peelcont.sweep.options import SweepOptions
@@ -153,6 +153,8 @@ def run_sweep(spec, out, options: SweepOptions | None = None, *,
         with folder.locked():
             return _run_locked(spec, folder, options, executor, manifest, keys, points,
                                version, now)
+    except SweepBusyError:
+        raise  # the folder is another sweep's now, however new it is
     except SweepError:
         if created:  # e.g. an unreachable scheduler: leave no empty sweep folder behind
             _remove_empty(folder)
