@@ -23,6 +23,11 @@ machine falls on all alike; the table shows medians.
 - *compiled*: numba functions compiled from scratch in the workers, summed over the
   points (0: every worker loaded the kernels from the disk cache).
 
+- *sum of points*: the points' own times added up. On two idle cores it is the same
+  for 1 and 2 workers; where it grows with the workers, the workers were not each
+  given a core (other load on the machine), and the efficiency measures that load,
+  not the sweep.
+
 The 16 branches differ in cost (a stiff strip's branch to snap-off is many times a
 soft one's), so two workers also lose to imbalance at the end of the sweep: the last
 point may run alone. *longest point* shows the largest single point's time.
@@ -68,6 +73,7 @@ def measure(spec, scheduler, workers, folder) -> dict:
                for r in result.rows]
     return {"points_time": result.wall_time, "startup": result.startup_time,
             "compiled": sum(r["jit_compiles"] for r in records),
+            "sum_of_points": sum(r["total_time"] for r in records),
             "longest": max(r["total_time"] for r in records)}
 
 
@@ -91,12 +97,14 @@ def run(quick=False, repeats=3):
 
 def table(n, med) -> str:
     lines = [f"{'executor':18s} {'workers':>7s} {'points time':>12s} {'branches/s':>10s} "
-             f"{'start-up':>9s} {'longest point':>13s} {'compiled':>8s}"]
+             f"{'start-up':>9s} {'longest point':>13s} {'sum of points':>13s} "
+             f"{'compiled':>8s}"]
     for c in CONFIGS:
         m = med[c]
         lines.append(f"{c[0]:18s} {c[2]:7d} {m['points_time']:11.2f}s "
                      f"{n / m['points_time']:10.2f} {m['startup']:8.2f}s "
-                     f"{m['longest']:12.2f}s {int(m['compiled']):8d}")
+                     f"{m['longest']:12.2f}s {m['sum_of_points']:12.2f}s "
+                     f"{int(m['compiled']):8d}")
     pool1, pool2, dask1, dask2 = (med[c]["points_time"] for c in CONFIGS)
     lines.append("")
     lines.append(f"parallel efficiency on 2 workers: pool {pool1 / (2 * pool2):.1%}, "
