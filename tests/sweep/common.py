@@ -26,7 +26,6 @@ def single_run(overrides) -> dict:
     """What ``peelcont run`` computes for the gecko scene with ``overrides``."""
     from peelcont.runner import run_scene
     from peelcont.scene import load_scene
-    from peelcont.sweep.point import RESULT_FIELDS  # noqa: F401 - same names
     branch, problem, summary = run_scene(load_scene("gecko", list(overrides)))
     return dict(summary, folds=len(branch.special("fold")))
 

@@ -31,3 +31,20 @@ def test_ctrl_c_inside_a_numba_call_is_still_ctrl_c():
     except SystemError as exc:
         assert _interrupted(exc)
     assert not _interrupted(ValueError("singular"))
+
+
+def test_a_worker_running_other_code_has_its_points_recorded_as_errors(tmp_path,
+                                                                       monkeypatch):
+    import peelcont.sweep.version
+    from peelcont.sweep.options import SweepOptions
+    from peelcont.sweep.run import run_sweep
+    from peelcont.sweep.spec import SweepSpec
+
+    # the worker (here: this process, after the driver took its version) reports other code
+    monkeypatch.setattr(peelcont.sweep.version, "code_version", lambda: "0.0.1+0123456789ab")
+    spec = SweepSpec.from_strings("gecko", ["material.E=20"], "grid", QUICK_FIXED)
+    result = run_sweep(spec, tmp_path / "s", SweepOptions(workers=1, figures=(),
+                                                          progress=False))
+    (row,) = result.rows
+    assert row["status"] == "error" and "install the same code on every worker" in row[
+        "message"] and "0.0.1+0123456789ab" in row["message"]
