@@ -38,15 +38,18 @@ def _check_against(result, reference):
         assert numbers(row) == numbers(ref), row["material.E"]
 
 
-def _check_no_recompilation(result):
-    """Every worker loads the kernels from numba's disk cache (on its first point) and
-    compiles nothing; its later points load nothing either."""
+def _check_no_recompilation(result, same_kernels=True):
+    """Every worker loads the kernels from numba's disk cache and compiles nothing; where
+    every point uses the same kernels (``same_kernels``), it loads them on its first point
+    and its later points load nothing (a point that traces eigenvalues first loads the
+    eigensolver's kernels when it needs them)."""
     by_worker = {}
     for row, rec in zip(result.rows, _records(result)):
         assert rec["jit_compiles"] == 0, rec
         by_worker.setdefault(rec["worker"], []).append(rec)
-    for recs in by_worker.values():
-        assert all(r["jit_cache_loads"] == 0 for r in recs[1:])
+    if same_kernels:
+        for recs in by_worker.values():
+            assert all(r["jit_cache_loads"] == 0 for r in recs[1:])
 
 
 def _records(result):
@@ -100,4 +103,4 @@ def test_table1_sweep_gives_the_single_runs_numbers(tmp_path, scheduler):
                        SweepOptions(workers=2, scheduler=scheduler, figures=(),
                                     progress=False))
     _check_against(result, reference)
-    _check_no_recompilation(result)
+    _check_no_recompilation(result, same_kernels=False)
