@@ -20,6 +20,11 @@ machine falls on all alike; the table shows medians.
 - *efficiency* on 2 workers: T(1 worker) / (2 T(2 workers)), same executor;
 - *Dask overhead per point*: (T_dask − T_pool) / 16 at the same worker count, and as a
   fraction of the pool's time per point, T_pool / 16;
+- *idle/point*: worker time per point not spent in a point, (workers × points time −
+  sum of points) / 16: dispatch and result transfer, and on 2 workers the tail of the
+  sweep where one worker waits for the other. The difference Dask − pool of this is
+  Dask's overhead per point measured apart from the machine's load (which slows the
+  points themselves, and is subtracted with them);
 - *compiled*: numba functions compiled from scratch in the workers, summed over the
   points (0: every worker loaded the kernels from the disk cache).
 
@@ -95,16 +100,24 @@ def run(quick=False, repeats=3):
     return n, med, samples
 
 
+def idle(config, m, n) -> float:
+    """Worker time per point not spent computing a point: (workers × points time − sum of
+    points) / n — dispatch, result transfer and, on 2 workers, the end of the sweep when
+    one worker has nothing left to do. Unlike the points time it barely depends on
+    the machine's other load (that slows the points, which are subtracted)."""
+    return (config[2] * m["points_time"] - m["sum_of_points"]) / n
+
+
 def table(n, med) -> str:
     lines = [f"{'executor':18s} {'workers':>7s} {'points time':>12s} {'branches/s':>10s} "
              f"{'start-up':>9s} {'longest point':>13s} {'sum of points':>13s} "
-             f"{'compiled':>8s}"]
+             f"{'idle/point':>10s} {'compiled':>8s}"]
     for c in CONFIGS:
         m = med[c]
         lines.append(f"{c[0]:18s} {c[2]:7d} {m['points_time']:11.2f}s "
                      f"{n / m['points_time']:10.2f} {m['startup']:8.2f}s "
                      f"{m['longest']:12.2f}s {m['sum_of_points']:12.2f}s "
-                     f"{int(m['compiled']):8d}")
+                     f"{idle(c, m, n) * 1e3:8.1f}ms {int(m['compiled']):8d}")
     pool1, pool2, dask1, dask2 = (med[c]["points_time"] for c in CONFIGS)
     lines.append("")
     lines.append(f"parallel efficiency on 2 workers: pool {pool1 / (2 * pool2):.1%}, "
@@ -112,6 +125,12 @@ def table(n, med) -> str:
     for w, tp, td in ((1, pool1, dask1), (2, pool2, dask2)):
         lines.append(f"dask overhead per point, {w} worker(s): {(td - tp) / n * 1e3:+.1f} ms "
                      f"= {(td - tp) / tp:+.1%} of the pool's {tp / n * 1e3:.1f} ms per point")
+    for w, cp, cd in ((1, CONFIGS[0], CONFIGS[2]), (2, CONFIGS[1], CONFIGS[3])):
+        dp, dd = idle(cp, med[cp], n), idle(cd, med[cd], n)
+        tp = med[cp]["points_time"] * w / n
+        lines.append(f"dask idle time per point minus the pool's, {w} worker(s): "
+                     f"{(dd - dp) * 1e3:+.1f} ms = {(dd - dp) / tp:+.1%} of the pool's "
+                     f"{tp * 1e3:.1f} ms of worker time per point")
     return "\n".join(lines)
 
 
