@@ -30,17 +30,17 @@ class SweepProgress:
         self._bar = tqdm(total=total, initial=reused, unit="point", desc=label,
                          file=stream or sys.stderr, disable=None if enabled is None else False,
                          dynamic_ncols=True, smoothing=0.1)
-        self._postfix()
+        self._postfix(refresh=True)
 
     @property
     def remaining(self) -> int:
         return self.total - self.reused - self.finished - self.failed
 
-    def _postfix(self):
+    def _postfix(self, refresh=False):
         if self._bar is not None:
             self._bar.set_postfix_str(f"finished {self.finished + self.reused}, failed "
                                       f"{self.failed}, remaining {self.remaining}",
-                                      refresh=False)
+                                      refresh=refresh)
 
     def update(self, ok: bool) -> None:
         """One more point done; ``ok`` False if it failed."""
