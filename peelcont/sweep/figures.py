@@ -78,7 +78,8 @@ def plot_field(rows, x: str, y: str, keys, ax=None):
         ax.set_yscale("log")
     unit = UNITS.get(y)
     x_unit = _scene_unit(x)
-    ax.set(xlabel=f"{x} [{x_unit}]" if x_unit else x, ylabel=f"{y} [{unit}]" if unit else y, title=f"{y} against {x}")
+    ax.set(xlabel=f"{x} [{x_unit}]" if x_unit else x,
+           ylabel=f"{y} [{unit}]" if unit else y, title=f"{y} against {x}")
     ax.grid(alpha=0.3, which="both")
     if ax.get_legend_handles_labels()[0]:
         ax.legend(fontsize="small")

@@ -10,10 +10,11 @@ Layout::
 
 ``KEY`` is the first 16 hex digits of the SHA-256 of the point's full resolved scene
 (canonical JSON of :func:`peelcont.scene.scene_to_dict`; with a point function, of the
-scene and the function's name): the same scene always has the same file, whichever sweep, order or grid it came from, so extending a sweep by more
-values reuses every point already computed. Each file is written atomically
-(:mod:`peelcont.io`) and carries a SHA-256 checksum of its content, so a truncated or
-altered file is detected and its point computed again.
+scene and the function's name): the same scene always has the same file, whichever
+sweep, order or grid it came from, so extending a sweep by more values reuses every
+point already computed. Each file is written atomically (:mod:`peelcont.io`) and
+carries a SHA-256 checksum of its content, so a truncated or altered file is detected
+and its point computed again.
 
 The lock is an advisory ``flock`` on ``sweep.lock``: the operating system releases it
 when its process dies, however it dies, so a killed sweep never leaves a stale lock

@@ -15,9 +15,10 @@ import json
 from peelcont.io import atomic_write_text, jsonable
 
 #: Result columns after the swept keys, in order.
-COLUMNS = ("status", "stop_reason", "peak_force", "peak_u", "snap_off_u", "snap_off_force", "peeling_work",
-           "peeling_work_energy", "work_agreement", "folds", "points", "newton_iterations",
-           "rejected_steps", "wall_time", "setup_time", "jit_compiles", "attempts", "skipped", "message", "key")
+COLUMNS = ("status", "stop_reason", "peak_force", "peak_u", "snap_off_u", "snap_off_force",
+           "peeling_work", "peeling_work_energy", "work_agreement", "folds", "points",
+           "newton_iterations", "rejected_steps", "wall_time", "setup_time", "jit_compiles",
+           "attempts", "skipped", "message", "key")
 
 #: Numeric columns (None becomes NaN in a record array).
 FLOAT_COLUMNS = ("peak_force", "peak_u", "snap_off_u", "snap_off_force", "peeling_work",

@@ -117,7 +117,8 @@ def test_a_damaged_result_file_is_detected_and_its_point_recomputed(tmp_path, re
     done = cli(*ARGS, "--workers", "2", "--out", str(out))
     assert done.returncode == 0, done.stderr
     result = last_json(done.stdout)
-    assert [p["skipped"] for p in result["points"]] == [True, False, True, True, False, True, True, True]
+    assert [p["skipped"] for p in result["points"]] == [True, False, True, True, False,
+                                                         True, True, True]
     assert done.stderr.count("corrupt result file") == 2
     _same_numbers(result, reference)
 
