@@ -44,7 +44,9 @@ from peelcont.analytic import (kendall_force, rigid_free_rotation, rigid_free_st
                                work_of_adhesion, work_of_adhesion_finite_h)
 from peelcont.api import trace_scene
 from peelcont.model import newton_at
+from peelcont.studies._branches import Strip
 from peelcont.studies._common import figure, study_main, write_study
+from peelcont.studies._sweep import strip_ratio, sweep_rows
 
 NAME = "max-force"
 
@@ -161,11 +163,20 @@ def maximum_force(ratio, elements, drop=DROP):
     }
 
 
+def max_force_point(scene) -> dict:
+    """A sweep's point: the row of the stiffness and mesh of this scene. A branch the
+    study stops once its force has dropped stays "running": a finished point."""
+    row = maximum_force(strip_ratio(scene), scene.mesh.elements)
+    return {"status": "finished" if row["status"] in ("running", "finished") else "failed",
+            "message": f"branch {row['status']}", "row": row}
+
+
 def run(quick: bool = False) -> dict:
     """Maximum force for each stiffness of the sweep, the limits and the key numbers."""
     ratios = QUICK_RATIOS if quick else RATIOS
     soft = QUICK_SOFT_ELEMENTS if quick else SOFT_ELEMENTS
-    rows = [maximum_force(r, elements_for(r, soft)) for r in ratios]
+    strips = [Strip(E_ratio=r, elements=elements_for(r, soft)) for r in ratios]
+    rows = sweep_rows(strips, f"{__name__}:max_force_point", workers=1 if quick else None)
     hinged = rigid_free_rotation(height=HEIGHT, length=200.0, adhesive_length=150.0)
     free = rigid_free_strip(length=200.0, adhesive_length=150.0)
     limits = {"kendall_90_E0": kendall_90(1.0), "kendall_90_inextensible": work_of_adhesion(),

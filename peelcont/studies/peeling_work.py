@@ -39,6 +39,7 @@ import sys
 from peelcont.analytic import limit_work, work_of_adhesion_finite_h
 from peelcont.studies._branches import A_H0, FIG8A_RATIOS, cell, fig8a_strip, trace_to_snap_off
 from peelcont.studies._common import figure, study_main, write_study
+from peelcont.studies._sweep import strip_ratio, sweep_rows
 
 NAME = "peeling-work"
 
@@ -78,6 +79,12 @@ def work_row(trace) -> dict:
     }
 
 
+def table1_point(scene) -> dict:
+    """A sweep's point: Table 1's row of the Fig 8a strip with this scene's E and mesh."""
+    strip = fig8a_strip(strip_ratio(scene), scene.mesh.elements)
+    return {"status": "finished", "row": work_row(trace_to_snap_off(strip))}
+
+
 def markdown(rows) -> str:
     """Table 1 as a Markdown table."""
     lines = ["| E/E0 | u_s (nm) | W, ∫P du (nJ/m) | W, ΔΠ (nJ/m) | rel. difference "
@@ -93,7 +100,9 @@ def markdown(rows) -> str:
 def run(quick: bool = False) -> dict:
     """Trace every strip to its snap-off point and compute Table 1 (module docstring)."""
     strips = QUICK_STRIPS if quick else STRIPS
-    rows = [work_row(trace_to_snap_off(s)) for s in strips]
+    # quick: three short strips, in this process (a pool's start-up would cost more
+    # than it saves, and a test session then shares the traces with other studies)
+    rows = sweep_rows(strips, f"{__name__}:table1_point", workers=1 if quick else None)
     key = {
         "limit_work": limit_work(ADHESIVE_LENGTH, A_H0),
         "flat_film_adhesion_energy": -work_of_adhesion_finite_h(HEIGHT, A_H0) * ADHESIVE_LENGTH,
