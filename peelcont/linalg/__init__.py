@@ -6,7 +6,14 @@
   det sign, with banded LU as the fallback on breakdown;
 * :mod:`~peelcont.linalg.bordered` — block elimination and its deflated variants that
   stay accurate at an exact fold;
-* :mod:`~peelcont.linalg.eigen` — lowest eigenvalues (LAPACK, only when asked).
+* :mod:`~peelcont.linalg.eigen` — lowest eigenpairs, only when asked: block inverse
+  iteration from a warm start (:mod:`~peelcont.linalg.subspace`, with its pieces
+  :mod:`~peelcont.linalg.start_vectors`, :mod:`~peelcont.linalg.orthonormal`,
+  :mod:`~peelcont.linalg.shifted_ldlt`, :mod:`~peelcont.linalg.shifts`,
+  :mod:`~peelcont.linalg.block_solve`, :mod:`~peelcont.linalg.block_product`,
+  :mod:`~peelcont.linalg.rayleigh_ritz`, :mod:`~peelcont.linalg.small_eigen`),
+  shift-invert Lanczos (:mod:`~peelcont.linalg.lanczos`), LAPACK; each iterative result
+  certified by an inertia count (:mod:`~peelcont.linalg.certify`).
 
 Nothing here knows about continuation or beams.
 """

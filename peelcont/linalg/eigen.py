@@ -18,20 +18,20 @@ pair up within ρ), and one more LDLᵀ, of K − τI with τ above θ_{k−1} +
 eigenvalues below τ (Sylvester). If that count is k, those k eigenvalues are the lowest
 ones and |θ_i − λ_i| ≤ ρ; anything else (a guess without any component along the
 lowest eigenvector, a multiple eigenvalue that Lanczos saw once) moves on to the next
-method.
+method. The count is made in :mod:`peelcont.linalg.certify`.
 """
 
 from __future__ import annotations
-
-import math
 
 import numpy as np
 import scipy.linalg
 from numba import njit
 
+from peelcont.linalg.block_product import _matvec5, matvec_rows
+from peelcont.linalg.certify import certify_lowest
 from peelcont.linalg.lanczos import TOLERANCE, certified_shift, lanczos_eigenpairs
 from peelcont.linalg.ldlt import ldlt_factor_banded
-from peelcont.linalg.subspace import _matvec5, matvec_rows, shifted_ldlt, warm_eigenpairs
+from peelcont.linalg.subspace import warm_eigenpairs
 
 #: Below this size LAPACK is as fast and Lanczos has too little room.
 LANCZOS_MIN_SIZE = 60
@@ -47,7 +47,6 @@ LAPACK_VECTORS_MAX_SIZE = 2000
 _ORIGIN_SHIFT = -1e-10
 #: Growth bound of the factorization of K + 1e-10 ‖K‖∞ I (that of the Lanczos search).
 _GROWTH = 1e8
-_EPS = 2.220446049250313e-16
 _EMPTY_ROWS = np.zeros((0, 1))
 
 
@@ -62,39 +61,6 @@ def residual_norms(ab, values, vectors):
         matvec_rows(ab, vectors, KY)
     R = KY - np.asarray(values, dtype=float)[:, None] * vectors
     return np.sqrt(np.einsum("ij,ij->i", R, R))
-
-
-def certify_lowest(ab, values, residuals, next_value, norm, tau=np.nan, tau_count=-1,
-                   tau_growth=np.inf) -> bool:
-    """Whether the Ritz values ``values`` (ascending; orthonormal Ritz vectors with
-    residual norms ``residuals``) approximate the k *lowest* eigenvalues of K.
-
-    With ρ² the sum of the squared residuals, k eigenvalues lie below θ_{k−1} + ρ; if
-    K − τI has exactly k negative pivots for a τ above that (by more than the count's
-    backward error), they are the lowest. A count already made (``tau``, ``tau_count``,
-    ``tau_growth``, as :func:`~peelcont.linalg.subspace.shifted_ldlt` returns them) is
-    used if its τ qualifies; otherwise one is made halfway between θ_{k−1} + ρ and
-    ``next_value``, an upper bound of the (k+1)-th eigenvalue.
-    """
-    k = values.size
-    kd = ab.shape[0] - 1
-    residuals = np.asarray(residuals, dtype=float)
-    rho = math.sqrt(math.fsum((residuals * residuals).tolist()))
-    lo = float(values[-1]) + rho
-    if not math.isfinite(lo):
-        return False
-
-    def margin(t, growth):  # backward error of a count at t
-        return (kd + 1) ** 2 * _EPS * growth * (norm + abs(t))
-
-    if tau_count == k and tau - lo > margin(tau, tau_growth):
-        return True
-    hi = float(next_value)
-    if not hi > lo:
-        return False
-    tau = lo + 0.5 * (hi - lo)
-    count, growth = shifted_ldlt(ab, tau, norm, np.zeros((0, kd + 1)))
-    return count == k and tau - lo > margin(tau, growth)
 
 
 def _origin(ab, lt, negative, norm):

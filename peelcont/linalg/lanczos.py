@@ -20,8 +20,8 @@ the result by an inertia count, and falls back to LAPACK where Lanczos did not c
 (clustered eigenvalues, a shift that cannot be certified) or the count disagrees.
 
 Compile cost: numba compiles only the banded solve (at half-bandwidth 5 the sweeps of
-the warm path, :func:`~peelcont.linalg.subspace._sweeps`; else
-:func:`~peelcont.linalg.subspace.invert_rows`); the loop over the Krylov dimension, the
+the warm path, :func:`~peelcont.linalg.block_solve._sweeps`; else
+:func:`~peelcont.linalg.block_solve.invert_rows`); the loop over the Krylov dimension, the
 full reorthogonalization (:func:`_orthogonalize`), the tridiagonal eigenproblem
 (LAPACK's ``dstev``) and the Ritz vectors are numpy, BLAS and LAPACK.
 """
@@ -35,7 +35,7 @@ import numpy as np
 from scipy.linalg.lapack import dstev
 
 from peelcont.linalg.ldlt import band_norm_inf, ldlt_factor_banded
-from peelcont.linalg.subspace import _sweeps, invert_rows
+from peelcont.linalg.block_solve import _sweeps, invert_rows
 
 #: Krylov dimension at most; beyond it the LAPACK fallback is cheaper.
 MAX_DIMENSION = 60

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from peelcont.linalg import dense_to_banded
+from peelcont.linalg.ldlt import ldlt_factor_banded
 
 
 def random_banded(n: int, kd: int, seed: int, shift: float = 0.0) -> np.ndarray:
@@ -27,3 +28,20 @@ def free_free_laplacian(n: int) -> np.ndarray:
 
 def banded(A: np.ndarray, kd: int) -> np.ndarray:
     return dense_to_banded(A, kd)
+
+
+def beam_like(n, seed, lowest=1e-5, noise=1e-7):
+    """A stiff, beam-like SPD matrix of half-bandwidth 5 (a squared chain of springs plus
+    a little band noise) with lowest eigenvalue ``lowest``: well separated lowest
+    eigenvalues, like the tangent of a bent strip."""
+    L = free_free_laplacian(n)
+    B = L @ L + 0.05 * L + noise * random_banded(n, 5, seed)
+    return B + (lowest - np.linalg.eigvalsh(B)[0]) * np.eye(n)
+
+
+def factor5(A, sigma=0.0):
+    """(LDLᵀ factor, negative pivots) of A − σI in half-bandwidth-5 storage."""
+    ab = banded(A - sigma * np.eye(A.shape[0]), 5)
+    lt, status, _, neg, _, _, _ = ldlt_factor_banded(ab, 1e8)
+    assert status == -1
+    return lt, neg

@@ -9,8 +9,7 @@ from peelcont.linalg.eigen import lowest_eigenpairs
 from peelcont.linalg.lanczos import TOLERANCE
 from peelcont.linalg.ldlt import band_norm_inf, ldlt_factor_banded
 from peelcont.linalg.subspace import RESIDUAL_FLOOR
-from tests.linalg.matrices import banded, random_banded
-from tests.linalg.test_subspace import beam_like
+from tests.linalg.matrices import banded, beam_like, random_banded
 
 
 @pytest.mark.parametrize("n,kd", [(1, 0), (9, 0), (30, 1), (50, 5)])

@@ -1,0 +1,52 @@
+"""Certification of Ritz pairs as the *lowest* eigenpairs, by an inertia count.
+
+Ritz pairs (θ_i, y_i) with orthonormal y_i and residuals r_i = ‖K y_i − θ_i y_i‖₂ lie
+within ρ = (Σ r_i²)^½ of k eigenvalues of K (Kahan's theorem for Rayleigh–Ritz: sorted
+θ_i and sorted eigenvalues pair up within ρ). Whether those k are the lowest ones is
+not something the residuals can tell — a guess without any component along the lowest
+eigenvector converges just as well onto higher pairs —, but an inertia count can: one
+LDLᵀ of K − τI with τ above θ_{k−1} + ρ counts the eigenvalues below τ (Sylvester).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from peelcont.linalg.shifted_ldlt import shifted_ldlt
+
+_EPS = 2.220446049250313e-16
+
+
+def certify_lowest(ab, values, residuals, next_value, norm, tau=np.nan, tau_count=-1,
+                   tau_growth=np.inf) -> bool:
+    """Whether the Ritz values ``values`` (ascending; orthonormal Ritz vectors with
+    residual norms ``residuals``) approximate the k *lowest* eigenvalues of K.
+
+    With ρ² the sum of the squared residuals, k eigenvalues lie below θ_{k−1} + ρ; if
+    K − τI has exactly k negative pivots for a τ above that (by more than the count's
+    backward error), they are the lowest. A count already made (``tau``, ``tau_count``,
+    ``tau_growth``, as :func:`~peelcont.linalg.shifted_ldlt.shifted_ldlt` returns them) is
+    used if its τ qualifies; otherwise one is made halfway between θ_{k−1} + ρ and
+    ``next_value``, an upper bound of the (k+1)-th eigenvalue.
+    """
+    k = values.size
+    kd = ab.shape[0] - 1
+    residuals = np.asarray(residuals, dtype=float)
+    rho = math.sqrt(math.fsum((residuals * residuals).tolist()))
+    lo = float(values[-1]) + rho
+    if not math.isfinite(lo):
+        return False
+
+    def margin(t, growth):  # backward error of a count at t
+        return (kd + 1) ** 2 * _EPS * growth * (norm + abs(t))
+
+    if tau_count == k and tau - lo > margin(tau, tau_growth):
+        return True
+    hi = float(next_value)
+    if not hi > lo:
+        return False
+    tau = lo + 0.5 * (hi - lo)
+    count, growth = shifted_ldlt(ab, tau, norm, np.zeros((0, kd + 1)))
+    return count == k and tau - lo > margin(tau, growth)
