@@ -4,6 +4,11 @@ The block iteration reduces K on the span of its p = k + 2 rows X to H = X K X�
 M = X Xᵀ. The pencil is reduced as LAPACK's ``dsygv`` reduces it, after scaling to a
 unit diagonal of M, and diagonalized by cyclic Jacobi rotations, in one numba call
 (:func:`_reduce`).
+
+Why not ``scipy.linalg.eigh(H, M)``: for p ≤ 12 the work is a few thousand flops, and
+the cost of a call is its overhead. ``studies/eigen_pencil.py`` times both on the whole
+gecko branch, side by side (and per pencil): the hand-written call is the faster one,
+with the same eigenvalues to rounding.
 """
 
 from __future__ import annotations
