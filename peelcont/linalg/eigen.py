@@ -8,8 +8,16 @@ stable a state is (how close the path comes to a fold: the near-singular points 
 
 1. block inverse iteration from a warm start, the previous point's eigenvectors
    (:mod:`peelcont.linalg.subspace`), on the factorization of K the engine already has;
-2. else shift-invert Lanczos from a fixed start vector (:mod:`peelcont.linalg.lanczos`);
+2. else shift-invert Lanczos from a fixed start vector (:mod:`peelcont.linalg.lanczos`),
+   and where that alone is not certified (a penalty-stiff K, whose stiff eigenvalues
+   enter the residuals of its Ritz vectors; a cluster seen once), block inverse
+   iteration started from its Ritz vectors; and where a cluster straddles the k-th
+   eigenvalue, the same for a few more pairs (``WIDEN``), of which the first k are kept;
 3. else, and for small matrices, LAPACK.
+
+Which of them gave each result is counted in an
+:class:`~peelcont.linalg.eigensolver.EigenCounts` (``counts``), which the
+:class:`~peelcont.linalg.eigensolver.EigenSolver` object keeps.
 
 Each iterative result is *certified* before it is returned: Ritz pairs (θ_i, y_i) with
 orthonormal y_i and residuals r_i = ‖K y_i − θ_i y_i‖₂ lie within ρ = (Σ r_i²)^½ of k
@@ -29,14 +37,19 @@ from numba import njit
 
 from peelcont.linalg.block_product import _matvec5, matvec_rows
 from peelcont.linalg.certify import certify_lowest
-from peelcont.linalg.lanczos import TOLERANCE, certified_shift, lanczos_eigenpairs
+from peelcont.linalg.lanczos import TOLERANCE, certified_shift, lanczos_eigenpairs, ritz_start
 from peelcont.linalg.ldlt import ldlt_factor_banded
-from peelcont.linalg.subspace import warm_eigenpairs
+from peelcont.linalg.subspace import GUARD_VECTORS, warm_eigenpairs
 
 #: Below this size LAPACK is as fast and Lanczos has too little room.
 LANCZOS_MIN_SIZE = 60
 #: Lanczos is used for at most this many lowest eigenvalues.
 LANCZOS_MAX_COUNT = 10
+#: Where no k lowest pairs are certified, the cold path is tried for up to this many
+#: more: an exactly or nearly multiple eigenvalue across λ_{k−1}, λ_k leaves no τ between
+#: them for the count, but the k + 1 or k + 2 lowest (the whole cluster) are certified,
+#: and their first k are the k lowest.
+WIDEN = 2
 #: Above this size the LAPACK fallback returns no eigenvectors: ``dsbevx`` forms the
 #: n × n orthogonal matrix of its tridiagonal reduction to compute them (650 MB at
 #: n = 9000). The engine uses eigenvectors only as the next point's warm start, and
@@ -77,7 +90,16 @@ def _origin(ab, lt, negative, norm):
 
 
 def _cold(ab, k, origin, given, norm):
-    """Certified (values, vectors) by shift-invert Lanczos, or None.
+    """Certified (values, vectors, method, block iterations) from a cold start, or None.
+
+    Shift-invert Lanczos from a fixed start vector (``method`` "lanczos"). Where Lanczos
+    does not converge (a cluster at the k-th eigenvalue seen once from one start vector)
+    or its result is not certified — on a penalty-stiff K the K-residuals of its Ritz
+    vectors carry the stiff eigenvalues, ρ is then far above the gaps, or a multiple
+    eigenvalue was seen once —, its k largest Ritz vectors start the block inverse
+    iteration (``method`` "refined"), completed by fixed vectors (Lanczos's next Ritz
+    vectors would keep the block inside the one copy of a cluster it saw): inverse
+    iteration damps the stiff components at once, and a block holds a whole cluster.
 
     ``given``: whether ``origin`` is the caller's factor of K (else it is the one of
     K + 1e-10 ‖K‖∞ I, or None if that broke down: the first shift of the search, which
@@ -89,13 +111,27 @@ def _cold(ab, k, origin, given, norm):
         lt, sigma, found = certified_shift(ab, not given)
         if not found:
             return None
-    values, vectors, next_value, ok = lanczos_eigenpairs(lt, sigma, k, TOLERANCE)
-    if not ok:
+    values, vectors, next_value, ok, basis = lanczos_eigenpairs(lt, sigma, k, TOLERANCE,
+                                                                basis=True)
+    if ok:
+        res = residual_norms(ab, values, vectors)
+        if certify_lowest(ab, values, res, next_value, norm):
+            return values, vectors, "lanczos", 0
+    if basis is None:
         return None
-    res = residual_norms(ab, values, vectors)
-    if not certify_lowest(ab, values, res, next_value, norm):
-        return None
-    return values, vectors
+    # the iteration's test is relative to the distance from the origin's shift (σ at or
+    # just below zero, as on the warm path), not from Lanczos's, which may lie far below
+    warm = warm_eigenpairs(ab, k, ritz_start(basis, k),
+                           origin if origin is not None else (lt, sigma, 0), norm, TOLERANCE)
+    if warm is not None and _certified(ab, warm, norm):
+        return warm.values, warm.vectors, "refined", warm.iterations
+    return None
+
+
+def _certified(ab, warm, norm) -> bool:
+    """Whether a block iteration's result is certified as the lowest pairs."""
+    return certify_lowest(ab, warm.values, warm.residuals, warm.next_value, norm,
+                          warm.tau, warm.tau_count, warm.tau_growth)
 
 
 def _lapack(ab, k, vectors):
@@ -193,7 +229,7 @@ def _iterative(ab, k) -> bool:
 
 
 def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=None,
-                      second_guess=None):
+                      second_guess=None, counts=None):
     """The ``k`` lowest eigenvalues of K and orthonormal eigenvectors.
 
     Parameters
@@ -222,6 +258,9 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
         the previous point's vectors themselves when ``guess`` extrapolates them — an
         extrapolation converges in a step or two, onto the pairs it continues, and where
         another eigenvalue has come down past them only the count catches it.
+    counts : EigenCounts, optional
+        Receives which method gave the result (see
+        :class:`peelcont.linalg.eigensolver.EigenCounts`).
 
     Returns
     -------
@@ -263,9 +302,10 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
     if k <= 0:
         return np.empty(0), np.empty((0, n))
     if not _iterative(ab, k):
-        return _lapack(ab, k, vectors=True)
+        return _counted(counts, "dense", 0, *_lapack(ab, k, vectors=True))
     origin = _origin(ab, lt, negative, norm)
-    for start in (guess, second_guess if retry else None):
+    rejected = 0
+    for method, start in (("warm", guess), ("second_guess", second_guess if retry else None)):
         if start is None:
             continue
         if start is second_guess:  # checked only when it is needed
@@ -273,14 +313,28 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
             if start is None:
                 continue
         warm = warm_eigenpairs(ab, k, start, origin, norm, TOLERANCE)
-        if warm is not None and certify_lowest(ab, warm.values, warm.residuals,
-                                               warm.next_value, norm, warm.tau,
-                                               warm.tau_count, warm.tau_growth):
-            return warm.values, warm.vectors
+        if warm is not None and _certified(ab, warm, norm):
+            return _counted(counts, method, warm.iterations, warm.values, warm.vectors,
+                            rejected)
+        rejected += 1
     cold = _cold(ab, k, origin, lt is not None, norm)
     if cold is not None:
-        return cold
-    return _lapack(ab, k, vectors=True)
+        values, vectors, method, iterations = cold
+        return _counted(counts, method, iterations, values, vectors, rejected)
+    for extra in range(1, WIDEN + 1):  # a cluster across λ_{k−1}, λ_k: take it whole
+        if k + extra + GUARD_VECTORS > n:
+            break
+        cold = _cold(ab, k + extra, origin, lt is not None, norm)
+        if cold is not None:
+            return _counted(counts, "widened", cold[3], cold[0][:k], cold[1][:k], rejected)
+    return _counted(counts, "fallback", 0, *_lapack(ab, k, vectors=True), rejected)
+
+
+def _counted(counts, method, iterations, values, vectors, rejected=0):
+    """(values, vectors), with the call recorded in ``counts`` if given."""
+    if counts is not None:
+        counts.record(method, iterations, rejected)
+    return values, vectors
 
 
 def lowest_eigenvalues(ab: np.ndarray, k: int) -> np.ndarray:

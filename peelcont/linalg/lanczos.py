@@ -45,6 +45,9 @@ TOLERANCE = 1e-7
 _GROWTH = 1e8
 #: The convergence test runs at every CHECK_EVERY-th Krylov dimension (and at the last).
 CHECK_EVERY = 4
+#: Ritz vectors beyond the k wanted ones in the start that Lanczos hands to a block
+#: inverse iteration (that iteration's guard vectors).
+GUARDS = 2
 
 
 def _shifted(ab, sigma):
@@ -92,8 +95,11 @@ def _orthogonalize(V, m, beta, x):
 def _lanczos(lt, k, tol, m_max):
     """Largest k eigenvalues θ of A = (LDLᵀ)⁻¹ (descending) and their Ritz vectors.
 
-    Returns (θ, vectors (k, n), next θ or 0, converged) with "next θ" the (k+1)-th
-    largest Ritz value, a lower bound of A's (k+1)-th largest eigenvalue (interlacing).
+    Returns (θ, vectors (k, n), next θ or 0, converged, start) with "next θ" the
+    (k+1)-th largest Ritz value, a lower bound of A's (k+1)-th largest eigenvalue
+    (interlacing), and ``basis`` = (Lanczos vectors, eigenvectors of the last tridiagonal
+    problem solved, its dimension), or None if none was solved, converged or not: what
+    :func:`ritz_start` makes the start of a block inverse iteration from.
     """
     n = lt.shape[0]
     V = np.zeros((m_max + 1, n))
@@ -104,6 +110,7 @@ def _lanczos(lt, k, tol, m_max):
     factors, zero = lt[None], np.zeros(1)
     band5 = lt.shape[1] == 6 and n > 10  # the sweeps of the warm path
     op, scratch = np.zeros(1, dtype=np.int64), np.zeros(n)
+    start = None
     for m in range(m_max):
         if band5:  # XW[0] = A v_m
             XW[0] = V[m]
@@ -120,15 +127,29 @@ def _lanczos(lt, k, tol, m_max):
             if info == 0:
                 top = vals[::-1][:k]  # descending
                 bound = np.abs(b * vecs[dim - 1, ::-1][:k])
+                start = (vecs, dim)
                 if (np.all(top > 0.0) and np.all(bound <= tol * top)) or b == 0.0:
                     C = vecs[:, ::-1][:, :k]
                     Y = C.T @ V[:dim]
                     Y /= np.sqrt(np.einsum("ij,ij->i", Y, Y))[:, None]
                     nxt = float(vals[dim - 1 - k]) if dim > k else 0.0
-                    return top.copy(), Y, nxt, True
+                    return top.copy(), Y, nxt, True, (V, vecs, dim)
         if b == 0.0 or dim == n:
             break
-    return np.zeros(k), np.zeros((k, n)), 0.0, False
+    if start is not None:
+        start = (V, start[0], start[1])
+    return np.zeros(k), np.zeros((k, n)), 0.0, False, start
+
+
+def ritz_start(basis, count):
+    """Unit Ritz vectors (rows) of the ``count`` largest Ritz values of a Lanczos run
+    (its ``basis``, as :func:`lanczos_eigenpairs` returns it with ``basis=True``; fewer
+    rows if the Krylov space is smaller), converged or not."""
+    V, vecs, dim = basis
+    C = vecs[:, ::-1][:, :min(count, dim)]
+    Y = C.T @ V[:dim]
+    Y /= np.sqrt(np.einsum("ij,ij->i", Y, Y))[:, None]
+    return Y
 
 
 def certified_shift(ab, skip_first):
@@ -177,7 +198,7 @@ def certified_shift(ab, skip_first):
     return lt, sigma, True
 
 
-def lanczos_eigenpairs(lt, sigma: float, k: int, tol: float = TOLERANCE):
+def lanczos_eigenpairs(lt, sigma: float, k: int, tol: float = TOLERANCE, basis=False):
     """The k lowest eigenpairs of K from the LDLᵀ ``lt`` of K − σI, σ below the spectrum.
 
     Returns
@@ -192,13 +213,18 @@ def lanczos_eigenpairs(lt, sigma: float, k: int, tol: float = TOLERANCE):
     converged : bool
         False if Lanczos did not converge within ``MAX_DIMENSION`` (then the other
         outputs are meaningless).
+    basis : tuple or None
+        Only with ``basis=True``: the run's basis for :func:`ritz_start` (None if no
+        tridiagonal problem was solved), converged or not.
     """
     lt = np.ascontiguousarray(lt, dtype=float)
     n = lt.shape[0]
-    theta, Y, nxt, ok = _lanczos(lt, int(k), float(tol), min(MAX_DIMENSION, n))
+    theta, Y, nxt, ok, run = _lanczos(lt, int(k), float(tol), min(MAX_DIMENSION, n))
     with np.errstate(divide="ignore"):
         values = sigma + 1.0 / theta
     next_value = sigma + 1.0 / nxt if nxt > 0.0 else np.inf
+    if basis:
+        return values, Y, next_value, bool(ok), run
     return values, Y, next_value, bool(ok)
 
 

@@ -5,7 +5,7 @@ import pytest
 import scipy.linalg
 
 from peelcont.linalg import count_negative_eigenvalues, eigenvalue, lowest_eigenvalues
-from peelcont.linalg.eigen import lowest_eigenpairs
+from peelcont.linalg.eigen import lowest_eigenpairs, residual_norms
 from peelcont.linalg.lanczos import TOLERANCE
 from peelcont.linalg.ldlt import band_norm_inf, ldlt_factor_banded
 from peelcont.linalg.subspace import RESIDUAL_FLOOR
@@ -47,10 +47,16 @@ def check_pairs(ab, values, vectors, k, atol):
     np.testing.assert_allclose(values, w[:k], rtol=0, atol=atol)
     np.testing.assert_allclose(vectors @ vectors.T, np.eye(k), rtol=0, atol=1e-12)
     # the projector on the computed vectors against LAPACK's, which is well defined
-    # if λ_{k−1} and λ_k are apart (else compare the eigenvalues only)
-    if k < n and w[k] - w[k - 1] > 1e-6 * band_norm_inf(ab):
+    # if λ_{k−1} and λ_k are apart (else compare the eigenvalues only): by Davis–Kahan,
+    # ‖P − P_exact‖₂ = ‖sin Θ‖₂ ≤ ‖R‖_F / δ, R the residuals and δ = λ_k − θ_{k−1}
+    # (plus LAPACK's own error, ε ‖K‖ over the gap)
+    norm = band_norm_inf(ab)
+    if k < n and w[k] - w[k - 1] > 1e-6 * norm:
         P = vectors.T @ vectors - V[:k].T @ V[:k]
-        assert np.abs(P).max() < 1e-7
+        rho = np.linalg.norm(residual_norms(ab, values, vectors))
+        gap = w[k] - values[-1]
+        assert np.linalg.norm(P, 2) <= 1.01 * rho / gap + 1e-13 * norm / gap
+        assert np.abs(P).max() < 1e-5
 
 
 @pytest.mark.parametrize("k", [1, 3, 10])
