@@ -17,7 +17,8 @@ Scenes: the built-in ``gecko`` and :data:`CLIFF`, the scene of issue 18 (shear-r
 about 1e-12 of ‖K‖∞), by default; ``--scenes`` names others (built-in names or TOML
 files).
 
-Run: ``python studies/eigen_count.py [--quick] [--scenes gecko kendall-angle …]``.
+Run: ``python studies/eigen_count.py [--quick] [--scenes gecko kendall-angle …]
+[--steps N] [--rounds R] [--ks 0 3 5 10]`` (``--steps 100000`` traces whole branches).
 """
 
 from __future__ import annotations
@@ -112,14 +113,14 @@ def scan(source, ks=KS, steps: int = STEPS, rounds: int = ROUNDS) -> dict:
 
 def format_scan(name: str, res: dict) -> str:
     ref = res[K_REF]["ms_per_point"]
-    base = res[0]["ms_per_point"] if 0 in res else 0.0
+    base = res[0]["ms_per_point"] if 0 in res else float("nan")
     methods = [m for m in METHODS if any(r["counts"][m] for r in res.values())]
     head = (f"{'k':>3s} {'ms/point':>9s} {'/ k=3':>6s} {'k/3':>5s} {'eig /k=3':>9s} "
             f"{'points':>6s} {'BII steps/call':>14s} " + " ".join(f"{m:>12s}" for m in methods))
     lines = [f"{name}: median time per point over the rounds", head]
     for k, r in res.items():
         c = r["counts"]
-        eig = ((r["ms_per_point"] - base) / (ref - base)) if ref > base else float("nan")
+        eig = (r["ms_per_point"] - base) / (ref - base) if ref > base else float("nan")
         steps = c["block_iterations"] / c["calls"] if c["calls"] else 0.0
         lines.append(f"{k:3d} {r['ms_per_point']:9.2f} {r['ms_per_point'] / ref:6.2f} "
                      f"{k / K_REF:5.2f} {eig:9.2f} {r['points']:6d} {steps:14.2f} "
@@ -132,16 +133,22 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true", help="short branches, one round")
     ap.add_argument("--scenes", nargs="+", default=["gecko", "cliff"],
                     help="built-in scene names, TOML files, or 'cliff' (issue 18's)")
+    ap.add_argument("--steps", type=int, help=f"points per branch (default {STEPS})")
+    ap.add_argument("--rounds", type=int, help=f"rounds (default {ROUNDS})")
+    ap.add_argument("--ks", type=int, nargs="+", help="the k to trace (default 0..10)")
     args = ap.parse_args(argv)
-    steps = STEPS_QUICK if args.quick else STEPS
-    rounds = ROUNDS_QUICK if args.quick else ROUNDS
+    steps = args.steps or (STEPS_QUICK if args.quick else STEPS)
+    rounds = args.rounds or (ROUNDS_QUICK if args.quick else ROUNDS)
+    ks = tuple(args.ks) if args.ks else KS
+    if K_REF not in ks:
+        ks = tuple(sorted(set(ks) | {K_REF}))
     with tempfile.TemporaryDirectory() as tmp:
         for name in args.scenes:
             source = name
             if name == "cliff":
                 source = Path(tmp) / "cliff.toml"
                 source.write_text(CLIFF)
-            print(format_scan(name, scan(source, KS, steps, rounds)), flush=True)
+            print(format_scan(name, scan(source, ks, steps, rounds)), flush=True)
             print()
     return 0
 
