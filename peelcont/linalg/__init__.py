@@ -23,12 +23,13 @@ from peelcont.linalg.banded import (banded_matvec, banded_norm_inf, banded_to_de
 from peelcont.linalg.bordered import DEFLATION_THRESHOLD, BorderedSolution, solve_bordered
 from peelcont.linalg.eigen import (count_negative_eigenvalues, eigenvalue, eigenvalue_range,
                                    lowest_eigenvalues)
+from peelcont.linalg.eigensolver import EigenCounts, EigenSolver
 from peelcont.linalg.factorization import (GROWTH_LIMIT, BandedLUFactorization,
                                            LDLTFactorization, factor_symmetric_banded)
 
 __all__ = [
-    "BandedLUFactorization", "BorderedSolution", "DEFLATION_THRESHOLD", "GROWTH_LIMIT",
-    "LDLTFactorization", "banded_matvec", "banded_norm_inf", "banded_to_dense",
+    "BandedLUFactorization", "BorderedSolution", "DEFLATION_THRESHOLD", "EigenCounts",
+    "EigenSolver", "GROWTH_LIMIT", "LDLTFactorization", "banded_matvec", "banded_norm_inf", "banded_to_dense",
     "count_negative_eigenvalues", "dense_to_banded", "eigenvalue", "eigenvalue_range",
     "factor_symmetric_banded", "lowest_eigenvalues", "solve_bordered",
 ]
