@@ -186,8 +186,18 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
             sigmas[nshift], exact[nshift] = s, True
             nshift += 1
     locked = 0
+    row_shifts = False  # added after the first step that gives Ritz pairs
     for it in range(1, max_iter + 1):
         test = rayleigh_ritz(locked, False)
+        if test is None and not row_shifts and rayleigh_ritz(0, True) is not None:
+            # X numerically rank deficient before any row shift: the rows collapse onto
+            # an eigenvalue far nearer the origin than the others (a near-null mode).
+            # The Ritz pairs of the block itself place a shift at every wanted pair.
+            nshift = _add_row_shifts(ab, norm, theta, k, lts, sigmas, exact, nshift,
+                                     shift_fraction, 0.0, tau_out)
+            row_shifts = True
+            locked = 0
+            continue
         if test is None:  # X numerically rank deficient: re-orthonormalize and go on
             V[:] = XW[:p]
             locked = 0
@@ -200,9 +210,10 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
             if confirmed:
                 return result(0, it)
             locked = 0
-        if it == 1:
+        if not row_shifts:  # (a rank-deficient first step must not skip them)
             nshift = _add_row_shifts(ab, norm, theta, k, lts, sigmas, exact, nshift,
                                      shift_fraction, ROW_SHIFT_RATE, tau_out)
+            row_shifts = True
     return result(1, max_iter)
 
 
