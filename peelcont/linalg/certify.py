@@ -19,10 +19,10 @@ from peelcont.linalg.shifted_ldlt import shifted_ldlt
 _EPS = 2.220446049250313e-16
 #: Counts at most per certification. The first τ is halfway to the upper bound of the
 #: (k+1)-th eigenvalue; a count above k there says only that this bound was loose (a
-#: guard vector's Ritz value far above λ_k: a guard converges slowest), so τ moves
-#: towards θ_{k−1} + ρ by ``TAU_SHRINK`` of its distance and counts again.
-CERTIFY_TRIALS = 4
-TAU_SHRINK = 0.125
+#: guard vector's Ritz value far above λ_k: a guard converges slowest), so the distance
+#: d = τ − (θ_{k−1} + ρ) is bisected geometrically between the count's backward error
+#: and the last d that counted too many.
+CERTIFY_TRIALS = 8
 
 
 def certify_lowest(ab, values, residuals, next_value, norm, tau=np.nan, tau_count=-1,
@@ -36,8 +36,8 @@ def certify_lowest(ab, values, residuals, next_value, norm, tau=np.nan, tau_coun
     ``tau_growth``, as :func:`~peelcont.linalg.shifted_ldlt.shifted_ldlt` returns them) is
     used if its τ qualifies; otherwise one is made halfway between θ_{k−1} + ρ and
     ``next_value``, an upper bound of the (k+1)-th eigenvalue, and where that counts more
-    than k, again nearer θ_{k−1} + ρ (``CERTIFY_TRIALS``, ``TAU_SHRINK``). Only a count of
-    exactly k certifies: a τ too low can only fail, never certify a wrong set.
+    than k, again nearer θ_{k−1} + ρ (``CERTIFY_TRIALS``). Only a count of exactly k
+    certifies: a τ too low can only fail, never certify a wrong set.
     """
     k = values.size
     kd = ab.shape[0] - 1
@@ -57,13 +57,15 @@ def certify_lowest(ab, values, residuals, next_value, norm, tau=np.nan, tau_coun
         return False
     tau = lo + 0.5 * (hi - lo)
     empty = np.zeros((0, kd + 1))
+    d_min = margin(lo, 1.0)  # at or below it no count can certify
     for _ in range(CERTIFY_TRIALS):
         count, growth = shifted_ldlt(ab, tau, norm, empty)
         if count == k:
             return tau - lo > margin(tau, growth)
         if 0 <= count < k:  # fewer eigenvalues below τ than Ritz values: no lower τ helps
             return False
-        tau = lo + TAU_SHRINK * (tau - lo)  # more than k (or a breakdown): nearer lo
-        if not tau - lo > margin(tau, 1.0):
+        d = tau - lo  # more than k (or a breakdown): lower
+        if not d > d_min:
             return False
+        tau = lo + math.sqrt(d_min * d)
     return False

@@ -167,3 +167,26 @@ def test_solver_returns_what_lowest_eigenpairs_returns():
     assert solver.last_method == "dense" and solver.counts.dense == 1
     assert solver.counts.calls == 2
     assert solver.counts.block_iterations <= MAX_ITERATIONS
+
+
+@pytest.mark.parametrize("lowest", [1e-13, 1e-15])
+@pytest.mark.parametrize("k", [3, 10])
+def test_a_near_null_mode_keeps_the_warm_path(lowest, k):
+    """An eigenvalue at ~1e-16 ‖K‖∞ (as on the kendall-angle branch): every row of the
+    first step collapses onto its mode; the block's own Ritz pairs place the row shifts,
+    the warm start converges in a few steps and is certified (τ lowered past the loose
+    bound of a guard), without Lanczos or LAPACK."""
+    from tests.linalg.matrices import banded, beam_like
+
+    n = 300
+    A0 = beam_like(n, seed=31, lowest=lowest)
+    A1 = A0 + 1e-4 * (beam_like(n, 32, lowest=0.0) - beam_like(n, 33, lowest=0.0))
+    A1 += (lowest - np.linalg.eigvalsh(A1)[0]) * np.eye(n)
+    guess = np.linalg.eigh(A0)[1][:, :k].T.copy()
+    ab = banded(A1, 5)
+    lt, _, norm, neg, _, _, _ = ldlt_factor_banded(ab, 1e8)
+    solver = EigenSolver()
+    values, vectors = solver(ab, k, lt=lt, negative=neg, guess=guess)
+    assert solver.last_method == "warm" and solver.counts.block_iterations <= 4
+    w = np.linalg.eigvalsh(A1)
+    np.testing.assert_allclose(values, w[:k], rtol=0, atol=1e-14 * norm)
