@@ -68,15 +68,24 @@ def _low_shift(ab, norm, theta0, gap, lt):
 
 
 def _add_row_shifts(ab, norm, theta, k, lts, sigmas, exact, nshift, shift_fraction,
-                    shift_rate, tau_out):
+                    shift_rate, tau_out, guards_bound=True):
     """Factor K − σ_i I just above the wanted Ritz values θ_i that the existing shifts
     serve slowly (always for i = k − 1: that σ is τ), unless θ_{i+1} − θ_i is at the
-    rounding level, into the slots from ``nshift`` on. τ, its negative count (−1 if not factored or broken down)
-    and its growth go into ``tau_out``; returns the new number of shifts."""
+    rounding level, into the slots from ``nshift`` on. τ, its negative count (−1 if not
+    factored or broken down) and its growth go into ``tau_out``; returns the new number
+    of shifts.
+
+    ``guards_bound=False``: the guards' Ritz values are those of the block itself, not
+    yet inverted (fixed vectors, possibly far up the spectrum), so the gap above the
+    k-th pair is taken no wider than the one below it: σ_{k−1} then stays near θ_{k−1}
+    and below λ_k, where it serves that pair and can certify it.
+    """
     theta = theta.tolist()
     tiny = 1e3 * _EPS * norm
     for i in range(k):
         gap = theta[i + 1] - theta[i]
+        if not guards_bound and i == k - 1 and k >= 2 and theta[i] - theta[i - 1] > tiny:
+            gap = min(gap, theta[i] - theta[i - 1])
         if not gap > tiny:
             continue
         t = theta[i]

@@ -194,7 +194,7 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
             # an eigenvalue far nearer the origin than the others (a near-null mode).
             # The Ritz pairs of the block itself place a shift at every wanted pair.
             nshift = _add_row_shifts(ab, norm, theta, k, lts, sigmas, exact, nshift,
-                                     shift_fraction, 0.0, tau_out)
+                                     shift_fraction, 0.0, tau_out, guards_bound=False)
             row_shifts = True
             locked = 0
             continue
