@@ -87,7 +87,11 @@ def _trace(source, k: int, steps: int):
     options = options_from_scene(scene).with_changes(n_eigenvalues=k)
     solver = EigenSolver()
     saved = pseudo_arclength.lowest_eigenpairs
-    pseudo_arclength.lowest_eigenpairs = solver
+
+    def counted(ab, k, counts=None, **kw):  # the solver keeps the counts of every call
+        return solver(ab, k, **kw)
+
+    pseudo_arclength.lowest_eigenpairs = counted
     try:
         branch = continuation(PeelingProblem(scene), options)
     finally:

@@ -32,6 +32,11 @@ class Counters:
         Calls of the banded eigensolver.
     location_solves : int
         Corrector runs spent locating special points.
+    eigen_dense, eigen_warm, eigen_second_guess, eigen_lanczos, eigen_refined, \
+eigen_widened, eigen_fallback : int
+        Which method of :class:`peelcont.linalg.EigenSolver` answered each eigensolve
+        (:class:`peelcont.linalg.EigenCounts` says what each is); ``eigen_fallback``
+        counts the costly LAPACK calls after every iterative method failed.
     """
 
     steps: int = 0
@@ -43,6 +48,13 @@ class Counters:
     lu_factorizations: int = 0
     eigen_solves: int = 0
     location_solves: int = 0
+    eigen_dense: int = 0
+    eigen_warm: int = 0
+    eigen_second_guess: int = 0
+    eigen_lanczos: int = 0
+    eigen_refined: int = 0
+    eigen_widened: int = 0
+    eigen_fallback: int = 0
 
     def add(self, other: "Counters") -> None:
         mine, theirs = self.__dict__, other.__dict__

@@ -41,6 +41,7 @@ from peelcont.continuation.problem import reaction_rate
 from peelcont.linalg import factor_symmetric_banded, solve_bordered
 from peelcont.linalg.bordered import factor_solve_bordered
 from peelcont.linalg.eigen import lowest_eigenpairs
+from peelcont.linalg.eigensolver import METHODS, EigenCounts
 
 logger = logging.getLogger(__name__)
 
@@ -526,9 +527,14 @@ class PseudoArclength:
             return g if (g is not None and g.ndim == 2 and g.shape[0] > 0
                          and g.shape[1] == self.n) else None
 
+        counts = EigenCounts()
         eig, vecs = lowest_eigenpairs(ab, n_eigenvalues, lt=fact.lt if ldlt else None,
                                       negative=fact.negative_count if ldlt else None,
-                                      guess=usable(guess), second_guess=usable(second_guess))
+                                      guess=usable(guess), second_guess=usable(second_guess),
+                                      counts=counts)
+        tally = counters.__dict__
+        for method in METHODS:
+            tally["eigen_" + method] += getattr(counts, method)
         return np.asarray(eig, dtype=float), np.asarray(vecs, dtype=float)
 
     def add_eigenpairs(self, point: Point, res: CorrectorResult, n_eigenvalues: int,
