@@ -59,12 +59,12 @@ def tangent_sequence(elements: int, steps: int, lift: float = LIFT):
 
     problem = PeelingProblem(load_scene("gecko", [f"mesh.elements={elements}"]))
     q0, lam0 = problem.initial_state()
-    _, ab = problem.linearize(q0, lam0)
+    ab = problem.linearize(q0, lam0).tangent
     dq = -factor_symmetric_banded(ab).solve(problem.dR_dlam(q0, lam0))
     out = []
     for j in range(steps):
         lam = lam0 + j * lift
-        _, ab = problem.linearize(q0 + (lam - lam0) * dq, lam)
+        ab = problem.linearize(q0 + (lam - lam0) * dq, lam).tangent
         out.append((ab, factor_symmetric_banded(ab)))
     return out
 

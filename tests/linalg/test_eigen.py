@@ -249,8 +249,8 @@ def test_gecko_tangent_warm_matches_cold():
     p = PeelingProblem(load_scene("gecko"))
     q, _ = p.initial_state()
     wiggle = 0.01 * np.sin(np.arange(p.size))
-    _, ab0 = p.linearize(q + wiggle, 0.0)
-    _, ab1 = p.linearize(q + 1.02 * wiggle, 0.0)
+    ab0 = p.linearize(q + wiggle, 0.0).tangent
+    ab1 = p.linearize(q + 1.02 * wiggle, 0.0).tangent
     _, guess = lowest_eigenpairs(ab0, 3)
     lt, neg = factor(ab1)
     values, vectors = lowest_eigenpairs(ab1, 3, lt=lt, negative=neg, guess=guess)

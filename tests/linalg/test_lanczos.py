@@ -42,7 +42,7 @@ def test_gecko_tangent_eigenvalues():
 
     p = PeelingProblem(load_scene("gecko"))
     q, lam = p.initial_state()
-    _, ab = p.linearize(q + 0.01 * np.sin(np.arange(p.size)), 0.0)
+    ab = p.linearize(q + 0.01 * np.sin(np.arange(p.size)), 0.0).tangent
     ref = eigenvalue_range(ab, 0, 2)
     got = lowest_eigenvalues_lanczos(ab, 3)
     assert got is not None
