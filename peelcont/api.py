@@ -120,6 +120,8 @@ def trace_scene(scene=None, overrides=None, *, out=None, progress=None, options=
         require_checkpoint(checkpoint)
     if out is not None:
         Path(out).mkdir(parents=True, exist_ok=True)  # checkpoints go there while stepping
+    from peelcont.model.adequacy import run_report, warn_if_inadequate
+    warn_if_inadequate(scene)  # before the run: a mesh that cannot resolve the peel front
     problem = PeelingProblem(scene)
     problem.initial_state()  # compiles the kernels outside the continuation's clock
     if progress is not None and hasattr(progress, "attach"):
@@ -131,6 +133,7 @@ def trace_scene(scene=None, overrides=None, *, out=None, progress=None, options=
                              checkpoint if resume else None)
     traced = TracedScene(scene, problem, _peeling_result(branch, problem), ended_by,
                          time.perf_counter() - start)
+    run_report(traced.branch, scene)  # after it: a reaction rippling element by element
     if out is not None:
         _write(traced, Path(out), plot, checkpoint)
     return traced

@@ -78,6 +78,8 @@ def summarize(branch, problem) -> dict:
         "special_points": [(sp.kind, sp.status, sp.lam, sp.reaction)
                            for sp in branch.special_points],
     }
+    from peelcont.model.adequacy import run_report
+    out["mesh_adequacy"] = run_report(branch, problem.scene, log_warnings=False)
     return {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
             for k, v in out.items()}
 

@@ -46,7 +46,7 @@ class PeelingProblem(ContinuationProblem):
     def __init__(self, scene):
         self.scene = scene
         g, m, a = scene.geometry, scene.material, scene.adhesion
-        self.mesh = Mesh.uniform(g.length, scene.mesh.elements, g.adhesive_length,
+        self.mesh = Mesh.uniform(g.length, scene.elements, g.adhesive_length,
                                  a.gauss_points)
         self.control = make_control(scene.loading.control, self.mesh, scene.loading.angle)
         self.control_kind = self.control.kind

@@ -97,9 +97,18 @@ class Scene:
     # --- discretisation and engine --------------------------------------------------
 
     @property
+    def elements(self) -> int:
+        """The element count: ``mesh.elements``, or for ``"auto"`` the one the
+        process-zone rule picks (:func:`peelcont.model.adequacy.elements_for`)."""
+        if self.mesh.auto:
+            from peelcont.model.adequacy import elements_for
+            return elements_for(self)
+        return self.mesh.elements
+
+    @property
     def element_length(self) -> float:
         """Length of one element, L / elements, in nm."""
-        return self.geometry.length / self.mesh.elements
+        return self.geometry.length / self.elements
 
     @property
     def rotation_length(self) -> float:

@@ -32,7 +32,7 @@ def check(branch, problem):
 
 CASES = {
     # name: (overrides, reference overrides, snap-off tolerance, slow)
-    "E0/30": ((f"material.E={E0 / 30}",), None, None, False),
+    "E0/30": ((f"material.E={E0 / 30}", 'mesh.elements="auto"'), None, None, False),
     "1e6 E0": ((f"material.E={E0 * 1e6}",), None, None, False),
     "50 elements": (("mesh.elements=50",), None, None, False),
     "du cap 2 nm": (("continuation.max_lambda_step=2.0",), (), 1e-6, False),
@@ -54,6 +54,52 @@ def test_hard_case(name):
         _, ref = traced(SNAP + reference)
         assert math.isclose(branch.snap_off.lam, ref.snap_off.lam, rel_tol=tol)
         assert math.isclose(branch.peeling_work, ref.peeling_work, rel_tol=max(tol, 1e-6))
+
+
+def test_soft_strip_physics_on_an_adequate_mesh():
+    """E/E0 = 1/30 on the mesh "auto" picks: the snap-off of the converged branch (195.6 nm
+    at 600 to 2400 elements, well away from the 48 nm of the 300-element mesh) and a peak
+    within 1 % of the stretch-corrected Kendall force at 90° (a soft strip peels in the
+    Kendall regime), with no mesh warning before or after the run."""
+    import logging
+
+    from peelcont.analytic.kendall import kendall_force
+    from peelcont.analytic.reference import work_of_adhesion_finite_h
+    from peelcont.api import trace_scene
+    from peelcont.model.adequacy import check_mesh
+
+    overrides = [f"material.E={E0 / 30}", 'mesh.elements="auto"', *SNAP]
+    traced = trace_scene("gecko", overrides, options={"n_eigenvalues": 0})
+    scene, branch = traced.scene, traced.branch
+    assert check_mesh(scene).adequate
+    check(branch, traced.problem)
+    assert abs(branch.snap_off.lam - 196.0) < 1.0
+    w = work_of_adhesion_finite_h(10.0, 0.1, 0.4)
+    kendall = float(kendall_force(E0 / 30, 10.0, w, math.pi / 2))
+    assert abs(branch.peak_reaction / kendall - 1) < 0.01
+
+
+def test_inadequate_soft_mesh_warns(caplog):
+    """E/E0 = 1/30 on the default 300 elements: warned before the run (how many elements
+    would do), the run's reaction flagged as rippling element by element afterwards, and
+    both in the run's JSON summary."""
+    import logging
+
+    from peelcont.api import trace_scene
+    from peelcont.runner import summarize
+
+    overrides = [f"material.E={E0 / 30}", *SNAP]
+    with caplog.at_level(logging.WARNING, logger="peelcont.model.adequacy"):
+        traced = trace_scene("gecko", overrides, options={"n_eigenvalues": 0})
+    text = caplog.text
+    assert "mesh too coarse for the peel front" in text
+    assert "mesh.elements >= 644" in text
+    assert "mesh ripples" in text
+    # the wrong answer it warns about: an early snap-off
+    assert traced.branch.snap_off.lam < 100
+    mesh = summarize(traced.branch, traced.problem)["mesh_adequacy"]
+    assert not mesh["adequate"] and mesh["elements_needed"] == 644
+    assert mesh["ripples"]["mesh_ripples"]
 
 
 def test_branch_with_several_folds():

@@ -19,7 +19,7 @@ DEFAULTS = {
     "material": {"E": 2.0, "nu": 0.2, "shear_factor": 5 / 6},
     "adhesion": {"hamaker": 0.1, "r0": 0.4, "gauss_points": 4, "section_rotation": True,
                  "upper_face": True, "cutoff": None},
-    "mesh": {"elements": 300},
+    "mesh": {"elements": 300, "target_error": 1e-3},
     "beam": {"shear": True},
     "loading": {"control": "displacement", "angle": 90.0},
     "continuation": {"initial_step": 0.05, "min_step": 1e-7, "max_step": 50.0,
