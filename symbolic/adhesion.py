@@ -124,10 +124,38 @@ def expressions(stem: str, branch: str = "closed"):
     return value_gradient_hessian(closed_form(section_rotation, upper_face))
 
 
+#: The cutoff's switch (see :func:`switch`) starts at this fraction of the cutoff d_c.
+SWITCH_START = sp.Rational(1, 2)
+#: Arguments of the switch kernel: the lower face's height ``r_M − h/2`` of the
+#: unrotated section, where the switch starts and where it ends (the cutoff).
+sg = sp.Symbol("sg", real=True)
+s_on = sp.Symbol("on", positive=True)
+s_off = sp.Symbol("off", positive=True)
+
+
+def switch():
+    """(S, S', S'') of the cutoff's switching function of ``sg`` on ``[on, off]``.
+
+    The cutoff multiplies the line energy by ``S(r_M − h/2)``: ``S = 1`` below ``on``,
+    ``S = 0`` from ``off = d_c`` on, and in between the quintic smoothstep
+    ``1 − t³ (10 − 15 t + 6 t²)``, ``t = (sg − on) / (off − on)``, whose first and second
+    derivatives vanish at both ends. So ``S·W`` is a line energy whose value, gradient
+    (the force) and Hessian (the tangent) are continuous everywhere, and a quadrature
+    point whose section has ``r_M − h/2 ≥ d_c`` contributes exactly nothing and is
+    skipped. ``r_M − h/2`` rather than the lower face's gap ``r_M − (h/2)|cos θ|``:
+    it is linear in the DOFs (|cos θ| has a kink at vertical sections) and a lower
+    bound of every fibre's height, so a skipped section is at least d_c away."""
+    t = (sg - s_on) / (s_off - s_on)
+    S = 1 - t**3 * (10 - 15 * t + 6 * t**2)
+    S1 = sp.diff(S, sg)
+    return [S, S1, sp.diff(S1, sg)]
+
+
 def kernels():
     from symbolic.codegen import Kernel
 
-    out = []
+    out = [Kernel("adhesion_switch", (sg, s_on, s_off), switch(),
+                  doc="(S, S', S'') of the cutoff's switch on [on, off] (see switch()).")]
     parts = {
         "energy": (slice(0, 1), "W [GPa·nm]"),
         "gradient": (slice(1, 3), "(∂W/∂r_M, ∂W/∂θ)"),

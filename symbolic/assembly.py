@@ -15,7 +15,7 @@ combinations of :mod:`symbolic.adhesion`), named ``assemble_<beam>_<adhesion>`` 
 
 from __future__ import annotations
 
-from symbolic.adhesion import COMBINATIONS, has_series, series_condition
+from symbolic.adhesion import COMBINATIONS, SWITCH_START, has_series, series_condition
 
 BEAMS = {
     "reissner": ("beam_reissner_block(wb, n_el, le, EA, GA, EI)",
@@ -62,6 +62,8 @@ def assemble_{beam}_{stem}(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0
                 i += 1
     ok = True
     min_gap = np.inf
+    # the cutoff's switch acts on r_M − h/2 in [on, cutoff] (symbolic/adhesion.py)
+    on = {switch_start} * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
     m = 0
@@ -80,7 +82,7 @@ def assemble_{beam}_{stem}(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             wk[0, m] = rM
             wk[1, m] = th
@@ -108,6 +110,12 @@ def assemble_{beam}_{stem}(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0
                 and math.isfinite(Wtt)):
             ok = False
             continue
+        sg = wk[0, j] - 0.5 * h
+        if sg > on:
+            S, S1, S2 = adhesion_switch(sg, on, cutoff)
+            W, Wr, Wt, Wrr, Wrt, Wtt = (S * W, S1 * W + S * Wr, S * Wt,
+                                        S2 * W + 2.0 * S1 * Wr + S * Wrr, S1 * Wt + S * Wrt,
+                                        S * Wtt)
         e = which[j] // n_g
         g = which[j] - e * n_g
         o = 3 * e
@@ -148,6 +156,7 @@ def energies_{beam}_{stem}(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0
         pi_int += {beam_e}
     pi_c = 0.0
     ok = True
+    on = {switch_start} * cutoff
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -159,12 +168,14 @@ def energies_{beam}_{stem}(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             W = {stem}_energy(rM, th, hamaker, r0, h)
             if not math.isfinite(W):
                 ok = False
                 continue
+            if rM - 0.5 * h > on:
+                W *= adhesion_switch(rM - 0.5 * h, on, cutoff)[0]
             pi_c += gauss_w[e, g] * W
     return pi_int, pi_c, ok
 '''
@@ -184,7 +195,8 @@ def render() -> str:
     assert adhesion.BLOCK_OUT == 4
     assert list(beam.BLOCK_ROWS.values()) == list(range(8)) and beam.BLOCK_OUT == 8
     beam_names = sorted({n for rt, e in BEAMS.values() for n in (rt.split("(")[0], e.split("(")[0])})
-    adh_names = sorted({n for s in COMBINATIONS for n in (s, f"{s}_energy", f"{s}_block")})
+    adh_names = sorted({n for s in COMBINATIONS for n in (s, f"{s}_energy", f"{s}_block")}
+                       | {"adhesion_switch"})
     out = ["import math", "", "import numpy as np", "from numba import njit", "",
            f"from peelcont._generated.adhesion import {', '.join(adh_names)}",
            f"from peelcont._generated.beam import {', '.join(beam_names)}", ""]
@@ -203,5 +215,6 @@ def render() -> str:
         text += "\n" + ASSEMBLE.format(
             beam=b, stem=s, beam_rt=rt.format(dofs=DOFS), beam_e=e.format(dofs=DOFS),
             cos_abs="abs(math.cos(th))" if rotated else "1.0",
-            abs_c="abs(c)" if rotated else "1.0", trig=trig, series_mark=mark)
+            abs_c="abs(c)" if rotated else "1.0", trig=trig, series_mark=mark,
+            switch_start=repr(float(SWITCH_START)))
     return text

@@ -1,5 +1,5 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/adhesion.py.
-# source sha256 symbolic/adhesion.py: 0151d6e7f77604af2aaf7afbf96f575ef79ad084228eae48a00d3801aeb9ac6d
+# source sha256 symbolic/adhesion.py: a39426d1fb71ff481bc8722a9192ac82166d187fb35a4811ec9298289bf67264
 # source sha256 symbolic/lennard_jones.py: a85898c86eba2c02c58ef2c4c38ebf6fcddde0f6a89f5b23607dbb052e1138ce
 # source sha256 symbolic/codegen.py: 0847aebf023d1bd8882c48e17fc4c5f59d6e9c9b604a3021ac60056be4353884
 # Edit symbolic/adhesion.py and regenerate; `python -m symbolic --check` verifies.
@@ -9,7 +9,27 @@ import math
 
 from numba import njit
 
-__all__ = ["adhesion_full_energy", "adhesion_full_gradient", "adhesion_full_hessian", "adhesion_full", "adhesion_full_block", "adhesion_thick_energy", "adhesion_thick_gradient", "adhesion_thick_hessian", "adhesion_thick", "adhesion_thick_block", "adhesion_flat_energy", "adhesion_flat_gradient", "adhesion_flat_hessian", "adhesion_flat", "adhesion_flat_block", "adhesion_flat_thick_energy", "adhesion_flat_thick_gradient", "adhesion_flat_thick_hessian", "adhesion_flat_thick", "adhesion_flat_thick_block"]
+__all__ = ["adhesion_switch", "adhesion_full_energy", "adhesion_full_gradient", "adhesion_full_hessian", "adhesion_full", "adhesion_full_block", "adhesion_thick_energy", "adhesion_thick_gradient", "adhesion_thick_hessian", "adhesion_thick", "adhesion_thick_block", "adhesion_flat_energy", "adhesion_flat_gradient", "adhesion_flat_hessian", "adhesion_flat", "adhesion_flat_block", "adhesion_flat_thick_energy", "adhesion_flat_thick_gradient", "adhesion_flat_thick_hessian", "adhesion_flat_thick", "adhesion_flat_thick_block"]
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_switch(sg, on, off):
+    """(S, S', S'') of the cutoff's switch on [on, off] (see switch())."""
+    x0 = -on + sg
+    x1 = off - on
+    xr0 = (1.0/(x1))
+    x2 = 15.0*xr0
+    x3 = (x0*x0)
+    x4 = (xr0*xr0)
+    x5 = -x0*x2 + 6.0*x3*x4 + 10.0
+    x6 = (x0*x0*x0)
+    x7 = (xr0*xr0*xr0)
+    x8 = x6*x7
+    x9 = -2.0*on + 2.0*sg
+    x10 = -x2 + 6.0*x4*x9
+    x11 = x3*x7
+    x12 = 3.0*x5
+    return (-x5*x8 + 1.0, -x10*x8 - x11*x12, -6.0*x10*x11 - x12*x7*x9 - 12.0*x6*(xr0*xr0*xr0*xr0*xr0))
 
 
 @njit(cache=True, error_model="numpy")

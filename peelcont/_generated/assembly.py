@@ -1,5 +1,5 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/assembly.py.
-# source sha256 symbolic/assembly.py: 8601bb3f06759925e9cc923f5b213c753248a803d53168251bab38d6e12a2400
+# source sha256 symbolic/assembly.py: 92f809acf1f44b3d56628f4ef71c86302497bba3aba8025da53bd6270a12c9b0
 # source sha256 symbolic/codegen.py: 0847aebf023d1bd8882c48e17fc4c5f59d6e9c9b604a3021ac60056be4353884
 # Edit symbolic/assembly.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/assembly.py (see its docstring)."""
@@ -9,7 +9,7 @@ import math
 import numpy as np
 from numba import njit
 
-from peelcont._generated.adhesion import adhesion_flat, adhesion_flat_block, adhesion_flat_energy, adhesion_flat_thick, adhesion_flat_thick_block, adhesion_flat_thick_energy, adhesion_full, adhesion_full_block, adhesion_full_energy, adhesion_thick, adhesion_thick_block, adhesion_thick_energy
+from peelcont._generated.adhesion import adhesion_flat, adhesion_flat_block, adhesion_flat_energy, adhesion_flat_thick, adhesion_flat_thick_block, adhesion_flat_thick_energy, adhesion_full, adhesion_full_block, adhesion_full_energy, adhesion_switch, adhesion_thick, adhesion_thick_block, adhesion_thick_energy
 from peelcont._generated.beam import beam_reissner_block, beam_reissner_energy, beam_rigid_block, beam_rigid_energy
 
 __all__ = ["assemble_reissner_adhesion_full", "energies_reissner_adhesion_full", "assemble_reissner_adhesion_thick", "energies_reissner_adhesion_thick", "assemble_reissner_adhesion_flat", "energies_reissner_adhesion_flat", "assemble_reissner_adhesion_flat_thick", "energies_reissner_adhesion_flat_thick", "assemble_rigid_adhesion_full", "energies_rigid_adhesion_full", "assemble_rigid_adhesion_thick", "energies_rigid_adhesion_thick", "assemble_rigid_adhesion_flat", "energies_rigid_adhesion_flat", "assemble_rigid_adhesion_flat_thick", "energies_rigid_adhesion_flat_thick"]
@@ -50,6 +50,8 @@ def assemble_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
                 i += 1
     ok = True
     min_gap = np.inf
+    # the cutoff's switch acts on r_M − h/2 in [on, cutoff] (symbolic/adhesion.py)
+    on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
     m = 0
@@ -69,7 +71,7 @@ def assemble_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             wk[0, m] = rM
             wk[1, m] = th
@@ -99,6 +101,12 @@ def assemble_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
                 and math.isfinite(Wtt)):
             ok = False
             continue
+        sg = wk[0, j] - 0.5 * h
+        if sg > on:
+            S, S1, S2 = adhesion_switch(sg, on, cutoff)
+            W, Wr, Wt, Wrr, Wrt, Wtt = (S * W, S1 * W + S * Wr, S * Wt,
+                                        S2 * W + 2.0 * S1 * Wr + S * Wrr, S1 * Wt + S * Wrt,
+                                        S * Wtt)
         e = which[j] // n_g
         g = which[j] - e * n_g
         o = 3 * e
@@ -139,6 +147,7 @@ def energies_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
         pi_int += beam_reissner_energy(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
     pi_c = 0.0
     ok = True
+    on = 0.5 * cutoff
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -150,12 +159,14 @@ def energies_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             W = adhesion_full_energy(rM, th, hamaker, r0, h)
             if not math.isfinite(W):
                 ok = False
                 continue
+            if rM - 0.5 * h > on:
+                W *= adhesion_switch(rM - 0.5 * h, on, cutoff)[0]
             pi_c += gauss_w[e, g] * W
     return pi_int, pi_c, ok
 
@@ -195,6 +206,8 @@ def assemble_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, h
                 i += 1
     ok = True
     min_gap = np.inf
+    # the cutoff's switch acts on r_M − h/2 in [on, cutoff] (symbolic/adhesion.py)
+    on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
     m = 0
@@ -214,7 +227,7 @@ def assemble_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, h
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             wk[0, m] = rM
             wk[1, m] = th
@@ -242,6 +255,12 @@ def assemble_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, h
                 and math.isfinite(Wtt)):
             ok = False
             continue
+        sg = wk[0, j] - 0.5 * h
+        if sg > on:
+            S, S1, S2 = adhesion_switch(sg, on, cutoff)
+            W, Wr, Wt, Wrr, Wrt, Wtt = (S * W, S1 * W + S * Wr, S * Wt,
+                                        S2 * W + 2.0 * S1 * Wr + S * Wrr, S1 * Wt + S * Wrt,
+                                        S * Wtt)
         e = which[j] // n_g
         g = which[j] - e * n_g
         o = 3 * e
@@ -282,6 +301,7 @@ def energies_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, h
         pi_int += beam_reissner_energy(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
     pi_c = 0.0
     ok = True
+    on = 0.5 * cutoff
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -293,12 +313,14 @@ def energies_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, h
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             W = adhesion_thick_energy(rM, th, hamaker, r0, h)
             if not math.isfinite(W):
                 ok = False
                 continue
+            if rM - 0.5 * h > on:
+                W *= adhesion_switch(rM - 0.5 * h, on, cutoff)[0]
             pi_c += gauss_w[e, g] * W
     return pi_int, pi_c, ok
 
@@ -338,6 +360,8 @@ def assemble_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
                 i += 1
     ok = True
     min_gap = np.inf
+    # the cutoff's switch acts on r_M − h/2 in [on, cutoff] (symbolic/adhesion.py)
+    on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
     m = 0
@@ -357,7 +381,7 @@ def assemble_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             wk[0, m] = rM
             wk[1, m] = th
@@ -385,6 +409,12 @@ def assemble_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
                 and math.isfinite(Wtt)):
             ok = False
             continue
+        sg = wk[0, j] - 0.5 * h
+        if sg > on:
+            S, S1, S2 = adhesion_switch(sg, on, cutoff)
+            W, Wr, Wt, Wrr, Wrt, Wtt = (S * W, S1 * W + S * Wr, S * Wt,
+                                        S2 * W + 2.0 * S1 * Wr + S * Wrr, S1 * Wt + S * Wrt,
+                                        S * Wtt)
         e = which[j] // n_g
         g = which[j] - e * n_g
         o = 3 * e
@@ -425,6 +455,7 @@ def energies_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
         pi_int += beam_reissner_energy(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
     pi_c = 0.0
     ok = True
+    on = 0.5 * cutoff
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -436,12 +467,14 @@ def energies_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             W = adhesion_flat_energy(rM, th, hamaker, r0, h)
             if not math.isfinite(W):
                 ok = False
                 continue
+            if rM - 0.5 * h > on:
+                W *= adhesion_switch(rM - 0.5 * h, on, cutoff)[0]
             pi_c += gauss_w[e, g] * W
     return pi_int, pi_c, ok
 
@@ -481,6 +514,8 @@ def assemble_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss
                 i += 1
     ok = True
     min_gap = np.inf
+    # the cutoff's switch acts on r_M − h/2 in [on, cutoff] (symbolic/adhesion.py)
+    on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
     m = 0
@@ -500,7 +535,7 @@ def assemble_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             wk[0, m] = rM
             wk[1, m] = th
@@ -528,6 +563,12 @@ def assemble_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss
                 and math.isfinite(Wtt)):
             ok = False
             continue
+        sg = wk[0, j] - 0.5 * h
+        if sg > on:
+            S, S1, S2 = adhesion_switch(sg, on, cutoff)
+            W, Wr, Wt, Wrr, Wrt, Wtt = (S * W, S1 * W + S * Wr, S * Wt,
+                                        S2 * W + 2.0 * S1 * Wr + S * Wrr, S1 * Wt + S * Wrt,
+                                        S * Wtt)
         e = which[j] // n_g
         g = which[j] - e * n_g
         o = 3 * e
@@ -568,6 +609,7 @@ def energies_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss
         pi_int += beam_reissner_energy(le, EA, GA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
     pi_c = 0.0
     ok = True
+    on = 0.5 * cutoff
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -579,12 +621,14 @@ def energies_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             W = adhesion_flat_thick_energy(rM, th, hamaker, r0, h)
             if not math.isfinite(W):
                 ok = False
                 continue
+            if rM - 0.5 * h > on:
+                W *= adhesion_switch(rM - 0.5 * h, on, cutoff)[0]
             pi_c += gauss_w[e, g] * W
     return pi_int, pi_c, ok
 
@@ -624,6 +668,8 @@ def assemble_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
                 i += 1
     ok = True
     min_gap = np.inf
+    # the cutoff's switch acts on r_M − h/2 in [on, cutoff] (symbolic/adhesion.py)
+    on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
     m = 0
@@ -643,7 +689,7 @@ def assemble_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             wk[0, m] = rM
             wk[1, m] = th
@@ -673,6 +719,12 @@ def assemble_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
                 and math.isfinite(Wtt)):
             ok = False
             continue
+        sg = wk[0, j] - 0.5 * h
+        if sg > on:
+            S, S1, S2 = adhesion_switch(sg, on, cutoff)
+            W, Wr, Wt, Wrr, Wrt, Wtt = (S * W, S1 * W + S * Wr, S * Wt,
+                                        S2 * W + 2.0 * S1 * Wr + S * Wrr, S1 * Wt + S * Wrt,
+                                        S * Wtt)
         e = which[j] // n_g
         g = which[j] - e * n_g
         o = 3 * e
@@ -713,6 +765,7 @@ def energies_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
         pi_int += beam_rigid_energy(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
     pi_c = 0.0
     ok = True
+    on = 0.5 * cutoff
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -724,12 +777,14 @@ def energies_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             W = adhesion_full_energy(rM, th, hamaker, r0, h)
             if not math.isfinite(W):
                 ok = False
                 continue
+            if rM - 0.5 * h > on:
+                W *= adhesion_switch(rM - 0.5 * h, on, cutoff)[0]
             pi_c += gauss_w[e, g] * W
     return pi_int, pi_c, ok
 
@@ -769,6 +824,8 @@ def assemble_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hama
                 i += 1
     ok = True
     min_gap = np.inf
+    # the cutoff's switch acts on r_M − h/2 in [on, cutoff] (symbolic/adhesion.py)
+    on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
     m = 0
@@ -788,7 +845,7 @@ def assemble_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hama
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             wk[0, m] = rM
             wk[1, m] = th
@@ -816,6 +873,12 @@ def assemble_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hama
                 and math.isfinite(Wtt)):
             ok = False
             continue
+        sg = wk[0, j] - 0.5 * h
+        if sg > on:
+            S, S1, S2 = adhesion_switch(sg, on, cutoff)
+            W, Wr, Wt, Wrr, Wrt, Wtt = (S * W, S1 * W + S * Wr, S * Wt,
+                                        S2 * W + 2.0 * S1 * Wr + S * Wrr, S1 * Wt + S * Wrt,
+                                        S * Wtt)
         e = which[j] // n_g
         g = which[j] - e * n_g
         o = 3 * e
@@ -856,6 +919,7 @@ def energies_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hama
         pi_int += beam_rigid_energy(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
     pi_c = 0.0
     ok = True
+    on = 0.5 * cutoff
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -867,12 +931,14 @@ def energies_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hama
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             W = adhesion_thick_energy(rM, th, hamaker, r0, h)
             if not math.isfinite(W):
                 ok = False
                 continue
+            if rM - 0.5 * h > on:
+                W *= adhesion_switch(rM - 0.5 * h, on, cutoff)[0]
             pi_c += gauss_w[e, g] * W
     return pi_int, pi_c, ok
 
@@ -912,6 +978,8 @@ def assemble_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
                 i += 1
     ok = True
     min_gap = np.inf
+    # the cutoff's switch acts on r_M − h/2 in [on, cutoff] (symbolic/adhesion.py)
+    on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
     m = 0
@@ -931,7 +999,7 @@ def assemble_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             wk[0, m] = rM
             wk[1, m] = th
@@ -959,6 +1027,12 @@ def assemble_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
                 and math.isfinite(Wtt)):
             ok = False
             continue
+        sg = wk[0, j] - 0.5 * h
+        if sg > on:
+            S, S1, S2 = adhesion_switch(sg, on, cutoff)
+            W, Wr, Wt, Wrr, Wrt, Wtt = (S * W, S1 * W + S * Wr, S * Wt,
+                                        S2 * W + 2.0 * S1 * Wr + S * Wrr, S1 * Wt + S * Wrt,
+                                        S * Wtt)
         e = which[j] // n_g
         g = which[j] - e * n_g
         o = 3 * e
@@ -999,6 +1073,7 @@ def energies_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
         pi_int += beam_rigid_energy(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
     pi_c = 0.0
     ok = True
+    on = 0.5 * cutoff
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -1010,12 +1085,14 @@ def energies_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             W = adhesion_flat_energy(rM, th, hamaker, r0, h)
             if not math.isfinite(W):
                 ok = False
                 continue
+            if rM - 0.5 * h > on:
+                W *= adhesion_switch(rM - 0.5 * h, on, cutoff)[0]
             pi_c += gauss_w[e, g] * W
     return pi_int, pi_c, ok
 
@@ -1055,6 +1132,8 @@ def assemble_rigid_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w,
                 i += 1
     ok = True
     min_gap = np.inf
+    # the cutoff's switch acts on r_M − h/2 in [on, cutoff] (symbolic/adhesion.py)
+    on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
     m = 0
@@ -1074,7 +1153,7 @@ def assemble_rigid_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w,
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             wk[0, m] = rM
             wk[1, m] = th
@@ -1102,6 +1181,12 @@ def assemble_rigid_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w,
                 and math.isfinite(Wtt)):
             ok = False
             continue
+        sg = wk[0, j] - 0.5 * h
+        if sg > on:
+            S, S1, S2 = adhesion_switch(sg, on, cutoff)
+            W, Wr, Wt, Wrr, Wrt, Wtt = (S * W, S1 * W + S * Wr, S * Wt,
+                                        S2 * W + 2.0 * S1 * Wr + S * Wrr, S1 * Wt + S * Wrt,
+                                        S * Wtt)
         e = which[j] // n_g
         g = which[j] - e * n_g
         o = 3 * e
@@ -1142,6 +1227,7 @@ def energies_rigid_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w,
         pi_int += beam_rigid_energy(le, EA, EI, u[o], u[o + 1], u[o + 2], u[o + 3], u[o + 4], u[o + 5])
     pi_c = 0.0
     ok = True
+    on = 0.5 * cutoff
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(gauss_xi.shape[1]):
@@ -1153,11 +1239,13 @@ def energies_rigid_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w,
             if not gap > 0.0:
                 ok = False
                 continue
-            if gap > cutoff:
+            if rM - 0.5 * h >= cutoff:
                 continue
             W = adhesion_flat_thick_energy(rM, th, hamaker, r0, h)
             if not math.isfinite(W):
                 ok = False
                 continue
+            if rM - 0.5 * h > on:
+                W *= adhesion_switch(rM - 0.5 * h, on, cutoff)[0]
             pi_c += gauss_w[e, g] * W
     return pi_int, pi_c, ok

@@ -15,11 +15,14 @@ N1 = 1 − ξ, N2 = ξ) sees the axis height ``r_M = y0 + N1 u_y1 + N2 u_y2`` an
 ``θ = N1 θ1 + N2 θ2``; it contributes ``w W(r_M, θ)`` to Π_c and acts on
 ``(u_y1, θ1, u_y2, θ2)`` only: no horizontal force (frictionless, flat substrate).
 
-With a cutoff d_c, quadrature points whose lower face is farther than d_c from the
-substrate are skipped. Every fibre of such a section is at least d_c away, where
-``|T(r)| ≤ A_H / (6π r³)`` (r ≥ r0), so each skipped point drops at most
-``w h A_H / (6π d_c³)`` of energy and ``Π_c`` changes by at most
-``L_c h A_H / (6π d_c³)`` in total (see :func:`cutoff_energy_bound`, also for the
+With a cutoff d_c the line energy is ``S(r_M − h/2) W`` with the smooth switch S of
+symbolic/adhesion.py: 1 below d_c/2, 0 from d_c on, C² in between, so energy, force
+and tangent stay continuous and the energy identity holds. Quadrature points with
+``r_M − h/2 ≥ d_c`` contribute nothing and are skipped before any kernel is evaluated.
+Only points with ``r_M − h/2 > d_c/2`` are changed; every fibre of such a section is
+farther than d_c/2 from the substrate, where ``|T(r)| ≤ A_H / (6π r³)`` (r ≥ r0), so
+each changes by at most ``w h A_H / (6π (d_c/2)³)`` of energy and ``Π_c`` by at most
+``L_c h A_H / (6π (d_c/2)³)`` in total (see :func:`cutoff_energy_bound`, also for the
 thick film).
 """
 
@@ -29,6 +32,10 @@ import math
 
 import numpy as np
 from numba import njit
+
+#: The cutoff's switch starts at this fraction of the cutoff (SWITCH_START of
+#: symbolic/adhesion.py, which the generated loops use).
+SWITCH_START = 0.5
 
 
 @njit(cache=True)
@@ -125,12 +132,14 @@ def cutoff_energy_bound(adhesive_length: float, height: float, hamaker: float,
                         cutoff: float, upper_face: bool = True, cos_min: float = 1.0) -> float:
     """Upper bound on |Π_c(cut) − Π_c(full)| [nJ/m] for a cutoff distance ``cutoff`` [nm].
 
-    For r ≥ r_eq, ``0 ≤ −T(r) ≤ A_H / (6π r³)``. A skipped section has every fibre at
-    least ``d_c`` away, so with both faces ``|W| ≤ h A_H / (6π d_c³)``; for the thick film
-    (``upper_face`` off) ``|W| ≤ A_H / (12π d_c² |cos θ|)``. Summed over the adhesive
-    length: ``L_c`` times that. ``cos_min`` is the smallest |cos θ| among the skipped
-    points (thick film only). Valid for ``cutoff ≥ r_eq``.
+    The switch changes only sections with ``r_M − h/2 > d_on = d_c/2``
+    (``SWITCH_START``), whose fibres are all farther than d_on. For r ≥ r_eq,
+    ``0 ≤ −T(r) ≤ A_H / (6π r³)``, so with both faces ``|W| ≤ h A_H / (6π d_on³)``; for
+    the thick film (``upper_face`` off) ``|W| ≤ A_H / (12π d_on² |cos θ|)``. Summed
+    over the adhesive length: ``L_c`` times that. ``cos_min`` is the smallest
+    |cos θ| among the changed points (thick film only). Valid for ``d_on ≥ r_eq``.
     """
+    on = SWITCH_START * cutoff
     if upper_face:
-        return adhesive_length * height * hamaker / (6 * math.pi * cutoff**3)
-    return adhesive_length * hamaker / (12 * math.pi * cutoff**2 * cos_min)
+        return adhesive_length * height * hamaker / (6 * math.pi * on**3)
+    return adhesive_length * hamaker / (12 * math.pi * on**2 * cos_min)

@@ -80,9 +80,9 @@ class Exercised:
     skipped_points : int
         Quadrature points beyond the cutoff.
     cutoff_margin : float
-        Smallest distance of a quadrature point's gap from the cutoff [nm] (inf without
-        one). The hard cutoff makes R jump where a point crosses it: a margin below the
-        finite-difference steps (about 1e-2 … 1e-8 of min(r0, ℓ)) explains a failure.
+        Smallest distance of a quadrature point's ``r_M − h/2`` from the cutoff [nm]
+        (inf without one). The cutoff's switch is C² (symbolic/adhesion.py), so R and K
+        are continuous there; the margin says how close a point is to being skipped.
     """
 
     min_gap_r0: float
@@ -126,7 +126,8 @@ def exercised(view, u) -> Exercised:
     th = (1 - xi) * th1 + xi * th2
     c = np.abs(np.cos(th)) if view.section_rotation else np.ones_like(th)
     gap = (r_m - 0.5 * view.height * c).ravel()
-    evaluated = gap <= view.cutoff
+    # the cutoff skips sections with r_M − h/2 >= d_c (symbolic/adhesion.py's switch)
+    evaluated = (r_m - 0.5 * view.height).ravel() < view.cutoff
     series = 0
     if view.section_rotation and view.upper_face:
         series = int(np.count_nonzero(
@@ -140,7 +141,7 @@ def exercised(view, u) -> Exercised:
         max_rotation_deg=float(np.degrees(np.abs(u[:, 2]).max())),
         stretch=(float(stretch.min()), float(stretch.max())),
         series_points=series, skipped_points=int(np.count_nonzero(~evaluated)),
-        cutoff_margin=(float(np.abs(gap - view.cutoff).min())
+        cutoff_margin=(float(np.abs((r_m - 0.5 * view.height).ravel() - view.cutoff).min())
                        if math.isfinite(view.cutoff) and gap.size else math.inf))
 
 

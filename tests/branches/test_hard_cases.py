@@ -102,6 +102,23 @@ def test_inadequate_soft_mesh_warns(caplog):
     assert mesh["ripples"]["mesh_ripples"]
 
 
+@pytest.mark.parametrize("cutoff", [2.0, 5.0, 10.0])
+def test_smooth_cutoff_reaches_snap_off_with_the_energy_identity(cutoff):
+    """With the smooth cutoff (symbolic/adhesion.py's switch) the line energy, force and
+    tangent stay continuous, so the branch reaches its snap-off and the two peeling
+    works agree to 1e-8; W moves from the uncut one by less than the documented bound
+    on the adhesion energy the switch changes, taken at both ends of the work."""
+    from peelcont.model.assembly import cutoff_energy_bound
+
+    problem, branch = traced(SNAP + (f"adhesion.cutoff={cutoff}",))
+    check(branch, problem)
+    assert branch.snap_off is not None and branch.snap_off.status == "located"
+    assert branch.work_relative_difference <= 1e-8
+    _, ref = traced(SNAP)
+    bound = cutoff_energy_bound(150.0, 10.0, 0.1, cutoff)
+    assert abs(branch.peeling_work - ref.peeling_work) <= 2 * bound
+
+
 def test_branch_with_several_folds():
     """The whole gecko branch: snap-off fold, the fold where the free tip's branch turns,
     the fold where the tip lets go; stability changes at each."""

@@ -221,7 +221,7 @@ def test_adhesion_assembly_is_the_sum_over_quadrature_points(effects, cutoff):
     ok, min_gap = p.assemble_full(u, R, band, stiffness=(0.0, 0.0, 0.0), energy=energy)
     assert ok
     R_ref, K_ref = np.zeros_like(R), np.zeros((R.size, R.size))
-    pi_c, gaps, n_series, n_cut = 0.0, [], 0, 0
+    pi_c, gaps, n_series, n_cut, n_switched = 0.0, [], 0, 0, 0
     A, r0, h = p.adhesion_params
     for e in range(p.mesh.gauss_xi.shape[0]):
         for g in range(p.mesh.gauss_xi.shape[1]):
@@ -232,11 +232,18 @@ def test_adhesion_assembly_is_the_sum_over_quadrature_points(effects, cutoff):
             t = N @ u[dofs_t]
             c = abs(math.cos(t)) if rotated else 1.0
             gaps.append(rM - 0.5 * h * c)
-            if gaps[-1] > (math.inf if cutoff is None else cutoff):
+            d_c = math.inf if cutoff is None else cutoff
+            if rM - 0.5 * h >= d_c:
                 n_cut += 1
                 continue
             n_series += stem == "adhesion_full" and c * h < 0.1 * rM
             W, Wr, Wt, Wrr, Wrt, Wtt = getattr(gen, stem)(rM, t, A, r0, h)
+            if rM - 0.5 * h > 0.5 * d_c:  # the cutoff's switch S(r_M − h/2) times W
+                n_switched += 1
+                S, S1, S2 = gen.adhesion_switch(rM - 0.5 * h, 0.5 * d_c, d_c)
+                W, Wr, Wt, Wrr, Wrt, Wtt = (S * W, S1 * W + S * Wr, S * Wt,
+                                            S2 * W + 2 * S1 * Wr + S * Wrr,
+                                            S1 * Wt + S * Wrt, S * Wtt)
             pi_c += w * W
             grad = {"r": Wr, "t": Wt}
             hess = {("r", "r"): Wrr, ("r", "t"): Wrt, ("t", "r"): Wrt, ("t", "t"): Wtt}
@@ -248,7 +255,7 @@ def test_adhesion_assembly_is_the_sum_over_quadrature_points(effects, cutoff):
     if stem == "adhesion_full":
         assert n_series >= 4  # both branches are exercised
     if cutoff is not None:
-        assert n_cut >= 8
+        assert n_cut >= 8 and n_switched >= 4
     assert min_gap == min(gaps)
     assert energy[1] == pytest.approx(pi_c, rel=1e-13)
     assert np.allclose(R, R_ref, rtol=1e-13, atol=1e-13 * np.abs(R_ref).max())

@@ -83,14 +83,13 @@ def test_stress_states_are_admissible_and_reach_their_ranges(combo, control):
 
 
 def test_the_distance_to_a_cutoff_is_reported():
-    """The hard cutoff makes R jump where a quadrature point crosses it; the state line
-    says how close the nearest point is (a failure at a margin below the FD steps is that
-    jump, not a wrong tangent)."""
+    """The state line says how close the nearest quadrature point is to being skipped by
+    the cutoff, which skips sections with r_M − h/2 >= d_c (symbolic/adhesion.py)."""
     ad = ModelAdapter(small_scene("adhesion.cutoff=0.28"))
     u = dict(stress_states(ad.view))["compressed"]
     ex = exercised(ad.view, u)
-    gaps = _quadrature_points(ad.view, u)[:, 2]
-    assert ex.cutoff_margin == pytest.approx(np.abs(gaps - 0.28).min(), rel=1e-12)
-    assert ex.skipped_points == int((gaps > 0.28).sum()) > 0
+    low = _quadrature_points(ad.view, u)[:, 0] - 0.5 * ad.view.height
+    assert ex.cutoff_margin == pytest.approx(np.abs(low - 0.28).min(), rel=1e-12)
+    assert ex.skipped_points == int((low >= 0.28).sum()) > 0
     assert "closest" in ex.describe()
     assert math.isinf(exercised(ModelAdapter(small_scene()).view, u).cutoff_margin)

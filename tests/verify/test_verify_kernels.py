@@ -84,10 +84,10 @@ def test_every_combination_and_gauss_count_on_a_finer_mesh(combo, gauss):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("cutoff", [10.0, 20.0])
+@pytest.mark.parametrize("cutoff", [2.0, 5.0, 10.0, 20.0])
 def test_cutoffs_on_the_default_mesh(cutoff):
-    """The cutoffs whose branches reach snap-off on 300 elements (issue 16: 1, 2 and 5 nm
-    stall on the hard cut, where no derivative exists)."""
+    """Cutoffs on 300 elements, at branch states up to the snap-off (the smooth switch
+    of symbolic/adhesion.py: 2 and 5 nm stalled on the former hard cut)."""
     scene = small_scene(f"adhesion.cutoff={cutoff}", "mesh.elements=300")
     report = verify_scene(scene, points=6)
     branch = assert_passes(report, 6)
