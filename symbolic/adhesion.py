@@ -17,6 +17,13 @@ adhesion_flat      off               on              V(r_M + h/2) − V(r_M − 
 adhesion_flat_thick off              off             −V(r_M − h/2)
 =================  ================  ==============  =====================================
 
+Separate switches (``adhesion.cos_factor``, ``adhesion.moment``, each defaulting to
+``section_rotation``) select four more kernels: ``adhesion_cos`` (1/cos θ factor, fibres
+at r_M + ξ): [V(r_M + h/2) − V(r_M − h/2)] / c; ``adhesion_moment`` (fibres at the
+rotated heights, no factor): V(r2) − V(r1); and their ``_thick`` forms without the upper
+face. The ``_cos`` kernels, like the thick one, have no finite limit at c → 0 (a
+vertical section then counts infinitely often); the ``_moment`` ones tend to 0 there.
+
 Vertical sections. For ``adhesion_full`` the closed form is 0/0 as c → 0; its limit is
 ``h T(r_M)``. With the small parameter ``s = h |c| / (2 r_M)`` (half the thickness's
 vertical extent over the axis height) the closed form loses about ``ε / s³`` relative in
@@ -68,7 +75,8 @@ sin_th = sp.Symbol("s", real=True)
 BLOCK_ROWS = {"rM": 0, "th": 1, "c": 2, "s": 3}
 BLOCK_OUT = 4
 
-#: kernel stem → (section_rotation, upper_face)
+#: kernel stem → (section_rotation, upper_face): the four combinations of the
+#: ``section_rotation`` switch, which turns the 1/cos θ factor and the moment together.
 COMBINATIONS = {
     "adhesion_full": (True, True),
     "adhesion_thick": (True, False),
@@ -76,14 +84,40 @@ COMBINATIONS = {
     "adhesion_flat_thick": (False, False),
 }
 
+#: kernel stem → (cos_factor, moment, upper_face), all eight: the four above and the
+#: ones with only the 1/cos θ factor (``_cos``) or only the rotated fibre heights, the
+#: adhesion moment's source (``_moment``).
+EFFECTS = {
+    "adhesion_full": (True, True, True),
+    "adhesion_thick": (True, True, False),
+    "adhesion_flat": (False, False, True),
+    "adhesion_flat_thick": (False, False, False),
+    "adhesion_cos": (True, False, True),
+    "adhesion_cos_thick": (True, False, False),
+    "adhesion_moment": (False, True, True),
+    "adhesion_moment_thick": (False, True, False),
+}
 
-def closed_form(section_rotation: bool, upper_face: bool):
-    """W of (S6) in closed form for one effect combination [nJ/m per nm = GPa·nm]."""
-    c = sp.cos(th) if section_rotation else sp.Integer(1)
-    r1 = rM - h / 2 * c
-    r2 = rM + h / 2 * c
+
+def closed_form(section_rotation: bool, upper_face: bool, *, cos_factor=None, moment=None):
+    """W of (S6) in closed form for one effect combination [nJ/m per nm = GPa·nm].
+
+    ``cos_factor`` (the 1/cos θ factor) and ``moment`` (fibres at the rotated heights
+    r_M + ξ cos θ) default to ``section_rotation``."""
+    cos_factor = section_rotation if cos_factor is None else cos_factor
+    moment = section_rotation if moment is None else moment
+    c = sp.cos(th)
+    ch = c if moment else sp.Integer(1)
+    r1 = rM - h / 2 * ch
+    r2 = rM + h / 2 * ch
     top = potential(r2) if upper_face else sp.Integer(0)
-    return (top - potential(r1)) / c
+    bottom = potential(r1)
+    if not moment:
+        # (V(r2) − V(r1)) / cos θ with unrotated heights: the integral of T over ξ
+        return (top - bottom) / (c if cos_factor else sp.Integer(1))
+    if cos_factor:
+        return (top - bottom) / c
+    return top - bottom  # ∫ T(r_M + ξ c) dξ times c: no 1/cos θ
 
 
 def series(order: int = SERIES_ORDER):
@@ -116,12 +150,13 @@ def value_gradient_hessian(w):
 
 def expressions(stem: str, branch: str = "closed"):
     """The six outputs of one kernel on one branch ("closed" or "series")."""
-    section_rotation, upper_face = COMBINATIONS[stem]
+    cos_factor, moment, upper_face = EFFECTS[stem]
     if branch == "series":
         if not has_series(stem):
             raise ValueError(f"{stem} has no series branch")
         return value_gradient_hessian(series())
-    return value_gradient_hessian(closed_form(section_rotation, upper_face))
+    return value_gradient_hessian(closed_form(cos_factor, upper_face, cos_factor=cos_factor,
+                                              moment=moment))
 
 
 #: The cutoff's switch (see :func:`switch`) starts at this fraction of the cutoff d_c.
@@ -162,10 +197,15 @@ def kernels():
         "hessian": (slice(3, 6), "(∂²W/∂r_M², ∂²W/∂r_M∂θ, ∂²W/∂θ²)"),
         "all": (slice(0, 6), "(W, W_r, W_θ, W_rr, W_rθ, W_θθ)"),
     }
-    for stem, (rot, upper) in COMBINATIONS.items():
+    for stem, (cosf, mom, upper) in EFFECTS.items():
         closed = expressions(stem, "closed")
         ser = expressions(stem, "series") if has_series(stem) else None
-        effects = f"section_rotation={'on' if rot else 'off'}, upper_face={'on' if upper else 'off'}"
+        if stem in COMBINATIONS:
+            effects = (f"section_rotation={'on' if cosf else 'off'}, "
+                       f"upper_face={'on' if upper else 'off'}")
+        else:
+            effects = (f"cos_factor={'on' if cosf else 'off'}, moment={'on' if mom else 'off'}, "
+                       f"upper_face={'on' if upper else 'off'}")
         for part, (sl, what) in parts.items():
             name = stem if part == "all" else f"{stem}_{part}"
             piece = None

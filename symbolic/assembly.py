@@ -8,14 +8,14 @@ reference to a dispatcher object that does not survive pickling). With the kerne
 called by name, each variant is an ordinary cached function, and a scene compiles only
 its own variant and the two kernels that variant calls.
 
-Variants: beam element (Reissner or shear-rigid) × adhesion kernel (four effect
-combinations of :mod:`symbolic.adhesion`), named ``assemble_<beam>_<adhesion>`` and
+Variants: beam element (Reissner or shear-rigid) × adhesion kernel (eight effect
+combinations of :mod:`symbolic.adhesion`, ``EFFECTS``), named ``assemble_<beam>_<adhesion>`` and
 ``energies_<beam>_<adhesion>``.
 """
 
 from __future__ import annotations
 
-from symbolic.adhesion import COMBINATIONS, SWITCH_START, has_series, series_condition
+from symbolic.adhesion import EFFECTS, SWITCH_START, has_series, series_condition
 
 BEAMS = {
     "reissner": ("beam_reissner_block(wb, n_el, le, EA, GA, EI)",
@@ -183,7 +183,7 @@ def energies_{beam}_{stem}(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0
 
 def variants():
     """(beam, adhesion stem) pairs, in a fixed order."""
-    return [(b, s) for b in BEAMS for s in COMBINATIONS]
+    return [(b, s) for b in BEAMS for s in EFFECTS]
 
 
 def render() -> str:
@@ -195,7 +195,7 @@ def render() -> str:
     assert adhesion.BLOCK_OUT == 4
     assert list(beam.BLOCK_ROWS.values()) == list(range(8)) and beam.BLOCK_OUT == 8
     beam_names = sorted({n for rt, e in BEAMS.values() for n in (rt.split("(")[0], e.split("(")[0])})
-    adh_names = sorted({n for s in COMBINATIONS for n in (s, f"{s}_energy", f"{s}_block")}
+    adh_names = sorted({n for s in EFFECTS for n in (s, f"{s}_energy", f"{s}_block")}
                        | {"adhesion_switch"})
     out = ["import math", "", "import numpy as np", "from numba import njit", "",
            f"from peelcont._generated.adhesion import {', '.join(adh_names)}",
@@ -205,10 +205,10 @@ def render() -> str:
     text = "\n".join(out) + "\n"
     indent = "\n" + " " * 12
     for b, s in variants():
-        rotated = COMBINATIONS[s][0]
+        cos_factor, rotated, _ = EFFECTS[s]  # rotated: fibres at the rotated heights
         rt, e = BEAMS[b]
         # (cos and sin together: the compiler computes both in one call)
-        trig = f"c = math.cos(th){indent}s = math.sin(th)" if rotated else \
+        trig = f"c = math.cos(th){indent}s = math.sin(th)" if (rotated or cos_factor) else \
             f"c = 1.0{indent}s = 0.0"
         mark = (f"if {series_condition('c')}:{indent}    series[n_series] = m"
                 f"{indent}    n_series += 1") if has_series(s) else "# (no series branch)"

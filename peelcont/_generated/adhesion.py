@@ -1,5 +1,5 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/adhesion.py.
-# source sha256 symbolic/adhesion.py: a39426d1fb71ff481bc8722a9192ac82166d187fb35a4811ec9298289bf67264
+# source sha256 symbolic/adhesion.py: 9c3ef4594a2e8e95d29dd5c9809ca7e6d7d81915ac367bf361d3329fb53502a2
 # source sha256 symbolic/lennard_jones.py: a85898c86eba2c02c58ef2c4c38ebf6fcddde0f6a89f5b23607dbb052e1138ce
 # source sha256 symbolic/codegen.py: 0847aebf023d1bd8882c48e17fc4c5f59d6e9c9b604a3021ac60056be4353884
 # Edit symbolic/adhesion.py and regenerate; `python -m symbolic --check` verifies.
@@ -9,7 +9,7 @@ import math
 
 from numba import njit
 
-__all__ = ["adhesion_switch", "adhesion_full_energy", "adhesion_full_gradient", "adhesion_full_hessian", "adhesion_full", "adhesion_full_block", "adhesion_thick_energy", "adhesion_thick_gradient", "adhesion_thick_hessian", "adhesion_thick", "adhesion_thick_block", "adhesion_flat_energy", "adhesion_flat_gradient", "adhesion_flat_hessian", "adhesion_flat", "adhesion_flat_block", "adhesion_flat_thick_energy", "adhesion_flat_thick_gradient", "adhesion_flat_thick_hessian", "adhesion_flat_thick", "adhesion_flat_thick_block"]
+__all__ = ["adhesion_switch", "adhesion_full_energy", "adhesion_full_gradient", "adhesion_full_hessian", "adhesion_full", "adhesion_full_block", "adhesion_thick_energy", "adhesion_thick_gradient", "adhesion_thick_hessian", "adhesion_thick", "adhesion_thick_block", "adhesion_flat_energy", "adhesion_flat_gradient", "adhesion_flat_hessian", "adhesion_flat", "adhesion_flat_block", "adhesion_flat_thick_energy", "adhesion_flat_thick_gradient", "adhesion_flat_thick_hessian", "adhesion_flat_thick", "adhesion_flat_thick_block", "adhesion_cos_energy", "adhesion_cos_gradient", "adhesion_cos_hessian", "adhesion_cos", "adhesion_cos_block", "adhesion_cos_thick_energy", "adhesion_cos_thick_gradient", "adhesion_cos_thick_hessian", "adhesion_cos_thick", "adhesion_cos_thick_block", "adhesion_moment_energy", "adhesion_moment_gradient", "adhesion_moment_hessian", "adhesion_moment", "adhesion_moment_block", "adhesion_moment_thick_energy", "adhesion_moment_thick_gradient", "adhesion_moment_thick_hessian", "adhesion_moment_thick", "adhesion_moment_thick_block"]
 
 
 @njit(cache=True, error_model="numpy")
@@ -718,3 +718,485 @@ def adhesion_flat_thick_block(wk, m, hamaker, r0, h):
         wk[7, j] = -x3*(x0*(xr1*xr1*xr1*xr1) - 0.2*x2*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1))
         wk[8, j] = 0.0
         wk[9, j] = 0.0
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_cos_energy(rM, th, hamaker, r0, h):
+    """W [GPa·nm] of (S6) with cos_factor=on, moment=off, upper_face=on."""
+    x0 = (r0*r0)
+    xr0 = (1.0/(x0))
+    x1 = (0.5)*h
+    x2 = rM - x1
+    xr1 = (1.0/(x2))
+    x3 = (0.002777777777777778)*(r0*r0*r0*r0*r0*r0*r0*r0)
+    x4 = (1.0/(math.pi))
+    x5 = xr0
+    x6 = rM + x1
+    xr2 = (1.0/(x6))
+    return (-0.5*hamaker*x4*x5*((0.16666666666666666)*x0*(xr1*xr1) - x3*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)) + (0.5)*hamaker*x4*x5*((0.16666666666666666)*x0*(xr2*xr2) - x3*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)))/math.cos(th)
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_cos_gradient(rM, th, hamaker, r0, h):
+    """(∂W/∂r_M, ∂W/∂θ) of (S6) with cos_factor=on, moment=off, upper_face=on."""
+    x0 = math.cos(th)
+    xr0 = (1.0/(x0))
+    x1 = (0.5)*h
+    x2 = rM - x1
+    xr2 = (1.0/(x2))
+    x3 = (r0*r0)
+    xr3 = (1.0/(x3))
+    x4 = (0.3333333333333333)*x3
+    x5 = (r0*r0*r0*r0*r0*r0*r0*r0)
+    x6 = (0.022222222222222223)*x5
+    x7 = (1.0/(math.pi))
+    x8 = xr3
+    x9 = (0.5)*hamaker*x7*x8
+    x10 = rM + x1
+    xr1 = (1.0/(x10))
+    x11 = (0.002777777777777778)*x5
+    return (xr0*((0.5)*hamaker*x7*x8*(-x4*(xr1*xr1*xr1) + x6*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)) - x9*(-x4*(xr2*xr2*xr2) + x6*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2))), (xr0*xr0)*((0.5)*hamaker*x7*x8*(-x11*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1) + (0.16666666666666666)*x3*(xr1*xr1)) - x9*(-x11*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2) + (0.16666666666666666)*x3*(xr2*xr2)))*math.sin(th))
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_cos_hessian(rM, th, hamaker, r0, h):
+    """(∂²W/∂r_M², ∂²W/∂r_M∂θ, ∂²W/∂θ²) of (S6) with cos_factor=on, moment=off, upper_face=on."""
+    x0 = math.cos(th)
+    xr0 = (1.0/(x0))
+    x1 = xr0
+    x2 = (r0*r0)
+    xr2 = (1.0/(x2))
+    x3 = (0.5)*h
+    x4 = rM - x3
+    xr3 = (1.0/(x4))
+    x5 = (r0*r0*r0*r0*r0*r0*r0*r0)
+    x6 = (0.2)*x5
+    x7 = (1.0/(math.pi))
+    x8 = xr2
+    x9 = (0.5)*hamaker*x7*x8
+    x10 = rM + x3
+    xr1 = (1.0/(x10))
+    x11 = math.sin(th)
+    x12 = (0.3333333333333333)*x2
+    x13 = (0.022222222222222223)*x5
+    x14 = (0.002777777777777778)*x5
+    x15 = (0.5)*hamaker*x7*x8*(-x14*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1) + (0.16666666666666666)*x2*(xr1*xr1)) - x9*(-x14*(xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3) + (0.16666666666666666)*x2*(xr3*xr3))
+    return (x1*((0.5)*hamaker*x7*x8*(x2*(xr1*xr1*xr1*xr1) - x6*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)) - x9*(x2*(xr3*xr3*xr3*xr3) - x6*(xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3))), x11*(xr0*xr0)*((0.5)*hamaker*x7*x8*(-x12*(xr1*xr1*xr1) + x13*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)) - x9*(-x12*(xr3*xr3*xr3) + x13*(xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3))), x1*x15 + 2.0*(x11*x11)*x15*(xr0*xr0*xr0))
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_cos(rM, th, hamaker, r0, h):
+    """(W, W_r, W_θ, W_rr, W_rθ, W_θθ) of (S6) with cos_factor=on, moment=off, upper_face=on."""
+    x0 = math.cos(th)
+    xr0 = (1.0/(x0))
+    x1 = xr0
+    x2 = (r0*r0)
+    xr2 = (1.0/(x2))
+    x3 = (0.5)*h
+    x4 = rM - x3
+    xr3 = (1.0/(x4))
+    x5 = (r0*r0*r0*r0*r0*r0*r0*r0)
+    x6 = (0.002777777777777778)*x5
+    x7 = (1.0/(math.pi))
+    x8 = xr2
+    x9 = (0.5)*hamaker*x7*x8
+    x10 = rM + x3
+    xr1 = (1.0/(x10))
+    x11 = (0.5)*hamaker*x7*x8*((0.16666666666666666)*x2*(xr1*xr1) - x6*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)) - x9*((0.16666666666666666)*x2*(xr3*xr3) - x6*(xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3))
+    x12 = x1*x11
+    x13 = (0.3333333333333333)*x2
+    x14 = (0.022222222222222223)*x5
+    x15 = (0.5)*hamaker*x7*x8*(-x13*(xr1*xr1*xr1) + x14*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)) - x9*(-x13*(xr3*xr3*xr3) + x14*(xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3))
+    x16 = math.sin(th)
+    x17 = x16*(xr0*xr0)
+    x18 = (0.2)*x5
+    return (x12, x1*x15, x11*x17, x1*((0.5)*hamaker*x7*x8*(-x18*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1) + x2*(xr1*xr1*xr1*xr1)) - x9*(-x18*(xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3) + x2*(xr3*xr3*xr3*xr3))), x15*x17, 2.0*x11*(x16*x16)*(xr0*xr0*xr0) + x12)
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_cos_block(wk, m, hamaker, r0, h):
+    """(W, W_r, W_θ, W_rr, W_rθ, W_θθ) of (S6), closed form, with cos_factor=on, moment=off, upper_face=on, for columns j < m of wk (see the module docstring)."""
+    for j in range(m):
+        rM = wk[0, j]
+        c = wk[2, j]
+        s = wk[3, j]
+        xr0 = (1.0/(c))
+        x0 = xr0
+        x1 = (r0*r0)
+        xr1 = (1.0/(x1))
+        x2 = (0.5)*h
+        x3 = rM - x2
+        xr2 = (1.0/(x3))
+        x4 = (r0*r0*r0*r0*r0*r0*r0*r0)
+        x5 = (0.002777777777777778)*x4
+        x6 = (1.0/(math.pi))
+        x7 = xr1
+        x8 = (0.5)*hamaker*x6*x7
+        x9 = rM + x2
+        xr3 = (1.0/(x9))
+        x10 = (0.5)*hamaker*x6*x7*((0.16666666666666666)*x1*(xr3*xr3) - x5*(xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3)) - x8*((0.16666666666666666)*x1*(xr2*xr2) - x5*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2))
+        x11 = x0*x10
+        x12 = (0.3333333333333333)*x1
+        x13 = (0.022222222222222223)*x4
+        x14 = (0.5)*hamaker*x6*x7*(-x12*(xr3*xr3*xr3) + x13*(xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3)) - x8*(-x12*(xr2*xr2*xr2) + x13*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2))
+        x15 = s*(xr0*xr0)
+        x16 = (0.2)*x4
+        wk[4, j] = x11
+        wk[5, j] = x0*x14
+        wk[6, j] = x10*x15
+        wk[7, j] = x0*((0.5)*hamaker*x6*x7*(x1*(xr3*xr3*xr3*xr3) - x16*(xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3*xr3)) - x8*(x1*(xr2*xr2*xr2*xr2) - x16*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)))
+        wk[8, j] = x14*x15
+        wk[9, j] = 2.0*(s*s)*x10*(xr0*xr0*xr0) + x11
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_cos_thick_energy(rM, th, hamaker, r0, h):
+    """W [GPa·nm] of (S6) with cos_factor=on, moment=off, upper_face=off."""
+    x0 = (r0*r0)
+    xr0 = (1.0/(x0))
+    x1 = -0.5*h + rM
+    xr1 = (1.0/(x1))
+    return -0.5*hamaker*xr0*(-0.002777777777777778*(r0*r0*r0*r0*r0*r0*r0*r0)*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1) + (0.16666666666666666)*x0*(xr1*xr1))/(math.pi*math.cos(th))
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_cos_thick_gradient(rM, th, hamaker, r0, h):
+    """(∂W/∂r_M, ∂W/∂θ) of (S6) with cos_factor=on, moment=off, upper_face=off."""
+    x0 = math.cos(th)
+    xr0 = (1.0/(x0))
+    x1 = (r0*r0)
+    xr1 = (1.0/(x1))
+    x2 = -0.5*h + rM
+    xr2 = (1.0/(x2))
+    x3 = (r0*r0*r0*r0*r0*r0*r0*r0)
+    x4 = (0.5)*hamaker*xr1/math.pi
+    return (-x4*xr0*(-0.3333333333333333*x1*(xr2*xr2*xr2) + (0.022222222222222223)*x3*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)), -x4*(xr0*xr0)*((0.16666666666666666)*x1*(xr2*xr2) - 0.002777777777777778*x3*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2))*math.sin(th))
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_cos_thick_hessian(rM, th, hamaker, r0, h):
+    """(∂²W/∂r_M², ∂²W/∂r_M∂θ, ∂²W/∂θ²) of (S6) with cos_factor=on, moment=off, upper_face=off."""
+    x0 = (r0*r0)
+    xr0 = (1.0/(x0))
+    x1 = -0.5*h + rM
+    xr1 = (1.0/(x1))
+    x2 = (r0*r0*r0*r0*r0*r0*r0*r0)
+    x3 = math.cos(th)
+    xr2 = (1.0/(x3))
+    x4 = hamaker*xr0/math.pi
+    x5 = (0.5)*x4
+    x6 = x5*xr2
+    x7 = math.sin(th)
+    x8 = (0.16666666666666666)*x0*(xr1*xr1) - 0.002777777777777778*x2*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)
+    return (-x6*(x0*(xr1*xr1*xr1*xr1) - 0.2*x2*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)), -x5*x7*(xr2*xr2)*(-0.3333333333333333*x0*(xr1*xr1*xr1) + (0.022222222222222223)*x2*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)), -x4*(x7*x7)*x8*(xr2*xr2*xr2) - x6*x8)
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_cos_thick(rM, th, hamaker, r0, h):
+    """(W, W_r, W_θ, W_rr, W_rθ, W_θθ) of (S6) with cos_factor=on, moment=off, upper_face=off."""
+    x0 = (1.0/(math.pi))
+    x1 = (r0*r0)
+    xr0 = (1.0/(x1))
+    x2 = xr0
+    x3 = -0.5*h + rM
+    xr1 = (1.0/(x3))
+    x4 = (r0*r0*r0*r0*r0*r0*r0*r0)
+    x5 = hamaker*x0*x2*((0.16666666666666666)*x1*(xr1*xr1) - 0.002777777777777778*x4*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1))
+    x6 = math.cos(th)
+    xr2 = (1.0/(x6))
+    x7 = (0.5)*xr2
+    x8 = x5*x7
+    x9 = -0.3333333333333333*x1*(xr1*xr1*xr1) + (0.022222222222222223)*x4*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)
+    x10 = hamaker*x0*x2*x7
+    x11 = math.sin(th)
+    x12 = (0.5)*x11*(xr2*xr2)
+    return (-x8, -x10*x9, -x12*x5, -x10*(x1*(xr1*xr1*xr1*xr1) - 0.2*x4*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)), -hamaker*x0*x12*x2*x9, -(x11*x11)*x5*(xr2*xr2*xr2) - x8)
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_cos_thick_block(wk, m, hamaker, r0, h):
+    """(W, W_r, W_θ, W_rr, W_rθ, W_θθ) of (S6), closed form, with cos_factor=on, moment=off, upper_face=off, for columns j < m of wk (see the module docstring)."""
+    for j in range(m):
+        rM = wk[0, j]
+        c = wk[2, j]
+        s = wk[3, j]
+        xr0 = (1.0/(c))
+        x0 = (1.0/(math.pi))
+        x1 = (r0*r0)
+        xr1 = (1.0/(x1))
+        x2 = xr1
+        x3 = -0.5*h + rM
+        xr2 = (1.0/(x3))
+        x4 = (r0*r0*r0*r0*r0*r0*r0*r0)
+        x5 = hamaker*x0*x2*((0.16666666666666666)*x1*(xr2*xr2) - 0.002777777777777778*x4*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2))
+        x6 = (0.5)*xr0
+        x7 = x5*x6
+        x8 = -0.3333333333333333*x1*(xr2*xr2*xr2) + (0.022222222222222223)*x4*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)
+        x9 = hamaker*x0*x2*x6
+        x10 = (0.5)*s*(xr0*xr0)
+        wk[4, j] = -x7
+        wk[5, j] = -x8*x9
+        wk[6, j] = -x10*x5
+        wk[7, j] = -x9*(x1*(xr2*xr2*xr2*xr2) - 0.2*x4*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2))
+        wk[8, j] = -hamaker*x0*x10*x2*x8
+        wk[9, j] = -(s*s)*x5*(xr0*xr0*xr0) - x7
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_moment_energy(rM, th, hamaker, r0, h):
+    """W [GPa·nm] of (S6) with cos_factor=off, moment=on, upper_face=on."""
+    x0 = (r0*r0)
+    xr0 = (1.0/(x0))
+    x1 = (0.5)*h*math.cos(th)
+    x2 = rM - x1
+    xr1 = (1.0/(x2))
+    x3 = (0.002777777777777778)*(r0*r0*r0*r0*r0*r0*r0*r0)
+    x4 = (1.0/(math.pi))
+    x5 = xr0
+    x6 = rM + x1
+    xr2 = (1.0/(x6))
+    return -0.5*hamaker*x4*x5*((0.16666666666666666)*x0*(xr1*xr1) - x3*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)) + (0.5)*hamaker*x4*x5*((0.16666666666666666)*x0*(xr2*xr2) - x3*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2))
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_moment_gradient(rM, th, hamaker, r0, h):
+    """(∂W/∂r_M, ∂W/∂θ) of (S6) with cos_factor=off, moment=on, upper_face=on."""
+    x0 = (0.5)*h*math.cos(th)
+    x1 = rM - x0
+    xr0 = (1.0/(x1))
+    x2 = (xr0*xr0*xr0)
+    x3 = (r0*r0)
+    xr2 = (1.0/(x3))
+    x4 = (0.3333333333333333)*x3
+    x5 = (xr0*xr0*xr0*xr0*xr0*xr0*xr0*xr0*xr0)
+    x6 = (r0*r0*r0*r0*r0*r0*r0*r0)
+    x7 = (0.022222222222222223)*x6
+    x8 = (1.0/(math.pi))
+    x9 = xr2
+    x10 = (0.5)*hamaker*x8*x9
+    x11 = rM + x0
+    xr1 = (1.0/(x11))
+    x12 = (xr1*xr1*xr1)
+    x13 = (xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)
+    x14 = math.sin(th)
+    x15 = h*x14
+    x16 = (0.011111111111111112)*x15*x6
+    return ((0.5)*hamaker*x8*x9*(-x12*x4 + x13*x7) - x10*(-x2*x4 + x5*x7), (0.5)*hamaker*x8*x9*((0.16666666666666666)*h*x12*x14*x3 - x13*x16) - x10*(-0.16666666666666666*x15*x2*x3 + x16*x5))
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_moment_hessian(rM, th, hamaker, r0, h):
+    """(∂²W/∂r_M², ∂²W/∂r_M∂θ, ∂²W/∂θ²) of (S6) with cos_factor=off, moment=on, upper_face=on."""
+    x0 = (r0*r0)
+    xr0 = (1.0/(x0))
+    x1 = math.cos(th)
+    x2 = (0.5)*h
+    x3 = x1*x2
+    x4 = rM - x3
+    xr2 = (1.0/(x4))
+    x5 = (xr2*xr2*xr2*xr2)
+    x6 = (xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)
+    x7 = (r0*r0*r0*r0*r0*r0*r0*r0)
+    x8 = (0.2)*x7
+    x9 = (1.0/(math.pi))
+    x10 = xr0
+    x11 = (0.5)*hamaker*x10*x9
+    x12 = rM + x3
+    xr1 = (1.0/(x12))
+    x13 = (xr1*xr1*xr1*xr1)
+    x14 = (xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)
+    x15 = math.sin(th)
+    x16 = (0.1)*h*x15
+    x17 = x6*x7
+    x18 = x14*x7
+    x19 = h*x1
+    x20 = (h*h)
+    x21 = (x15*x15)
+    x22 = (0.05)*x20*x21
+    return ((0.5)*hamaker*x10*x9*(x0*x13 - x14*x8) - x11*(x0*x5 - x6*x8), (0.5)*hamaker*x10*x9*(-x0*x13*x15*x2 + x16*x18) - x11*((0.5)*h*x0*x15*x5 - x16*x17), (0.5)*hamaker*x10*x9*((0.16666666666666666)*h*x0*x1*(xr1*xr1*xr1) + (0.25)*x0*x13*x20*x21 - x18*x22 - 0.011111111111111112*x19*x7*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)) - x11*((0.011111111111111112)*h*x1*x7*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2) - 0.16666666666666666*x0*x19*(xr2*xr2*xr2) + (0.25)*x0*x20*x21*x5 - x17*x22))
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_moment(rM, th, hamaker, r0, h):
+    """(W, W_r, W_θ, W_rr, W_rθ, W_θθ) of (S6) with cos_factor=off, moment=on, upper_face=on."""
+    x0 = (r0*r0)
+    xr0 = (1.0/(x0))
+    x1 = math.cos(th)
+    x2 = (0.5)*h
+    x3 = x1*x2
+    x4 = rM - x3
+    xr2 = (1.0/(x4))
+    x5 = (r0*r0*r0*r0*r0*r0*r0*r0)
+    x6 = (0.002777777777777778)*x5
+    x7 = (1.0/(math.pi))
+    x8 = xr0
+    x9 = (0.5)*hamaker*x7*x8
+    x10 = rM + x3
+    xr1 = (1.0/(x10))
+    x11 = (xr2*xr2*xr2)
+    x12 = (0.3333333333333333)*x0
+    x13 = (xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)
+    x14 = (0.022222222222222223)*x5
+    x15 = (xr1*xr1*xr1)
+    x16 = (xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)
+    x17 = (0.16666666666666666)*x0
+    x18 = math.sin(th)
+    x19 = h*x18
+    x20 = x19*x5
+    x21 = (0.011111111111111112)*x20
+    x22 = (xr2*xr2*xr2*xr2)
+    x23 = (xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)
+    x24 = (0.2)*x5
+    x25 = (xr1*xr1*xr1*xr1)
+    x26 = (xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)
+    x27 = (0.1)*x20
+    x28 = h*x1
+    x29 = (h*h)
+    x30 = (x18*x18)
+    x31 = (0.05)*x29*x30*x5
+    return ((0.5)*hamaker*x7*x8*((0.16666666666666666)*x0*(xr1*xr1) - x6*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)) - x9*((0.16666666666666666)*x0*(xr2*xr2) - x6*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)), (0.5)*hamaker*x7*x8*(-x12*x15 + x14*x16) - x9*(-x11*x12 + x13*x14), (0.5)*hamaker*x7*x8*((0.16666666666666666)*h*x0*x15*x18 - x16*x21) - x9*(-x11*x17*x19 + x13*x21), (0.5)*hamaker*x7*x8*(x0*x25 - x24*x26) - x9*(x0*x22 - x23*x24), (0.5)*hamaker*x7*x8*(-x0*x18*x2*x25 + x26*x27) - x9*((0.5)*h*x0*x18*x22 - x23*x27), (0.5)*hamaker*x7*x8*((0.16666666666666666)*h*x0*x1*x15 + (0.25)*x0*x25*x29*x30 - 0.011111111111111112*x16*x28*x5 - x26*x31) - x9*((0.011111111111111112)*h*x1*x13*x5 + (0.25)*x0*x22*x29*x30 - x11*x17*x28 - x23*x31))
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_moment_block(wk, m, hamaker, r0, h):
+    """(W, W_r, W_θ, W_rr, W_rθ, W_θθ) of (S6), closed form, with cos_factor=off, moment=on, upper_face=on, for columns j < m of wk (see the module docstring)."""
+    for j in range(m):
+        rM = wk[0, j]
+        c = wk[2, j]
+        s = wk[3, j]
+        x0 = (r0*r0)
+        xr0 = (1.0/(x0))
+        x1 = (0.5)*h
+        x2 = c*x1
+        x3 = rM - x2
+        xr1 = (1.0/(x3))
+        x4 = (r0*r0*r0*r0*r0*r0*r0*r0)
+        x5 = (0.002777777777777778)*x4
+        x6 = (1.0/(math.pi))
+        x7 = xr0
+        x8 = (0.5)*hamaker*x6*x7
+        x9 = rM + x2
+        xr2 = (1.0/(x9))
+        x10 = (xr1*xr1*xr1)
+        x11 = (0.3333333333333333)*x0
+        x12 = (xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)
+        x13 = (0.022222222222222223)*x4
+        x14 = (xr2*xr2*xr2)
+        x15 = (xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)
+        x16 = (0.16666666666666666)*x0
+        x17 = h*s
+        x18 = x17*x4
+        x19 = (0.011111111111111112)*x18
+        x20 = (xr1*xr1*xr1*xr1)
+        x21 = (xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)
+        x22 = (0.2)*x4
+        x23 = (xr2*xr2*xr2*xr2)
+        x24 = (xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)
+        x25 = (0.1)*x18
+        x26 = c*h
+        x27 = (0.011111111111111112)*x26*x4
+        x28 = (s*s)
+        x29 = (h*h)
+        x30 = x28*x29
+        x31 = (0.05)*x30*x4
+        wk[4, j] = (0.5)*hamaker*x6*x7*((0.16666666666666666)*x0*(xr2*xr2) - x5*(xr2*xr2*xr2*xr2*xr2*xr2*xr2*xr2)) - x8*((0.16666666666666666)*x0*(xr1*xr1) - x5*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1))
+        wk[5, j] = (0.5)*hamaker*x6*x7*(-x11*x14 + x13*x15) - x8*(-x10*x11 + x12*x13)
+        wk[6, j] = (0.5)*hamaker*x6*x7*((0.16666666666666666)*h*s*x0*x14 - x15*x19) - x8*(-x10*x16*x17 + x12*x19)
+        wk[7, j] = (0.5)*hamaker*x6*x7*(x0*x23 - x22*x24) - x8*(x0*x20 - x21*x22)
+        wk[8, j] = (0.5)*hamaker*x6*x7*(-s*x0*x1*x23 + x24*x25) - x8*((0.5)*h*s*x0*x20 - x21*x25)
+        wk[9, j] = (0.5)*hamaker*x6*x7*((0.16666666666666666)*c*h*x0*x14 + (0.25)*x0*x23*x28*x29 - x15*x27 - x24*x31) - x8*((0.25)*x0*x20*x30 - x10*x16*x26 + x12*x27 - x21*x31)
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_moment_thick_energy(rM, th, hamaker, r0, h):
+    """W [GPa·nm] of (S6) with cos_factor=off, moment=on, upper_face=off."""
+    x0 = (r0*r0)
+    xr0 = (1.0/(x0))
+    x1 = -0.5*h*math.cos(th) + rM
+    xr1 = (1.0/(x1))
+    return -0.5*hamaker*xr0*(-0.002777777777777778*(r0*r0*r0*r0*r0*r0*r0*r0)*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1) + (0.16666666666666666)*x0*(xr1*xr1))/math.pi
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_moment_thick_gradient(rM, th, hamaker, r0, h):
+    """(∂W/∂r_M, ∂W/∂θ) of (S6) with cos_factor=off, moment=on, upper_face=off."""
+    x0 = (r0*r0)
+    xr0 = (1.0/(x0))
+    x1 = -0.5*h*math.cos(th) + rM
+    xr1 = (1.0/(x1))
+    x2 = x0*(xr1*xr1*xr1)
+    x3 = (r0*r0*r0*r0*r0*r0*r0*r0)*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)
+    x4 = (0.5)*hamaker*xr0/math.pi
+    x5 = h*math.sin(th)
+    return (-x4*(-0.3333333333333333*x2 + (0.022222222222222223)*x3), -x4*(-0.16666666666666666*x2*x5 + (0.011111111111111112)*x3*x5))
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_moment_thick_hessian(rM, th, hamaker, r0, h):
+    """(∂²W/∂r_M², ∂²W/∂r_M∂θ, ∂²W/∂θ²) of (S6) with cos_factor=off, moment=on, upper_face=off."""
+    x0 = (r0*r0)
+    xr0 = (1.0/(x0))
+    x1 = math.cos(th)
+    x2 = -0.5*h*x1 + rM
+    xr1 = (1.0/(x2))
+    x3 = (xr1*xr1*xr1*xr1)
+    x4 = (r0*r0*r0*r0*r0*r0*r0*r0)
+    x5 = x4*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)
+    x6 = (0.5)*hamaker*xr0/math.pi
+    x7 = math.sin(th)
+    x8 = (h*h)
+    x9 = (x7*x7)
+    return (-x6*(x0*x3 - 0.2*x5), -x6*((0.5)*h*x0*x3*x7 - 0.1*h*x5*x7), -x6*(-0.16666666666666666*h*x0*x1*(xr1*xr1*xr1) + (0.011111111111111112)*h*x1*x4*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1) + (0.25)*x0*x3*x8*x9 - 0.05*x5*x8*x9))
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_moment_thick(rM, th, hamaker, r0, h):
+    """(W, W_r, W_θ, W_rr, W_rθ, W_θθ) of (S6) with cos_factor=off, moment=on, upper_face=off."""
+    x0 = (r0*r0)
+    xr0 = (1.0/(x0))
+    x1 = math.cos(th)
+    x2 = -0.5*h*x1 + rM
+    xr1 = (1.0/(x2))
+    x3 = (r0*r0*r0*r0*r0*r0*r0*r0)
+    x4 = (0.5)*hamaker*xr0/math.pi
+    x5 = (xr1*xr1*xr1)
+    x6 = (xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)
+    x7 = x3*x6
+    x8 = math.sin(th)
+    x9 = h*x8
+    x10 = (0.16666666666666666)*x0*x5
+    x11 = (xr1*xr1*xr1*xr1)
+    x12 = x3*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)
+    x13 = (h*h)
+    x14 = (x8*x8)
+    return (-x4*((0.16666666666666666)*x0*(xr1*xr1) - 0.002777777777777778*x3*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)), -x4*(-0.3333333333333333*x0*x5 + (0.022222222222222223)*x7), -x4*(-x10*x9 + (0.011111111111111112)*x7*x9), -x4*(x0*x11 - 0.2*x12), -x4*((0.5)*h*x0*x11*x8 - 0.1*x12*x9), -x4*(-h*x1*x10 + (0.011111111111111112)*h*x1*x3*x6 + (0.25)*x0*x11*x13*x14 - 0.05*x12*x13*x14))
+
+
+@njit(cache=True, error_model="numpy")
+def adhesion_moment_thick_block(wk, m, hamaker, r0, h):
+    """(W, W_r, W_θ, W_rr, W_rθ, W_θθ) of (S6), closed form, with cos_factor=off, moment=on, upper_face=off, for columns j < m of wk (see the module docstring)."""
+    for j in range(m):
+        rM = wk[0, j]
+        c = wk[2, j]
+        s = wk[3, j]
+        x0 = (r0*r0)
+        xr0 = (1.0/(x0))
+        x1 = -0.5*c*h + rM
+        xr1 = (1.0/(x1))
+        x2 = (r0*r0*r0*r0*r0*r0*r0*r0)
+        x3 = (0.5)*hamaker*xr0/math.pi
+        x4 = (xr1*xr1*xr1)
+        x5 = x2*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)
+        x6 = h*s
+        x7 = (0.16666666666666666)*x0*x4
+        x8 = (0.011111111111111112)*x5
+        x9 = (xr1*xr1*xr1*xr1)
+        x10 = x2*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1)
+        x11 = c*h
+        x12 = (h*h)*(s*s)
+        wk[4, j] = -x3*((0.16666666666666666)*x0*(xr1*xr1) - 0.002777777777777778*x2*(xr1*xr1*xr1*xr1*xr1*xr1*xr1*xr1))
+        wk[5, j] = -x3*(-0.3333333333333333*x0*x4 + (0.022222222222222223)*x5)
+        wk[6, j] = -x3*(-x6*x7 + x6*x8)
+        wk[7, j] = -x3*(x0*x9 - 0.2*x10)
+        wk[8, j] = -x3*((0.5)*h*s*x0*x9 - 0.1*x10*x6)
+        wk[9, j] = -x3*((0.25)*x0*x12*x9 - 0.05*x10*x12 - x11*x7 + x11*x8)

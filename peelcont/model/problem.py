@@ -55,10 +55,11 @@ class PeelingProblem(ContinuationProblem):
         self.h = g.height
         self.stiffness = (scene.EA, scene.GA_s, scene.EI)
         self.adhesion_params = (a.hamaker, a.r0, g.height)
-        self.rotated = bool(a.section_rotation)
+        self.rotated = bool(a.uses_moment)  # fibres at the rotated heights
         self.cutoff = math.inf if a.cutoff is None else float(a.cutoff)
         self._assemble_fn, self._energies_fn = assembly_variant(
-            scene.beam.shear, a.section_rotation, a.upper_face)
+            scene.beam.shear, a.section_rotation, a.upper_face,
+            cos_factor=a.uses_cos_factor, moment=a.uses_moment)
 
         n = self.mesh.n_dofs
         presc = np.array(sorted(self.control.prescribed), dtype=np.int64)

@@ -95,7 +95,7 @@ class ModelAdapter:
             gauss_xi=p.mesh.gauss_xi.copy(), gauss_w=p.mesh.gauss_w.copy(),
             y0=float(p.y0), height=float(p.h), r0=float(scene.adhesion.r0),
             r_eq=float(p.r_eq), adhesive_length=float(scene.geometry.adhesive_length),
-            section_rotation=bool(scene.adhesion.section_rotation),
+            section_rotation=bool(scene.adhesion.uses_moment),  # the rotated heights
             upper_face=bool(scene.adhesion.upper_face), shear=bool(scene.beam.shear),
             cutoff=float(p.cutoff), free_dofs=p.free_dofs.copy(),
             fixed=tuple(int(i) for i in p.control.fixed), driven=int(p.control.driven),

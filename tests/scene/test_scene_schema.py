@@ -18,7 +18,7 @@ DEFAULTS = {
     "geometry": {"length": 200.0, "height": 10.0, "adhesive_length": 150.0},
     "material": {"E": 2.0, "nu": 0.2, "shear_factor": 5 / 6},
     "adhesion": {"hamaker": 0.1, "r0": 0.4, "gauss_points": 4, "section_rotation": True,
-                 "upper_face": True, "cutoff": None},
+                 "cos_factor": None, "moment": None, "upper_face": True, "cutoff": None},
     "mesh": {"elements": 300, "target_error": 1e-3},
     "beam": {"shear": True},
     "loading": {"control": "displacement", "angle": 90.0},
