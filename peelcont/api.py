@@ -134,6 +134,8 @@ def trace_scene(scene=None, overrides=None, *, out=None, progress=None, options=
     traced = TracedScene(scene, problem, _peeling_result(branch, problem), ended_by,
                          time.perf_counter() - start)
     run_report(traced.branch, scene)  # after it: a reaction rippling element by element
+    from peelcont.model.identity import check_identity
+    check_identity(traced.branch)  # the two peeling works beyond 1e-8: a warning
     if out is not None:
         _write(traced, Path(out), plot, checkpoint)
     return traced

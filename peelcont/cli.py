@@ -46,6 +46,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-plot", action="store_true", help="do not write the PNG")
     p.add_argument("--resume", action="store_true",
                    help="resume from the checkpoint in the output folder")
+    p.add_argument("--strict", action="store_true",
+                   help="exit 1 if the energy identity is off by more than 1e-8")
 
     sub.add_parser("scenes", help="list the built-in scenes")
 

@@ -79,7 +79,9 @@ def summarize(branch, problem) -> dict:
                            for sp in branch.special_points],
     }
     from peelcont.model.adequacy import run_report
+    from peelcont.model.identity import identity_message
     out["mesh_adequacy"] = run_report(branch, problem.scene, log_warnings=False)
+    out["identity_warning"] = identity_message(branch)
     return {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
             for k, v in out.items()}
 
@@ -246,4 +248,10 @@ def run_command(args) -> int:
         print(json.dumps(summary, allow_nan=False))
     if branch.status == "interrupted":
         return 130
+    if getattr(args, "strict", False):
+        from peelcont.model.identity import identity_message
+        msg = identity_message(branch)
+        if msg is not None:  # --strict: the warning is an error (the files stay written)
+            print(f"peelcont: error: {msg}", file=sys.stderr)
+            return 1
     return 0 if branch.status == "finished" else 1

@@ -112,3 +112,40 @@ def test_resume_without_checkpoint_is_an_error(cwd, capsys):
     assert main(["run", "gecko", *QUICK, "--out", "fresh", "--resume"]) == 2
     assert "no checkpoint" in capsys.readouterr().err
     assert list(cwd.iterdir()) == []
+
+
+LOOSE = ["--set", "mesh.elements=120", "--set", 'continuation.stop="snap-off"',
+         "--set", "continuation.eigenvalues=0", "--set", "continuation.tolerance=1e-4",
+         "--no-plot"]
+
+
+def _identity(cwd):
+    return json.loads((cwd / "res" / "gecko.json").read_text())
+
+
+def test_energy_identity_beyond_1e8_is_a_warning_with_its_size(cwd, capsys, caplog):
+    """A loose Newton tolerance leaves the two peeling works ~1e-7 apart: the run warns
+    (logging; the CLI's handler puts it on stderr) with the difference, and still exits 0."""
+    import logging
+
+    with caplog.at_level(logging.WARNING, logger="peelcont.model.identity"):
+        assert main(["run", "gecko", *LOOSE, "--json", "--out", "res"]) == 0
+    out = capsys.readouterr().out
+    summary = json.loads(out.strip().splitlines()[-1])
+    rel = abs(summary["peeling_work"] / summary["peeling_work_energy"] - 1)
+    assert rel > 1e-8
+    assert "energy identity off by" in caplog.text and f"{rel:.2e}"[:3] in caplog.text
+    assert summary["identity_warning"].startswith("energy identity off by")
+
+
+def test_strict_makes_the_identity_warning_an_error(cwd, capsys):
+    assert main(["run", "gecko", *LOOSE, "--strict", "--out", "res"]) == 1
+    err = capsys.readouterr().err
+    assert err.count("peelcont: error: energy identity off by") == 1
+    assert (cwd / "res" / "gecko.npz").exists()  # the results stay written
+
+
+def test_strict_passes_a_run_whose_identity_holds(cwd, capsys):
+    assert main(["run", "gecko", "--set", 'continuation.stop="snap-off"', "--set",
+                 "continuation.eigenvalues=0", "--no-plot", "--strict", "--out", "res"]) == 0
+    assert "energy identity" not in capsys.readouterr().err
