@@ -46,7 +46,7 @@ class PeelingProblem(ContinuationProblem):
     def __init__(self, scene):
         self.scene = scene
         g, m, a = scene.geometry, scene.material, scene.adhesion
-        self.mesh = Mesh.uniform(g.length, scene.mesh.elements, g.adhesive_length,
+        self.mesh = Mesh.uniform(g.length, scene.elements, g.adhesive_length,
                                  a.gauss_points)
         self.control = make_control(scene.loading.control, self.mesh, scene.loading.angle)
         self.control_kind = self.control.kind
@@ -55,10 +55,11 @@ class PeelingProblem(ContinuationProblem):
         self.h = g.height
         self.stiffness = (scene.EA, scene.GA_s, scene.EI)
         self.adhesion_params = (a.hamaker, a.r0, g.height)
-        self.rotated = bool(a.section_rotation)
+        self.rotated = bool(a.uses_moment)  # fibres at the rotated heights
         self.cutoff = math.inf if a.cutoff is None else float(a.cutoff)
         self._assemble_fn, self._energies_fn = assembly_variant(
-            scene.beam.shear, a.section_rotation, a.upper_face)
+            scene.beam.shear, a.section_rotation, a.upper_face,
+            cos_factor=a.uses_cos_factor, moment=a.uses_moment)
 
         n = self.mesh.n_dofs
         presc = np.array(sorted(self.control.prescribed), dtype=np.int64)
