@@ -11,15 +11,25 @@ scene ends at the same point everywhere. It builds the peeling problem from the 
 the engine's options from the scene's ``[continuation]`` and ``[output]`` sections, adds
 the problem's own terminal events (the strip standing on its free end, docs/theory.md
 §9) to any the caller gives, steps the continuation and, if asked, writes the run's files.
+
+With an output folder a run is one run: the folder is locked while it runs, its
+checkpoint and result files record the run's identity (the hash of the full resolved
+scene and the code version, :mod:`peelcont.provenance`), a resume is refused if that
+identity differs, a write that fails (full disk, read-only file system) stops stepping
+with what was computed kept in memory and the last good checkpoint kept on disk, and a
+folder the run made and left empty is removed.
 :func:`trace_scene` is the same call returning the problem and the scene with the branch
 (what a study needs to re-solve or draw states of it).
 """
 
 from __future__ import annotations
 
+import contextlib
+import errno
 import logging
+import os
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from peelcont.errors import PeelcontError
@@ -41,7 +51,19 @@ class TracedScene:
         the branch's status ("failed", "interrupted").
     wall_time : float
         Seconds of stepping (after the kernels are compiled and the initial state is
-        solved).
+        solved), without any numba compilation that happened during it.
+    compile_time : float
+        Seconds numba spent compiling kernels during the call (0 on a warm cache).
+    stop_signal : str or None
+        "SIGINT", "SIGTERM" or "SIGHUP" if a stop signal ended the stepping.
+    write_error : str or None
+        What could not be written (one line), if a checkpoint or result file failed.
+    changed : tuple of (str, object)
+        The scene keys whose value differs from the named scene's (the overrides that
+        changed something), in scene order.
+    identity : dict or None
+        The record written into the checkpoint and result files
+        (:func:`peelcont.provenance.run_identity`).
     """
 
     scene: object
@@ -49,10 +71,19 @@ class TracedScene:
     branch: object
     ended_by: str
     wall_time: float
+    compile_time: float = 0.0
+    stop_signal: str | None = None
+    write_error: str | None = None
+    changed: tuple = ()
+    identity: dict | None = field(default=None, repr=False)
 
 
 class OutputError(PeelcontError):
     """The output folder cannot be used."""
+
+
+class CheckpointRefused(PeelcontError):
+    """The checkpoint to resume from is damaged or belongs to another run."""
 
 
 def trace(scene=None, overrides=None, *, out=None, progress=None, **kw):
@@ -72,7 +103,7 @@ def trace(scene=None, overrides=None, *, out=None, progress=None, **kw):
         Called with each accepted point's :class:`~peelcont.continuation.Progress`.
     **kw
         The keyword arguments of :func:`trace_scene` (``options``, ``events``,
-        ``until``, ``resume``, ``plot``).
+        ``until``, ``resume``, ``force``, ``plot``).
 
     Returns
     -------
@@ -83,19 +114,24 @@ def trace(scene=None, overrides=None, *, out=None, progress=None, **kw):
     ------
     SceneError
         The scene or an override is invalid (nothing is computed or written).
+    OutputError, CheckpointRefused
+        The output folder cannot be used, or the checkpoint to resume from cannot.
     """
     return trace_scene(scene, overrides, out=out, progress=progress, **kw).branch
 
 
 def trace_scene(scene=None, overrides=None, *, out=None, progress=None, options=None,
-                events=(), until=None, resume=False, plot=True) -> TracedScene:
+                events=(), until=None, resume=False, force=False,
+                plot=True) -> TracedScene:
     """:func:`trace`, returning the scene, its problem and the branch.
 
     Parameters
     ----------
     scene, overrides, out, progress
         As for :func:`trace`. A ``progress`` with an ``attach`` method is first attached
-        to the problem (the terminal progress bar takes its units from it).
+        to the problem (the terminal progress bar takes its units from it); one with a
+        ``compiling`` method has it called once when a numba compilation has lasted a
+        second (a cold cache: the run is silent for tens of seconds otherwise).
     options : mapping or ContinuationOptions, optional
         Changes to the options the scene gives (``{"n_eigenvalues": 1}``), or the
         options themselves.
@@ -107,40 +143,236 @@ def trace_scene(scene=None, overrides=None, *, out=None, progress=None, options=
         that reason as ``ended_by`` (the branch's status is then "running": it was
         stopped, not finished). A study also collects what it needs of each point here.
     resume : bool
-        Continue from the checkpoint ``NAME.checkpoint`` in ``out``.
+        Continue from the checkpoint ``NAME.checkpoint`` in ``out``. Refused
+        (:class:`CheckpointRefused`) if the checkpoint is damaged or was written for
+        another scene, other options or another code version.
+    force : bool
+        With ``resume``: continue a checkpoint of another scene or code version anyway
+        (the result files record that it was forced, and from what).
     plot : bool
         Also write ``NAME.png`` (with ``out``).
     """
+    from peelcont.continuation.checkpoint import attach_metadata
     from peelcont.model import PeelingProblem
+    from peelcont.provenance import run_identity
     from peelcont.scene import load_scene
 
-    scene = load_scene(scene, overrides or ())
-    checkpoint = None if out is None else Path(out) / f"{scene.name}.checkpoint"
+    loaded = load_scene(scene, overrides or ())
+    changed = changed_keys(scene, overrides, loaded)
+    checkpoint = None if out is None else Path(out) / f"{loaded.name}.checkpoint"
+    opts = _options(loaded, checkpoint, options)
+    identity = run_identity(loaded, opts.to_dict())
     if resume:
-        require_checkpoint(checkpoint)
-    if out is not None:
-        Path(out).mkdir(parents=True, exist_ok=True)  # checkpoints go there while stepping
-    problem = PeelingProblem(scene)
-    problem.initial_state()  # compiles the kernels outside the continuation's clock
-    if progress is not None and hasattr(progress, "attach"):
-        progress.attach(problem)
-    opts = _options(scene, checkpoint, options)
-    all_events = [*problem.terminal_events(), *events]
-    start = time.perf_counter()
-    branch, ended_by = _step(problem, opts, all_events, progress, until,
-                             checkpoint if resume else None)
-    traced = TracedScene(scene, problem, _peeling_result(branch, problem), ended_by,
-                         time.perf_counter() - start)
-    if out is not None:
-        _write(traced, Path(out), plot, checkpoint)
+        forced_from = verify_checkpoint(checkpoint, identity, force=force)
+        if forced_from is not None:
+            identity = run_identity(loaded, opts.to_dict(), forced_from=forced_from)
+    from peelcont.compilation import watch
+
+    notice = getattr(progress, "compiling", None)
+    with output_folder(out, loaded.name), watch(notice) as clock:
+        if checkpoint is not None:
+            attach_metadata(checkpoint, identity)
+        try:
+            problem = PeelingProblem(loaded)
+            problem.initial_state()  # compiles the kernels outside the continuation's clock
+            if progress is not None and hasattr(progress, "attach"):
+                progress.attach(problem)
+            all_events = [*problem.terminal_events(), *events]
+            compiled_before = clock.seconds
+            start = time.perf_counter()
+            branch, ended_by, stop_signal, write_error = _step(
+                problem, opts, all_events, progress, until, checkpoint if resume else None)
+            stepping = time.perf_counter() - start - (clock.seconds - compiled_before)
+            traced = TracedScene(loaded, problem, _peeling_result(branch, problem), ended_by,
+                                 stepping, clock.seconds, stop_signal, write_error,
+                                 changed, identity)
+            if out is not None:
+                from peelcont import interrupts
+                with interrupts.deferring():  # a signal now must not cut a file in half
+                    traced.write_error = traced.write_error or _write(
+                        traced, Path(out), plot, checkpoint)
+        finally:
+            if checkpoint is not None:
+                attach_metadata(checkpoint, None)
     return traced
+
+
+def changed_keys(source, overrides, scene) -> tuple:
+    """The ``(key, value)`` pairs of ``scene`` that differ from the scene ``source``
+    names (before ``overrides``), in scene order: what a figure's title and the default
+    output folder name carry. Empty without overrides."""
+    from peelcont.provenance import flat_scene
+    from peelcont.scene import load_scene
+
+    if not overrides:
+        return ()
+    base = flat_scene(load_scene(source))
+    return tuple((k, v) for k, v in flat_scene(scene).items()
+                 if k not in ("name", "description") and base.get(k) != v)
 
 
 def require_checkpoint(checkpoint) -> None:
     """Raise :class:`OutputError` unless the checkpoint file to resume from exists."""
-    if checkpoint is None or not Path(checkpoint).exists():
+    if checkpoint is None or not _exists(Path(checkpoint)):
         raise OutputError(f"--resume: no checkpoint {checkpoint} to resume from (a finished "
                           "run removes its checkpoint)")
+
+
+def _exists(path: Path) -> bool:
+    try:
+        return path.exists()
+    except OSError:  # a name too long, a folder that cannot be searched
+        return False
+
+
+def _reason(exc: BaseException) -> str:
+    text = " ".join(str(exc).split()) or type(exc).__name__
+    return f"{type(exc).__name__}: {text[:120]}"
+
+
+def verify_checkpoint(checkpoint, identity: dict, *, force: bool = False):
+    """Check that the checkpoint is whole and belongs to the run ``identity`` describes.
+
+    Returns None if it does, or the checkpoint's own record if ``force`` let a
+    difference through (to be recorded as such).
+
+    Raises
+    ------
+    OutputError
+        No checkpoint.
+    CheckpointRefused
+        The file cannot be read as a checkpoint (truncated, bit-flipped, replaced by
+        another file), or it was written for another scene, options or code version
+        (the message names the first differing key) and ``force`` is false.
+    """
+    from peelcont.continuation.checkpoint import load_checkpoint, read_metadata
+    from peelcont.provenance import first_difference
+
+    require_checkpoint(checkpoint)
+    try:
+        saved = read_metadata(checkpoint)
+        load_checkpoint(checkpoint)  # every array readable, the format ours
+    except Exception as exc:  # noqa: BLE001 - any failure to read means a damaged file
+        raise CheckpointRefused(
+            f"--resume: the checkpoint {checkpoint} is damaged or not a peelcont "
+            f"checkpoint ({_reason(exc)}); delete it and run again without --resume") from None
+    if saved is None:
+        if force:
+            log.warning("resuming %s, which records no scene (--force)", checkpoint)
+            return {}
+        raise CheckpointRefused(
+            f"--resume: the checkpoint {checkpoint} records no scene (an older peelcont "
+            f"wrote it), so it cannot be checked; add --force to continue it anyway, or run "
+            f"again without --resume")
+    diff = first_difference(saved, identity)
+    if diff is None:
+        return None
+    if force:
+        log.warning("resuming %s although %s (--force; recorded in the results)",
+                    checkpoint, diff)
+        return saved
+    raise CheckpointRefused(
+        f"--resume: the checkpoint {checkpoint} was written by another run: {diff}; resume "
+        f"with the same scene and --set, run without --resume to start afresh, or add "
+        f"--force to continue it anyway")
+
+
+LOCK_NAME = ".peelcont.lock"
+
+
+@contextlib.contextmanager
+def output_folder(out, stem: str = "scene"):
+    """Within: ``out`` exists, is writable and is locked against another run (None:
+    nothing). Folders made here and left empty are removed on the way out, so a run
+    rejected or interrupted before it wrote anything leaves nothing behind.
+
+    Raises
+    ------
+    OutputError
+        ``out`` is a file, cannot be made or written (read-only file system, a name too
+        long), or another run holds its lock.
+    """
+    if out is None:
+        yield None
+        return
+    path = Path(out)
+    made = []
+    try:
+        if path.exists() and not path.is_dir():
+            raise OutputError(f"--out {path}: exists and is not a folder")
+        missing = path
+        while not missing.exists():
+            made.append(missing)
+            missing = missing.parent
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"--out {_short(path)}: cannot create the folder "
+                          f"({exc.strerror or exc})") from None
+    lock = None
+    try:
+        _probe(path, stem)
+        lock = _lock(path)
+        yield path
+    finally:
+        if lock is not None:
+            _unlock(path, lock)
+        for folder in made:  # innermost first
+            with contextlib.suppress(OSError):
+                folder.rmdir()  # only if empty
+
+
+def _short(path) -> str:
+    text = str(path)
+    return text if len(text) <= 80 else f"{text[:40]}…{text[-30:]} ({len(text)} characters)"
+
+
+def _probe(path: Path, stem: str) -> None:
+    """Fail now, not at the first checkpoint, if the longest file name the run will
+    write cannot be created there."""
+    probe = path / f".{stem}.checkpoint.{os.getpid()}.{'0' * 12}.tmp"
+    try:
+        fd = os.open(probe, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+    except OSError as exc:
+        if exc.errno == errno.ENAMETOOLONG:
+            raise OutputError(f"--out {_short(path)}: the file names of scene {stem!r} are "
+                              f"too long there ({exc.strerror}); use a shorter --out or "
+                              f"scene name") from None
+        raise OutputError(f"--out {_short(path)}: cannot write into the folder "
+                          f"({exc.strerror or exc})") from None
+    os.close(fd)
+    os.unlink(probe)
+
+
+def _lock(path: Path):
+    try:
+        import fcntl
+    except ImportError:  # no advisory locks here (Windows): run unlocked
+        return None
+    lock_path = path / LOCK_NAME
+    try:
+        fd = os.open(lock_path, os.O_RDWR | os.O_CREAT, 0o666)
+    except OSError as exc:
+        raise OutputError(f"--out {_short(path)}: cannot create its lock file "
+                          f"({exc.strerror or exc})") from None
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        try:
+            holder = os.pread(fd, 64, 0).decode(errors="replace").strip() or "?"
+        finally:
+            os.close(fd)
+        raise OutputError(f"--out {_short(path)}: another peelcont run (pid {holder}) is "
+                          f"writing into this folder; wait for it to end or choose another "
+                          f"--out") from None
+    os.ftruncate(fd, 0)
+    os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+    return fd
+
+
+def _unlock(path: Path, fd) -> None:
+    with contextlib.suppress(OSError):
+        os.unlink(path / LOCK_NAME)
+    os.close(fd)  # releases the lock
 
 
 def _options(scene, checkpoint, changes):
@@ -152,27 +384,60 @@ def _options(scene, checkpoint, changes):
     return options_from_scene(scene, checkpoint).with_changes(**dict(changes or {}))
 
 
-def _step(problem, options, events, progress, until, resume):
-    """Step the continuation to its end (or ``until``); Ctrl-C keeps what was accepted."""
-    from peelcont.continuation import Stepper
+def _write_failure(exc: OSError, what) -> str:
+    name = getattr(exc, "filename", None) or what
+    return f"cannot write {name}: {exc.strerror or exc}"
 
-    stepper, reason = None, None
+
+def _step(problem, options, events, progress, until, resume):
+    """Step the continuation to its end (or ``until``). A stop signal (see
+    :mod:`peelcont.interrupts`), Ctrl-C or a failing checkpoint write keeps what was
+    accepted. Returns ``(branch, ended_by, stop_signal, write_error)``."""
+    from peelcont import interrupts
+    from peelcont.continuation import Stepper
+    from peelcont.continuation.checkpoint import CheckpointError
+
+    stepper, reason, stop_signal, write_error = None, None, None, None
     try:
-        stepper = (Stepper.resume(problem, resume, options, events=events) if resume
-                   else Stepper(problem, options, events=events))
+        try:
+            stepper = (Stepper.resume(problem, resume, options, events=events) if resume
+                       else Stepper(problem, options, events=events))
+        except CheckpointError as exc:
+            raise CheckpointRefused(f"--resume: cannot continue the checkpoint {resume}: "
+                                    f"{' '.join(str(exc).split())}") from None
         if until is not None and stepper.point is not None and not resume:
             reason = until(stepper, stepper.point)
-        while stepper.status == "running" and reason is None:
-            point = stepper.step()
-            if progress is not None:
-                progress(stepper.progress())
-            reason = until(stepper, point) if until is not None else None
-    except KeyboardInterrupt:
+        with interrupts.deferring():
+            while stepper.status == "running" and reason is None:
+                point = stepper.step()
+                if progress is not None:
+                    progress(stepper.progress())
+                reason = until(stepper, point) if until is not None else None
+                stop_signal = interrupts.requested()
+                if stop_signal is not None:
+                    break
+        if stop_signal is not None and stepper.status == "running":
+            stepper.interrupt(f"interrupted by {stop_signal}")
+    except KeyboardInterrupt as exc:
         if stepper is None:
             raise
-        stepper.interrupt()
+        stop_signal = getattr(exc, "signal_name", "SIGINT")
+        try:
+            stepper.interrupt(f"interrupted by {stop_signal}")
+        except OSError as exc2:
+            write_error = _write_failure(exc2, options.checkpoint_path)
         log.info("continuation interrupted after %d points", stepper.n_points)
-    return stepper.result(), reason or stepper.stop_reason or stepper.status
+    except OSError as exc:
+        if stepper is None:
+            raise
+        write_error = _write_failure(exc, options.checkpoint_path)
+        try:
+            stepper.interrupt(f"stopped: {write_error}")
+        except OSError:
+            pass  # the same write again: the last good checkpoint stays as it is
+        log.warning("continuation stopped after %d points: %s", stepper.n_points, write_error)
+    return (stepper.result(), reason or stepper.stop_reason or stepper.status,
+            stop_signal, write_error)
 
 
 def _peeling_result(branch, problem):
@@ -182,19 +447,58 @@ def _peeling_result(branch, problem):
     return branch
 
 
-def _write(traced: TracedScene, out: Path, plot: bool, checkpoint: Path) -> None:
-    """The run's files in ``out``, each written atomically."""
-    from peelcont.io import atomic_write_text
+def _provenance_lines(identity: dict) -> list[str]:
+    lines = [f"# scene sha256 {identity['scene_sha256']}, {identity['code_version']}"]
+    forced = identity.get("resumed_with_force_from")
+    if forced:
+        lines.append(f"# resumed with --force from a checkpoint of scene sha256 "
+                     f"{forced.get('scene_sha256')}, {forced.get('code_version')}")
+    return lines
+
+
+def _write(traced: TracedScene, out: Path, plot: bool, checkpoint: Path) -> str | None:
+    """The run's files in ``out``, each written atomically and each recording the run's
+    identity. Returns None, or what could not be written (the checkpoint is then kept)."""
+    import json
+
+    from peelcont.io import atomic_save_npz, atomic_write_json, atomic_write_text, load_npz
     from peelcont.runner import write_plot
     from peelcont.scene import scene_to_toml
 
-    branch, name = traced.branch, traced.scene.name
-    branch.save(out, name)
-    atomic_write_text(out / f"{name}.scene.toml", scene_to_toml(traced.scene))
-    if plot and len(branch) > 1:
-        write_plot(branch, traced.problem, out / f"{name}.png")
-    if branch.status == "finished" and checkpoint.exists():
+    branch, name, identity = traced.branch, traced.scene.name, traced.identity or {}
+    try:
+        paths = branch.save(out, name)
+        # the identity goes into each file: the npz as two text arrays (no pickle), the
+        # json as a "run" record with the compile and stepping times apart
+        arrays = load_npz(paths["npz"])
+        arrays["run_scene_sha256"] = _text_array(identity.get("scene_sha256", ""))
+        arrays["run_code_version"] = _text_array(identity.get("code_version", ""))
+        atomic_save_npz(paths["npz"], arrays)
+        summary = json.loads(Path(paths["json"]).read_text(encoding="utf-8"))
+        summary["run"] = {**{k: v for k, v in identity.items() if k != "options"},
+                          "wall_time": traced.wall_time, "compile_time": traced.compile_time,
+                          "stop_signal": traced.stop_signal,
+                          "changed": [[k, v] for k, v in traced.changed]}
+        atomic_write_json(paths["json"], summary)
+        atomic_write_text(out / f"{name}.scene.toml",
+                          "\n".join(_provenance_lines(identity)) + "\n"
+                          + scene_to_toml(traced.scene) if identity else
+                          scene_to_toml(traced.scene))
+        if plot and len(branch) > 1:
+            write_plot(branch, traced.problem, out / f"{name}.png", changed=traced.changed,
+                       identity=identity)
+    except OSError as exc:
+        return _write_failure(exc, out)
+    if (branch.status == "finished" and traced.write_error is None
+            and checkpoint is not None and checkpoint.exists()):
         checkpoint.unlink()  # the branch files hold everything; keep checkpoints to resume only
+    return None
 
 
-__all__ = ["OutputError", "TracedScene", "trace", "trace_scene"]
+def _text_array(text: str):
+    import numpy as np
+    return np.array(str(text))
+
+
+__all__ = ["CheckpointRefused", "OutputError", "TracedScene", "changed_keys",
+           "output_folder", "trace", "trace_scene", "verify_checkpoint"]

@@ -1,8 +1,12 @@
 """The ``peelcont`` command line: parses, calls the library, prints.
 
-Every user error (a bad scene key, a missing file, an out-of-range value) is a
-:class:`peelcont.errors.PeelcontError`; it is printed as one line on stderr and the
-process exits with status 2, before any output folder is created.
+Every user error (a bad scene key, a missing file, an out-of-range value, a checkpoint
+that is damaged or belongs to another run) is a :class:`peelcont.errors.PeelcontError`;
+it is printed as one line on stderr and the process exits with status 2, before any
+output folder is created. Every command that reads a scene validates it the same way
+(:func:`peelcont.scene.load_scene`) and prints the same warnings about legal but
+questionable input (:func:`peelcont.scene.advice.scene_warnings`) before it starts. A
+reader that closes the pipe (``peelcont analytic | head -1``) ends the command quietly.
 """
 
 from __future__ import annotations
@@ -11,11 +15,20 @@ import argparse
 import json
 import logging
 import math
+import os
 import sys
 
 from peelcont.errors import PeelcontError
 
 EXIT_USAGE = 2
+EXIT_BROKEN_PIPE = 141  # 128 + SIGPIPE, what a shell reports for a reader that went away
+
+
+def _warn(scene) -> None:
+    """Print the warnings about ``scene`` (legal input that is probably a mistake)."""
+    from peelcont.scene.advice import scene_warnings
+    for warning in scene_warnings(scene):
+        print(f"peelcont: warning: {warning}", file=sys.stderr)
 
 
 def _add_scene_args(p: argparse.ArgumentParser, *, optional: bool = True) -> None:
@@ -44,7 +57,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print a JSON summary as the last line")
     p.add_argument("--no-plot", action="store_true", help="do not write the PNG")
     p.add_argument("--resume", action="store_true",
-                   help="resume from the checkpoint in the output folder")
+                   help="resume from the checkpoint in the output folder (refused if it was "
+                        "written for another scene, options or code version)")
+    p.add_argument("--force", action="store_true",
+                   help="with --resume: continue a checkpoint of another scene or code "
+                        "version anyway (recorded in the result files)")
 
     sub.add_parser("scenes", help="list the built-in scenes")
 
@@ -82,6 +99,7 @@ def _cmd_show_scene(args) -> int:
 def _cmd_check(args) -> int:
     from peelcont.scene import load_scene
     scene = load_scene(args.scene, args.overrides)
+    _warn(scene)
     print(f"{scene.name}: ok")
     return 0
 
@@ -89,7 +107,9 @@ def _cmd_check(args) -> int:
 def _cmd_analytic(args) -> int:
     from peelcont.analytic import format_reference_table, reference_values
     from peelcont.scene import load_scene
-    values = reference_values(load_scene(args.scene, args.overrides))
+    scene = load_scene(args.scene, args.overrides)
+    _warn(scene)
+    values = reference_values(scene)
     if args.json:
         # a limit that does not exist for this scene is null, never a bare NaN
         print(json.dumps({k: (v if not isinstance(v, float) or math.isfinite(v) else None)
@@ -122,18 +142,36 @@ _COMMANDS = {
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    if getattr(args, "force", False) and not getattr(args, "resume", False):
+        parser.error("--force goes with --resume only")
     logging.basicConfig(level=logging.WARNING, format="peelcont: %(levelname)s: %(message)s")
     if args.command is None:
         parser.print_help()
         return 0
     try:
-        return _COMMANDS[args.command](args)
+        status = _COMMANDS[args.command](args)
+        sys.stdout.flush()  # a closed pipe shows here, not in the interpreter's last flush
+        return status
     except PeelcontError as exc:
         print(f"peelcont: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
         print("peelcont: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        _silence_stdout()
+        return EXIT_BROKEN_PIPE
+
+
+def _silence_stdout() -> None:
+    """The reader of stdout has gone: send what is still buffered nowhere, so that the
+    interpreter's final flush does not print a second BrokenPipeError."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError, AttributeError):  # stdout is not a file (a test's capture)
+        pass
 
 
 if __name__ == "__main__":

@@ -72,11 +72,32 @@ def atomic_write_text(path, text: str) -> Path:
     return Path(path)
 
 
-def atomic_save_npz(path, arrays: dict, compressed: bool = True) -> Path:
-    """``numpy.savez[_compressed]`` to ``path`` atomically (no pickled objects)."""
+#: Time stamp of every member of an ``.npz`` written here: the same arrays give the same
+#: bytes whenever they are written (numpy's own ``savez`` stamps the current time), so a
+#: resumed run's files can be compared byte for byte with an uninterrupted run's.
+NPZ_DATE_TIME = (1980, 1, 1, 0, 0, 0)
+
+
+def npz_bytes(arrays: dict, compressed: bool = True) -> bytes:
+    """The bytes of an ``.npz`` holding ``arrays`` (what ``numpy.savez[_compressed]``
+    writes, readable by ``numpy.load``, with fixed member time stamps and no pickle)."""
+    import zipfile
+
     buf = io.BytesIO()
-    (np.savez_compressed if compressed else np.savez)(buf, **arrays)
-    return atomic_write_bytes(path, buf.getvalue())
+    method = zipfile.ZIP_DEFLATED if compressed else zipfile.ZIP_STORED
+    with zipfile.ZipFile(buf, "w", compression=method) as zf:
+        for name, value in arrays.items():
+            info = zipfile.ZipInfo(f"{name}.npy", date_time=NPZ_DATE_TIME)
+            info.compress_type = method
+            info.external_attr = 0o644 << 16
+            with zf.open(info, "w", force_zip64=True) as f:
+                np.lib.format.write_array(f, np.asanyarray(value), allow_pickle=False)
+    return buf.getvalue()
+
+
+def atomic_save_npz(path, arrays: dict, compressed: bool = True) -> Path:
+    """Write ``arrays`` as an ``.npz`` to ``path`` atomically (:func:`npz_bytes`)."""
+    return atomic_write_bytes(path, npz_bytes(arrays, compressed))
 
 
 def load_npz(path) -> dict:

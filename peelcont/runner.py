@@ -3,7 +3,13 @@
 The scene is loaded and validated before anything is created, so bad input leaves no
 folder behind. The numba kernels are compiled (or loaded from numba's cache) while the
 initial equilibrium is solved, before the continuation's clock starts: ``wall_time`` is
-the continuation alone.
+the continuation alone and ``compile_time`` numba's compilation (0 on a warm cache).
+
+SIGINT, SIGTERM and SIGHUP stop the run after the step under way (partial branch and
+checkpoint written, a line saying how to resume); a write that fails stops it with one
+line, the summary of what was computed and the last good checkpoint kept. The default
+output folder is the scene's name followed by the overrides that changed it
+(``gecko-E20``), so runs of different scenes do not overwrite each other.
 """
 
 from __future__ import annotations
@@ -11,21 +17,26 @@ from __future__ import annotations
 import json
 import logging
 import math
-import os
+import re
+import shlex
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
-from peelcont.api import OutputError, require_checkpoint
+from peelcont.api import OutputError
 
 log = logging.getLogger(__name__)
 
 #: Keys of the ``--json`` line (SPEC §8 quantities under their user-facing names).
 SUMMARY_KEYS = ("status", "peak_force", "peak_u", "snap_off_u", "snap_off_force",
                 "peeling_work", "peeling_work_energy", "points", "newton_iterations",
-                "wall_time")
+                "wall_time", "compile_time")
+
+#: What λ and the reaction are under each control, as the summary's names call them.
+QUANTITIES = {"displacement": ("u", "force"), "force": ("force", "u"),
+              "rotation": ("rotation", "moment")}
 
 
 def options_from_scene(scene, checkpoint_path=None):
@@ -42,42 +53,67 @@ def options_from_scene(scene, checkpoint_path=None):
         checkpoint_path=str(checkpoint_path) if checkpoint_path else None)
 
 
-def summarize(branch, problem) -> dict:
-    """The run's key numbers (names of SPEC §8, with λ = u for displacement control)."""
+def summarize(branch, problem, *, wall_time=None, compile_time=0.0) -> dict:
+    """The run's key numbers (names of SPEC §8), each named by what it is under the
+    problem's control: under displacement control λ is the end displacement ``u`` and the
+    reaction a ``force``, under force control the other way round, under rotation control
+    a ``rotation`` and a ``moment``. Keys that name a quantity the control does not have
+    (``snap_off_u`` under rotation control) are None; ``snap_off_lambda`` and
+    ``snap_off_reaction`` are there under every control."""
     so = branch.snap_off
-    last_fold_u, last_fold_adhesion = _last_fold(branch)
-    peak_force, peak_u = branch.peak_reaction, branch.peak_lambda
-    if problem.control.kind == "load" and len(branch):
-        # under a dead load the force is λ itself; its maximum and the displacement there
-        i = int(np.argmax(branch.lam))
-        peak_force, peak_u = float(branch.lam[i]), float(branch.reaction[i])
+    lam_q, reac_q = QUANTITIES.get(problem.control.name, ("lambda", "reaction"))
+    n = len(branch)
+    fold = _last_fold(branch)
     out = {
         "status": branch.status,
         "stop_reason": branch.stop_reason,
         "message": branch.message,
         "control": problem.control.name,
-        "peak_force": peak_force,
-        "peak_u": peak_u,
-        "snap_off_u": None if so is None else so.lam,
-        "snap_off_force": None if so is None else so.reaction,
+        "lambda_quantity": lam_q,
+        "reaction_quantity": reac_q,
+    }
+    for q in ("force", "u", "moment", "rotation"):
+        out[f"peak_{q}"] = None
+        out[f"snap_off_{q}"] = None
+        out[f"final_{q}"] = None
+        out[f"last_fold_{q}"] = None
+
+    def put(prefix, lam, reaction):
+        out[f"{prefix}_{lam_q}"] = lam
+        out[f"{prefix}_{reac_q}"] = reaction
+
+    if problem.control.kind == "load" and n:
+        # under a dead load the force is λ itself: its maximum and the displacement there
+        i = int(np.argmax(branch.lam))
+        put("peak", float(branch.lam[i]), float(branch.reaction[i]))
+    elif n:
+        put("peak", float(branch.peak_lambda), float(branch.peak_reaction))
+    if so is not None:
+        put("snap_off", float(so.lam), float(so.reaction))
+    if n:
+        put("final", float(branch.lam[-1]), float(branch.reaction[-1]))
+    if fold[0] is not None:
+        put("last_fold", fold[0], fold[1])
+    out.update({
+        "snap_off_lambda": None if so is None else float(so.lam),
+        "snap_off_reaction": None if so is None else float(so.reaction),
         "snap_off_status": None if so is None else so.status,
         "peeling_work": branch.peeling_work,
         "peeling_work_energy": branch.peeling_work_energy,
         "work_agreement": branch.work_agreement,
-        "points": len(branch),
+        "points": n,
         "newton_iterations": branch.counters.newton_iterations,
         "rejected_steps": branch.counters.rejected_steps,
-        "wall_time": branch.wall_time,
+        "wall_time": branch.wall_time if wall_time is None else wall_time,
+        "compile_time": compile_time,
         "initial_gap": problem.initial.gap,
-        "final_u": float(branch.lam[-1]) if len(branch) else None,
         # how much of the initial adhesion energy is left where the branch ends, and at
         # its last fold (where the last adhered part lets go)
         "adhesion_left_at_end": _adhesion_fraction(branch, -1),
-        "last_fold_u": last_fold_u,
-        "adhesion_left_at_last_fold": last_fold_adhesion,
+        "adhesion_left_at_last_fold": fold[2],
         "special_points": [(sp.kind, sp.status, sp.lam, sp.reaction)
                            for sp in branch.special_points],
-    }
+    })
     return {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
             for k, v in out.items()}
 
@@ -90,47 +126,58 @@ def _adhesion_fraction(branch, i):
 
 
 def _last_fold(branch):
+    """(λ, reaction, adhesion fraction) at the last fold, or Nones."""
     folds = branch.special("fold")
     e = branch.energies.get("adhesion")
     if not folds or e is None or not len(e) or e[0] == 0 or not folds[-1].energies:
-        return None, None
+        return None, None, None
     f = folds[-1]
-    return float(f.lam), float(f.energies["adhesion"] / e[0])
+    return float(f.lam), float(f.reaction), float(f.energies["adhesion"] / e[0])
 
 
 def format_summary(s: dict, problem) -> str:
+    """The summary as the text ``peelcont run`` prints: what a run found, and what it
+    did not (no snap-off, peeling works that disagree or were not computed)."""
     c = problem.control
+    lam_q, reac_q = s["lambda_quantity"], s["reaction_quantity"]
     lines = [f"status: {s['status']} ({s['message']})",
              f"initial gap: {s['initial_gap']:.6f} nm"]
 
     def num(v, fmt):
         return "—" if v is None else format(v, fmt)
 
+    def at(prefix):
+        return (f"{c.lambda_name} = {num(s[f'{prefix}_{lam_q}'], '.6g')} {c.lambda_unit}",
+                f"{c.reaction_name} = {num(s[f'{prefix}_{reac_q}'], '.6g')} {c.reaction_unit}")
+
+    lam_text, reac_text = at("peak")
     if c.kind == "load":
-        lines.append(f"peak {c.lambda_name} = {num(s['peak_force'], '.6g')} {c.lambda_unit} "
-                     f"at {c.reaction_name} = {num(s['peak_u'], '.6g')} {c.reaction_unit}")
+        lines.append(f"peak {lam_text} at {reac_text}")
     else:
-        lines.append(f"peak {c.reaction_name} = {num(s['peak_force'], '.6g')} {c.reaction_unit} "
-                     f"at {c.lambda_name} = {num(s['peak_u'], '.6g')} {c.lambda_unit}")
-    if s["snap_off_u"] is None:
-        lines.append("snap-off: none on the traced branch")
+        lines.append(f"peak {reac_text} at {lam_text}")
+    if s["snap_off_lambda"] is None:
+        lines.append("snap-off: none on the traced branch (no loss of stability found)")
     else:
-        lines.append(f"snap-off ({s['snap_off_status']}): {c.lambda_name} = "
-                     f"{s['snap_off_u']:.6g} {c.lambda_unit}, {c.reaction_name} = "
-                     f"{s['snap_off_force']:.6g} {c.reaction_unit}")
-        agree = "agree" if s["work_agreement"] else "DISAGREE"
+        lam_text, reac_text = at("snap_off")
+        lines.append(f"snap-off ({s['snap_off_status']}): {lam_text}, {reac_text}")
+    if s["peeling_work"] is None and s["peeling_work_energy"] is None:
+        lines.append("peeling work: not computed (it needs a snap-off point)")
+    else:
+        agree = ("agree" if s["work_agreement"] else
+                 "DISAGREE (work_agreement: false; refine max_lambda_step or the mesh)")
         lines.append(f"peeling work: {num(s['peeling_work'], '.7g')} nJ/m (integral), "
                      f"{num(s['peeling_work_energy'], '.7g')} nJ/m (energy identity): {agree}")
-    if s["last_fold_u"] is not None:
-        lines.append(f"last fold at {c.lambda_name} = {s['last_fold_u']:.6g} {c.lambda_unit}, "
-                     f"adhesion energy left there: {100 * s['adhesion_left_at_last_fold']:.3g}% "
-                     f"of the initial")
+    if s[f"last_fold_{lam_q}"] is not None:
+        lines.append(f"last fold at {at('last_fold')[0]}, adhesion energy left there: "
+                     f"{100 * s['adhesion_left_at_last_fold']:.3g}% of the initial")
     if s["adhesion_left_at_end"] is not None:
-        lines.append(f"branch ends at {c.lambda_name} = {s['final_u']:.6g} {c.lambda_unit} "
-                     f"({s['stop_reason']}), adhesion energy left: "
-                     f"{100 * s['adhesion_left_at_end']:.3g}% of the initial")
+        lines.append(f"branch ends at {at('final')[0]} ({s['stop_reason']}), adhesion "
+                     f"energy left: {100 * s['adhesion_left_at_end']:.3g}% of the initial")
+    compile_text = (f", {s['compile_time']:.1f} s compiling the kernels"
+                    if s.get("compile_time") else "")
     lines.append(f"{s['points']} points, {s['newton_iterations']} Newton iterations, "
-                 f"{s['rejected_steps']} rejected steps, {s['wall_time']:.3f} s")
+                 f"{s['rejected_steps']} rejected steps, {s['wall_time']:.3f} s"
+                 f"{compile_text}")
     kinds = {}
     for kind, status, lam, _ in s["special_points"]:
         kinds.setdefault(kind, []).append(f"{lam:.4g}" + ("" if status == "located" else "?"))
@@ -142,46 +189,66 @@ def format_summary(s: dict, problem) -> str:
 
 
 class _ProgressBar:
-    """One self-overwriting status line on a terminal; silent otherwise."""
+    """Progress on stderr: one self-overwriting status line on a terminal, else (a batch
+    job's log) one line every :attr:`log_every` seconds; a notice when the kernels are
+    being compiled."""
 
-    def __init__(self, stream=sys.stderr, every=0.1):
-        self.stream = stream
-        self.enabled = stream.isatty()
+    #: Seconds between two progress lines when stderr is not a terminal.
+    log_every = 10.0
+
+    def __init__(self, stream=None, every=0.1):
+        self.stream = sys.stderr if stream is None else stream
+        self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
+        self.enabled = self.tty
         self.every = every
-        self.last = 0.0
+        self.t0 = time.monotonic()
+        self.last = self.t0
         self.c = None
+        self.drawn = False
 
     def attach(self, problem):
         self.c = problem.control
+        self.t0 = self.last = time.monotonic()
+
+    def compiling(self):
+        self._line("peelcont: compiling the numba kernels (a cold cache: once after an "
+                   "install or a code change; later runs load them in a second)…")
+
+    def _line(self, text):
+        if self.drawn:
+            self.stream.write("\n")
+            self.drawn = False
+        self.stream.write(text + "\n")
+        self.stream.flush()
 
     def __call__(self, p):
-        if not self.enabled or self.c is None:
+        if self.c is None:
             return
         now = time.monotonic()
+        c = self.c
+        if not self.tty:
+            if now - self.last >= self.log_every:
+                self.last = now
+                self._line(f"peelcont: progress: {p.index + 1} points, {c.lambda_name} = "
+                           f"{p.lam:.6g} {c.lambda_unit}, {c.reaction_name} = "
+                           f"{p.reaction:.6g} {c.reaction_unit}, "
+                           f"{'stable' if p.stable else 'unstable'}, {now - self.t0:.0f} s")
+            return
         if now - self.last < self.every and p.status == "running":
             return
         self.last = now
         state = "stable  " if p.stable else "unstable"
-        self.stream.write(f"\r{self.c.lambda_name} = {p.lam:9.4f} {self.c.lambda_unit}  "
-                          f"{self.c.reaction_name} = {p.reaction:11.5g} {self.c.reaction_unit}  "
+        self.stream.write(f"\r{c.lambda_name} = {p.lam:9.4f} {c.lambda_unit}  "
+                          f"{c.reaction_name} = {p.reaction:11.5g} {c.reaction_unit}  "
                           f"{state}  step {p.step:8.3g}  points {p.index + 1:6d}")
         self.stream.flush()
+        self.drawn = True
 
     def close(self):
-        if self.enabled:
+        if self.drawn:
             self.stream.write("\n")
             self.stream.flush()
-
-
-def _prepare_output(path: Path) -> None:
-    if path.exists() and not path.is_dir():
-        raise OutputError(f"--out {path}: exists and is not a folder")
-    try:
-        path.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise OutputError(f"--out {path}: cannot create the folder ({exc.strerror})") from None
-    if not os.access(path, os.W_OK):
-        raise OutputError(f"--out {path}: the folder is not writable")
+            self.drawn = False
 
 
 def run_scene(scene, out=None, *, plot=True, progress=None, resume=False):
@@ -195,11 +262,36 @@ def run_scene(scene, out=None, *, plot=True, progress=None, resume=False):
     from peelcont.api import trace_scene
 
     traced = trace_scene(scene, out=out, plot=plot, progress=progress, resume=resume)
-    return traced.branch, traced.problem, summarize(traced.branch, traced.problem)
+    return traced.branch, traced.problem, summarize_traced(traced)
 
 
-def write_plot(branch, problem, path):
-    """The branch as a PNG (written atomically)."""
+def summarize_traced(traced) -> dict:
+    """:func:`summarize` of a :class:`~peelcont.api.TracedScene`, with its stepping and
+    compile times."""
+    return summarize(traced.branch, traced.problem, wall_time=traced.wall_time,
+                     compile_time=traced.compile_time)
+
+
+def plot_title(name: str, changed=()) -> str:
+    """A figure's title: the scene's name and the keys that differ from it."""
+    if not changed:
+        return name
+    from peelcont.scene.toml_literal import toml_literal
+    parts = [f"{key} = {toml_literal(value)}" for key, value in changed]
+    lines, line = [], name + ":"
+    for part in parts:
+        if len(line) + len(part) > 70 and line:
+            lines.append(line)
+            line = "  " + part
+        else:
+            line = f"{line} {part}" if line.endswith(":") else f"{line}, {part}"
+    lines.append(line)
+    return "\n".join(lines)
+
+
+def write_plot(branch, problem, path, *, changed=(), identity=None):
+    """The branch as a PNG (written atomically); its title names the scene and the keys
+    that differ from it, its metadata the scene's hash and the code version."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -212,36 +304,113 @@ def write_plot(branch, problem, path):
     branch.plot(ax=ax)
     ax.set_xlabel(f"{c.lambda_name} [{c.lambda_unit}]")
     ax.set_ylabel(f"{c.reaction_name} [{c.reaction_unit}]")
-    ax.set_title(problem.scene.name)
+    ax.set_title(plot_title(problem.scene.name, changed), fontsize=10)
     fig.tight_layout()
     buf = io.BytesIO()
-    fig.savefig(buf, format="png")
+    metadata = {"Software": (identity or {}).get("code_version", "peelcont")}
+    if identity:
+        metadata["Description"] = f"scene sha256 {identity.get('scene_sha256')}"
+    fig.savefig(buf, format="png", metadata=metadata)
     plt.close(fig)
     atomic_write_bytes(path, buf.getvalue())
 
 
+#: Longest default output folder name; longer override lists are named by their hash.
+MAX_FOLDER_NAME = 80
+
+
+def default_out(scene, changed=()) -> Path:
+    """The default output folder: the scene's name, then each key the overrides changed
+    as its last part and value (``gecko-E20``, ``gecko-E20-elements600``)."""
+    if not changed:
+        return Path(scene.name)
+    from peelcont.scene.toml_literal import toml_literal
+    parts = []
+    for key, value in changed:
+        if isinstance(value, str):
+            text = value
+        elif isinstance(value, float):
+            text = format(value, ".12g")
+        else:
+            text = toml_literal(value)
+        parts.append(key.rsplit(".", 1)[-1] + re.sub(r"[^A-Za-z0-9._+-]+", "_", text))
+    name = "-".join([scene.name, *parts])
+    if len(name) > MAX_FOLDER_NAME:
+        from peelcont.provenance import scene_hash
+        name = f"{scene.name}-{scene_hash(scene)[:10]}"
+    return Path(name)
+
+
+#: Exit status after each stop signal (128 + its number, as a shell reports it).
+SIGNAL_EXIT = {"SIGINT": 130, "SIGHUP": 129, "SIGTERM": 143}
+
+
+def _resume_command(args, out: Path) -> str:
+    argv = ["peelcont", "run"]
+    if args.scene is not None:
+        argv.append(str(args.scene))
+    for o in args.overrides:
+        argv += ["--set", o]
+    argv += ["--out", str(out)]
+    if getattr(args, "no_plot", False):
+        argv.append("--no-plot")
+    return shlex.join([*argv, "--resume"])
+
+
+def _say(text):
+    print(f"peelcont: {text}", file=sys.stderr, flush=True)
+
+
 def run_command(args) -> int:
+    from peelcont import interrupts
+    from peelcont.api import changed_keys, trace_scene
     from peelcont.scene import load_scene
+    from peelcont.scene.advice import scene_warnings
 
     scene = load_scene(args.scene, args.overrides)
-    out = Path(args.out) if args.out else Path(scene.name)
-    if args.resume:
-        require_checkpoint(out / f"{scene.name}.checkpoint")
-    _prepare_output(out)
+    changed = changed_keys(args.scene, args.overrides, scene)
+    out = Path(args.out) if args.out else default_out(scene, changed)
+    if args.out and len(str(out)) > 4096:
+        raise OutputError(f"--out: {len(str(out))} characters, longer than a path can be")
+    for warning in scene_warnings(scene):
+        _say(f"warning: {warning}")
+    plot = scene.output.plot and not args.no_plot
     bar = _ProgressBar()
     t0 = time.perf_counter()
-    try:
-        branch, problem, summary = run_scene(
-            scene, out, plot=scene.output.plot and not args.no_plot,
-            progress=bar, resume=args.resume)
-    finally:
-        bar.close()
+    with interrupts.handled():
+        try:
+            traced = trace_scene(args.scene, args.overrides, out=out, plot=plot,
+                                 progress=bar, resume=args.resume,
+                                 force=getattr(args, "force", False))
+        except KeyboardInterrupt as exc:
+            bar.close()
+            name = getattr(exc, "signal_name", "SIGINT")
+            _say(f"interrupted by {name} before the continuation started: nothing computed, "
+                 f"nothing written")
+            return SIGNAL_EXIT.get(name, 130)
+        finally:
+            bar.close()
     log.info("run took %.2f s including compilation", time.perf_counter() - t0)
-    print(format_summary(summary, problem))
-    print(f"wrote {out}/{scene.name}.{{npz,csv,json,scene.toml"
-          f"{',png' if scene.output.plot and not args.no_plot else ''}}}")
+    branch, problem = traced.branch, traced.problem
+    summary = summarize_traced(traced)
+    print(format_summary(summary, problem), flush=True)
+    if traced.write_error is None:
+        print(f"wrote {out}/{scene.name}.{{npz,csv,json,scene.toml"
+              f"{',png' if plot and len(branch) > 1 else ''}}}")
     if args.json:
         print(json.dumps(summary, allow_nan=False))
+    checkpoint = out / f"{scene.name}.checkpoint"
+    if traced.write_error is not None:
+        kept = (f"the last good checkpoint {checkpoint} is kept: free space (or fix the "
+                f"folder) and resume with: {_resume_command(args, out)}"
+                if checkpoint.exists() else "no checkpoint was written yet")
+        _say(f"error: {traced.write_error}; stopped after {len(branch)} points; {kept}")
+        return 1
+    if traced.stop_signal is not None:
+        _say(f"interrupted by {traced.stop_signal} after {len(branch)} points: the partial "
+             f"branch is in {out}/ and its checkpoint in {checkpoint}; resume with: "
+             f"{_resume_command(args, out)}")
+        return SIGNAL_EXIT.get(traced.stop_signal, 130)
     if branch.status == "interrupted":
         return 130
     return 0 if branch.status == "finished" else 1

@@ -42,9 +42,11 @@ def test_run_writes_branch_files_and_json_summary(cwd, capsys):
 
 
 def test_default_output_folder_is_named_after_the_scene(cwd, capsys):
+    # the folder carries the overrides that changed the scene (issue 17), in scene order
     assert main(["run", *QUICK, "--no-plot"]) == 0
-    assert (cwd / "gecko" / "gecko.csv").exists()
-    assert not (cwd / "gecko" / "gecko.png").exists()
+    folder = cwd / "gecko-elements60-max_lambda_step1-stopsnap-off-eigenvalues1"
+    assert (folder / "gecko.csv").exists()
+    assert not (folder / "gecko.png").exists()
 
 
 @pytest.mark.parametrize("argv,fragment", [

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 
 import numpy as np
 
@@ -25,6 +26,34 @@ FORMAT = "peelcont-checkpoint-1"
 
 class CheckpointError(ValueError):
     """The checkpoint does not belong to this problem or these options."""
+
+
+#: Caller-supplied records by checkpoint path (see :func:`attach_metadata`).
+_METADATA: dict[str, dict] = {}
+
+
+def _key(path) -> str:
+    return os.path.abspath(os.fspath(path))
+
+
+def attach_metadata(path, metadata: dict | None) -> None:
+    """Have every checkpoint saved at ``path`` carry ``metadata`` (JSON-able), whoever
+    saves it (the stepper checkpoints on its own schedule, so its caller cannot pass the
+    record at each save); None detaches. :func:`read_metadata` reads it back. The
+    caller decides what the record means (peelcont.api stores the run's identity and
+    checks it before resuming)."""
+    if metadata is None:
+        _METADATA.pop(_key(path), None)
+    else:
+        json.dumps(metadata, allow_nan=False)  # fail now, not at the first checkpoint
+        _METADATA[_key(path)] = metadata
+
+
+def read_metadata(path) -> dict | None:
+    """The record :func:`attach_metadata` gave the checkpoint at ``path`` (None if it
+    was written without one)."""
+    meta = json.loads(str(load_npz(path)["meta"]))
+    return meta.get("metadata")
 
 
 def problem_fingerprint(problem) -> dict:
@@ -64,6 +93,8 @@ def save_checkpoint(path, state: ContinuationState, options: ContinuationOptions
             "initial_stable": state.initial_stable, "n_recent": len(state.recent),
             "energy_keys": list(h.energies),
             "special_points": [sp.summary() for sp in state.special_points]}
+    if _key(path) in _METADATA:
+        meta["metadata"] = _METADATA[_key(path)]
     arrays["meta"] = np.array(json.dumps(meta))
     atomic_save_npz(path, arrays, compressed=False)
 

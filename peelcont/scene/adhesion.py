@@ -15,10 +15,11 @@ class Adhesion(Section):
     Parameters
     ----------
     hamaker : float
-        Hamaker constant A_H in GPa·nm³, ``hamaker > 0``. Default 0.1
-        (1e-19 J, SPEC §3).
+        Hamaker constant A_H in GPa·nm³, ``1e-9 <= hamaker <= 1e3`` (real ones are
+        0.01–1; 1e300 overflowed the analytic limits). Default 0.1 (1e-19 J, SPEC §3).
     r0 : float
-        Lennard-Jones equilibrium distance r0 in nm, ``r0 > 0``. Default 0.4.
+        Lennard-Jones equilibrium distance r0 in nm, ``0.001 <= r0 <= 10``.
+        Default 0.4.
     gauss_points : int
         Gauss points per element for the adhesion energy (S7),
         ``1 <= gauss_points <= 16``. Default 4.
@@ -42,8 +43,8 @@ class Adhesion(Section):
 
     section_name = "adhesion"
 
-    hamaker: float = real(0.1, "Hamaker constant A_H", "GPa*nm^3", gt=0)
-    r0: float = real(0.4, "Lennard-Jones equilibrium distance", "nm", gt=0)
+    hamaker: float = real(0.1, "Hamaker constant A_H", "GPa*nm^3", ge=1e-9, le=1e3)
+    r0: float = real(0.4, "Lennard-Jones equilibrium distance", "nm", ge=1e-3, le=10)
     gauss_points: int = integer(4, "Gauss points per element", ge=1, le=16)
     section_rotation: bool = flag(True, "adhesion sees the rotated section (1/cos, M_c)")
     upper_face: bool = flag(True, "keep the upper-face terms T(r2), V(r2)")

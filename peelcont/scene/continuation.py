@@ -18,6 +18,10 @@ from peelcont.defaults import SCENE_OPTION_NAMES
 from peelcont.scene.parameter import SceneValueError, choice, integer, real
 from peelcont.scene.section import Section
 
+MAX_TOLERANCE = 0.01
+"""Largest Newton tolerance: with a coarser one the reaction is not resolved and a run
+fails with "reaction unresolved" (above 1e-3 a run is warned, peelcont.scene.advice)."""
+
 STOPS = ("detached", "snap-off", "lambda_max")
 """Allowed values of ``continuation.stop``."""
 
@@ -58,7 +62,8 @@ class Continuation(Section):
         ``max_iterations >= 2``. Default 15.
     tolerance : float
         Newton tolerance on the largest residual entry relative to the problem's force
-        scale and on the last correction relative to the step, ``0 < tolerance < 1``.
+        scale and on the last correction relative to the step, ``0 < tolerance <= 0.01``
+        (above 1e-3 the run is warned).
         Default 1e-8.
     max_steps : int
         Continuation steps after which the run stops, ``max_steps >= 1``.
@@ -112,7 +117,8 @@ class Continuation(Section):
     max_iterations: int = integer(_DEFAULT["max_iterations"],
                                   "Newton iterations before a step is rejected", ge=2)
     tolerance: float = real(_DEFAULT["tolerance"],
-                            "Newton tolerance, relative residual and correction", gt=0, lt=1)
+                            "Newton tolerance, relative residual and correction", gt=0,
+                            le=MAX_TOLERANCE)
     max_steps: int = integer(_DEFAULT["max_steps"], "continuation steps at most", ge=1)
     lambda_max: float = real(_DEFAULT["lambda_max"],
                              "stop when lambda exceeds it, in the unit of lambda", gt=0)
@@ -137,13 +143,16 @@ class Continuation(Section):
     def _check_relations(self) -> None:
         if self.max_step < self.min_step:
             raise SceneValueError("continuation.max_step", self.max_step,
-                                  f"must satisfy max_step >= min_step = {self.min_step!r}")
+                                  f"must satisfy max_step >= min_step = {self.min_step!r}",
+                                  related=("continuation.min_step",))
         if not self.min_step <= self.initial_step <= self.max_step:
             raise SceneValueError(
                 "continuation.initial_step", self.initial_step,
                 f"must satisfy min_step <= initial_step <= max_step "
-                f"(min_step = {self.min_step!r}, max_step = {self.max_step!r})")
+                f"(min_step = {self.min_step!r}, max_step = {self.max_step!r})",
+                related=("continuation.min_step", "continuation.max_step"))
         if self.target_iterations > self.max_iterations:
             raise SceneValueError(
                 "continuation.target_iterations", self.target_iterations,
-                f"must satisfy target_iterations <= max_iterations = {self.max_iterations}")
+                f"must satisfy target_iterations <= max_iterations = {self.max_iterations}",
+                related=("continuation.max_iterations",))

@@ -18,9 +18,12 @@ class Geometry(Section):
     Parameters
     ----------
     length : float
-        Strip length L in nm, ``length > 0``. Default 200.
+        Strip length L in nm, ``0.1 <= length <= 1e6`` (a tenth of a nanometre to a
+        millimetre). Default 200.
     height : float
-        Strip height (thickness) h in nm, ``height > 0``. Default 10.
+        Strip height (thickness) h in nm, ``0.01 <= height <= 1e5``: below, the
+        Lennard-Jones integrals over the section lose every digit (a height of 1e-100
+        made the analytic limits loop); above, nothing is a thin film. Default 10.
     adhesive_length : float
         Length L_c of the adhesive part of the bottom face in nm,
         ``0 < adhesive_length <= length``. Default 150.
@@ -33,8 +36,8 @@ class Geometry(Section):
 
     section_name = "geometry"
 
-    length: float = real(200.0, "strip length L", "nm", gt=0)
-    height: float = real(10.0, "strip height h", "nm", gt=0)
+    length: float = real(200.0, "strip length L", "nm", ge=0.1, le=1e6)
+    height: float = real(10.0, "strip height h", "nm", ge=0.01, le=1e5)
     adhesive_length: float = real(150.0, "adhesive length L_c, from X = 0", "nm", gt=0,
                                   relation="adhesive_length <= length")
 
@@ -42,4 +45,5 @@ class Geometry(Section):
         if self.adhesive_length > self.length:
             raise SceneValueError(
                 "geometry.adhesive_length", self.adhesive_length,
-                f"must satisfy 0 < adhesive_length <= geometry.length = {self.length!r} (nm)")
+                f"must satisfy 0 < adhesive_length <= geometry.length = {self.length!r} (nm)",
+                related=("geometry.length",))

@@ -114,12 +114,22 @@ def load_scene(source: str | os.PathLike | Scene | None = None,
 def _validate(document: dict[str, Any], overrides: list[Override], label: str,
               default_name: str) -> Scene:
     """Build the scene; blame a bad value on the override that set it, if one did."""
+    from peelcont.scene.resources import check_memory
+
     try:
-        return scene_from_dict(document, default_name=default_name)
+        scene = scene_from_dict(document, default_name=default_name)
+        check_memory(scene)
+        return scene
     except SceneValueError as exc:
         setters = [o for o in overrides if o.path == exc.path]
         if setters:
             raise SceneError(f"--set {setters[-1].text}: {_one_line(exc.requirement)}") from None
+        # a relation broken by a key the user set, against one they did not: blame theirs
+        related = [o for o in overrides if o.path in exc.related]
+        if related:
+            raise SceneError(f"--set {related[-1].text}: conflicts with {exc.path} = "
+                             f"{toml_literal(exc.value)} of {label}: "
+                             f"{_one_line(exc.requirement)}") from None
         raise SceneError(f"{label}: {_one_line(exc)}") from None
     except SceneError as exc:
         raise SceneError(f"{label}: {_one_line(exc)}") from None

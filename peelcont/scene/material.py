@@ -15,14 +15,16 @@ class Material(Section):
     Parameters
     ----------
     E : float
-        Young's modulus in GPa, ``E > 0``. Default 2 (E0 of SPEC §3). It enters
+        Young's modulus in GPa, ``1e-9 <= E <= 1e4`` (1 Pa to ten times diamond's: the
+        stiffnesses and the analytic limits stay inside double precision with every
+        Hamaker constant and height allowed). Default 2 (E0 of SPEC §3). It enters
         EA = E h and EI = E h³/12 as it is, not as the plane-strain modulus
         E/(1 − ν²): the reference Kendall value assumes EA = E h (SPEC §3).
     nu : float
         Poisson's ratio, ``-1 < nu < 0.5``. Default 0.2. It enters the shear
         modulus only.
     shear_factor : float
-        Shear correction factor k_s of GA_s = k_s G h, ``shear_factor > 0``.
+        Shear correction factor k_s of GA_s = k_s G h, ``0 < shear_factor <= 10``.
         Default 5/6 (rectangular section).
 
     Raises
@@ -33,9 +35,9 @@ class Material(Section):
 
     section_name = "material"
 
-    E: float = real(2.0, "Young's modulus", "GPa", gt=0)
+    E: float = real(2.0, "Young's modulus", "GPa", ge=1e-9, le=1e4)
     nu: float = real(0.2, "Poisson's ratio (shear modulus only)", gt=-1, lt=0.5)
-    shear_factor: float = real(5 / 6, "shear correction factor k_s", gt=0)
+    shear_factor: float = real(5 / 6, "shear correction factor k_s", gt=0, le=10)
 
     @property
     def G(self) -> float:

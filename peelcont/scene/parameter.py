@@ -38,12 +38,18 @@ class SceneValueError(SceneError):
         The offending value.
     requirement : str
         What is allowed, e.g. ``"must satisfy -1 < nu < 0.5"``.
+    related : tuple of str
+        The other keys of a broken relation (``continuation.min_step`` for
+        ``max_step >= min_step``): when the user set one of them and not ``path``, the
+        message blames what the user set.
     """
 
-    def __init__(self, path: str, value: object, requirement: str) -> None:
+    def __init__(self, path: str, value: object, requirement: str,
+                 related: tuple[str, ...] = ()) -> None:
         self.path = path
         self.value = value
         self.requirement = requirement
+        self.related = tuple(related)
         super().__init__(f"{path} = {toml_literal(value)}: {requirement}")
 
 
@@ -66,7 +72,7 @@ def _type_name(value: object) -> str:
 
 
 def _number(bound: float) -> str:
-    return f"{bound:g}"
+    return str(bound) if isinstance(bound, int) else f"{bound:g}"
 
 
 @dataclass(frozen=True)

@@ -92,8 +92,9 @@ VARIANTS = {
     "awkward description": lambda s: replace(
         s, description='quote " backslash \\ tab \t newline \n unicode \u00e9\u03bd\U0001F98E'),
     "awkward floats": lambda s: replace(
-        s, material=replace(s.material, E=1e-300, nu=-0.1 + 1e-17, shear_factor=1 / 3),
-        continuation=replace(s.continuation, tolerance=1.0 - 2**-52, min_step=5e-324)),
+        s, material=replace(s.material, E=1e-9 * (1 + 2**-52), nu=-0.1 + 1e-17,
+                            shear_factor=1 / 3),
+        continuation=replace(s.continuation, tolerance=0.01 - 2**-60, min_step=5e-324)),
     "switched off": lambda s: replace(
         s, beam=replace(s.beam, shear=False),
         adhesion=replace(s.adhesion, section_rotation=False, upper_face=False)),
@@ -139,7 +140,7 @@ def test_writer_writes_every_key_in_its_section(name):
 def test_writer_comments_carry_units_and_ranges():
     text = scene_to_toml(Scene())
     lines = {line.split("=")[0].strip(): line for line in text.splitlines() if " = " in line}
-    assert "[GPa]" in lines["E"] and "E > 0" in lines["E"]
+    assert "[GPa]" in lines["E"] and "1e-09 <= E <= 10000" in lines["E"]
     assert "-1 < nu < 0.5" in lines["nu"]
     assert "[nm]" in lines["length"]
     assert "adhesive_length <= length" in lines["adhesive_length"]
@@ -148,7 +149,7 @@ def test_writer_comments_carry_units_and_ranges():
 
 
 @settings(max_examples=60, deadline=None)
-@given(E=st.floats(min_value=1e-12, max_value=1e12),
+@given(E=st.floats(min_value=1e-9, max_value=1e4),
        nu=st.floats(min_value=-0.999, max_value=0.499),
        elements=st.integers(min_value=2, max_value=10**6),
        description=st.text(max_size=40),
@@ -157,5 +158,5 @@ def test_round_trip_of_random_scenes(E, nu, elements, description, cutoff):
     scene = Scene(description=description, material=Material(E=E, nu=nu),
                   mesh=replace(Scene().mesh, elements=elements),
                   adhesion=Adhesion(cutoff=cutoff),
-                  continuation=Continuation(lambda_max=E))
+                  continuation=Continuation(lambda_max=E * 1e8))
     assert scene_from_dict(tomllib.loads(scene_to_toml(scene))) == scene
