@@ -111,6 +111,9 @@ def rigid_free_rotation(*, length, height, adhesive_length, hamaker=HAMAKER, r0=
                     hamaker=hamaker, r0=r0)
     alphas = _SCAN * r0 / adhesive_length
     alphas = alphas[alphas < min(_MAX_ANGLE, 0.99 * math.atan(2.0 * length / height))]
+    if len(alphas) < 3:  # a strip much thicker than long: L* vanishes before the scan starts
+        raise RuntimeError(f"no angle of the scan below atan(2 L / h) = "
+                           f"{math.atan(2.0 * length / height):.3g} rad")
     forces = np.array([free_rotation_force(a, **geometry) for a in alphas])
     k = int(np.argmax(forces))
     if not 0 < k < len(alphas) - 1:

@@ -18,6 +18,14 @@ from peelcont.defaults import SCENE_OPTION_NAMES
 from peelcont.scene.parameter import SceneValueError, choice, integer, real
 from peelcont.scene.section import Section
 
+MIN_TOLERANCE = 1e-15
+"""Smallest Newton tolerance: a relative residual below a few rounding errors cannot be
+reached in double precision, and every step would fail after max_iterations."""
+
+MAX_ITERATIONS = 200
+"""Most Newton iterations per step: a step that needs more is rejected and shortened
+anyway; a million made a run of a dozen elements take minutes per step."""
+
 MAX_TOLERANCE = 0.01
 """Largest Newton tolerance: with a coarser one the reaction is not resolved and a run
 fails with "reaction unresolved" (above 1e-3 a run is warned, peelcont.scene.advice)."""
@@ -59,10 +67,10 @@ class Continuation(Section):
         ``1 <= target_iterations <= max_iterations``. Default 4.
     max_iterations : int
         Newton iterations after which a step is rejected and shortened,
-        ``max_iterations >= 2``. Default 15.
+        ``2 <= max_iterations <= 200``. Default 15.
     tolerance : float
         Newton tolerance on the largest residual entry relative to the problem's force
-        scale and on the last correction relative to the step, ``0 < tolerance <= 0.01``
+        scale and on the last correction relative to the step, ``1e-15 <= tolerance <= 0.01``
         (above 1e-3 the run is warned).
         Default 1e-8.
     max_steps : int
@@ -115,10 +123,11 @@ class Continuation(Section):
                                      "Newton iterations the step control aims at", ge=1,
                                      relation="target_iterations <= max_iterations")
     max_iterations: int = integer(_DEFAULT["max_iterations"],
-                                  "Newton iterations before a step is rejected", ge=2)
+                                  "Newton iterations before a step is rejected", ge=2,
+                                  le=MAX_ITERATIONS)
     tolerance: float = real(_DEFAULT["tolerance"],
-                            "Newton tolerance, relative residual and correction", gt=0,
-                            le=MAX_TOLERANCE)
+                            "Newton tolerance, relative residual and correction",
+                            ge=MIN_TOLERANCE, le=MAX_TOLERANCE)
     max_steps: int = integer(_DEFAULT["max_steps"], "continuation steps at most", ge=1)
     lambda_max: float = real(_DEFAULT["lambda_max"],
                              "stop when lambda exceeds it, in the unit of lambda", gt=0)

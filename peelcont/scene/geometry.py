@@ -26,7 +26,7 @@ class Geometry(Section):
         made the analytic limits loop); above, nothing is a thin film. Default 10.
     adhesive_length : float
         Length L_c of the adhesive part of the bottom face in nm,
-        ``0 < adhesive_length <= length``. Default 150.
+        ``0.01 <= adhesive_length <= length``. Default 150.
 
     Raises
     ------
@@ -38,12 +38,12 @@ class Geometry(Section):
 
     length: float = real(200.0, "strip length L", "nm", ge=0.1, le=1e6)
     height: float = real(10.0, "strip height h", "nm", ge=0.01, le=1e5)
-    adhesive_length: float = real(150.0, "adhesive length L_c, from X = 0", "nm", gt=0,
+    adhesive_length: float = real(150.0, "adhesive length L_c, from X = 0", "nm", ge=0.01,
                                   relation="adhesive_length <= length")
 
     def _check_relations(self) -> None:
         if self.adhesive_length > self.length:
             raise SceneValueError(
                 "geometry.adhesive_length", self.adhesive_length,
-                f"must satisfy 0 < adhesive_length <= geometry.length = {self.length!r} (nm)",
+                f"must satisfy 0.01 <= adhesive_length <= geometry.length = {self.length!r} (nm)",
                 related=("geometry.length",))

@@ -24,7 +24,7 @@ class Material(Section):
         Poisson's ratio, ``-1 < nu < 0.5``. Default 0.2. It enters the shear
         modulus only.
     shear_factor : float
-        Shear correction factor k_s of GA_s = k_s G h, ``0 < shear_factor <= 10``.
+        Shear correction factor k_s of GA_s = k_s G h, ``0.01 <= shear_factor <= 10``.
         Default 5/6 (rectangular section).
 
     Raises
@@ -37,7 +37,7 @@ class Material(Section):
 
     E: float = real(2.0, "Young's modulus", "GPa", ge=1e-9, le=1e4)
     nu: float = real(0.2, "Poisson's ratio (shear modulus only)", gt=-1, lt=0.5)
-    shear_factor: float = real(5 / 6, "shear correction factor k_s", gt=0, le=10)
+    shear_factor: float = real(5 / 6, "shear correction factor k_s", ge=0.01, le=10)
 
     @property
     def G(self) -> float:

@@ -140,7 +140,11 @@ def test_bad_file_gives_one_line_naming_file_and_key(text, fragments, tmp_path):
 
 
 def test_error_in_a_builtin_scene_is_labelled_with_its_name():
-    with pytest.raises(SceneError, match=r"^built-in scene gecko: geometry\.adhesive_length"):
+    # the relation is broken by the override, so the override is blamed (issue 17) and
+    # the built-in scene's key it conflicts with is named with the scene's label
+    with pytest.raises(SceneError, match=r"^--set geometry\.length=100: conflicts with "
+                                         r"geometry\.adhesive_length = 150\.0 of built-in "
+                                         r"scene gecko: "):
         load_scene("gecko", ["geometry.length=100"])
 
 
