@@ -226,8 +226,19 @@ def _exists(path: Path) -> bool:
 
 
 def _reason(exc: BaseException) -> str:
-    text = " ".join(str(exc).split()) or type(exc).__name__
-    return f"{type(exc).__name__}: {text[:120]}"
+    """What is wrong with a checkpoint file, in the user's terms (not numpy's advice)."""
+    import zipfile
+
+    text = str(exc)
+    if isinstance(exc, zipfile.BadZipFile) and "CRC" in text:
+        return "a checksum does not match: the file was changed after it was written"
+    if isinstance(exc, (zipfile.BadZipFile, EOFError)):
+        return "not a complete archive: truncated, empty or not a checkpoint"
+    if "pickle" in text:
+        return "it holds pickled objects, which a checkpoint never does"
+    if isinstance(exc, KeyError):
+        return f"the entry {text} is missing"
+    return f"unreadable ({type(exc).__name__})"
 
 
 def verify_checkpoint(checkpoint, identity: dict, *, force: bool = False):
@@ -435,7 +446,8 @@ def _step(problem, options, events, progress, until, resume):
             stepper.interrupt(f"stopped: {write_error}")
         except OSError:
             pass  # the same write again: the last good checkpoint stays as it is
-        log.warning("continuation stopped after %d points: %s", stepper.n_points, write_error)
+        # the caller reports it (the CLI in one line): only a debug trace here
+        log.info("continuation stopped after %d points: %s", stepper.n_points, write_error)
     return (stepper.result(), reason or stepper.stop_reason or stepper.status,
             stop_signal, write_error)
 

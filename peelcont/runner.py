@@ -171,7 +171,7 @@ def format_summary(s: dict, problem) -> str:
         lines.append(f"last fold at {at('last_fold')[0]}, adhesion energy left there: "
                      f"{100 * s['adhesion_left_at_last_fold']:.3g}% of the initial")
     if s["adhesion_left_at_end"] is not None:
-        lines.append(f"branch ends at {at('final')[0]} ({s['stop_reason']}), adhesion "
+        lines.append(f"branch ends at {at('final')[0]} ({s['stop_reason'] or s['status']}), adhesion "
                      f"energy left: {100 * s['adhesion_left_at_end']:.3g}% of the initial")
     compile_text = (f", {s['compile_time']:.1f} s compiling the kernels"
                     if s.get("compile_time") else "")
@@ -377,6 +377,8 @@ def run_command(args) -> int:
     plot = scene.output.plot and not args.no_plot
     bar = _ProgressBar()
     t0 = time.perf_counter()
+    # the handlers stay until the last line is printed: a signal after the stepping (the
+    # files are being written) is noted and the run ends normally, never half-printed
     with interrupts.handled():
         try:
             traced = trace_scene(args.scene, args.overrides, out=out, plot=plot,
@@ -390,6 +392,12 @@ def run_command(args) -> int:
             return SIGNAL_EXIT.get(name, 130)
         finally:
             bar.close()
+        with interrupts.deferring():
+            return _report(args, traced, out, plot, t0)
+
+
+def _report(args, traced, out, plot, t0) -> int:
+    scene = traced.scene
     log.info("run took %.2f s including compilation", time.perf_counter() - t0)
     branch, problem = traced.branch, traced.problem
     summary = summarize_traced(traced)
