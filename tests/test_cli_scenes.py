@@ -88,7 +88,7 @@ BAD_INPUT = [
     (["show-scene", "missing.toml"], None, ["scene file not found: missing.toml"]),
     (["check", "bad.toml"], "[material]\nE = \n", ["bad.toml", "invalid TOML", "line 2"]),
     (["check", "bad.toml"], "[material]\nE = -2\n", ["bad.toml", "material.E = -2.0",
-                                                     "1e-09 <= E <= 10000"]),
+                                                     "1e-09 <= E <= 1e+09"]),
     (["check", "bad.toml"], "[geometry]\nadhesive_length = 250\n",
      ["geometry.adhesive_length = 250.0", "geometry.length = 200.0"]),
     (["show-scene", "bad.toml"], "[beam]\nshear = 1\n", ["beam.shear = 1", "true or false"]),

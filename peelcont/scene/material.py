@@ -15,9 +15,10 @@ class Material(Section):
     Parameters
     ----------
     E : float
-        Young's modulus in GPa, ``1e-9 <= E <= 1e4`` (1 Pa to ten times diamond's: the
-        stiffnesses and the analytic limits stay inside double precision with every
-        Hamaker constant and height allowed). Default 2 (E0 of SPEC §3). It enters
+        Young's modulus in GPa, ``1e-9 <= E <= 1e9`` (1 Pa to far beyond any solid: the
+        stiff end reaches the rigid-strip limits of the studies, E/E0 = 1e8, and the
+        stiffnesses and analytic limits stay inside double precision with every Hamaker
+        constant and height allowed). Default 2 (E0 of SPEC §3). It enters
         EA = E h and EI = E h³/12 as it is, not as the plane-strain modulus
         E/(1 − ν²): the reference Kendall value assumes EA = E h (SPEC §3).
     nu : float
@@ -35,7 +36,7 @@ class Material(Section):
 
     section_name = "material"
 
-    E: float = real(2.0, "Young's modulus", "GPa", ge=1e-9, le=1e4)
+    E: float = real(2.0, "Young's modulus", "GPa", ge=1e-9, le=1e9)
     nu: float = real(0.2, "Poisson's ratio (shear modulus only)", gt=-1, lt=0.5)
     shear_factor: float = real(5 / 6, "shear correction factor k_s", ge=0.01, le=10)
 

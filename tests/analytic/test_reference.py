@@ -94,6 +94,9 @@ def stub_scene_loader(monkeypatch):
         return make_scene()
 
     monkeypatch.setitem(sys.modules, "peelcont.scene", SimpleNamespace(load_scene=load_scene))
+    # the CLI also prints the scene's warnings (issue 17); the gecko namespace has none
+    monkeypatch.setitem(sys.modules, "peelcont.scene.advice",
+                        SimpleNamespace(scene_warnings=lambda scene: []))
     return calls
 
 

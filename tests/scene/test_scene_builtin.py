@@ -140,7 +140,7 @@ def test_writer_writes_every_key_in_its_section(name):
 def test_writer_comments_carry_units_and_ranges():
     text = scene_to_toml(Scene())
     lines = {line.split("=")[0].strip(): line for line in text.splitlines() if " = " in line}
-    assert "[GPa]" in lines["E"] and "1e-09 <= E <= 10000" in lines["E"]
+    assert "[GPa]" in lines["E"] and "1e-09 <= E <= 1e+09" in lines["E"]
     assert "-1 < nu < 0.5" in lines["nu"]
     assert "[nm]" in lines["length"]
     assert "adhesive_length <= length" in lines["adhesive_length"]
@@ -149,7 +149,7 @@ def test_writer_comments_carry_units_and_ranges():
 
 
 @settings(max_examples=60, deadline=None)
-@given(E=st.floats(min_value=1e-9, max_value=1e4),
+@given(E=st.floats(min_value=1e-9, max_value=1e9),
        nu=st.floats(min_value=-0.999, max_value=0.499),
        elements=st.integers(min_value=2, max_value=10**6),
        description=st.text(max_size=40),

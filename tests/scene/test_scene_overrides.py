@@ -128,7 +128,7 @@ def test_override_of_a_section_that_is_not_a_table():
 
 @pytest.mark.parametrize("override, fragment", [
     ("material.nu=0.7", "must satisfy -1 < nu < 0.5"),
-    ("material.E=abc", "must be a number with 1e-09 <= E <= 10000 (GPa), got a string"),
+    ("material.E=abc", "must be a number with 1e-09 <= E <= 1e+09 (GPa), got a string"),
     ("material.E=true", "got a boolean"),
     ("mesh.elements=2.5", "must be an integer"),
     ("mesh.elements=1", "2 <= elements <= 1000000"),
