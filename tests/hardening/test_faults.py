@@ -12,7 +12,6 @@ import errno
 import json
 import os
 
-import numpy as np
 import pytest
 
 from peelcont import runner

@@ -3,7 +3,7 @@
 SIGINT, SIGTERM and SIGKILL are sent at a random moment after the run's first checkpoint
 (seeded, the seed is in the test id); the run is then resumed and its csv and npz must
 be byte-identical to an uninterrupted run's, for a displacement- and a force-controlled
-scene. A full disk is a file-size limit (RLIMIT_FSIZE, SIGXFSZ ignored) that makes the
+scene (SIGINT with ``-m slow``). A full disk is a file-size limit (RLIMIT_FSIZE, SIGXFSZ ignored) that makes the
 kernel refuse the write (EFBIG) as a full tmpfs would with ENOSPC.
 """
 
@@ -20,7 +20,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.hardening.helpers import DISP, DISP_LONG, FORCE
+from tests.hardening.helpers import DISP_LONG, FORCE
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENES = {"displacement": DISP_LONG, "force": FORCE}
@@ -47,12 +47,15 @@ def references(tmp_path_factory):
     return out
 
 
-CASES = [(scene, sig, seed) for scene in SCENES
-         for seed, sig in enumerate(("SIGINT", "SIGTERM", "SIGKILL"))]
+# SIGINT goes through the same handler as SIGTERM (peelcont.interrupts) and differs only
+# in its exit status, and Ctrl-C is replayed in-process in tests/test_cli_run.py: its
+# subprocess cases run with -m slow, to keep the default suite's time bounded
+CASES = [pytest.param(scene, sig, seed, id=f"{scene}-{sig}-seed{seed}",
+                      marks=[pytest.mark.slow] if sig == "SIGINT" else [])
+         for scene in SCENES for seed, sig in enumerate(("SIGINT", "SIGTERM", "SIGKILL"))]
 
 
-@pytest.mark.parametrize("scene, sig, seed", CASES,
-                         ids=[f"{a}-{b}-seed{c}" for a, b, c in CASES])
+@pytest.mark.parametrize("scene, sig, seed", CASES)
 def test_resume_after_a_real_signal_is_byte_identical(references, tmp_path, scene, sig, seed):
     rng = random.Random(seed)
     args = [*SCENES[scene], "--out", "run"]
