@@ -142,8 +142,8 @@ _COMMANDS = {
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
-    if getattr(args, "force", False) and not getattr(args, "resume", False):
-        parser.error("--force goes with --resume only")
+    if args.command == "run" and args.force and not args.resume:
+        parser.error("run: --force goes with --resume only")
     logging.basicConfig(level=logging.WARNING, format="peelcont: %(levelname)s: %(message)s")
     if args.command is None:
         parser.print_help()
