@@ -10,6 +10,11 @@ from peelcont.scene.section import Section
 #: The value of ``elements`` that lets the process-zone rule pick the mesh.
 AUTO = "auto"
 
+#: Most elements a scene may ask for: 3 million unknowns, about 4 GB of working memory
+#: (:func:`peelcont.scene.resources.memory_estimate`); 10 million elements ran until
+#: they were killed. Whether the machine has the memory is checked apart.
+MAX_ELEMENTS = 1_000_000
+
 
 @dataclass(frozen=True)
 class Mesh(Section):
@@ -18,7 +23,8 @@ class Mesh(Section):
     Parameters
     ----------
     elements : int or "auto"
-        Number of elements over the strip length, ``elements >= 2``. Default 300,
+        Number of elements over the strip length, ``2 <= elements <= 1000000``, and
+        their estimated memory must fit in the machine's available memory. Default 300,
         with which L_c = 150 nm of the reference strip falls on a node. A soft
         strip needs more: its process zone shrinks, and too coarse a mesh snaps
         early, element by element (SPEC §8); a run warns when the mesh cannot
@@ -37,7 +43,8 @@ class Mesh(Section):
 
     section_name = "mesh"
 
-    elements: int = integer(300, "two-node elements over the length (or \"auto\")", ge=2)
+    elements: int = integer(300, "two-node elements over the length (or \"auto\")", ge=2,
+                            le=MAX_ELEMENTS)
     target_error: float = real(1e-3, "relative error in W that elements = \"auto\" aims at",
                                gt=0, lt=1)
 
