@@ -32,6 +32,9 @@ class Counters:
         Calls of the banded eigensolver.
     location_solves : int
         Corrector runs spent locating special points.
+    fold_pairs : int
+        Steps retried because they held a pair of folds that the signs of dλ/ds at
+        their ends do not show (:mod:`~peelcont.continuation.pairs`).
     """
 
     steps: int = 0
@@ -43,6 +46,7 @@ class Counters:
     lu_factorizations: int = 0
     eigen_solves: int = 0
     location_solves: int = 0
+    fold_pairs: int = 0
 
     def add(self, other: "Counters") -> None:
         mine, theirs = self.__dict__, other.__dict__

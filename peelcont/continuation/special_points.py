@@ -104,6 +104,9 @@ class SpecialPoint:
     order: float = math.nan
     point: object = field(default=None, repr=False)
     sigma: float = 0.0
+    #: For a near-singular search: (σ, state) of an interior state whose inertia differs
+    #: from both ends (σ on the minimizer's axis, negative in the step before), or None.
+    evidence: object = field(default=None, repr=False)
 
     @property
     def located(self) -> bool:
@@ -264,32 +267,38 @@ class LocationContext:
         return self._eig[key][1]
 
 
-def _bracket(memo, f0_sign):
-    """(σ_lo, σ_hi) of the tightest sign-change bracket among the evaluated points
-    (zero width if the test function vanished exactly at an evaluated point)."""
-    exact = [s for s, (v, _) in memo.items() if v == 0.0]
+def _bracket(memo, f0_sign, lo_end=0.0, hi_end=math.inf):
+    """(σ_lo, σ_hi) of the tightest sign-change bracket among the evaluated points in
+    [lo_end, hi_end] (zero width if the test function vanished exactly at an evaluated
+    point)."""
+    items = [(s, v) for s, (v, _) in memo.items() if lo_end <= s <= hi_end]
+    exact = [s for s, v in items if v == 0.0]
     if exact:
         return exact[0], exact[0]
-    lo = max((s for s, (v, _) in memo.items() if np.sign(v) == f0_sign), default=0.0)
-    hi = min((s for s, (v, _) in memo.items() if np.sign(v) != f0_sign and s > lo),
-             default=max(memo))
+    lo = max((s for s, v in items if np.sign(v) == f0_sign), default=lo_end)
+    hi = min((s for s, v in items if np.sign(v) != f0_sign and s > lo),
+             default=max(s for s, _ in items))
     return lo, hi
 
 
-def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
+def locate_root(event, a, b, ctx: LocationContext, within=None) -> SpecialPoint:
     """Locate the root of ``event``'s test function on the step from a to b.
 
     ``b`` must be the point the corrector reached from ``a`` with step ``b.step``.
+    ``within`` = ((σ_lo, p_lo), (σ_hi, p_hi)): locate inside that part of the step only,
+    between two states solved from ``a`` (or a and b themselves), e.g. one half of a
+    step that holds a pair of roots (:func:`locate_pair`).
     """
-    kind, detail = event.classify(a, b)
     h = b.step
-    if not event.locatable(a, b):
+    (s_lo, p_lo), (s_hi, p_hi) = within if within is not None else ((0.0, a), (h, b))
+    kind, detail = event.classify(p_lo, p_hi)
+    if not event.locatable(p_lo, p_hi):
         return _bracketed(kind, a, b, "inertia changes by more than one in the step",
                           detail)
-    psi = event.test_function(a, b, ctx)
-    m = event.eigen_index(a, b)
+    psi = event.test_function(p_lo, p_hi, ctx)
+    m = event.eigen_index(p_lo, p_hi)
     need = 0 if m is None else m + 1
-    memo = {0.0: (psi(a), a), h: (psi(b), b)}
+    memo = {s_lo: (psi(p_lo), p_lo), s_hi: (psi(p_hi), p_hi)}
 
     def f(sigma):
         if sigma in memo:
@@ -299,12 +308,13 @@ def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
         memo[sigma] = (v, p)
         return v
 
-    f0 = np.sign(memo[0.0][0])
+    f0 = np.sign(memo[s_lo][0])
     try:
-        root, iters, status, why = _root(event, a, b, f, memo, ctx)
-        lo, hi = _bracket(memo, f0)
+        root, iters, status, why = _root(event, a, b, f, memo, ctx, s_lo, s_hi,
+                                         within is None)
+        lo, hi = _bracket(memo, f0, s_lo, s_hi)
     except LocationFailed as exc:
-        lo, hi = _bracket(memo, f0)
+        lo, hi = _bracket(memo, f0, s_lo, s_hi)
         # report the better end of the bracket
         root = lo if abs(memo[lo][0]) <= abs(memo[hi][0]) else hi
         status, why, iters = "bracketed", f"location failed: {exc}", 0
@@ -324,20 +334,45 @@ def locate_root(event, a, b, ctx: LocationContext) -> SpecialPoint:
     return sp
 
 
-def _root(event, a, b, f, memo, ctx):
+def locate_pair(events, a, b, sigma: float, inner, ctx: LocationContext) -> list:
+    """Both roots of a pair hidden in the step a → b: ``inner`` (solved from a at σ)
+    has an inertia (or a sign of dλ/ds) that differs from both ends, so the test
+    function changes sign once in (0, σ) and once in (σ, h).
+
+    ``events`` = (fold event, branch-point event): the fold test dλ/ds where it changes
+    sign at ``inner`` (a fold pair), otherwise the crossing eigenvalue (a pair of branch
+    points). Returns the two :class:`SpecialPoint` s (located or bracketed)."""
+    fold, branch = events
+    h = b.step
+    flips = (inner.tl > 0) != (a.tl > 0) and (inner.tl > 0) != (b.tl > 0)
+    event = fold if flips else branch
+    if event is None:
+        return []
+    out = []
+    for within in (((0.0, a), (sigma, inner)), ((sigma, inner), (h, b))):
+        try:
+            out.append(locate_root(event, a, b, ctx, within=within))
+        except LocationFailed as exc:  # a test function zero at an end of a half
+            out.append(_bracketed(event.kind, a, b, f"location failed: {exc}"))
+    return out
+
+
+def _root(event, a, b, f, memo, ctx, lo=0.0, hi=None, estimate=True):
     """The root finding of :func:`locate_root` on the evaluated test function ``f`` (its
-    values so far in ``memo``): (σ, iterations, status, why not located). Raises
-    :class:`LocationFailed` where the end values admit no root."""
+    values so far in ``memo``) in [lo, hi] (default the step): (σ, iterations, status,
+    why not located). Raises :class:`LocationFailed` where the end values admit no
+    root."""
     h, tol = b.step, ctx.options.location_tolerance
-    f0 = np.sign(memo[0.0][0])
-    if memo[0.0][0] == 0.0 or memo[h][0] == 0.0:
+    hi = h if hi is None else hi
+    s_lo, s_hi = lo, hi
+    f0 = np.sign(memo[lo][0])
+    if memo[lo][0] == 0.0 or memo[hi][0] == 0.0:
         raise LocationFailed("test function is zero at an end of the step")
-    if f0 == np.sign(memo[h][0]):
+    if f0 == np.sign(memo[hi][0]):
         # detected from the points' stored signs, but the re-evaluated test function
         # does not change sign (a start exactly at its root, e.g. at a fold)
         raise LocationFailed("the re-evaluated test function keeps its sign")
-    lo, hi = 0.0, h
-    guess = event.estimate(a, b, ctx.algorithm.metric)
+    guess = event.estimate(a, b, ctx.algorithm.metric) if estimate else None
     if guess is not None and tol < guess < h - tol:
         # one evaluation at the interpolant's root narrows the bracket to the side of
         # the sign change, where Brent's first secant step lands next to the root
@@ -352,10 +387,10 @@ def _root(event, a, b, f, memo, ctx):
         root, iters, converged = brent_root(f, lo, hi, f(lo), f(hi), tol,
                                             ctx.options.max_location_iterations)
     f(root)
-    lo, hi = _bracket(memo, f0)
+    lo, hi = _bracket(memo, f0, s_lo, s_hi)
     if not converged:
         return root, iters, "bracketed", "root finder did not converge"
-    scale = max(abs(memo[0.0][0]), abs(memo[h][0]))
+    scale = max(abs(memo[s_lo][0]), abs(memo[s_hi][0]))
     if lo != hi and min(abs(memo[lo][0]), abs(memo[hi][0])) > JUMP_FRACTION * scale:
         # a sign change without a small value: the re-solved branch jumps there
         return root, iters, "bracketed", "test function jumps across the final bracket"
@@ -545,6 +580,14 @@ def locate_minimum(p0, p1, p2, ctx: LocationContext) -> SpecialPoint:
     value, point = memo[s_min]
     left = max((s for s in memo if s < s_min), default=s_min)
     right = min((s for s in memo if s > s_min), default=s_min)
+    unstable = [(s, p) for s, (v, p) in memo.items() if p.inertia != 0]
+    evidence = None
+    if unstable:
+        # an interior state whose inertia differs from both (stable) ends: μ_0 changes
+        # sign twice inside one of the steps, a pair the end inertias hide. Evidence,
+        # never discarded: the stepper locates both roots (locate_pair).
+        s_in, p_in = min(unstable, key=lambda t: memo[t[0]][0])
+        evidence = (s_in, p_in)
     if point.inertia != 0 or value <= 0:
         status, why = "bracketed", "the minimum left the stable part"
         value, point, s_min = memo[0.0][0], p1, 0.0
@@ -559,7 +602,7 @@ def locate_minimum(p0, p1, p2, ctx: LocationContext) -> SpecialPoint:
                         inertia=point.inertia, eigenvalue=float(value),
                         energies=dict(point.energies), state=point.q.copy(), detail=why,
                         iterations=iters, point=point,
-                        sigma=float(h1 + s_min if s_min < 0 else s_min))
+                        sigma=float(h1 + s_min if s_min < 0 else s_min), evidence=evidence)
 
 
 def _minimum(f, memo, h1, h2, options):

@@ -42,7 +42,9 @@ from peelcont.continuation.events import (BranchPointEvent, Event, FoldEvent, La
 from peelcont.continuation.options import ContinuationOptions
 from peelcont.continuation.problem import validate_problem
 from peelcont.continuation.pseudo_arclength import PseudoArclength, extrapolated_eigenvectors
-from peelcont.continuation.special_points import LocationContext
+from peelcont.continuation.pairs import Examination, examine
+from peelcont.continuation.special_points import (LocationContext, LocationFailed, _bracketed,
+                                                  locate_pair)
 from peelcont.continuation.state import RECENT, ContinuationState
 from peelcont.continuation.step_control import (can_refine, capped_step, cut, judge, measure,
                                                 reaction_resolution, step_after)
@@ -148,6 +150,13 @@ class Stepper:
         self._roots = [e for e in events if e.locate == "root" and e not in self._ends]
         self._minima_events = [e for e in events if e.locate == "minimum"]
         self._conditions = [e for e in events if e.locate == "point"]
+        self._fold_event = next((e for e in builtin if isinstance(e, FoldEvent)), None)
+        self._branch_event = next((e for e in builtin if isinstance(e, BranchPointEvent)),
+                                  None)
+        self._stability_loss = next((e for e in late if isinstance(e, StabilityLossEvent)
+                                     and e in events), None)
+        #: events a hidden pair fired in the step being accepted (see _hidden_pair)
+        self._pending_spent = []
 
     def _start(self) -> ContinuationState:
         opts = self.options
@@ -318,15 +327,45 @@ class Stepper:
             return trial.reject(rejection.reason, rejection.step,
                                 point if rejection.on_branch else inside)
         point = self._with_eigenpairs(point, res, h, local)
-        found = self._special_points(cur, point, local)
+        ctx = LocationContext(algo, local, self.options)
+        refine = can_refine(h, self.options) and trial.refinements < MAX_REFINEMENTS
+        pair = self._fold_pair(cur, point, ctx)
+        if pair is not None and pair.verdict == "pair":
+            # two folds inside the step: retry up to the state between them, so that
+            # each fold gets a step with a sign change of its own (pairs.py)
+            local.fold_pairs += 1
+            return trial.reject(f"fold pair inside the step: dlambda/ds changes sign at "
+                                f"sigma = {pair.sigma:.6g} of {h:.6g}", pair.sigma, point)
+        if pair is not None and pair.verdict == "ambiguous" and refine:
+            trial.refinements += 1
+            return trial.reject("refining: the interpolated dlambda/ds dips below zero "
+                                "inside the step", cut(h), inside)
+        found = self._special_points(cur, point, ctx)
+        if pair is not None and pair.verdict == "ambiguous":
+            why = (f"possible fold pair: the interpolated dlambda/ds dips below zero inside "
+                   f"the step of {h:.3g} after {MAX_REFINEMENTS} refinements, and the "
+                   f"{pair.samples} branch states solved there keep its sign")
+            logger.warning("%s (lambda %.10g to %.10g)", why, cur.lam, point.lam)
+            found.specials.append(_bracketed("fold", cur, point, why))
         unresolved = [sp for sp in found.specials if not sp.located]
-        if unresolved and trial.refinements < MAX_REFINEMENTS and can_refine(h, self.options):
+        if unresolved and refine:
             # a special point that cannot be located in this step (two crossings, a jump
             # of the test function: an unresolved fold) → resolve it better
             trial.refinements += 1
             return trial.reject(f"refining: {unresolved[0].kind} {unresolved[0].detail}",
                                 cut(h), inside)
         return _Solved(point, h, m, found)
+
+    def _fold_pair(self, cur, point, ctx):
+        """:func:`~peelcont.continuation.pairs.examine` of the step (None when folds are
+        not located or a re-solve inside the step failed: then ambiguous)."""
+        if self._fold_event is None:
+            return None
+        try:
+            return examine(cur, point, ctx)
+        except LocationFailed as exc:
+            logger.debug("re-solving inside a suspected fold pair failed: %s", exc)
+            return Examination("ambiguous")
 
     def _with_eigenpairs(self, point, res, h: float, local: Counters):
         """``point`` with its lowest eigenpairs (if any are asked for), warm-started from
@@ -339,11 +378,10 @@ class Stepper:
             point, res, n, extrapolated_eigenvectors(self.state.recent, h), local,
             second_guess=cur.eigenvectors if cur.eigenvectors.size else None)
 
-    def _special_points(self, cur, new, local: Counters) -> "_Found":
+    def _special_points(self, cur, new, ctx) -> "_Found":
         """Detect and locate the special points of the step cur → new: first the terminal
         roots (the earliest ends the branch inside the step), then the other root events
         on the (possibly shortened) step."""
-        ctx = LocationContext(self.algorithm, local, self.options)
         specials, end, end_event = [], new, None
         ends = [(ev, ev.find(cur, new, ctx, ())) for ev in self._ends if ev.crossed(cur, new)]
         if ends:
@@ -373,12 +411,50 @@ class Stepper:
         for ev in self._minima_events:
             if ev.detected(p0, cur, end, st.mu_max):
                 sp = ev.find_minimum(p0, cur, end, ctx)
-                base = p0 if sp.index < 0 else cur
-                sp.work = st.history.work[index + sp.index] + segment_work(
-                    base, sp.point, sp.sigma, self.algorithm.metric, self.problem.control_kind)
-                sp.index = index + sp.index
-                out.append(sp)
+                found = [sp]
+                if sp.evidence is not None:
+                    found = self._hidden_pair(p0, cur, end, sp, ctx)
+                for p in found:
+                    base = p0 if p.index < 0 else cur
+                    p.work = st.history.work[index + p.index] + segment_work(
+                        base, p.point, p.sigma, self.algorithm.metric,
+                        self.problem.control_kind)
+                    p.index = index + p.index
+                    out.append(p)
         return out
+
+    def _hidden_pair(self, p0, cur, end, sp, ctx) -> list:
+        """The two roots of μ_0 (two folds or two branch points) in the step around a
+        near-singular search whose interior state ``sp.evidence`` is not stable: both
+        located with :func:`locate_pair`, and the first marked the snap-off point if
+        the branch loses its stability there for the first time."""
+        s, p = sp.evidence
+        base, stop, sigma, rel = (p0, cur, cur.step + s, -1) if s < 0 else (cur, end, s, 0)
+        pair = locate_pair((self._fold_event, self._branch_event), base, stop, sigma, p, ctx)
+        logger.info("a pair of %s hidden inside the step at lambda = %.10g (inertia %d "
+                    "inside, %d and %d at the ends)", pair[0].kind if pair else "roots",
+                    base.lam, p.inertia, base.inertia, stop.inertia)
+        if not pair:
+            logger.warning("an interior state of the step at lambda = %.10g has inertia "
+                           "%d, its ends %d and %d: reported as a bracketed point",
+                           base.lam, p.inertia, base.inertia, stop.inertia)
+            sp.status, sp.detail = "bracketed", "an interior state is not stable"
+            pair = [sp]
+        for q in pair:
+            q.index = rel
+            if not q.located:
+                logger.warning("%s of a hidden pair only bracketed near lambda = %.10g: %s",
+                               q.kind, q.lam, q.detail)
+        loss = self._stability_loss
+        if (loss is not None and base.inertia == 0 and p.inertia > 0 and pair
+                and loss.kind not in self.state.spent):
+            first = pair[0]
+            snap = dataclasses.replace(first, kind=loss.kind, coincides_with=first.kind,
+                                       order=first.arc_length, state=first.state.copy(),
+                                       energies=dict(first.energies), detail="")
+            pair = pair + [snap]
+            self._pending_spent.append(loss)
+        return pair
 
     def _accept(self, cur, solved: "_Solved", local: Counters):
         """Record the special points of an accepted step with their work, commit the point
@@ -392,8 +468,10 @@ class Stepper:
         for sp in found.specials:
             sp.index = index
             sp.work = w_cur + segment_work(cur, sp.point, sp.sigma, algo.metric, kind)
+        self._pending_spent = []
         specials = found.specials + self._minima(
             cur, end, LocationContext(algo, local, self.options))
+        found.fired.extend(self._pending_spent)
         for sp in specials:
             sp.point = None  # done with it: a branch may have hundreds of special points
         if end is not solved.point:

@@ -1,0 +1,132 @@
+"""Fold pairs inside one step (peelcont/continuation/pairs.py): what is always seen.
+
+The close-fold cubic x³ − μx − λ has its folds at x = ∓√(μ/3), δ = 2√(μ/3) apart, with
+λ*(x) = x³ − μx: the reference values are closed form."""
+
+import logging
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+import peelcont.continuation.stepper as stepper_module
+from peelcont.continuation import ContinuationOptions, continuation
+from peelcont.continuation.arclength import ArcLengthMetric
+from peelcont.continuation.pairs import Examination, dip
+from tests.problems.hard_cases import CloseFoldCubic
+
+METRIC = ArcLengthMetric(np.ones(1), 1.0)
+
+
+def _exact_point(x, mu):
+    """A point of the cubic's branch with its exact unit tangent."""
+    slope = 3 * x * x - mu
+    n = math.hypot(1.0, slope)
+    return SimpleNamespace(q=np.array([x]), lam=x ** 3 - mu * x, tq=np.array([1 / n]),
+                           tl=slope / n)
+
+
+#: (largest step h, in the cubic's unit length; smallest separation δ/h always seen):
+#: the statement of docs/protocol.md ("Fold pairs inside one step").
+DETECTED = ((0.05, 0.005), (0.1, 0.02), (0.2, 0.1))
+
+
+@pytest.mark.parametrize("h_max, ratio", DETECTED)
+def test_the_interpolant_sees_every_pair_of_the_stated_separation(h_max, ratio):
+    """Every step of length h <= h_max (down to 1e-6) that holds both folds, at least
+    5 % of h from its ends, anywhere in the step, with δ >= ratio·h, is suspected."""
+    seen = 0
+    for h in np.geomspace(1e-6, h_max, 40):
+        d = ratio * h
+        mu = 3 * (d / 2) ** 2
+        for off in np.linspace(-0.45, 0.45, 37):
+            xa = -h / 2 - off * h
+            xb = xa + h
+            if not (xa < -d / 2 - 0.05 * h and xb > d / 2 + 0.05 * h):
+                continue
+            a, b = _exact_point(xa, mu), _exact_point(xb, mu)
+            s = METRIC.inner(a.tq, a.tl, b.q - a.q, b.lam - a.lam)
+            pair = dip(METRIC, a, 0.0, a, s, b)
+            assert pair is not None, (h, off)
+            lo, hi = pair
+            assert 0.0 < lo < hi < s
+            seen += 1
+    assert seen > 500
+
+
+def test_no_pair_is_suspected_on_a_monotone_branch():
+    """x³ + x − λ (μ = −1) has no fold: no step is suspected."""
+    for h in np.geomspace(1e-4, 0.5, 20):
+        for xa in np.linspace(-1, 1, 21):
+            a, b = _exact_point(xa, -1.0), _exact_point(xa + h, -1.0)
+            s = METRIC.inner(a.tq, a.tl, b.q - a.q, b.lam - a.lam)
+            assert dip(METRIC, a, 0.0, a, s, b) is None
+
+
+def _run(p, **changes):
+    opts = {"lambda_max": p.lambda_max, "lambda_min": -math.inf,
+            "max_lambda_step": math.inf, **changes}
+    return continuation(p, ContinuationOptions(**opts))
+
+
+def _check_folds(p, b, x_tol=1e-9, lam_tol=1e-8):
+    """Folds at x* to x_tol (their location, 1e-10 in arc length, where x is the
+    meaningful coordinate), at λ* to the Newton tolerance: a residual r of
+    R = x³ − μx − λ is a shift of λ by r, and states are converged to
+    ``tolerance`` · force scale = 1e-8."""
+    folds = [sp for sp in b.special_points if sp.kind == "fold"]
+    assert [sp.status for sp in folds] == ["located", "located"], b.special_points
+    for sp, x in zip(folds, p.fold_x):
+        assert sp.reaction == pytest.approx(x, abs=x_tol)
+        assert sp.lam == pytest.approx(x ** 3 - p.mu * x, abs=lam_tol)
+    snap = [sp for sp in b.special_points if sp.kind == "snap-off"]
+    assert len(snap) == 1 and snap[0].reaction == pytest.approx(p.fold_x[0], abs=x_tol)
+    assert b.status == "finished" and b.stop_reason == "lambda_max"
+
+
+@pytest.mark.parametrize("mu", [1e-4, 1e-6])
+def test_the_interpolant_alone_finds_pairs_closer_than_a_step(mu):
+    """No eigenvalues (so no near-singular search): the pair is found by the cubic
+    Hermite interpolant of λ and the retry up to the state between the folds."""
+    p = CloseFoldCubic(mu)
+    b = _run(p, n_eigenvalues=0)
+    _check_folds(p, b)
+    assert b.counters.fold_pairs >= 1
+    # the step that held the pair was longer than the pair's separation
+    assert max(np.diff(b.arc_length)) > 2 * math.sqrt(mu / 3)
+
+
+def test_the_eigenvalue_evidence_finds_a_pair_the_interpolant_misses():
+    """μ = 1e-8 (δ = 1.2e-4 against steps of ~0.1): the interpolant's error exceeds the
+    dip, but the near-singular search solves a state between the folds with one
+    negative eigenvalue; both folds are then located on the committed step."""
+    p = CloseFoldCubic(1e-8)
+    b0 = _run(p, n_eigenvalues=0)  # no eigenvalues: the interpolant alone
+    assert b0.counters.fold_pairs == 0
+    b = _run(p)  # defaults: three eigenvalues
+    _check_folds(p, b)
+
+
+def test_an_ambiguous_dip_is_refined_then_reported_bracketed_with_a_warning(
+        monkeypatch, caplog):
+    """A step whose examination stays ambiguous is cut (up to the refinements), then
+    accepted with a bracketed fold and a warning: never silently dropped."""
+    calls = []
+
+    def ambiguous_once_near_zero(a, b, ctx):
+        if a.q[0] < 0 < b.q[0] or calls:
+            calls.append(b.step)
+            return Examination("ambiguous", sigma=0.5 * b.step, samples=3)
+        return Examination("none")
+
+    monkeypatch.setattr(stepper_module, "examine", ambiguous_once_near_zero)
+    p = CloseFoldCubic(-1.0)  # no folds at all: every bracketed fold comes from the stub
+    with caplog.at_level(logging.WARNING, logger="peelcont.continuation.stepper"):
+        b = _run(p, max_steps=60)
+    bracketed = [sp for sp in b.special_points if sp.kind == "fold"]
+    assert bracketed and all(sp.status == "bracketed" for sp in bracketed)
+    assert "possible fold pair" in bracketed[0].detail
+    assert any("possible fold pair" in r.getMessage() for r in caplog.records)
+    # refined first: the steps examined shrank by halves before the first report
+    assert calls[1] == pytest.approx(0.5 * calls[0])
