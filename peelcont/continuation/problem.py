@@ -157,12 +157,14 @@ class Problem(Protocol):
     def linearize(self, q: np.ndarray, lam: float) -> Linearization:
         """The :class:`Linearization` at (q, λ)."""
 
-    def norm_weights(self) -> np.ndarray:
-        """Per-unknown scales of the arc-length norm, shape (n,)."""
+    def norm_weights(self) -> np.ndarray | None:
+        """Per-unknown scales of the arc-length norm, shape (n,); None: taken from the
+        initial state (:mod:`~peelcont.continuation.scales`)."""
 
-    def force_scale(self) -> float:
+    def force_scale(self) -> float | None:
         """Typical magnitude of a residual entry: Newton stops when
-        ``‖R‖∞ <= max(tolerance · force_scale, residual_floor)``."""
+        ``‖R‖∞ <= max(tolerance · force_scale, residual_floor)``; None: taken from the
+        initial state (:mod:`~peelcont.continuation.scales`)."""
 
     def residual_floor(self) -> float:
         """The absolute round-off level of the residual entries, below which no
@@ -191,13 +193,17 @@ class ContinuationProblem:
     def linearize(self, q, lam) -> Linearization:
         raise NotImplementedError("a problem implements linearize(q, lam) -> Linearization")
 
-    def norm_weights(self) -> np.ndarray:
-        """Default: 1 for every unknown (the unknowns share one unit)."""
-        return np.ones(int(self.size))
+    def norm_weights(self):
+        """Default: None, i.e. the engine takes the scale of the unknowns and of λ from
+        the initial state and its tangent (:mod:`~peelcont.continuation.scales`), so
+        that the unknowns' and the load's units do not matter. Return an (n,) array of
+        weights to state them yourself (then arc lengths are in your units)."""
+        return None
 
-    def force_scale(self) -> float:
-        """Default: 1.0 (a residual of O(1) entries)."""
-        return 1.0
+    def force_scale(self):
+        """Default: None, i.e. the engine takes the residual's scale from ∂R/∂λ at the
+        initial state times the λ scale (:mod:`~peelcont.continuation.scales`)."""
+        return None
 
     def residual_floor(self) -> float:
         """Default: 0.0 (the tolerance alone decides)."""
@@ -227,9 +233,10 @@ def validate_problem(problem) -> None:
                          f"got {problem.control_kind!r}")
     if int(problem.size) < 1 or int(problem.bandwidth) < 0:
         raise ValueError("problem.size must be >= 1 and problem.bandwidth >= 0")
-    s = float(problem.force_scale())
-    if not (s > 0 and math.isfinite(s)):
-        raise ValueError(f"problem.force_scale() must be positive and finite, got {s}")
+    s = problem.force_scale()
+    if s is not None and not (float(s) > 0 and math.isfinite(float(s))):
+        raise ValueError(f"problem.force_scale() must be positive and finite (or None: "
+                         f"from the initial state), got {s}")
     f = float(problem.residual_floor())
     if not (f >= 0 and math.isfinite(f)):
         raise ValueError(f"problem.residual_floor() must be >= 0 and finite, got {f}")

@@ -38,6 +38,7 @@ from peelcont.continuation.arclength import ArcLengthMetric, max_abs_or_nan
 from peelcont.continuation.counters import Counters
 from peelcont.continuation.point import Point
 from peelcont.continuation.problem import reaction_rate
+from peelcont.continuation.scales import problem_scales
 from peelcont.linalg import factor_symmetric_banded, solve_bordered
 from peelcont.linalg.bordered import factor_solve_bordered
 from peelcont.linalg.eigen import lowest_eigenpairs
@@ -289,11 +290,20 @@ class PseudoArclength:
         self.problem = problem
         self.options = options
         self.n = int(problem.size)
-        self.metric = ArcLengthMetric(problem.norm_weights(), options.lambda_weight)
+        #: the initial state's linearization (and solve) where the scales come from it,
+        #: added to the counters of the first point
+        self._setup = Counters()
+        #: what the run is measured in (scales.py): the problem's own statement, or its
+        #: initial state where it states none
+        self.scales = problem_scales(problem, options, self._setup)
+        self.metric = ArcLengthMetric(self.scales.weights, self.scales.lambda_weight)
         if self.metric.weights.shape != (self.n,):
             raise ValueError(f"norm_weights() has shape {self.metric.weights.shape}, "
                              f"expected ({self.n},)")
-        self.force_scale = float(problem.force_scale())
+        #: the options the step control applies: ``max_lambda_step`` in units of Λ
+        self.step_options = options if self.scales.lam == 1.0 else options.with_changes(
+            max_lambda_step=options.max_lambda_step * self.scales.lam)
+        self.force_scale = self.scales.force
         #: Newton's residual test: ‖R‖∞ <= tolerance · force_scale, but never below the
         #: problem's round-off floor of its residual entries.
         self.residual_tolerance = max(options.tolerance * self.force_scale,
@@ -617,6 +627,8 @@ class PseudoArclength:
             If the start is not admissible or not an equilibrium Newton can polish.
         """
         problem, opts = self.problem, self.options
+        counters.add(self._setup)
+        self._setup = Counters()
         q0, lam0 = problem.initial_state()
         q = np.array(q0, dtype=float).reshape(-1)
         lam = float(lam0)

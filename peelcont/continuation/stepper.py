@@ -178,7 +178,11 @@ class Stepper:
         if p0.stable and p0.eigenvalues.size:
             st.mu_max = float(p0.eigenvalues[0])
         if math.isfinite(p0.reaction):
-            st.reaction_scale = abs(float(p0.reaction))
+            # the reaction is resolved relative to its largest value so far, never
+            # relative to less than the floor from the force scale (scales.py): a reaction
+            # at zero is not asked for relative accuracy
+            st.reaction_scale = max(abs(float(p0.reaction)),
+                                    self.algorithm.scales.reaction_floor)
         if not p0.stable:
             logger.info("the initial state is unstable (inertia %d)", p0.inertia)
         if not opts.lambda_min <= p0.lam <= opts.lambda_max:
@@ -292,7 +296,7 @@ class Stepper:
         for attempt in range(opts.max_retries + 1):
             if attempt:
                 logger.debug("step rejected at lambda = %.10g: %s", cur.lam, trial.reason)
-            h = capped_step(trial.h, cur.tl, opts)
+            h = capped_step(trial.h, cur.tl, self.algorithm.step_options)
             if h < opts.min_step:
                 self._fail(local, f"step {h:.3g} below min_step = {opts.min_step:g} at "
                                   f"lambda = {cur.lam:.10g} (last rejection: {trial.reason})")
@@ -322,7 +326,7 @@ class Stepper:
         if point is None:
             return trial.reject(res.reason, cut(h))
         m = measure(algo.metric, cur, point, h, algo.predict(cur, h), st.reaction_scale)
-        rejection = judge(m, h, self.options)
+        rejection = judge(m, h, self.algorithm.step_options)
         if rejection is not None:
             return trial.reject(rejection.reason, rejection.step,
                                 point if rejection.on_branch else inside)
@@ -481,7 +485,7 @@ class Stepper:
         work_end = w_cur + segment_work(cur, end, end.step, algo.metric, kind, c_end)
         local.steps += 1
         self._commit(end, work_end, specials, step_after(solved.h, end.newton_iterations, m,
-                                                         self.options),
+                                                         algo.step_options),
                      found.fired, local, keep_state=found.end_event is not None)
         self._stop(found, end)
 

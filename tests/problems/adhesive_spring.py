@@ -31,6 +31,15 @@ class AdhesiveSpring(DenseProblem):
         super().__init__()
         self.eps, self.k = eps, k
 
+    def norm_weights(self):
+        """Stated, not taken from the start (scales.py): q and λ are both lengths in one
+        unit, and the closed-form checks of these tests were set in that metric (from the
+        start alone, the stiff wall would make the λ scale 61 times the gap's)."""
+        return np.ones(1)
+
+    def force_scale(self):
+        return 1.0
+
     def V(self, x):
         return self.eps * (x ** -8 / 8 - x ** -2 / 2)
 
