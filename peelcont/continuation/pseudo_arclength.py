@@ -659,7 +659,16 @@ class PseudoArclength:
             point = self.evaluate(q, lam, lin, phi, 0.0, counters,
                                   n_eigenvalues=n_eigenvalues, orient=orient, strict=True)
         if point is None:
-            raise ValueError("no tangent at the initial state: [K, dR/dlam] is rank deficient")
+            raise ValueError(
+                "the initial state is a branch point ([K, dR/dlam] is rank deficient "
+                "there: two branches cross and neither tangent is the branch's); branch "
+                "switching is not available, so start from a state next to it on the "
+                "branch you want")
+        if abs(point.tl) <= tiny:
+            # a start exactly at a fold: dλ/ds is rounding (±1e-15) whose sign would make
+            # the fold test fire in one direction only; it is 0, in both directions
+            logger.info("the initial state is at a fold (dlambda/ds = %.2g)", point.tl)
+            point.tl = 0.0
         return point
 
     def _polish(self, q, lam, lin, counters):

@@ -299,7 +299,7 @@ class Stepper:
             h = capped_step(trial.h, cur.tl, self.algorithm.step_options)
             if h < opts.min_step:
                 self._fail(local, f"step {h:.3g} below min_step = {opts.min_step:g} at "
-                                  f"lambda = {cur.lam:.10g} (last rejection: {trial.reason})")
+                                  f"lambda = {cur.lam:.10g} ({_why_short(trial, h)})")
                 return
             solved = self._try_step(cur, h, trial, local)
             if solved is not None:
@@ -578,6 +578,17 @@ class Stepper:
                         counters=Counters(**st.counters.to_dict()), wall_time=st.wall_time,
                         control_kind=self.problem.control_kind, options=self.options.to_dict())
         return self.problem.result(branch)
+
+
+def _why_short(trial, h: float) -> str:
+    """Why the step fell below ``min_step``: the last rejection, or, on the first try,
+    what made the step that short."""
+    if trial.reason:
+        return f"last rejection: {trial.reason}"
+    if h < trial.h:
+        return (f"max_lambda_step caps the step along the tangent to {h:.3g} (the step "
+                f"control proposed {trial.h:.3g})")
+    return "the step control shrank it after the last accepted step"
 
 
 @dataclass

@@ -98,6 +98,44 @@ def test_start_exactly_at_a_fold():
     assert not b.special("fold")  # a start at a fold is not a fold crossing
 
 
+@pytest.mark.parametrize("direction", [1, -1])
+def test_a_start_at_a_fold_is_reported_alike_in_both_directions(direction):
+    """dλ/ds at the start is rounding (±1e-15); its sign must not decide whether the
+    first step holds a fold: in both directions it is exactly 0 and no fold is
+    reported, the branch leaving along q > 0 or q < 0 (λ = q² grows either way)."""
+    p = FoldStart()
+    b = continuation(p, exact_options(lambda_max=4.0, n_eigenvalues=1,
+                                      initial_direction=direction))
+    assert b.status == "finished" and b.stop_reason == "lambda_max"
+    assert b.tangent_lambda[0] == 0.0
+    assert not b.special("fold")
+    assert np.sign(b.states[-1, 0]) == direction
+    assert abs(b.states[-1, 0]) == pytest.approx(2.0, rel=1e-10)
+
+
+def test_a_start_at_a_branch_point_says_so_in_one_line():
+    """The pitchfork's primary branch started exactly at its branch point (q₂ = 1,
+    λ = (1 + c)/c): the branch fails at once with a one-line message that names it."""
+    class AtBranchPoint(Pitchfork):
+        q0 = np.array([0.0, 1.0])
+        lam0 = 2.0
+
+    b = continuation(AtBranchPoint(), exact_options())
+    assert b.status == "failed" and len(b) == 0
+    assert "branch point" in b.message and "\n" not in b.message
+    assert "branch switching is not available" in b.message
+
+
+def test_a_failure_message_always_names_its_reason():
+    """A step control that asks for less than min_step on the first try (here: the
+    initial step below min_step after the Δλ cap) says what made the step short."""
+    p = MultiFold()
+    b = continuation(p, exact_options(max_lambda_step=1e-12, min_step=1e-10))
+    assert b.status == "failed"
+    assert "last rejection: )" not in b.message and "()" not in b.message
+    assert "max_lambda_step caps the step" in b.message
+
+
 def test_initial_direction():
     p = MultiFold(lambda_max=13.0)
     b = continuation(p, exact_options(initial_direction=-1, lambda_min=-6.0))
