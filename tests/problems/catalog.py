@@ -2,6 +2,7 @@
 
 from tests.problems.adhesive_spring import AdhesiveSpring
 from tests.problems.domain import Barrier, FoldStart
+from tests.problems.hard_cases import CloseFoldCubic, Scaled, SineLoad
 from tests.problems.multi_fold import Embedded, MultiFold
 from tests.problems.pitchfork import Pitchfork
 from tests.problems.snap_through import SnapThrough1D
@@ -23,4 +24,8 @@ SPECIAL = {
 #: Problems at the edge of the domain.
 EDGE = {"barrier": Barrier, "fold-start": FoldStart}
 
-ALL = {**SPECIAL, **EDGE}
+#: The hard cases of tests/problems/test_hard_cases.py (their fixtures checked here).
+HARD = {"close-fold-cubic": CloseFoldCubic, "sine-load": lambda: SineLoad(1.01),
+        "sine-load-scaled": lambda: Scaled(SineLoad(1.5), 1e-3, 1e2)}
+
+ALL = {**SPECIAL, **EDGE, **HARD}

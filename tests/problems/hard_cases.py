@@ -41,8 +41,10 @@ class CloseFoldCubic(DenseProblem):
         self.lambda_max = x_end ** 3 - self.mu * x_end
 
     def energy(self, q, lam):
+        """The stored energy (the load's potential −λx is not stored: under load
+        control the work ∫ λ dx equals its change)."""
         x = q[0]
-        return 0.25 * x ** 4 - 0.5 * self.mu * x * x - lam * x
+        return 0.25 * x ** 4 - 0.5 * self.mu * x * x
 
     def gradient(self, q, lam):
         x = q[0]
@@ -94,8 +96,9 @@ class SineLoad(DenseProblem):
         return x + self.a * math.sin(x)
 
     def energy(self, q, lam):
+        """The stored energy (without the load's potential, as above)."""
         x = q[0]
-        return 0.5 * x * x - self.a * math.cos(x) - lam * x
+        return 0.5 * x * x - self.a * math.cos(x)
 
     def gradient(self, q, lam):
         return np.array([q[0] + self.a * math.sin(q[0]) - lam])
