@@ -1,14 +1,18 @@
 """Options of the pseudo-arclength continuation: one frozen, validated dataclass.
 
 Change options with :func:`dataclasses.replace`, which re-runs the validation. Steps and
-tolerances are in the units of the scaled arc length
+tolerances are relative to the scales of the problem (:mod:`~peelcont.continuation.
+scales`): arc lengths are measured in
 
     ds² = Σ_i (w_i dq_i)² + (w_λ dλ)²,
 
-with w_i from ``problem.norm_weights()`` (1 for lengths, a length for rotations, so that
-a rotation and a displacement of the same geometric size count the same) and
-w_λ = ``lambda_weight``. For the beam (SPEC §2) every length is in nm, so arc lengths
-are nm too.
+with w_i from ``problem.norm_weights()`` where the problem states them (the peeling
+model: 1 for lengths, a length for rotations, so that a rotation and a displacement of
+the same geometric size count the same; for the beam, SPEC §2, every length is in nm, so
+arc lengths are nm too) and w_λ = ``lambda_weight``; where it states none, w_i = 1/Q and
+w_λ = ``lambda_weight``/Λ with Q and Λ taken from its initial state, so that the
+unknowns' and λ's units do not matter. ``max_lambda_step`` is then in units of Λ, the
+residual test relative to the force scale F. The λ bounds are always in λ's units.
 """
 
 from __future__ import annotations
@@ -76,7 +80,9 @@ class ContinuationOptions(CoreOptions):
         density (on the gecko strip Δu = 0.25 nm is about 3; a bound of 2 cost its
         branch 50 % more points). Default 50.
     max_lambda_step : float
-        Cap on |Δλ| between consecutive points ("dense output", in the unit of λ: Δu ≤
+        Cap on |Δλ| between consecutive points, in units of the λ scale Λ (λ's own unit
+        for a problem that states its weights, such as the peeling model; see the
+        module docstring) ("dense output", for the gecko strip: Δu ≤
         0.25 nm for the paper's curves, docs/theory.md §3). The predictor aims at 0.97 of
         the cap so the corrected point rarely exceeds it; one that does is rejected and
         retried shorter, so the cap holds strictly. Default 0.25.
