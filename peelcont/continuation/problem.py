@@ -247,21 +247,26 @@ def validate_problem(problem) -> None:
 FD_STEP = 6e-6
 
 
-def reaction_rate(problem, lin: Linearization, q, lam, dq, dlam) -> float:
+def reaction_rate(problem, lin: Linearization, q, lam, dq, dlam, length: float = 1.0,
+                  lam_scale: float = 1.0) -> float:
     """The reaction's rate along (dq, dλ) at the state of ``lin``.
 
     From the record's gradient when it has one; otherwise a central difference of the
-    reaction with step ``FD_STEP · max(1, ‖(q, λ)‖∞) / ‖(dq, dλ)‖∞`` (one-sided where a
-    perturbed state is not admissible); nan without a reaction.
+    reaction with step ``FD_STEP · max(1, ‖(q/Q, λ/Λ)‖∞) / ‖(dq/Q, dλ/Λ)‖∞`` (one-sided
+    where a perturbed state is not admissible), Q = ``length`` and Λ = ``lam_scale``
+    the run's scales (1 where the problem states its own, scales.py); nan without a
+    reaction.
     """
     if not math.isfinite(lin.reaction):
         return math.nan
     if lin.reaction_gradient is not None:
         return lin.reaction_rate(dq, dlam)
-    dnorm = max(float(np.max(np.abs(dq))) if dq.size else 0.0, abs(dlam))
+    dnorm = max(float(np.max(np.abs(dq))) / length if dq.size else 0.0,
+                abs(dlam) / lam_scale)
     if dnorm == 0.0:
         return 0.0
-    xnorm = max(1.0, float(np.max(np.abs(q))) if q.size else 0.0, abs(lam))
+    xnorm = max(1.0, float(np.max(np.abs(q))) / length if q.size else 0.0,
+                abs(lam) / lam_scale)
     eps = FD_STEP * xnorm / dnorm
     plus = problem.linearize(q + eps * dq, lam + eps * dlam)
     minus = problem.linearize(q - eps * dq, lam - eps * dlam)

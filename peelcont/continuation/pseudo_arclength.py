@@ -515,7 +515,8 @@ class PseudoArclength:
             raise KeyError("a Linearization's energies must contain 'total'")
         return Point(q=np.array(q, dtype=float), lam=float(lam), tq=tq, tl=float(tl),
                      reaction=float(lin.reaction),
-                     reaction_rate=reaction_rate(self.problem, lin, q, lam, tq, tl),
+                     reaction_rate=reaction_rate(self.problem, lin, q, lam, tq, tl,
+                                                   self.scales.length, self.scales.lam),
                      energies=energies, values={} if lin.values is None else dict(lin.values),
                      inertia=int(fact.negative_count), det_sign=det_sign,
                      eigenvalues=eig, eigenvectors=vecs, newton_iterations=int(iterations),
