@@ -418,6 +418,13 @@ class Stepper:
                 found = [sp]
                 if sp.evidence is not None:
                     found = self._hidden_pair(p0, cur, end, sp, ctx)
+                elif not sp.located:
+                    # ambiguous: the minimizer stopped before its bound (minimum_tolerance
+                    # of the two steps), and a minimum near zero could hide a pair there
+                    logger.warning("near-singular minimum at lambda = %.10g only bracketed "
+                                   "(lowest eigenvalue %.3g, bracket %.3g in arc length: "
+                                   "%s); a pair of folds inside the bracket is not ruled "
+                                   "out", sp.lam, sp.eigenvalue, sp.precision, sp.detail)
                 for p in found:
                     base = p0 if p.index < 0 else cur
                     p.work = st.history.work[index + p.index] + segment_work(

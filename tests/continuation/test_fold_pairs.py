@@ -130,3 +130,19 @@ def test_an_ambiguous_dip_is_refined_then_reported_bracketed_with_a_warning(
     assert any("possible fold pair" in r.getMessage() for r in caplog.records)
     # refined first: the steps examined shrank by halves before the first report
     assert calls[1] == pytest.approx(0.5 * calls[0])
+
+
+def test_a_near_singular_minimum_left_bracketed_is_reported_with_a_warning(caplog):
+    """A minimizer stopped before its bound (one iteration allowed) cannot rule out a
+    pair inside its bracket: the minimum is reported bracketed, with a warning."""
+    from tests.continuation.options_exact import exact_options
+    from tests.problems.multi_fold import MultiFold
+
+    p = MultiFold(alpha=0.9)  # positive minima k − α of K: near-singular points
+    with caplog.at_level(logging.WARNING, logger="peelcont.continuation.stepper"):
+        b = continuation(p, exact_options(lambda_max=p.lambda_max, max_step=0.2,
+                                          n_eigenvalues=1, max_location_iterations=1))
+    near = b.special("near-singular")
+    assert near and all(sp.status == "bracketed" for sp in near)
+    warned = [r for r in caplog.records if "only bracketed" in r.getMessage()]
+    assert len(warned) == len(near)
