@@ -10,10 +10,9 @@ x = ∓√(μ/3) with λ = ±(2/3)μ√(μ/3): a maximum then a minimum of λ, |
 apart, closer than any reasonable step once μ is small. K < 0 between them (the branch
 loses stability at the first, regains it at the second).
 
-:class:`SineLoad`: x + a sin x = λ (the issue's x + a sin(bx) = λ with b = 1: only the
-product ab decides the folds), Π = x²/2 − a cos x − λx under load control. Folds where
-cos x = −1/a; each pair around x = π(2m + 1) is 2(π − arccos(−1/a)) apart, 0.028 at
-a = 1.0001.
+:class:`SineLoad`: x + a sin(bx) = λ, Π = x²/2 − (a/b) cos(bx) − λx under load
+control. Folds where cos(bx) = −1/(ab); each pair around bx = π(2m + 1) is
+2(π − arccos(−1/(ab)))/b apart, 0.028/b at ab = 1.0001.
 
 :class:`Scaled`: any of these in other units, y = s x, ℓ = r λ (energy unchanged):
 R' = R/s, K' = K/s², ∂R'/∂ℓ = ∂R/∂λ/(s r), reaction' = reaction/r. The branch is the
@@ -77,34 +76,37 @@ class CloseFoldCubic(DenseProblem):
 
 
 class SineLoad(DenseProblem):
-    """x + a sin x = λ, load control from x = x0 to x = x_end: R = x + a sin x − λ,
-    K = 1 + a cos x, folds at x = ±arccos(−1/a) + 2πm for a > 1."""
+    """x + a sin(bx) = λ, load control from x = x0 to x = x_end: with c = ab,
+    R = x + a sin(bx) − λ, K = 1 + c cos(bx), folds at bx = ±arccos(−1/c) + 2πm for
+    c > 1 (the pairs around bx = π(2m + 1) are 2(π − arccos(−1/c))/b apart). ``a`` is
+    the product c = ab, so that b changes only the branch's length scale."""
 
     size = 1
     bandwidth = 0
     control_kind = "load"
 
-    def __init__(self, a=1.01, x_end=12 * math.pi + 1.0, x0=0.5):
+    def __init__(self, a=1.01, x_end=12 * math.pi + 1.0, x0=0.5, b=1.0):
         super().__init__()
-        self.a = float(a)
-        self.q0 = np.array([float(x0)])
-        self.lam0 = self._lam(x0)
-        self.x_end = float(x_end)
-        self.lambda_max = self._lam(x_end)
+        self.c, self.b = float(a), float(b)
+        self.a = self.c / self.b
+        self.q0 = np.array([float(x0) / self.b])
+        self.lam0 = self._lam(self.q0[0])
+        self.x_end = float(x_end) / self.b
+        self.lambda_max = self._lam(self.x_end)
 
     def _lam(self, x):
-        return x + self.a * math.sin(x)
+        return x + self.a * math.sin(self.b * x)
 
     def energy(self, q, lam):
         """The stored energy (without the load's potential, as above)."""
         x = q[0]
-        return 0.5 * x * x - self.a * math.cos(x)
+        return 0.5 * x * x - self.a / self.b * math.cos(self.b * x)
 
     def gradient(self, q, lam):
-        return np.array([q[0] + self.a * math.sin(q[0]) - lam])
+        return np.array([self._lam(q[0]) - lam])
 
     def hessian(self, q, lam):
-        return np.array([[1.0 + self.a * math.cos(q[0])]])
+        return np.array([[1.0 + self.c * math.cos(self.b * q[0])]])
 
     def dR_dlam(self, q, lam):
         return np.array([-1.0])
@@ -118,14 +120,17 @@ class SineLoad(DenseProblem):
     def path_error(self, q, lam):
         return abs(lam - self._lam(q[0]))
 
+    def lam_of(self, x):
+        return self._lam(x)
+
     @property
     def fold_x(self):
-        if self.a <= 1.0:
+        if self.c <= 1.0:
             return ()
-        f = math.acos(-1.0 / self.a)
+        f = math.acos(-1.0 / self.c)
         xs = []
         for m in range(50):
-            xs += [f + 2 * math.pi * m, 2 * math.pi * (m + 1) - f]
+            xs += [(f + 2 * math.pi * m) / self.b, (2 * math.pi * (m + 1) - f) / self.b]
         return tuple(x for x in xs if self.q0[0] < x < self.x_end)
 
     @property

@@ -63,12 +63,13 @@ def test_close_fold_cubic_embedded_in_50_unknowns(mu):
     _check(p, b, lambda x: x ** 3 - mu * x, max_points=40)
 
 
-@pytest.mark.parametrize("a", [1.1, 1.01, 1.001, 1.0001])
-def test_sine_load(a):
-    p = SineLoad(a)
+@pytest.mark.parametrize("b", [1.0, 4.0])
+@pytest.mark.parametrize("ab", [1.1, 1.01, 1.001, 1.0001])
+def test_sine_load(ab, b):
+    p = SineLoad(ab, b=b)
     assert len(p.fold_x) == 12
-    b = _run(p)
-    _check(p, b, lambda x: x + a * math.sin(x), max_points=220)
+    br = _run(p)
+    _check(p, br, p.lam_of, max_points=220)
 
 
 def test_many_folds():
@@ -76,7 +77,7 @@ def test_many_folds():
     p = SineLoad(2.0, x_end=40 * math.pi + 0.5)
     assert len(p.fold_x) == 40
     b = _run(p)
-    _check(p, b, lambda x: x + 2.0 * math.sin(x), max_points=700)
+    _check(p, b, p.lam_of, max_points=700)
     assert len(b.special("branch-point")) == 0
 
 
