@@ -20,14 +20,13 @@ again (now with the sampled point's rate), up to :data:`MAX_SAMPLES` solves; a d
 persists after that is *ambiguous* and is reported as a bracketed fold with a warning
 (logging), never dropped.
 
-Which pairs are always seen. Near a pair of folds at σ₁ < σ₂, λ(σ) is to leading order
-a cubic in σ, which the cubic Hermite interpolant reproduces exactly; the detection then
-fails only through the quintic (and higher) terms of λ(σ), i.e. for steps much longer
-than the branch's own length scale there. On the close-fold cubic x³ − μx − λ (whose
-λ(σ) is a cubic in x) every pair is detected whatever its separation relative to the
-step, down to μ = 1e-8 (folds 1.2e-4 apart in x, |Δλ| = 7.7e-13 between them) with steps
-of 1e-2 … 1 (tests/continuation/test_fold_pairs.py); on x + a sin(bx) = λ every pair
-down to ab = 1.0001 (tests/problems/test_hard_cases.py).
+Which pairs are always seen. Near a pair of folds λ(σ) is to leading order a cubic,
+which the cubic Hermite interpolant reproduces exactly; the detection fails only through
+the interpolant's error, which grows like (h/L)² relative to the rates (L the length
+over which the branch turns). On the close-fold cubic x³ − μx − λ (L ≈ 1) every pair of
+separation δ inside a step h, anywhere in it, is seen when h ≤ 0.05 and δ ≥ 0.005 h,
+h ≤ 0.1 and δ ≥ 0.02 h, or h ≤ 0.2 and δ ≥ 0.1 h (tests/continuation/test_fold_pairs.py,
+docs/protocol.md). Closer pairs need the second source of evidence.
 
 The second source of evidence is the lowest eigenvalue: the near-singular locator
 (:func:`~peelcont.continuation.special_points.locate_minimum`) solves interior states
