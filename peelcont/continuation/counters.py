@@ -32,6 +32,9 @@ class Counters:
         Calls of the banded eigensolver.
     location_solves : int
         Corrector runs spent locating special points.
+    fold_pairs : int
+        Steps retried because they held a pair of folds that the signs of dλ/ds at
+        their ends do not show (:mod:`~peelcont.continuation.pairs`).
     eigen_dense, eigen_warm, eigen_second_guess, eigen_lanczos, eigen_refined, \
 eigen_widened, eigen_fallback : int
         Which method of :class:`peelcont.linalg.EigenSolver` answered each eigensolve
@@ -48,6 +51,7 @@ eigen_widened, eigen_fallback : int
     lu_factorizations: int = 0
     eigen_solves: int = 0
     location_solves: int = 0
+    fold_pairs: int = 0
     eigen_dense: int = 0
     eigen_warm: int = 0
     eigen_second_guess: int = 0

@@ -38,6 +38,7 @@ from peelcont.continuation.arclength import ArcLengthMetric, max_abs_or_nan
 from peelcont.continuation.counters import Counters
 from peelcont.continuation.point import Point
 from peelcont.continuation.problem import reaction_rate
+from peelcont.continuation.scales import problem_scales
 from peelcont.linalg import factor_symmetric_banded, solve_bordered
 from peelcont.linalg.bordered import factor_solve_bordered
 from peelcont.linalg.eigen import lowest_eigenpairs
@@ -290,11 +291,20 @@ class PseudoArclength:
         self.problem = problem
         self.options = options
         self.n = int(problem.size)
-        self.metric = ArcLengthMetric(problem.norm_weights(), options.lambda_weight)
+        #: the initial state's linearization (and solve) where the scales come from it,
+        #: added to the counters of the first point
+        self._setup = Counters()
+        #: what the run is measured in (scales.py): the problem's own statement, or its
+        #: initial state where it states none
+        self.scales = problem_scales(problem, options, self._setup)
+        self.metric = ArcLengthMetric(self.scales.weights, self.scales.lambda_weight)
         if self.metric.weights.shape != (self.n,):
             raise ValueError(f"norm_weights() has shape {self.metric.weights.shape}, "
                              f"expected ({self.n},)")
-        self.force_scale = float(problem.force_scale())
+        #: the options the step control applies: ``max_lambda_step`` in units of Λ
+        self.step_options = options if self.scales.lam == 1.0 else options.with_changes(
+            max_lambda_step=options.max_lambda_step * self.scales.lam)
+        self.force_scale = self.scales.force
         #: Newton's residual test: ‖R‖∞ <= tolerance · force_scale, but never below the
         #: problem's round-off floor of its residual entries.
         self.residual_tolerance = max(options.tolerance * self.force_scale,
@@ -506,7 +516,8 @@ class PseudoArclength:
             raise KeyError("a Linearization's energies must contain 'total'")
         return Point(q=np.array(q, dtype=float), lam=float(lam), tq=tq, tl=float(tl),
                      reaction=float(lin.reaction),
-                     reaction_rate=reaction_rate(self.problem, lin, q, lam, tq, tl),
+                     reaction_rate=reaction_rate(self.problem, lin, q, lam, tq, tl,
+                                                   self.scales.length, self.scales.lam),
                      energies=energies, values={} if lin.values is None else dict(lin.values),
                      inertia=int(fact.negative_count), det_sign=det_sign,
                      eigenvalues=eig, eigenvectors=vecs, newton_iterations=int(iterations),
@@ -623,6 +634,8 @@ class PseudoArclength:
             If the start is not admissible or not an equilibrium Newton can polish.
         """
         problem, opts = self.problem, self.options
+        counters.add(self._setup)
+        self._setup = Counters()
         q0, lam0 = problem.initial_state()
         q = np.array(q0, dtype=float).reshape(-1)
         lam = float(lam0)
@@ -653,7 +666,16 @@ class PseudoArclength:
             point = self.evaluate(q, lam, lin, phi, 0.0, counters,
                                   n_eigenvalues=n_eigenvalues, orient=orient, strict=True)
         if point is None:
-            raise ValueError("no tangent at the initial state: [K, dR/dlam] is rank deficient")
+            raise ValueError(
+                "the initial state is a branch point ([K, dR/dlam] is rank deficient "
+                "there: two branches cross and neither tangent is the branch's); branch "
+                "switching is not available, so start from a state next to it on the "
+                "branch you want")
+        if abs(point.tl) <= tiny:
+            # a start exactly at a fold: dλ/ds is rounding (±1e-15) whose sign would make
+            # the fold test fire in one direction only; it is 0, in both directions
+            logger.info("the initial state is at a fold (dlambda/ds = %.2g)", point.tl)
+            point.tl = 0.0
         return point
 
     def _polish(self, q, lam, lin, counters):
