@@ -83,7 +83,7 @@ def test_failed_points_are_recorded_with_their_message_and_the_others_go_on(cwd,
 
 
 @pytest.mark.parametrize("argv,fragment", [
-    (["--param", "material.E=-1,2"], "material.E = -1.0: must satisfy E > 0"),
+    (["--param", "material.E=-1,2"], "material.E = -1.0: must satisfy 1e-09 <= E <= 1e+09"),
     (["--param", "material.Ex=1"], "unknown key material.Ex"),
     (["--param", "material.E=1:9:x"], "range count"),
     (["--param", "geometry.adhesive_length=100,300"], "sweep point"),

@@ -72,7 +72,7 @@ def test_a_sweep_file_names_its_scene_relative_to_itself(tmp_path):
 @pytest.mark.parametrize("text,fragment", [
     ('[sweep]\nscene = "gecko"\n', "sweep.parameters"),
     ('[sweep]\nparameters = {"material.E" = [1]}\ncolour = 1\n', "unknown key sweep.colour"),
-    ('[sweep.parameters]\nmaterial.E = [-1]\n', "E > 0"),
+    ('[sweep.parameters]\nmaterial.E = [-1]\n', "1e-09 <= E <= 1e+09"),
     ('[sweep.parameters]\nmaterial.E = 3\n', "array of values"),
     ('[sweep.parameters]\nmaterial.E = [1]\n[material]\nE = 2\n', "one [sweep] table"),
 ])

@@ -40,7 +40,7 @@ def test_a_linear_range_is_evenly_spaced():
 
 
 @pytest.mark.parametrize("key,text,param,fragment", [
-    ("material.E", "-1,2", E, "E > 0"),
+    ("material.E", "-1,2", E, "1e-09 <= E <= 1e+09"),
     ("material.E", "1:2:x", E, "count"),
     ("material.E", "1:2", E, "START:STOP:COUNT"),
     ("material.E", "0:2:3:log", E, "log range needs START > 0"),
