@@ -12,7 +12,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from symbolic import adhesion, assembly, beam, lennard_jones
+from symbolic import adhesion, assembly, beam, fold, lennard_jones
 from symbolic.codegen import REPO, header, render_module
 
 GENERATED = REPO / "peelcont" / "_generated"
@@ -24,6 +24,7 @@ MODULES = {
     "beam": (beam, ("beam",)),
     "adhesion": (adhesion, ("adhesion", "lennard_jones")),
     "assembly": (assembly, ("assembly",)),
+    "fold": (fold, ("fold", "beam", "adhesion", "lennard_jones")),
 }
 
 
