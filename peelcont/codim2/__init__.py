@@ -6,3 +6,11 @@ numeric scene key, by following the minimally augmented fold system
 (:mod:`~peelcont.codim2.curve`); the cusp, where the parameter turns along the fold
 curve and the fold pair is born, is located on the way (:mod:`~peelcont.codim2.cusp`).
 """
+
+from peelcont.codim2.curve import FoldCurve, FoldPoint, continue_fold
+from peelcont.codim2.cusp import Cusp
+from peelcont.codim2.options import FoldCurveOptions
+from peelcont.codim2.parameter import SceneParameter
+
+__all__ = ["Cusp", "FoldCurve", "FoldCurveOptions", "FoldPoint", "SceneParameter",
+           "continue_fold"]
