@@ -36,6 +36,7 @@ from peelcont.codim2.fold_system import FoldSystem
 from peelcont.codim2.options import FoldCurveOptions
 from peelcont.codim2.parameter import SceneParameter
 from peelcont.linalg import lowest_eigenvalues, solve_bordered
+from peelcont.model.problem import DETACHED_FRACTION
 
 log = logging.getLogger(__name__)
 
@@ -282,6 +283,7 @@ class FoldCurveStepper:
         self._q0 = q0
         lin = prob.linearize(q0, 0.0)
         self.system.linearizations += 1
+        self._adhesion0 = float(lin.energies["adhesion"])
         return float(lin.energies["total"]), q0
 
     def _point(self, solved, s, where, ref):
@@ -360,6 +362,8 @@ class FoldCurveStepper:
         self.ds = min(opts.max_step, 1.5 * h if h == self.ds else h)
         if not inside:
             return self._end("finished", "reached the end of the parameter range")
+        if abs(ev.lin.energies["adhesion"]) <= DETACHED_FRACTION * abs(self._adhesion0):
+            return self._end("finished", "the strip detaches at the fold")
         return self.status
 
     def _before_cusp(self, p, last):
