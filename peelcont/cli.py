@@ -14,6 +14,7 @@ import math
 import sys
 
 from peelcont.errors import PeelcontError
+from peelcont.codim2 import command as _folds
 from peelcont.verify import command as _verify
 
 EXIT_USAGE = 2
@@ -65,6 +66,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quick", action="store_true", help="coarse settings, seconds")
     p.add_argument("--out", default=None, help="output folder (default: the current folder)")
     _verify.add_parser(sub)
+    _folds.add_parser(sub)
     return parser
 
 
@@ -119,6 +121,7 @@ _COMMANDS = {
     "analytic": _cmd_analytic,
     "study": _cmd_study,
     "verify": _verify.run,
+    "folds": _folds.run,
 }
 
 

@@ -5,12 +5,20 @@ numeric scene key, by following the minimally augmented fold system
 (:mod:`~peelcont.codim2.fold_system`) with a pseudo-arclength stepper
 (:mod:`~peelcont.codim2.curve`); the cusp, where the parameter turns along the fold
 curve and the fold pair is born, is located on the way (:mod:`~peelcont.codim2.cusp`).
+
+The names below are imported on first use, so that the command line's parser (which
+imports :mod:`peelcont.codim2.command`) does not load numba.
 """
 
-from peelcont.codim2.curve import FoldCurve, FoldPoint, continue_fold
-from peelcont.codim2.cusp import Cusp
-from peelcont.codim2.options import FoldCurveOptions
-from peelcont.codim2.parameter import SceneParameter
+from importlib import import_module
 
-__all__ = ["Cusp", "FoldCurve", "FoldCurveOptions", "FoldPoint", "SceneParameter",
-           "continue_fold"]
+_NAMES = {"FoldCurve": "curve", "FoldPoint": "curve", "continue_fold": "curve",
+          "Cusp": "cusp", "FoldCurveOptions": "options", "SceneParameter": "parameter"}
+
+__all__ = sorted(_NAMES)
+
+
+def __getattr__(name):
+    if name in _NAMES:
+        return getattr(import_module(f"peelcont.codim2.{_NAMES[name]}"), name)
+    raise AttributeError(f"module 'peelcont.codim2' has no attribute {name!r}")

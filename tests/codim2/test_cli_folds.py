@@ -1,0 +1,50 @@
+"""``peelcont folds``: its JSON last line, its files, and bad input (exit 2, one line on
+stderr, nothing written)."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from peelcont.cli import main
+
+
+def test_folds_json_and_files(tmp_path, capsys):
+    out = tmp_path / "f"
+    rc = main(["folds", "--set", "mesh.elements=100", "--param", "material.E=2:20", "--log",
+               "--out", str(out), "--json"])
+    captured = capsys.readouterr()
+    assert rc == 0
+    obj = json.loads(captured.out.strip().splitlines()[-1])
+    assert obj["status"] == "finished"
+    assert obj["cusps"] == []
+    es = [p["material.E"] for p in obj["points"]]
+    assert es[0] == pytest.approx(2.0) and es[-1] == pytest.approx(20.0)
+    for p in obj["points"]:
+        assert set(p) >= {"material.E", "u", "force", "peeling_work"}
+        assert p["u"] > 0 and p["peeling_work"] > 0
+    for ext in ("csv", "json", "png"):
+        assert (out / f"gecko-folds.{ext}").is_file()
+
+
+@pytest.mark.parametrize("param,why", [
+    ("material.E", "KEY=LO:HI"),
+    ("material.E=a:3", "numbers"),
+    ("material.E=3:2", "LO < HI"),
+    ("material.E=20:30", "must lie in"),
+    ("beam.shear=0:1", "not a numeric scene key"),
+    ("material.E=-1:3", "material.E"),
+])
+def test_folds_bad_input(tmp_path, capsys, param, why):
+    out = tmp_path / "never"
+    rc = main(["folds", "--param", param, "--out", str(out)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert rc == 2
+    assert len(err) == 1 and why in err[0]
+    assert not out.exists()
+
+
+def test_folds_log_needs_positive_range(capsys):
+    assert main(["folds", "--param", "material.E=0:3", "--log"]) == 2
+    assert "LO > 0" in capsys.readouterr().err
