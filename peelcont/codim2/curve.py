@@ -427,14 +427,13 @@ def continue_fold(scene, key: str, lo: float, hi: float, *, log_scale: bool = Fa
     if start is None:
         from peelcont.api import trace_scene
 
-        traced = trace_scene(scene, options={"stop": "snap-off", "n_eigenvalues": 1},
+        traced = trace_scene(scene, options={"stop": "snap-off", "n_eigenvalues": 0},
                              plot=False)
         so = traced.branch.snap_off
         if so is None:
             return FoldCurve(key, [], [], "failed", "the scene's branch has no snap-off fold")
         start = (so.state, so.lam)
-        lin0 = int(traced.branch.counters.get("linearizations", 0)) if hasattr(
-            traced.branch, "counters") and isinstance(traced.branch.counters, dict) else 0
+        lin0 = int(traced.branch.counters.linearizations)
     parts = []
     for direction in ((1, -1) if both_directions else (1,)):
         st = FoldCurveStepper(param, start[0], start[1], (lo, hi), options, values,

@@ -31,29 +31,33 @@ def table(curve) -> dict:
 
 
 def plot(curve, samples=(), scale: float = 1.0, xlabel=None):
-    """u (left) and peeling work (right) against p / scale; ``samples`` are dicts with
-    the key, ``u`` and ``peeling_work`` (sampled branches), drawn as points."""
+    """u (left) and peeling work (right) against p / scale.
+
+    ``curve`` is a FoldCurve or its :meth:`~peelcont.codim2.curve.FoldCurve.summary`;
+    ``samples`` are dicts with the key, ``u`` and ``peeling_work`` (sampled branches),
+    drawn as points."""
     from peelcont.studies._common import figure
 
+    data = curve if isinstance(curve, dict) else curve.summary()
+    key, points, cusps = data["key"], data["points"], data["cusps"]
     fig, (left, right) = figure(2, width=5.5, height=4.2)
-    key = curve.key
-    for sheet in sorted({p.sheet for p in curve.points}):
-        pts = [p for p in curve.points if p.sheet == sheet]
-        x = [p.parameter / scale for p in pts]
+    for sheet in sorted({p["sheet"] for p in points}):
+        pts = [p for p in points if p["sheet"] == sheet]
+        x = [p[key] / scale for p in pts]
         style = "-" if sheet == 0 else "--"
         label = "snap-off fold" if sheet == 0 else f"fold after cusp {sheet}"
-        left.plot(x, [p.u for p in pts], style, label=label)
-        right.plot(x, [p.peeling_work for p in pts], style, label=label)
-    for c in curve.cusps:
-        for ax, y in ((left, c.u), (right, c.point.peeling_work)):
-            ax.plot([c.parameter / scale], [y], "r*", ms=12, label="cusp")
+        left.plot(x, [p["u"] for p in pts], style, label=label)
+        right.plot(x, [p["peeling_work"] for p in pts], style, label=label)
+    for c in cusps:
+        for ax, y in ((left, c["u"]), (right, c["peeling_work"])):
+            ax.plot([c[key] / scale], [y], "r*", ms=12, label="cusp")
     if samples:
         xs = [s[key] / scale for s in samples]
         left.plot(xs, [s["u"] for s in samples], "ko", mfc="none", label="branches")
         right.plot(xs, [s["peeling_work"] for s in samples], "ko", mfc="none",
                    label="branches")
     for ax in (left, right):
-        ax.set_xscale("log" if all(p.parameter > 0 for p in curve.points) else "linear")
+        ax.set_xscale("log" if all(p[key] > 0 for p in points) else "linear")
         ax.grid(alpha=0.3, which="both")
         ax.set_xlabel(xlabel or key)
     left.set_yscale("log")

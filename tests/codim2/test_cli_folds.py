@@ -48,3 +48,21 @@ def test_folds_bad_input(tmp_path, capsys, param, why):
 def test_folds_log_needs_positive_range(capsys):
     assert main(["folds", "--param", "material.E=0:3", "--log"]) == 2
     assert "LO > 0" in capsys.readouterr().err
+
+
+def test_fold_curve_study_quick(tmp_path):
+    """The study in quick mode: its contract, the cusp, and the fold-vs-branch agreement."""
+    from peelcont.studies import fold_curve
+    from tests.studies.contract import assert_follows_contract
+
+    result = fold_curve.run(quick=True)
+    assert_follows_contract("fold-curve", result)
+    key = result["key"]
+    assert key["status"] == "finished"
+    (cusp,) = key["cusps"]
+    assert 1e3 < cusp["E_over_E0"] < 1e4 and cusp["status"] == "located"
+    assert len(key["agreement"]) == 2
+    assert key["max_relative_difference_u"] < 1e-6
+    assert key["max_relative_difference_W"] < 1e-6
+    paths = fold_curve.write(result, tmp_path)
+    assert sorted(p.suffix for p in paths) == [".csv", ".json", ".png"]
