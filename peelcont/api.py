@@ -111,7 +111,7 @@ def trace_scene(scene=None, overrides=None, *, out=None, progress=None, options=
     plot : bool
         Also write ``NAME.png`` (with ``out``).
     """
-    from peelcont.model import PeelingProblem
+    from peelcont.model.device import problem_for
     from peelcont.scene import load_scene
 
     scene = load_scene(scene, overrides or ())
@@ -120,7 +120,7 @@ def trace_scene(scene=None, overrides=None, *, out=None, progress=None, options=
         require_checkpoint(checkpoint)
     if out is not None:
         Path(out).mkdir(parents=True, exist_ok=True)  # checkpoints go there while stepping
-    problem = PeelingProblem(scene)
+    problem = problem_for(scene)
     problem.initial_state()  # compiles the kernels outside the continuation's clock
     if progress is not None and hasattr(progress, "attach"):
         progress.attach(problem)
@@ -178,9 +178,7 @@ def _step(problem, options, events, progress, until, resume):
 def _peeling_result(branch, problem):
     """The peeling model's post-processing of a generic branch: the snap-off point and
     the peeling work both ways (docs/theory.md §8), as a :class:`PeelingBranch`."""
-    from peelcont.model import PeelingBranch
-
-    return PeelingBranch.from_branch(branch, problem)
+    return problem.result(branch)
 
 
 def _write(traced: TracedScene, out: Path, plot: bool, checkpoint: Path) -> None:

@@ -21,7 +21,7 @@ DEFAULTS = {
                  "upper_face": True, "cutoff": None},
     "mesh": {"elements": 300},
     "beam": {"shear": True},
-    "loading": {"control": "displacement", "angle": 90.0},
+    "loading": {"control": "displacement", "angle": 90.0, "stiffness": 0.01},
     "continuation": {"initial_step": 0.05, "min_step": 1e-7, "max_step": 50.0,
                      "max_lambda_step": 0.25, "target_iterations": 4, "max_iterations": 15,
                      "tolerance": 1e-8, "max_steps": 100000, "lambda_max": 400.0, "lambda_min": 0.0,
