@@ -245,7 +245,7 @@ def branch_slope(problem, q, w):
 #: Newton at fixed w stops when ‖R‖∞ is below this fraction of the force scale (a
 #: residual test: next to the fold K is nearly singular and the update itself does not
 #: shrink below its round-off, amplified by 1/μ).
-RESIDUAL_TOLERANCE = 1e-11
+RESIDUAL_TOLERANCE = 1e-10
 
 
 def solve_at(problem, w, q_start, max_iterations: int = 40):
@@ -314,7 +314,11 @@ def spring_snap_off(branch, problem, k: float, *, xtol: float = 1e-12) -> Spring
         b = float(so.lam) if so is not None else float(lam[end])
         for frac in (0.5, 0.9, 0.99, 0.999, 0.9999, 1 - 1e-6):
             x = a + frac * (b - a)
-            if f(x) < 0:
+            try:
+                fx = f(x)
+            except RuntimeError:  # Newton next to the fold: the branch does not resolve it
+                return None
+            if fx < 0:
                 hi = x
                 break
             a = x

@@ -86,3 +86,18 @@ def test_spring_problem_tangent_is_banded_and_consistent():
     fd_lam = (p.linearize(Q, 2.0 + eps).residual - p.linearize(Q, 2.0 - eps).residual) / (2 * eps)
     assert np.abs(fd_lam - lin.dR_dlam).max() < 1e-10
     assert lin.reaction == pytest.approx(1e-3 * (2.0 - 0.3))
+
+
+def test_device_study_quick(tmp_path):
+    from peelcont.studies import device
+    from tests.studies.contract import assert_follows_contract
+
+    result = device.run(quick=True)
+    assert_follows_contract("device", result)
+    key = result["key"]
+    assert key["max_relative_difference"] < 1e-6
+    # the per-width seta stiffness: k_s / b with b a spatula's width, 0.08 N/m / 200 nm
+    assert key["seta_one_spatula_k"] == pytest.approx(0.08 / 200.0)
+    u = result["table"]["u"]
+    assert u[0] < u[-1] <= key["rigid"]["u"] * (1 + 1e-9)  # soft snaps early, rigid last
+    assert sorted(p.suffix for p in device.write(result, tmp_path)) == [".csv", ".json", ".png"]
