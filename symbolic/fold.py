@@ -20,8 +20,10 @@ truncation error in a third θ-derivative is of the same order in s as in the He
 
 Loops: ``dtangent_<beam>_<stem>(le, y0, u, v, EA, GA, EI, gauss_xi, gauss_w, hamaker,
 r0, h, cutoff, g)`` sum both over all elements and quadrature points into ``g`` (all
-nodal DOFs), with the assembly's admissibility and hard cutoff (a skipped point adds
-nothing, as in the tangent). Returns whether every contribution was finite.
+nodal DOFs), with the assembly's admissibility test. Returns whether every contribution
+was finite. A cutoff is not represented (the fold system refuses a scene with one:
+peelcont/codim2/fold_system.py); the loop's ``cutoff`` argument only skips points
+beyond it, as the hard cutoff did.
 """
 
 from __future__ import annotations
@@ -48,6 +50,23 @@ def third_derivatives(w):
     return [sp.diff(wrr, rM), sp.diff(wrr, th), sp.diff(wtt, rM), sp.diff(wtt, th)]
 
 
+def effects():
+    """Adhesion kernel stem → (cos_factor, moment, upper_face): ``adhesion.EFFECTS`` where
+    symbolic/adhesion.py has the separate switches, else its ``COMBINATIONS`` (where
+    ``section_rotation`` turns the 1/cos θ factor and the rotated heights together)."""
+    if hasattr(adhesion, "EFFECTS"):
+        return dict(adhesion.EFFECTS)
+    return {s: (r, r, u) for s, (r, u) in adhesion.COMBINATIONS.items()}
+
+
+def closed_form(cos_factor, moment, upper):
+    """W in closed form of one effect combination, from symbolic/adhesion.py."""
+    if hasattr(adhesion, "EFFECTS"):
+        return adhesion.closed_form(cos_factor, upper, cos_factor=cos_factor, moment=moment)
+    assert cos_factor == moment
+    return adhesion.closed_form(cos_factor, upper)
+
+
 def kernels():
     from symbolic.codegen import Kernel
 
@@ -58,8 +77,8 @@ def kernels():
         out.append(Kernel(f"beam_{tag}_dtangent", args, beam_dtangent(shear),
                           out_arrays=("g",),
                           doc=f"∂(vᵀ K_e v)/∂q (6) of one {kind} element, into g."))
-    for stem, (rot, upper) in adhesion.COMBINATIONS.items():
-        closed = third_derivatives(adhesion.closed_form(rot, upper))
+    for stem, (cos_factor, moment, upper) in effects().items():
+        closed = third_derivatives(closed_form(cos_factor, moment, upper))
         piece = None
         if adhesion.has_series(stem):
             piece = (adhesion.series_condition(), third_derivatives(adhesion.series()))
@@ -125,14 +144,15 @@ def render() -> str:
     from symbolic.codegen import render_kernel
 
     ks = kernels()
-    loops = [(b, s) for b in BEAM_CALL for s in adhesion.COMBINATIONS]
+    eff = effects()
+    loops = [(b, s) for b in BEAM_CALL for s in eff]
     names = [k.name for k in ks] + [f"dtangent_{b}_{s}" for b, s in loops]
     text = "\n".join(["import math", "", "import numpy as np", "from numba import njit", "",
                       "__all__ = [" + ", ".join(f'"{n}"' for n in names) + "]", ""])
     for k in ks:
         text += "\n\n" + render_kernel(k)
     for b, s in loops:
-        rotated = adhesion.COMBINATIONS[s][0]
+        rotated = eff[s][1]  # the gap sees the rotated section where fibres are rotated
         text += "\n" + LOOP.format(
             beam=b, stem=s, beam_call=BEAM_CALL[b].format(dofs=DOFS, vdofs=VDOFS),
             cos_abs="abs(math.cos(th))" if rotated else "1.0")

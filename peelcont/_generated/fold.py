@@ -1,5 +1,5 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/fold.py.
-# source sha256 symbolic/fold.py: 0dd8366fbfc8a99e990e0d618916a5257889e26d48e2072efb34261fc6c5baea
+# source sha256 symbolic/fold.py: 822623dc4c26c28114f4077e6a74e0afde0685764dadd00ccce53846c06c6c73
 # source sha256 symbolic/beam.py: 212e1371096421c3ad9b4459de824b23309322c7dc3cc6bbea2d0ff3d5623165
 # source sha256 symbolic/adhesion.py: 0151d6e7f77604af2aaf7afbf96f575ef79ad084228eae48a00d3801aeb9ac6d
 # source sha256 symbolic/lennard_jones.py: a85898c86eba2c02c58ef2c4c38ebf6fcddde0f6a89f5b23607dbb052e1138ce

@@ -60,6 +60,9 @@ def parse_param(text: str, scene, log: bool):
     if not lo <= value <= hi:
         raise FoldInputError(f"--param {text!r}: the scene's {key} = {value:g} must lie in "
                              "[LO, HI] (the curve starts from its snap-off fold)")
+    if scene.adhesion.cutoff is not None:
+        raise FoldInputError("folds: the scene must have no adhesion.cutoff (the fold "
+                             "system's third-derivative kernel does not represent one)")
     if scene.loading.control != "displacement":
         raise FoldInputError("folds: the scene must be under loading.control = "
                              f"'displacement' (it is {scene.loading.control!r})")

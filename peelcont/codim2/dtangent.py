@@ -18,7 +18,10 @@ def dtangent_variant(scene):
     """The generated loop of the scene's beam element and adhesion effects."""
     a = scene.adhesion
     beam = "reissner" if scene.beam.shear else "rigid"
-    return getattr(_gen, f"dtangent_{beam}_{adhesion_stem(a.section_rotation, a.upper_face)}")
+    # the separate effect switches, where the scene has them
+    kw = {k: getattr(a, k) for k in ("cos_factor", "moment") if hasattr(a, k)}
+    stem = adhesion_stem(a.section_rotation, a.upper_face, **kw)
+    return getattr(_gen, f"dtangent_{beam}_{stem}")
 
 
 def tangent_derivative(problem, q, lam, v, *, stiffness=None):

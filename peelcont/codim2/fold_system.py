@@ -71,6 +71,9 @@ class FoldSystem:
     """Evaluate the fold system of ``param`` (a SceneParameter) with border ``c``."""
 
     def __init__(self, param, c, fd_step: float = 1e-6):
+        if param.scene.adhesion.cutoff is not None:
+            raise ValueError("fold curves need adhesion.cutoff absent: the third-derivative "
+                             "kernel (symbolic/fold.py) does not represent a cutoff")
         self.param = param
         self.c = np.asarray(c, dtype=float)
         self.fd_step = float(fd_step)

@@ -12,7 +12,7 @@ from peelcont.continuation import ContinuationOptions, Stepper
 from tests.problems.pitchfork import Pitchfork
 from tests.problems.transcritical import Transcritical
 
-OPTIONS = dict(stop="lambda_max", locate=("fold", "branch-point"))
+OPTIONS = dict(stop="lambda_max", locate=("fold", "branch-point"), tolerance=1e-12)
 
 
 def trace(problem, lam_max, lam_min=-10.0):

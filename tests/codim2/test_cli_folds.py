@@ -66,3 +66,11 @@ def test_fold_curve_study_quick(tmp_path):
     assert key["max_relative_difference_W"] < 1e-6
     paths = fold_curve.write(result, tmp_path)
     assert sorted(p.suffix for p in paths) == [".csv", ".json", ".png"]
+
+
+def test_folds_refuse_a_cutoff(tmp_path, capsys):
+    out = tmp_path / "never"
+    rc = main(["folds", "--set", "adhesion.cutoff=5", "--param", "material.E=1:3",
+               "--out", str(out)])
+    assert rc == 2 and "adhesion.cutoff" in capsys.readouterr().err
+    assert not out.exists()
