@@ -90,7 +90,6 @@ class FoldPoint:
     tangent: tuple = field(default=(), repr=False)
     null_vector: np.ndarray | None = field(default=None, repr=False)
     initial_state: np.ndarray | None = field(default=None, repr=False)
-    force_gradient: tuple = field(default=(), repr=False)
     sheet: int = 0
 
     @property
@@ -170,7 +169,7 @@ class FoldCurveStepper:
             self.status, self.message = "failed", "the start is not a located fold"
             return
         first_t = (np.zeros(prob.size), 0.0, float(direction))
-        pt = self._point(start, s0, "start", (first_t, self._force_data(start[2], start[1])))
+        pt = self._point(start, s0, "start", (first_t, float(start[1])))
         if pt is None:
             self.status, self.message = "failed", "no tangent at the start"
             return
@@ -186,35 +185,25 @@ class FoldCurveStepper:
         _, vec = lowest_eigenpairs(lin.tangent, 1)
         return vec[0]
 
-    def _metric(self, fg):
-        """(wq², wu², wP², ∂P/∂q, ∂P/∂u, ∂P/∂s) of the norm at a point with force data
-        ``fg`` = (∂P/∂q, ∂P/∂u, ∂P/∂s, P, u): u and P relative to their values there
-        (see the module)."""
-        gP, Pu, Ps, P, u = fg
+    def _metric(self, u):
+        """(wq², wu²) of the norm at a point of the curve with fold displacement u: the
+        state and u relative to u there (see the module docstring)."""
         rel = (self.U / max(abs(u), 1e-3 * self.U)) ** 2
-        return (self.wq2 * rel, rel / self.U**2, 0.0, gP, Pu, Ps)
+        return self.wq2 * rel, rel / self.U**2
 
-    def _norm(self, fg, dq, du, ds):
-        wq2, wu2, wP2, gP, Pu, Ps = self._metric(fg)
-        dP = float(gP @ dq) + Pu * du + Ps * ds
-        return math.sqrt(float(wq2 @ (dq * dq)) + wu2 * du * du + ds * ds + wP2 * dP * dP)
+    def _norm(self, u, dq, du, ds):
+        wq2, wu2 = self._metric(u)
+        return math.sqrt(float(wq2 @ (dq * dq)) + wu2 * du * du + ds * ds)
 
-    def _row(self, fg, t):
-        """The arclength row ⟨t, ·⟩ of the norm at ``fg``: (n-vector, u entry, s entry)."""
-        wq2, wu2, wP2, gP, Pu, Ps = self._metric(fg)
+    def _row(self, u, t):
+        """The arclength row ⟨t, ·⟩ of the norm at u: (n-vector, u entry, s entry)."""
+        wq2, wu2 = self._metric(u)
         tq, tu, ts = t
-        tP = float(gP @ tq) + Pu * tu + Ps * ts
-        return wq2 * tq + wP2 * tP * gP, wu2 * tu + wP2 * tP * Pu, ts + wP2 * tP * Ps
+        return wq2 * tq, wu2 * tu, ts
 
-    @staticmethod
-    def _force_data(ev, u):
-        lin = ev.lin
-        return (lin.dR_dlam, float(lin.reaction_dlam), ev.reaction_s, float(lin.reaction),
-                float(u))
-
-    def _tangent(self, ev, ref, fg_ref, fg_new):
+    def _tangent(self, ev, ref, u_ref, u_new):
         """Unit tangent (dq, du, ds) of the curve at ``ev``, oriented along ``ref``."""
-        cq, cu, cs = self._row(fg_ref, ref)
+        cq, cu, cs = self._row(u_ref, ref)
         B = np.column_stack([ev.R_u, ev.R_s])
         C = np.column_stack([ev.sigma_q, cq])
         E = np.array([[ev.sigma_u, ev.sigma_s], [cu, cs]])
@@ -222,7 +211,7 @@ class FoldCurveStepper:
         if not sol.finite:
             return None
         dq, du, ds = sol.x, float(sol.y[0]), float(sol.y[1])
-        nrm = self._norm(fg_new, dq, du, ds)
+        nrm = self._norm(u_new, dq, du, ds)
         return dq / nrm, du / nrm, ds / nrm
 
     def _converged(self, ev, update):
@@ -241,16 +230,16 @@ class FoldCurveStepper:
             if not sol.finite:
                 return None
             dq, du = sol.x, float(sol.y[0])
-            upd = self._norm(self._force_data(ev, u), dq, du, 0.0)
+            upd = self._norm(u, dq, du, 0.0)
             if self._converged(ev, upd):
                 return q, u, ev
             q, u = q + dq, u + du
         return None
 
-    def _correct(self, qp, up, sp, t, fg):
+    def _correct(self, qp, up, sp, t, u_ref):
         """Newton on the arclength hyperplane through (qp, up, sp) normal to t (in the
-        norm at ``fg``)."""
-        cq, cu, cs = self._row(fg, t)
+        norm at ``u_ref``)."""
+        cq, cu, cs = self._row(u_ref, t)
         q, u, s = qp.copy(), up, sp
         for _ in range(self.options.max_iterations):
             ev = self.system.evaluate(q, u, s)
@@ -264,7 +253,7 @@ class FoldCurveStepper:
             if not sol.finite:
                 return None
             dq, du, ds = sol.x, float(sol.y[0]), float(sol.y[1])
-            upd = self._norm(fg, dq, du, ds)
+            upd = self._norm(u_ref, dq, du, ds)
             if self._converged(ev, upd):
                 return q, u, s, ev
             q, u, s = q + dq, u + du, s + ds
@@ -287,10 +276,9 @@ class FoldCurveStepper:
         return float(lin.energies["total"]), q0
 
     def _point(self, solved, s, where, ref):
-        """The FoldPoint of a solved state; ``ref`` = (reference tangent, its force data)."""
+        """The FoldPoint of a solved state; ``ref`` = (reference tangent, the u of its norm)."""
         q, u, ev = solved
-        fg = self._force_data(ev, u)
-        t = self._tangent(ev, ref[0], ref[1], fg)
+        t = self._tangent(ev, ref[0], ref[1], float(u))
         if t is None:
             return None
         lin = ev.lin
@@ -299,7 +287,7 @@ class FoldCurveStepper:
         return FoldPoint(self.param.from_coordinate(s), float(u), float(lin.reaction),
                          q.copy(), ev.sigma, ev.residual_norm, eig,
                          float(lin.energies["total"]), e0, float(t[2]), where, s, t,
-                         ev.v, q0, fg)
+                         ev.v, q0)
 
     # --- stepping -------------------------------------------------------------------------
 
@@ -315,14 +303,14 @@ class FoldCurveStepper:
         while True:
             h = self.ds
             got = self._correct(last.state + h * tq, last.u + h * tu, last.s + h * ts,
-                                last.tangent, last.force_gradient)
+                                last.tangent, last.u)
             pt = None
             if got is not None:
                 q, u, s, ev = got
-                pt = self._point((q, u, ev), s, "step", (last.tangent, last.force_gradient))
+                pt = self._point((q, u, ev), s, "step", (last.tangent, last.u))
             if pt is not None:
-                cq, cu, cs = self._row(last.force_gradient, last.tangent)
-                nt = self._norm(last.force_gradient, *pt.tangent)
+                cq, cu, cs = self._row(last.u, last.tangent)
+                nt = self._norm(last.u, *pt.tangent)
                 cosang = (float(cq @ pt.tangent[0]) + cu * pt.tangent[1]
                           + cs * pt.tangent[2]) / nt
                 if cosang >= math.cos(math.radians(opts.max_angle)):
@@ -351,7 +339,7 @@ class FoldCurveStepper:
                                            (1 - a) * last.u + a * pt.u, v)
                 vp = None if solved is None else self._point(
                     solved, v, "value" if v in self.values else "end",
-                    (last.tangent, last.force_gradient))
+                    (last.tangent, last.u))
                 if vp is not None:
                     extra.append(vp)
         extra.sort(key=lambda p: abs(p.s - last.s))

@@ -65,7 +65,7 @@ def locate_cusp(stepper, a, b):
     tangents' parameter components have opposite signs), or None if a trial point
     cannot be solved."""
     tq, tu, ts = a.tangent
-    fg = a.force_gradient
+    fg = a.u  # the norm of a's step
 
     def trial(alpha):
         got = stepper._correct(a.state + alpha * tq, a.u + alpha * tu, a.s + alpha * ts,

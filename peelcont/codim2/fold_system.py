@@ -21,8 +21,7 @@ Because K is symmetric the left and right solutions coincide, so dσ = −vᵀ d
 
 * ``σ_q = −g_free``, ``σ_u = −g_driven`` with g = Π'''[v, v] from the generated kernel
   (:mod:`~peelcont.codim2.dtangent`);
-* ``σ_p = −vᵀ (∂K/∂p) v``, ``R_p`` and the reaction's ``P_p`` (the curve's norm
-  measures the change of P): for E exactly (the beam's stiffness is linear
+* ``σ_p = −vᵀ (∂K/∂p) v`` and ``R_p``: for E exactly (the beam's stiffness is linear
   in E: ``R_E = (R_int − R_adh)/E``, ``σ_E = (σ + vᵀ K_adh v)/E`` with the adhesion's
   share from one assembly without stiffness), otherwise a central difference of the
   problem rebuilt at p(s ± δ).
@@ -56,7 +55,6 @@ class FoldEvaluation:
     sigma_q: np.ndarray
     sigma_u: float
     sigma_s: float
-    reaction_s: float = 0.0
 
     @property
     def residual(self) -> np.ndarray:
@@ -107,15 +105,15 @@ class FoldSystem:
             return None
         dps = self.param.dp_ds(s)
         if self.param.linear_stiffness:
-            R_p, sig_p, P_p = self._linear_stiffness_derivative(prob, lin, q, u, v, sigma, p)
+            R_p, sig_p = self._linear_stiffness_derivative(prob, lin, q, u, v, sigma, p)
         else:
-            R_p, sig_p, P_p = self._central_difference(q, u, v, s)
+            R_p, sig_p = self._central_difference(q, u, v, s)
             dps = 1.0
             if R_p is None:
                 return None
         return FoldEvaluation(prob, lin, fact, sigma, v, lin.dR_dlam, R_p * dps,
                               -g[prob.free_dofs], float(-g[prob.control.driven]),
-                              float(sig_p * dps), float(P_p * dps))
+                              float(sig_p * dps))
 
     def _linear_stiffness_derivative(self, prob, lin, q, u, v, sigma, p):
         """(R_p, σ_p) for a key that scales the beam's stiffness (see the module)."""
@@ -130,11 +128,10 @@ class FoldSystem:
         vf = np.zeros(n)
         vf[prob.free_dofs] = v
         sig_p = (sigma + float(vf @ banded_matvec(band_a, vf))) / p
-        P_p = (float(lin.reaction) - float(Ra[prob.control.driven])) / p
-        return R_p, sig_p, P_p
+        return R_p, sig_p
 
     def _central_difference(self, q, u, v, s):
-        """(R_s, σ_s, P_s) by central differences of the problem rebuilt at s ± δ."""
+        """(R_s, σ_s) by central differences of the problem rebuilt at s ± δ."""
         d = self.fd_step * (1.0 if self.param.log else max(1.0, abs(s)))
         out = []
         for si in (s + d, s - d):
@@ -142,7 +139,7 @@ class FoldSystem:
             lin = prob.linearize(q, u)
             self.linearizations += 1
             if not lin.admissible:
-                return None, math.nan, math.nan
-            out.append((lin.residual, float(v @ banded_matvec(lin.tangent, v)), lin.reaction))
-        (Rp, kp, Pp), (Rm, km, Pm) = out
-        return (Rp - Rm) / (2 * d), -(kp - km) / (2 * d), (Pp - Pm) / (2 * d)
+                return None, math.nan
+            out.append((lin.residual, float(v @ banded_matvec(lin.tangent, v))))
+        (Rp, kp), (Rm, km) = out
+        return (Rp - Rm) / (2 * d), -(kp - km) / (2 * d)
