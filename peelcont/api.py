@@ -153,7 +153,7 @@ def trace_scene(scene=None, overrides=None, *, out=None, progress=None, options=
         Also write ``NAME.png`` (with ``out``).
     """
     from peelcont.continuation.checkpoint import attach_metadata
-    from peelcont.model import PeelingProblem
+    from peelcont.model.device import problem_for
     from peelcont.provenance import run_identity
     from peelcont.scene import load_scene
 
@@ -175,7 +175,7 @@ def trace_scene(scene=None, overrides=None, *, out=None, progress=None, options=
         try:
             from peelcont.model.adequacy import run_report, warn_if_inadequate
             warn_if_inadequate(loaded)  # before the run: a mesh that cannot resolve the front
-            problem = PeelingProblem(loaded)
+            problem = problem_for(loaded)
             problem.initial_state()  # compiles the kernels outside the continuation's clock
             if progress is not None and hasattr(progress, "attach"):
                 progress.attach(problem)
@@ -459,9 +459,7 @@ def _step(problem, options, events, progress, until, resume):
 def _peeling_result(branch, problem):
     """The peeling model's post-processing of a generic branch: the snap-off point and
     the peeling work both ways (docs/theory.md §8), as a :class:`PeelingBranch`."""
-    from peelcont.model import PeelingBranch
-
-    return PeelingBranch.from_branch(branch, problem)
+    return problem.result(branch)
 
 
 def _provenance_lines(identity: dict) -> list[str]:

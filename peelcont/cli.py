@@ -19,6 +19,7 @@ import os
 import sys
 
 from peelcont.errors import PeelcontError
+from peelcont.codim2 import command as _folds
 from peelcont.sweep import cli as _sweep
 from peelcont.verify import command as _verify
 
@@ -86,6 +87,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", default=None, help="output folder (default: the current folder)")
     _verify.add_parser(sub)
     _sweep.add_parser(sub)
+    _folds.add_parser(sub)
     return parser
 
 
@@ -144,6 +146,7 @@ _COMMANDS = {
     "study": _cmd_study,
     "verify": _verify.run,
     "sweep": lambda args: args.run(args),  # set by peelcont.sweep.cli.add_parser
+    "folds": _folds.run,
 }
 
 
