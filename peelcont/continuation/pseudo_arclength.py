@@ -633,21 +633,10 @@ class PseudoArclength:
         ValueError
             If the start is not admissible or not an equilibrium Newton can polish.
         """
-        problem, opts = self.problem, self.options
         counters.add(self._setup)
         self._setup = Counters()
-        q0, lam0 = problem.initial_state()
-        q = np.array(q0, dtype=float).reshape(-1)
-        lam = float(lam0)
-        if q.shape != (self.n,):
-            raise ValueError(f"initial_state() returned q of shape {q.shape}, expected "
-                             f"({self.n},)")
-        lin = self.linearize(q, lam, counters)
-        if not lin.admissible:
-            raise ValueError("the initial state is outside the problem's domain")
-        if not self.residual_norm(lin) <= self.residual_tolerance:
-            q, lin = self._polish(q, lam, lin, counters)
-        direction = opts.initial_direction
+        q, lam, lin = self._start_state(counters)
+        direction = self.options.initial_direction
         tiny = 1e-12
 
         def orient(tq, tl):
@@ -668,15 +657,31 @@ class PseudoArclength:
         if point is None:
             raise ValueError(
                 "the initial state is a branch point ([K, dR/dlam] is rank deficient "
-                "there: two branches cross and neither tangent is the branch's); branch "
-                "switching is not available, so start from a state next to it on the "
-                "branch you want")
+                "there: two branches cross and neither tangent is the branch's); start "
+                "from a state next to it on the branch you want, or switch branches from "
+                "a traced one with peelcont.codim2.switch_branch")
         if abs(point.tl) <= tiny:
             # a start exactly at a fold: dλ/ds is rounding (±1e-15) whose sign would make
             # the fold test fire in one direction only; it is 0, in both directions
             logger.info("the initial state is at a fold (dlambda/ds = %.2g)", point.tl)
             point.tl = 0.0
         return point
+
+    def _start_state(self, counters: Counters):
+        """(q0, λ0) of the problem and its linearization, polished by Newton if it is
+        not an equilibrium to the tolerance."""
+        q0, lam0 = self.problem.initial_state()
+        q = np.array(q0, dtype=float).reshape(-1)
+        lam = float(lam0)
+        if q.shape != (self.n,):
+            raise ValueError(f"initial_state() returned q of shape {q.shape}, expected "
+                             f"({self.n},)")
+        lin = self.linearize(q, lam, counters)
+        if not lin.admissible:
+            raise ValueError("the initial state is outside the problem's domain")
+        if not self.residual_norm(lin) <= self.residual_tolerance:
+            q, lin = self._polish(q, lam, lin, counters)
+        return q, lam, lin
 
     def _polish(self, q, lam, lin, counters):
         """Newton at fixed λ (the start of a step of length 0 with border e_λ)."""

@@ -90,6 +90,23 @@ def _usable(v: float) -> bool:
     return math.isfinite(v) and v > 0.0
 
 
+def _initial_linearization(problem, n: int, counters):
+    """(q0, λ0, its Linearization), or None where the start gives none (not admissible,
+    the wrong shape, or the problem cannot linearize there)."""
+    try:
+        q0, lam0 = problem.initial_state()
+        q0 = np.asarray(q0, dtype=float).reshape(-1)
+        lam0 = float(lam0)
+        lin = problem.linearize(q0, lam0)
+        if counters is not None:
+            counters.linearizations += 1
+    except (NotImplementedError, ValueError, TypeError, ArithmeticError,
+            np.linalg.LinAlgError) as exc:
+        logger.debug("no scales from the initial state: %s", exc)
+        return None
+    return (q0, lam0, lin) if lin.admissible and q0.shape == (n,) else None
+
+
 def problem_scales(problem, options, counters=None) -> Scales:
     """The :class:`Scales` of ``problem`` (see the module docstring). Where the problem
     states neither hook's value it costs one linearization and one banded solve at the
@@ -100,24 +117,14 @@ def problem_scales(problem, options, counters=None) -> Scales:
     if weights is not None and force is not None:
         return Scales(np.asarray(weights, dtype=float).reshape(-1),
                       float(options.lambda_weight), 1.0, 1.0, float(force), "problem")
-    try:
-        q0, lam0 = problem.initial_state()
-        q0 = np.asarray(q0, dtype=float).reshape(-1)
-        lam0 = float(lam0)
-        lin = problem.linearize(q0, lam0)
-        if counters is not None:
-            counters.linearizations += 1
-        usable = lin.admissible and q0.shape == (n,)
-    except (NotImplementedError, ValueError, TypeError, ArithmeticError,
-            np.linalg.LinAlgError) as exc:
-        logger.debug("no scales from the initial state: %s", exc)
-        usable = False
-    if not usable:
+    start = _initial_linearization(problem, n, counters)
+    if start is None:
         # the start itself fails (and says why) when the run begins; until then unit
         # scales stand in for the missing ones
         return Scales(np.ones(n) if weights is None else np.asarray(weights, dtype=float),
                       float(options.lambda_weight), 1.0, 1.0,
                       1.0 if force is None else float(force), "unit")
+    q0, lam0, lin = start
     rate = _rate(lin, n, counters)
     q_rms, r_rms = _rms(q0), _rms(rate) if rate is not None else math.nan
     length = lam = math.nan

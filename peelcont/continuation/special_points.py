@@ -547,6 +547,17 @@ def _minimum_step(a, c, x, fx, w, fw, v, fv, tol, last, before_last):
     return _GOLDEN * ((c - x) if larger_right else (a - x))
 
 
+def _pair_evidence(memo):
+    """(σ, point) of the solved interior state of lowest μ_0 whose inertia differs from
+    both (stable) ends, or None: there μ_0 changes sign twice inside one of the steps, a
+    pair the end inertias hide. Evidence, never discarded: the stepper locates both
+    roots (:func:`locate_pair`)."""
+    unstable = [(s, p) for s, (v, p) in memo.items() if p.inertia != 0]
+    if not unstable:
+        return None
+    return min(unstable, key=lambda t: memo[t[0]][0])
+
+
 def locate_minimum(p0, p1, p2, ctx: LocationContext) -> SpecialPoint:
     """Locate the minimum of the lowest eigenvalue around the accepted point p1.
 
@@ -580,14 +591,7 @@ def locate_minimum(p0, p1, p2, ctx: LocationContext) -> SpecialPoint:
     value, point = memo[s_min]
     left = max((s for s in memo if s < s_min), default=s_min)
     right = min((s for s in memo if s > s_min), default=s_min)
-    unstable = [(s, p) for s, (v, p) in memo.items() if p.inertia != 0]
-    evidence = None
-    if unstable:
-        # an interior state whose inertia differs from both (stable) ends: μ_0 changes
-        # sign twice inside one of the steps, a pair the end inertias hide. Evidence,
-        # never discarded: the stepper locates both roots (locate_pair).
-        s_in, p_in = min(unstable, key=lambda t: memo[t[0]][0])
-        evidence = (s_in, p_in)
+    evidence = _pair_evidence(memo)
     if point.inertia != 0 or value <= 0:
         status, why = "bracketed", "the minimum left the stable part"
         value, point, s_min = memo[0.0][0], p1, 0.0

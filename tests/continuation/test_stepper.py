@@ -123,7 +123,7 @@ def test_a_start_at_a_branch_point_says_so_in_one_line():
     b = continuation(AtBranchPoint(), exact_options())
     assert b.status == "failed" and len(b) == 0
     assert "branch point" in b.message and "\n" not in b.message
-    assert "branch switching is not available" in b.message
+    assert "peelcont.codim2.switch_branch" in b.message
 
 
 def test_a_failure_message_always_names_its_reason():
