@@ -118,13 +118,29 @@ def correct_on(problem, z_pred, t, tol=1e-13, max_iterations=30):
 
 
 class StartedAt:
-    """A problem that starts from a given state (every other member delegated)."""
+    """A problem that starts from a given state (every other member delegated).
 
-    def __init__(self, problem, q, lam):
+    With ``scales`` (the :class:`~peelcont.continuation.scales.Scales` of the traced
+    branch's run) the new branch is measured in the same metric as the branch it
+    leaves: scales taken from a start next to a branch point would be degenerate
+    there (dλ/ds vanishes along a pitchfork's new branch)."""
+
+    def __init__(self, problem, q, lam, scales=None):
         self._problem, self._q, self._lam = problem, np.asarray(q, float), float(lam)
+        self._scales = scales
 
     def initial_state(self):
         return self._q.copy(), self._lam
+
+    def norm_weights(self):
+        if self._scales is None:
+            return self._problem.norm_weights()
+        return self._scales.weights
+
+    def force_scale(self):
+        if self._scales is None:
+            return self._problem.force_scale()
+        return self._scales.force
 
     def __getattr__(self, name):
         return getattr(self._problem, name)
@@ -146,9 +162,15 @@ def switch_branch(problem, q, lam, known_tangent, *, distance=1e-3, options=None
 
     from peelcont.continuation import ContinuationOptions, Stepper
 
+    from peelcont.continuation.scales import problem_scales
+
     dirs = branch_directions(problem, q, lam, known_tangent)
     z0 = np.append(np.asarray(q, float), float(lam))
     opts = options or ContinuationOptions()
+    scales = problem_scales(problem, opts)
+    # the halves state the traced run's weights: λ is then measured as it was there
+    opts = dc_replace(opts, lambda_weight=scales.lambda_weight,
+                      max_lambda_step=opts.max_lambda_step * scales.lam)
     branches = []
     for sign in (1.0, -1.0):
         t = sign * dirs.new
@@ -157,7 +179,7 @@ def switch_branch(problem, q, lam, known_tangent, *, distance=1e-3, options=None
         # tangent) the sign of the tangent's λ component
         side = ls - float(lam)
         direction = 1 if (side if abs(side) > 1e-14 * max(1.0, abs(lam)) else t[-1]) >= 0 else -1
-        stepper = Stepper(StartedAt(problem, qs, ls),
+        stepper = Stepper(StartedAt(problem, qs, ls, scales),
                           dc_replace(opts, initial_direction=direction), events=events)
         while stepper.status == "running":
             stepper.step()
