@@ -214,7 +214,8 @@ FULL = Settings(repeats=5, long_repeats=3, elements=300, micro_rounds=5, calls=8
                 scaling_elements=(100, 300, 1000, 3000), scaling_u_max=PEER_U_MAX,
                 peer_elements=300, peer_u_max=PEER_U_MAX, floor_repeats=7,
                 floor_peak_sweeps=4000, floor_mix_sweeps=400)
-#: Seconds instead of minutes (one cold start alone takes 10–30 s).
+#: A quick run: few repeats, a coarse mesh, short micro-benchmarks (a cold start alone
+#: is a large part of it).
 QUICK = Settings(repeats=2, long_repeats=1, elements=40, micro_rounds=2, calls=20,
                  sample_states=3, table1_elements=40, memory_elements=(40, 300),
                  scaling_elements=(50, 100, 200), scaling_u_max=5.0, peer_elements=40,

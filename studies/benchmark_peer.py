@@ -22,8 +22,8 @@ It shares no numerical code with peelcont, only the *sympy expressions* of
   is still accurate there (with s = h |cos θ| / (2 r_M) ≥ 0.014 its θθ-derivative loses
   ≈ ε / s³ ≈ 1e-10 relative to cancellation) and the reactions keep agreeing;
 - assembly of the full residual and of the lower banded tangent by a vectorised scatter,
-  :func:`numpy.bincount` with weights (it does what :func:`numpy.add.at` does, 4–6
-  times faster here); no dense matrix anywhere;
+  :func:`numpy.bincount` with weights (it does what :func:`numpy.add.at` does, and
+  faster at these sizes); no dense matrix anywhere;
 - the two prescribed DOFs eliminated by the textbook trick (their rows and columns
   replaced by the identity, residual zero), so the system keeps its size and bandwidth;
 - one :func:`scipy.linalg.solve_banded` per Newton step;
@@ -32,7 +32,7 @@ It shares no numerical code with peelcont, only the *sympy expressions* of
   states (:data:`PREDICTOR`), over the stable part of the E0 curve.
 
 ``lambdify`` is called with ``cse=True`` (:data:`LAMBDIFY_CSE`): it is one documented
-keyword, a competent user would find it, and without it the numpy evaluation is 7–20
+keyword, a competent user would find it, and without it the numpy evaluation is many
 times slower, which would make the ratio of issue 6 a comparison against a straw man.
 Deriving and lambdifying the expressions is paid once per process and is reported
 separately (:attr:`PeerKernels.derive_time`, :attr:`PeerKernels.lambdify_time`), not

@@ -24,7 +24,8 @@ from numba import njit
 @njit(cache=True)
 def _weighted_dot(w2, a, b):
     """Σ w2_i a_i b_i without temporaries (the metric is evaluated several times per
-    Newton iteration; numpy's version costs a few µs in allocation and dispatch)."""
+    Newton iteration; numpy's version allocates a temporary and pays its dispatch at
+    every call)."""
     s = 0.0
     for i in range(a.size):
         s += w2[i] * a[i] * b[i]

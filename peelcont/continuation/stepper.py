@@ -639,9 +639,8 @@ def _merged(points: list, new: list) -> list:
     (the commit must leave the old one intact to undo it), with the new points inserted
     by bisection. Re-sorting the whole list at every accepted point cost O(n) key calls
     per point, O(n²) along a branch with hundreds of special points (E0/10: 0.86 million
-    calls, 0.17 s of a 6.5 s run; cProfile's per-call overhead had made it look like 0.7 s).
-    Inserting to the right of equal keys, in the order of ``new``, gives the stable sort's
-    order."""
+    key calls). Inserting to the right of equal keys, in the order of ``new``, gives the
+    stable sort's order."""
     if not new:
         return points
     out = list(points)

@@ -283,7 +283,7 @@ def solve_bordered(fact, B, C, E, F, G, *, method: str = "deflated",
         # deflate or refine (the same kernel _deflated_ldlt calls; e.g. every tangent)
         x, y, det_sign, rc = ldlt_bordered_scalar(fact.lt, B, C, float(E), F, float(G))
         return BorderedSolution(x, np.array([y]), int(det_sign), float(rc), 0, "deflated",
-                                known_finite=bool(_all_finite(x, y)))  # (np.all: ~4 µs)
+                                known_finite=bool(_all_finite(x, y)))
     B, C, E, G, p = _borders(B, C, E, G)
     F = np.asarray(F, dtype=float).reshape(-1)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):

@@ -3,8 +3,9 @@
 The inertia decides stability and comes free with the LDLᵀ; the eigenvalues tell *how*
 stable a state is (how close the path comes to a fold: the near-singular points of SPEC
 §8). LAPACK's banded path (``dsbevx`` behind :func:`scipy.linalg.eig_banded` with
-``select='i'``) first reduces the band to tridiagonal form, which costs O(n² kd) — about
-6 ms at n = 900, kd = 5 — so the few lowest eigenpairs come from
+``select='i'``) first reduces the band to tridiagonal form, which costs O(n² kd) —
+more than everything else a continuation point costs — so the few lowest eigenpairs come
+from
 
 1. block inverse iteration from a warm start, the previous point's eigenvectors
    (:mod:`peelcont.linalg.subspace`), on the factorization of K the engine already has;

@@ -1,14 +1,14 @@
 """Lowest eigenpairs of a banded symmetric K by shift-invert Lanczos on its LDLᵀ.
 
 LAPACK's banded eigensolver (``dsbevx``) first reduces the whole band to tridiagonal
-form, O(n² kd): 6 ms at n = 900, more than everything else one continuation point
-costs. The few lowest eigenvalues need much less: with a shift σ below the spectrum
-(certified by the inertia of K − σI: no negative pivot), the lowest eigenvalues of K are
-the largest of A = (K − σI)⁻¹, which Lanczos finds in a few dozen products with A — each
-one banded solve with the LDLᵀ of K − σI, O(n kd). With full reorthogonalization and a
-fixed start vector the result is deterministic (a resumed run reproduces it bit for
-bit). This is the *cold* path, used without a warm start; from the previous point's
-eigenvectors, :mod:`peelcont.linalg.subspace` is several times cheaper.
+form, O(n² kd), more than everything else one continuation point costs. The few lowest
+eigenvalues need much less: with a shift σ below the spectrum (certified by the inertia
+of K − σI: no negative pivot), the lowest eigenvalues of K are the largest of
+A = (K − σI)⁻¹, which Lanczos finds in a few dozen products with A — each one banded
+solve with the LDLᵀ of K − σI, O(n kd). With full reorthogonalization and a fixed start
+vector the result is deterministic (a resumed run reproduces it bit for bit). This is
+the *cold* path, used without a warm start; from the previous point's eigenvectors,
+:mod:`peelcont.linalg.subspace` is several times cheaper.
 
 Accuracy: the iteration stops when the wanted Ritz pairs (μ, y) of A have residuals
 ‖A y − μ y‖₂ ≤ ``tol`` · μ; the eigenvalue error of A is then at most that residual

@@ -19,14 +19,14 @@ is harmless and is kept: the bordered solver deflates it (:mod:`peelcont.linalg.
 
 Storage of the factor: ``lt`` of shape (n, kd + 1), ``lt[j, 0] = d_j`` and
 ``lt[j, i] = L[j + i, j]`` — the transpose of LAPACK's band layout, so that the column
-being eliminated and the rows it updates are contiguous in memory (about 1.7× faster
-than working in the (kd + 1, n) layout at kd = 5).
+being eliminated and the rows it updates are contiguous in memory (faster
+than working in the (kd + 1, n) layout, whose inner loops stride through memory).
 
 The beam's tangent has kd = 5, and for it the factorization and the bordered sweeps are
 unrolled (:func:`_ldlt_factor5`, :func:`_bordered_scalar5`): the trailing 5 × 5 Schur
 complement and the five entries before the one being solved for live in registers, which
-makes the factorization about 2.5× and the fused bordered solve about 3× faster than the
-generic loops at n ≈ 900. The factorization does the generic arithmetic in the generic
+makes the factorization and the fused bordered solve several times faster than the
+generic loops. The factorization does the generic arithmetic in the generic
 order; other kd take the generic loops.
 
 All kernels are ``@njit(cache=True)`` and compile on first call, never at import.
@@ -43,7 +43,7 @@ _HUGE = 1.7976931348623157e308
 #: Status of the kd = 5 kernels for "not handled here: take the generic loop" (a
 #: growth limit that is not finite). The choice between the unrolled and the generic
 #: kernels is made in Python, so that a run on the strip's kd = 5 never compiles the
-#: generic loops (about 1.3 s of an empty cache's start-up).
+#: generic loops (a large part of an empty cache's start-up).
 _GENERIC = -3
 
 
@@ -557,14 +557,16 @@ def ldlt_factor_bordered_scalar(ab, growth_rel, b, c, e, f, g, min_pivot_ratio):
 
 #: (Two numba calls from Python, not one jitted function calling both: numba compiles a
 #: jitted caller together with the callees it inlines, which for the unrolled kd = 5
-#: factor cost ~3 s more of an empty cache's start-up, for ~1 µs per call saved.)
+#: factor costs far more compile time on an empty cache than the one Python call it
+#: saves per use.)
 _EMPTY = np.empty(0)
 
 
 @njit(cache=True, error_model="numpy")
 def _all_finite(x, y):
-    """No inf or nan in the array x and the number y (np.all(np.isfinite(x)) costs ~4 µs
-    of dispatch at a strip's sizes)."""
+    """No inf or nan in the array x and the number y (np.all(np.isfinite(x)) pays a numpy
+    dispatch and a temporary at every call, which at a strip's sizes costs more than the
+    loop)."""
     if not np.isfinite(y):
         return False
     for i in range(x.size):

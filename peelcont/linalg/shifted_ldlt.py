@@ -69,7 +69,7 @@ def _eliminate_generic(ab, sigma, limit, lt):
 @njit(cache=True, error_model="numpy")
 def _eliminate5(ab, sigma, limit, lt):
     """:func:`_eliminate_generic` for kd = 5, n > 10, with the trailing 5 × 5 Schur
-    complement held in registers (about 4× faster); the same arithmetic."""
+    complement held in registers (faster than the generic loop); the same arithmetic."""
     n = ab.shape[1]
     store = lt.shape[0] == n
     # s_ab = S[j + b, j + a] (a ≤ b) of the Schur complement before column j

@@ -22,9 +22,9 @@ zero, the interesting ones near a fold), *row shifts* above wanted Ritz values a
 
 A factorization costs about half the solves of a five-row block (the fast kernel of
 :func:`~peelcont.linalg.shifted_ldlt.shifted_ldlt`). On the gecko branch a warm start then takes 3 steps, sometimes 4
-or 5, and one or two factorizations: about 0.12 ms per call at n = 901, 0.7 ms at
-n = 9001. Pairs that have converged are *locked*: no longer inverted, they stay in the
-Rayleigh–Ritz basis.
+or 5, and one or two factorizations (``studies/eigen_timing.py`` prints the time per call
+against cold Lanczos). Pairs that have converged are *locked*: no longer inverted, they
+stay in the Rayleigh–Ritz basis.
 
 The pieces, one concept each: fixed start vectors (:mod:`~peelcont.linalg.start_vectors`),
 orthonormalization (:mod:`~peelcont.linalg.orthonormal`), the factorizations of K − σI

@@ -41,7 +41,8 @@ SWITCH_START = 0.5
 @njit(cache=True)
 def same_values(a, b):
     """True if the 1-D float arrays ``a`` and ``b`` are equal entry by entry (the
-    assembly cache's key test: about 1 µs at 900 entries, a tenth of numpy's)."""
+    assembly cache's key test; jitted, because numpy's comparison pays a dispatch and a
+    temporary at every call)."""
     if a.size != b.size:
         return False
     for i in range(a.size):

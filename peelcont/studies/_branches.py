@@ -56,7 +56,8 @@ FIG8A_RATIOS = (0.1, 0.3, 1.0, 3.0, 10.0, 100.0, 1e3, 1e4)
 
 #: Strips this stiff also trace the lowest eigenvalue of K_qq, so that a near-singular
 #: point (SPEC §8: the path passing close to a fold without snapping) is reported; it
-#: costs 6 ms per point, which the softer strips, far from any such point, are spared.
+#: costs an eigenvalue solve per point, which the softer strips, far from any such
+#: point, are spared.
 NEAR_SINGULAR_FROM = 1e3
 
 #: :func:`trace_to_snap_off` goes on past the snap-off point by this fraction of the

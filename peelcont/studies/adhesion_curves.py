@@ -25,8 +25,8 @@ steps, which are the same (the engine's tolerances scale with the force scale, s
 traces take the same steps): the check fails only if the energies do not scale as they
 should or one of the traces left its branch. Measured: 5e-11.
 
-Quick mode: A_H/A_H0 = 0.1, 1/3, 1 (against E/E0 = 10, 3, 1) on 150 elements, about
-2 s. Full mode: about 27 s (30 s with start-up; the Fig 8a partners are traced too).
+Quick mode: A_H/A_H0 = 0.1, 1/3, 1 (against E/E0 = 10, 3, 1) on 150 elements.
+The full mode traces the Fig 8a partners too.
 
 Run: ``peelcont study adhesion-curves [--quick]`` or
 ``python studies/adhesion_curves.py [--quick] [--out DIR]``; writes

@@ -23,8 +23,7 @@ having passed a near-fold at u ≈ 1.7 nm without snapping, stands on its free e
 ``stiffness-curves``); the work up to that near-singular point is listed too, as the
 work a solver that jumped there would report.
 
-Quick mode: E/E0 = 1, 10, 1e4 on 150 elements, about 2 s. Full mode: about 14 s
-(16 s with start-up).
+Quick mode: E/E0 = 1, 10, 1e4 on 150 elements.
 
 Run: ``peelcont study peeling-work [--quick]`` or
 ``python studies/peeling_work.py [--quick] [--out DIR]``; writes ``peeling-work.csv``

@@ -21,7 +21,7 @@ energy EI κ²/2 stored per unit length peeled equals w∞; measured 1.12–1.22
 Lennard-Jones process zone spreading the bend. The free end slides towards the pulled
 one on the frictionless substrate (88 nm by the snap-off).
 
-Quick mode: 150 elements, about 1 s. Full mode: about 1.5 s (3.5 s with start-up).
+Quick mode: 150 elements.
 
 Run: ``peelcont study shapes [--quick]`` or ``python studies/shapes.py [--quick]
 [--out DIR]``; writes ``shapes.csv`` (one row per shape), ``.json`` and ``.png``.

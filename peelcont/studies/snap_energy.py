@@ -46,8 +46,8 @@ has neither: its tip-adhered stable part ends at u ≈ 157 nm, below u_s ≈ 185
 hanging straight it would reach 10 nm below the substrate; no state after is reported
 (a curled strip with its end lying on the substrate may exist on another branch).
 
-Quick mode: E/E0 = 1 and 1e4 on 150 elements, about 5 s. Full mode: about 43 s (45 s
-with start-up; E0/10 on 600 elements alone 18 s). The whole branch of 1e3 E0 (and of
+Quick mode: E/E0 = 1 and 1e4 on 150 elements. In full mode E0/10 on 600
+elements is the longest trace. The whole branch of 1e3 E0 (and of
 1e4 E0 on 150 elements) fails near the turn-over, the strip standing on its free end
 (see ``ended_by``), after the part that holds the state after its snap.
 

@@ -21,7 +21,7 @@ reported as ``min_curvature_radius_over_R0``.
 
 Quick mode: the stiff strip on 150 elements; the soft one on 300 (150 elements snap
 early, element by element) traced only to u = 60 nm (shapes at its peak, 30 nm and the
-end of the trace), about 1.5 s. Full mode: about 6.5 s (8.6 s with start-up).
+end of the trace).
 
 Run: ``peelcont study soft-stiff-shapes [--quick]`` or
 ``python studies/soft_stiff_shapes.py [--quick] [--out DIR]``; writes

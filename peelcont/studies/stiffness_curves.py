@@ -31,8 +31,7 @@ element, at u ≈ 42 nm, right at its peak; 300 elements resolve it (600 element
 peak by −0.2 % and its snap-off u by −0.005 %).
 
 Quick mode: E/E0 = 0.1 (300 elements, traced only to u = 60 nm, past its peak at 47 nm:
-its snap-off costs 5 s more), 1 and 1e4 (150 elements), about 2.5 s. Full mode: about
-15 s (18 s with start-up) on the shared 2-core machine.
+tracing on to its snap-off is the long part of the full run), 1 and 1e4 (150 elements).
 
 Run: ``peelcont study stiffness-curves [--quick]`` or
 ``python studies/stiffness_curves.py [--quick] [--out DIR]``; writes
