@@ -1,6 +1,6 @@
 """peelcont: arc-length continuation and stability of thin films peeled by van der Waals adhesion.
 
-Units throughout (SPEC §2): nm, GPa, N/m (force per width), nN (moment per width),
+Units throughout (docs/theory.md §2): nm, GPa, N/m (force per width), nN (moment per width),
 nJ/m (energy per width), J/m² (energy per area), GPa·nm³ (Hamaker constant).
 
 >>> import peelcont

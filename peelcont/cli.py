@@ -76,7 +76,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("check", help="validate a scene without running it")
     _add_scene_args(p, optional=False)
 
-    p = sub.add_parser("analytic", help="analytic reference values of SPEC §6")
+    p = sub.add_parser("analytic", help="analytic reference values of docs/theory.md §6")
     _add_scene_args(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
 

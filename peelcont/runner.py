@@ -29,7 +29,7 @@ from peelcont.api import OutputError
 
 log = logging.getLogger(__name__)
 
-#: Keys of the ``--json`` line (SPEC §8 quantities under their user-facing names).
+#: Keys of the ``--json`` line (docs/theory.md §8 quantities under their user-facing names).
 SUMMARY_KEYS = ("status", "peak_force", "peak_u", "snap_off_u", "snap_off_force",
                 "peeling_work", "peeling_work_energy", "points", "newton_iterations",
                 "wall_time", "compile_time")
@@ -54,7 +54,7 @@ def options_from_scene(scene, checkpoint_path=None):
 
 
 def summarize(branch, problem, *, wall_time=None, compile_time=0.0) -> dict:
-    """The run's key numbers (names of SPEC §8), each named by what it is under the
+    """The run's key numbers (names of theory §8), each named by what it is under the
     problem's control: under displacement control λ is the end displacement ``u`` and the
     reaction a ``force``, under force control the other way round, under rotation control
     a ``rotation`` and a ``moment``. Keys that name a quantity the control does not have

@@ -128,7 +128,7 @@ OUTPUT = Path(__file__).resolve().parent / "output"
 
 NAME = "benchmark"
 
-#: The scene every measurement starts from (SPEC §3).
+#: The scene every measurement starts from (docs/theory.md §3).
 SCENE = "gecko"
 #: Override that ends a branch at its snap-off point.
 SNAP_OFF = 'continuation.stop="snap-off"'
@@ -136,7 +136,7 @@ SNAP_OFF = 'continuation.stop="snap-off"'
 NO_ADHESION_CUTOFF = 1e-9
 #: Eigenvalues per point of the default scene (``continuation.eigenvalues``).
 DEFAULT_EIGENVALUES = 3
-#: E/E0 of Fig 8a and Table 1 (SPEC §10).
+#: E/E0 of Fig 8a and Table 1 (docs/theory.md §10).
 TABLE1_RATIOS = (0.1, 0.3, 1.0, 3.0, 10.0, 100.0, 1e3, 1e4)
 #: Worker counts of the Table 1 set.
 WORKERS = (1, 2)

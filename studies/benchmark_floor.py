@@ -70,13 +70,13 @@ from collections import Counter
 import numpy as np
 from numba import njit
 
-#: Elements of the paper resolution (SPEC §3).
+#: Elements of the paper resolution (docs/theory.md §3).
 ELEMENTS = 300
-#: Adhesion Gauss points per element (SPEC §5).
+#: Adhesion Gauss points per element (docs/theory.md §5).
 GAUSS_POINTS = 4
 #: Half-bandwidth of the tangent (node-wise DOF ordering, two-node elements).
 KD = 5
-#: Prescribed DOFs of the displacement control, u_x(L) and u_y(L) (SPEC §3).
+#: Prescribed DOFs of the displacement control, u_x(L) and u_y(L) (docs/theory.md §3).
 PRESCRIBED = 2
 #: Operation kinds that count as flops.
 FLOP_KINDS = ("add", "mul", "div", "sqrt")

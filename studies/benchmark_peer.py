@@ -2,9 +2,9 @@
 
 Issue 6 asks how much faster peelcont is than *the same model written the way a
 competent user would write it without a code generator*. This module is that peer:
-the gecko strip of SPEC §3 with the Reissner beam of §4 (S1–S2, one-point integration)
-and the Lennard-Jones adhesion of §5 (S6–S7, 4 Gauss points per element on [0, L_c],
-section_rotation and upper_face on), with the boundary conditions of the
+the gecko strip of docs/theory.md §3 with the Reissner beam of §4 (S1–S2, one-point
+integration) and the Lennard-Jones adhesion of §5 (S6–S7, 4 Gauss points per element on
+[0, L_c], section_rotation and upper_face on), with the boundary conditions of the
 displacement control: u_x(L) = 0, u_y(L) = u prescribed, θ(L) free, left end free; the
 reference axis is at y0 = r_eq + h/2 with r_eq = 15^(−1/6) r0.
 
@@ -64,9 +64,9 @@ from scipy.linalg import cholesky_banded, LinAlgError, solve_banded
 
 log = logging.getLogger(__name__)
 
-#: Elements of the paper resolution (SPEC §3).
+#: Elements of the paper resolution (docs/theory.md §3).
 ELEMENTS = 300
-#: Output density of SPEC §3: the step of the prescribed end lift [nm].
+#: Output density of docs/theory.md §3: the step of the prescribed end lift [nm].
 DU = 0.25
 #: End of the run [nm]: past the force peak of the E0 curve (P = 0.05533 N/m at
 #: u = 21.5 nm with 300 elements) and well before it loses stability (the lowest
@@ -94,7 +94,7 @@ AGREEMENT_RTOL = 1e-8
 
 @dataclass(frozen=True)
 class Strip:
-    """The gecko spatula strip of SPEC §3 (units of SPEC §2: nm, GPa, N/m).
+    """The gecko spatula strip of docs/theory.md §3 (units of theory §2: nm, GPa, N/m).
 
     Parameters
     ----------
@@ -126,7 +126,7 @@ class Strip:
 
     @property
     def EA(self) -> float:
-        """E h [N/m] (E itself, not E/(1 − ν²); SPEC §3)."""
+        """E h [N/m] (E itself, not E/(1 − ν²); docs/theory.md §3)."""
         return self.E * self.height
 
     @property
@@ -145,7 +145,7 @@ class Strip:
         return 15.0 ** (-1.0 / 6.0) * self.r0 + 0.5 * self.height
 
 
-#: SPEC §3's strip, the one the production ``gecko`` scene describes.
+#: The strip of docs/theory.md §3, the one the production ``gecko`` scene describes.
 GECKO = Strip()
 
 
@@ -468,7 +468,7 @@ def compare_with_production(elements: int = 40, u_values=(1.0, 2.5, 5.0), du: fl
     other's states. At each u of ``u_values``
     (multiples of ``du``, u > 0) the reactions are compared, and the production tangent
     is tested for positive definiteness (a banded Cholesky), which is what says the
-    point is on the stable part of the curve (SPEC §8).
+    point is on the stable part of the curve (docs/theory.md §8).
 
     Returns
     -------

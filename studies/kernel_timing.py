@@ -1,6 +1,6 @@
 """Cost of the generated kernels: cold compile time and warm time per call.
 
-Not a figure of the paper: the numbers behind the foundation's closing note (SPEC §7).
+Not a figure of the paper: the numbers behind the foundation's closing note (theory §7).
 Each kernel is compiled in a fresh process with an empty numba cache (numba's own
 start-up is paid before the clock starts, with an unrelated function), then called warm:
 from Python (dispatch included) and from inside a jitted loop (what the assembly pays).

@@ -1,4 +1,4 @@
-"""Pure-bending peel: the end moment's plateau against SPEC §6's analytic moment.
+"""Pure-bending peel: the end moment's plateau against the analytic moment of theory §6.
 
 The study is ``peelcont.studies.pure_bending`` (also ``peelcont study pure-bending``); this
 script runs it: ``python studies/pure_bending.py [--quick] [--out DIR]``, by default into

@@ -1,7 +1,7 @@
 """``python -m symbolic [--check] [--out DIR]``: write or verify the generated kernels.
 
 ``--check`` regenerates into a temporary folder and exits 1 with a unified diff if
-anything differs from the committed ``peelcont/_generated/`` (SPEC §7).
+anything differs from the committed ``peelcont/_generated/`` (docs/theory.md §7).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Adhesion line energy W(r_M, θ) of a cross-section (SPEC S6), per effect combination.
+"""Adhesion line energy W(r_M, θ) of a cross-section (theory.md S6), per effect combination.
 
 A section with axis height ``r_M`` and rotation ``θ`` has its fibres ``ξ ∈ [−h/2, h/2]``
 at heights ``r_M + ξ cos θ``; integrating T (S4) through the thickness gives (S6)::
@@ -6,7 +6,7 @@ at heights ``r_M + ξ cos θ``; integrating T (S4) through the thickness gives (
     W(r_M, θ) = ∫ T(r_M + ξ c) dξ = [V(r2) − V(r1)] / c,   c = cos θ,
     r1 = r_M − (h/2) c,   r2 = r_M + (h/2) c.
 
-Effects (SPEC §5), each combination its own kernel:
+Effects (docs/theory.md §5), each combination its own kernel:
 
 =================  ================  ==============  =====================================
 kernel             section_rotation  upper_face      W
@@ -42,7 +42,7 @@ the energy of a half-space turned by θ, which has no finite limit as c → 0 (a
 half-space has infinite interaction). There is no series branch to switch to; the kernel
 returns an infinite or very large value there, and the model treats a non-finite energy
 as an inadmissible state. Use it only where sections stay far from vertical or far from
-the substrate (its SPEC use is the thick-film limit h > 3.5 nm).
+the substrate (docs/theory.md §5 uses it as the thick-film limit h > 3.5 nm).
 
 Block kernels. ``<stem>_block(wk, m, hamaker, r0, h)`` evaluate the closed form for the
 quadrature points j < m of an assembly at once, from ``r_M``, cos θ and sin θ in rows

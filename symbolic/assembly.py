@@ -1,4 +1,4 @@
-"""Assembly loops specialised per kernel combination, printed as source (SPEC S2, S7).
+"""Assembly loops specialised per kernel combination, printed as source (theory.md S2, S7).
 
 The loops themselves are the model's (see :mod:`peelcont.model.assembly` for what they
 compute); they are generated rather than written once with the kernels as arguments

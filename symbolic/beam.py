@@ -1,4 +1,4 @@
-"""Two-node geometrically exact Reissner beam element (SPEC S1–S2).
+"""Two-node geometrically exact Reissner beam element (docs/theory.md S1–S2).
 
 Nodal unknowns ``q = (u_x1, u_y1, θ1, u_x2, u_y2, θ2)``; linear interpolation; one-point
 (midpoint) integration of all three strain energies, which removes shear locking.
@@ -12,8 +12,8 @@ Strains (S1) at the midpoint, with ``u' = (u_2 − u_1)/ℓ``, ``θ_m = (θ1 + �
 Energy (S2): ``Π_e = ℓ/2 (EA Γ1² + GA_s Γ2² + EI κ²)``. A rigid motion (translation, or
 rotation by any angle α: u' = (cos α − 1, sin α), θ = α) gives Γ1 = Γ2 = κ = 0 exactly.
 
-Shear-rigid variant (SPEC §4): the same element with the shear term replaced by the
-penalty ``GA_pen = SHEAR_PENALTY · EI / ℓ²``. The penalty is tied to the element's own
+Shear-rigid variant (docs/theory.md §4): the same element with the shear term replaced by
+the penalty ``GA_pen = SHEAR_PENALTY · EI / ℓ²``. The penalty is tied to the element's own
 bending stiffness so that the conditioning does not depend on E or h: the shear
 θ-stiffness ``GA_pen ℓ / 4`` exceeds the bending stiffness ``EI / ℓ`` by
 ``SHEAR_PENALTY / 4`` (250), while the residual shear compliance changes deflections by a

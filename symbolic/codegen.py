@@ -1,4 +1,4 @@
-"""Print sympy expressions as numba kernels (SPEC §7).
+"""Print sympy expressions as numba kernels (docs/theory.md §7).
 
 Each :class:`Kernel` becomes one ``@njit(cache=True)`` function on plain floats (and,
 for array outputs, preallocated 1-D float arrays). Common subexpressions are eliminated

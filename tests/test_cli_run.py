@@ -29,7 +29,7 @@ def test_run_writes_branch_files_and_json_summary(cwd, capsys):
         assert key in summary
     assert summary["status"] == "finished"
     assert summary["snap_off_u"] is not None and summary["snap_off_u"] > summary["peak_u"]
-    # the two peeling works agree (SPEC §8 energy identity); with this coarse mesh and
+    # the two peeling works agree (theory §8 energy identity); with this coarse mesh and
     # Δu ≤ 1 nm the integral of P du is only good to ~1e-4 (the engine's tests check 1e-6)
     assert math.isclose(summary["peeling_work"], summary["peeling_work_energy"], rel_tol=1e-4)
     files = sorted(p.name for p in (cwd / "res").iterdir())

@@ -1,7 +1,7 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/adhesion.py.
-# source sha256 symbolic/adhesion.py: 9c3ef4594a2e8e95d29dd5c9809ca7e6d7d81915ac367bf361d3329fb53502a2
-# source sha256 symbolic/lennard_jones.py: a85898c86eba2c02c58ef2c4c38ebf6fcddde0f6a89f5b23607dbb052e1138ce
-# source sha256 symbolic/codegen.py: 0847aebf023d1bd8882c48e17fc4c5f59d6e9c9b604a3021ac60056be4353884
+# source sha256 symbolic/adhesion.py: 50618b1fe6fd3f2ef2a4306c1b7033393fe1e5e6279a609bb41afe0724a54b66
+# source sha256 symbolic/lennard_jones.py: f5549634a78e193b5d587c4ef415011250a06f4419597a23196b357e2eb9c4ee
+# source sha256 symbolic/codegen.py: 35895f86e4f73eac856ae926bb9f191ee9b64142ea6c35e519b967099222cbec
 # Edit symbolic/adhesion.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/adhesion.py (see its docstring)."""
 

@@ -1,6 +1,6 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/assembly.py.
-# source sha256 symbolic/assembly.py: 3a75d8ff139419d6dfdb3407fd07ee37de5a73920d9022e4ba5e95a91893329e
-# source sha256 symbolic/codegen.py: 0847aebf023d1bd8882c48e17fc4c5f59d6e9c9b604a3021ac60056be4353884
+# source sha256 symbolic/assembly.py: 3f45da663aa917496ab8306da3ac7a1e5b0e0ee7240c5b5b3e5cb2428acbaf9a
+# source sha256 symbolic/codegen.py: 35895f86e4f73eac856ae926bb9f191ee9b64142ea6c35e519b967099222cbec
 # Edit symbolic/assembly.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/assembly.py (see its docstring)."""
 

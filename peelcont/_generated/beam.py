@@ -1,6 +1,6 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/beam.py.
-# source sha256 symbolic/beam.py: 212e1371096421c3ad9b4459de824b23309322c7dc3cc6bbea2d0ff3d5623165
-# source sha256 symbolic/codegen.py: 0847aebf023d1bd8882c48e17fc4c5f59d6e9c9b604a3021ac60056be4353884
+# source sha256 symbolic/beam.py: a5594aa9978c4cca6fd5092398c922eeb9e888a0aea309337a39de66831f89f6
+# source sha256 symbolic/codegen.py: 35895f86e4f73eac856ae926bb9f191ee9b64142ea6c35e519b967099222cbec
 # Edit symbolic/beam.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/beam.py (see its docstring)."""
 

@@ -1,9 +1,9 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/fold.py.
 # source sha256 symbolic/fold.py: 822623dc4c26c28114f4077e6a74e0afde0685764dadd00ccce53846c06c6c73
-# source sha256 symbolic/beam.py: 212e1371096421c3ad9b4459de824b23309322c7dc3cc6bbea2d0ff3d5623165
-# source sha256 symbolic/adhesion.py: 9c3ef4594a2e8e95d29dd5c9809ca7e6d7d81915ac367bf361d3329fb53502a2
-# source sha256 symbolic/lennard_jones.py: a85898c86eba2c02c58ef2c4c38ebf6fcddde0f6a89f5b23607dbb052e1138ce
-# source sha256 symbolic/codegen.py: 0847aebf023d1bd8882c48e17fc4c5f59d6e9c9b604a3021ac60056be4353884
+# source sha256 symbolic/beam.py: a5594aa9978c4cca6fd5092398c922eeb9e888a0aea309337a39de66831f89f6
+# source sha256 symbolic/adhesion.py: 50618b1fe6fd3f2ef2a4306c1b7033393fe1e5e6279a609bb41afe0724a54b66
+# source sha256 symbolic/lennard_jones.py: f5549634a78e193b5d587c4ef415011250a06f4419597a23196b357e2eb9c4ee
+# source sha256 symbolic/codegen.py: 35895f86e4f73eac856ae926bb9f191ee9b64142ea6c35e519b967099222cbec
 # Edit symbolic/fold.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/fold.py (see its docstring)."""
 

@@ -1,6 +1,6 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/lennard_jones.py.
-# source sha256 symbolic/lennard_jones.py: a85898c86eba2c02c58ef2c4c38ebf6fcddde0f6a89f5b23607dbb052e1138ce
-# source sha256 symbolic/codegen.py: 0847aebf023d1bd8882c48e17fc4c5f59d6e9c9b604a3021ac60056be4353884
+# source sha256 symbolic/lennard_jones.py: f5549634a78e193b5d587c4ef415011250a06f4419597a23196b357e2eb9c4ee
+# source sha256 symbolic/codegen.py: 35895f86e4f73eac856ae926bb9f191ee9b64142ea6c35e519b967099222cbec
 # Edit symbolic/lennard_jones.py and regenerate; `python -m symbolic --check` verifies.
 """Generated numba code of symbolic/lennard_jones.py (see its docstring)."""
 
@@ -31,7 +31,7 @@ def lj_energy_density(r, hamaker, r0):
 
 @njit(cache=True, error_model="numpy")
 def lj_first_moment(r, hamaker, r0):
-    """T*(r) of SPEC §5 [GPa]."""
+    """T*(r) of theory §5 [GPa]."""
     xr0 = (1.0/(r))
     xr1 = (1.0/(r0))
     return (0.5)*hamaker*(xr1*xr1*xr1)*((0.025)*(r0*r0*r0*r0*r0*r0*r0*r0)*(xr0*xr0*xr0*xr0*xr0*xr0*xr0*xr0) - 0.5*(r0*r0)*(xr0*xr0))/math.pi

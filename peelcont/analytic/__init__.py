@@ -1,4 +1,4 @@
-"""Analytic reference models of SPEC §6, in SPEC §2 units.
+"""Analytic reference models of docs/theory.md §6, in docs/theory.md §2 units.
 
 Lennard-Jones laws (S3–S5) and the inclined section (S6); the flat film's gap, work of
 adhesion and maximum tension; Kendall's force; pure-bending peel; the rigid-strip limits

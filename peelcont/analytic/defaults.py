@@ -1,7 +1,7 @@
-"""Default adhesion parameters of the reference problem (SPEC §3), in SPEC §2 units.
+"""Default adhesion parameters of the reference problem (theory §3), in theory §2 units.
 
 Pure data: the analytic models take these as keyword defaults so that a bare call
-reproduces the SPEC §6 table.
+reproduces the docs/theory.md §6 table.
 """
 
 #: Hamaker constant A_H0 = 1e-19 J, in GPa·nm³.

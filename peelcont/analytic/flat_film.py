@@ -1,4 +1,4 @@
-"""A flat film resting on the substrate: gap, work of adhesion, maximum tension (SPEC §6).
+"""A flat film resting on the substrate: gap, work of adhesion, maximum tension (theory §6).
 
 The thick-film values are closed forms of the Lennard-Jones laws (S4, S5): the gap is the
 zero of T, the work of adhesion is −W of (S6) at θ = 0 without the upper face, i.e.
@@ -80,9 +80,9 @@ def work_of_adhesion_finite_h(h, hamaker=HAMAKER, r0=LJ_DISTANCE):
 
 
 def limit_work(adhesive_length, hamaker=HAMAKER, r0=LJ_DISTANCE):
-    """Adhesion energy of the whole adhesive length, w∞ L_c (SPEC §6); nJ/m.
+    """Adhesion energy of the whole adhesive length, w∞ L_c (docs/theory.md §6); nJ/m.
 
     The energy released when the thick-film strip detaches completely from
-    X ∈ [0, L_c]; the reference scale for the peeling work of SPEC §8.
+    X ∈ [0, L_c]; the reference scale for the peeling work of docs/theory.md §8.
     """
     return work_of_adhesion(hamaker, r0) * adhesive_length

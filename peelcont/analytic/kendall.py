@@ -1,11 +1,11 @@
-"""Kendall's peeling force of an extensible strip without bending stiffness (SPEC §6).
+"""Kendall's peeling force of an extensible strip without bending stiffness (theory §6).
 
 Energy balance of a front advancing under a dead force F at the angle α (Kendall 1975):
 
 .. math:: \\frac{F}{EA} = \\sqrt{(1-\\cos\\alpha)^2 + \\frac{2w}{Eh}} - (1-\\cos\\alpha)
 
-with EA = E h per width (SPEC §3: E, not E/(1−ν²)). Written this way the formula loses
-digits twice: 1 − cos α cancels for small α, and the difference of the root and
+with EA = E h per width (docs/theory.md §3: E, not E/(1−ν²)). Written this way the formula
+loses digits twice: 1 − cos α cancels for small α, and the difference of the root and
 a = 1 − cos α cancels when a² ≫ 2w/(Eh) (the inextensible limit F → w / a). Both are
 removed algebraically: a = 2 sin²(α/2) and √(a² + g) − a = g / (√(a² + g) + a).
 """

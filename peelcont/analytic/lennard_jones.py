@@ -1,8 +1,8 @@
-"""Lennard-Jones laws between a material point and a half-space (SPEC §5, S3–S5).
+"""Lennard-Jones laws between a material point and a half-space (docs/theory.md §5, S3–S5).
 
 All functions broadcast like numpy ufuncs in the distance ``r`` (nm) and return
-quantities in SPEC §2 units. They share the prefactor A_H / (2π r0^k) and differ only
-in the powers of r0 / r. T is also kept as a list of ``c (r0/r)^p`` terms, which gives
+quantities in docs/theory.md §2 units. They share the prefactor A_H / (2π r0^k) and differ
+only in the powers of r0 / r. T is also kept as a list of ``c (r0/r)^p`` terms, which gives
 each of its derivatives exactly; the cos θ → 0 series of S6 needs them
 (see :mod:`peelcont.analytic.section_adhesion`).
 """
@@ -57,7 +57,7 @@ def traction(r, hamaker=HAMAKER, r0=LJ_DISTANCE):
 
 
 def traction_star(r, hamaker=HAMAKER, r0=LJ_DISTANCE):
-    """Moment density T*(r) of the inclined section (SPEC §5, under S7).
+    """Moment density T*(r) of the inclined section (docs/theory.md §5, under S7).
 
     .. math::
 

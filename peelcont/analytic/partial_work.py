@@ -1,4 +1,4 @@
-"""Partial work of adhesion of a section peeled along a circle (SPEC §6, S9).
+"""Partial work of adhesion of a section peeled along a circle (docs/theory.md §6, S9).
 
 A section starts on the substrate (bottom face at the gap r_eq, θ = 0) and is peeled
 along a circle of radius R0 up to the angle α_d, so that θ = α and
@@ -16,13 +16,13 @@ the split is what the paper studies, the sum is a check. The 0/0 forms of F and 
 α → π/2 are evaluated by the series of :mod:`peelcont.analytic.section_adhesion`, so
 the integrands are finite and smooth up to α_d = π/2.
 
-Which gap: SPEC S9 writes r_eq, the thick-film gap 15^(−1/6) r0, and that is the
-default. For h = 10 nm the finite-h gap
+Which gap: (S9) in docs/theory.md §6 writes r_eq, the thick-film gap 15^(−1/6) r0, and that
+is the default. For h = 10 nm the finite-h gap
 (:func:`~peelcont.analytic.flat_film.equilibrium_gap_finite_h`) is larger by 2.6e-6
 relative and changes w_T, w_M by 1e-8 and 1.3e-7 relative, far below the digits of
-the SPEC check values: both gaps reproduce them. For thin films (h ≲ 1 nm) the choice
-matters, since only the finite-h gap is an equilibrium of the flat section; ``gap``
-selects it.
+the check values of docs/theory.md §6: both gaps reproduce them. For thin films (h ≲ 1 nm)
+the choice matters, since only the finite-h gap is an equilibrium of the flat section;
+``gap`` selects it.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Pure-bending peel of an inextensible strip by an end moment (SPEC §6).
+"""Pure-bending peel of an inextensible strip by an end moment (docs/theory.md §6).
 
 A strip of bending stiffness EI = E h³/12 peeled by a moment M alone detaches along a
 circle; the energy balance of the advancing front, M²/(2 EI) = w, gives the plateau
@@ -6,7 +6,7 @@ circle; the energy balance of the advancing front, M²/(2 EI) = w, gives the pla
 .. math:: M = \\sqrt{2\\,EI\\,w} = E h^2 \\sqrt{\\frac{w}{6 E h}}, \\qquad
           R_0 = \\frac{EI}{M} = h \\sqrt{\\frac{E h}{24 w}}
 
-This is the rotation-controlled scene of SPEC §3 and the radius R0 used in (S9).
+This is the rotation-controlled scene of docs/theory.md §3 and the radius R0 used in (S9).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""All analytic reference values of SPEC §6 for one scene, and their table.
+"""All analytic reference values of docs/theory.md §6 for one scene, and their table.
 
 ``peelcont analytic`` calls :func:`reference_values` and prints
 :func:`format_reference_table` (or the dict as JSON). The scene is duck-typed: only
@@ -33,7 +33,7 @@ logger = logging.getLogger(__name__)
 
 
 def reference_values(scene):
-    """Analytic reference values of SPEC §6 for ``scene``, as plain floats.
+    """Analytic reference values of docs/theory.md §6 for ``scene``, as plain floats.
 
     Parameters
     ----------

@@ -1,7 +1,7 @@
-"""Rows of the analytic reference table (SPEC §6): key, symbol, description, unit.
+"""Rows of the analytic reference table (docs/theory.md §6): key, symbol, description, unit.
 
 Pure data, in the order :func:`peelcont.analytic.reference.format_reference_table`
-prints them. Every value is in the SPEC §2 unit named here.
+prints them. Every value is in the docs/theory.md §2 unit named here.
 """
 
 REFERENCE_ROWS = (

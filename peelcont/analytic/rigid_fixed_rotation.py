@@ -1,4 +1,4 @@
-"""Rigid strip lifted without rotation: P∞,1 = −L_c T_min (SPEC §6).
+"""Rigid strip lifted without rotation: P∞,1 = −L_c T_min (docs/theory.md §6).
 
 A rigid strip kept parallel to the substrate detaches all at once; the force needed is
 the whole adhesive length times the maximum tension (S4), reached when the gap is

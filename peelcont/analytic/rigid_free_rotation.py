@@ -1,4 +1,4 @@
-"""Rigid strip hinged at its bottom-left corner, free to rotate: P∞,2 (SPEC §6, S8).
+"""Rigid strip hinged at its bottom-left corner, free to rotate: P∞,2 (theory §6, S8).
 
 The strip rotates rigidly by α about the corner x = 0, which stays at the gap r_eq,
 while its right end is pulled up. The moment balance about the corner gives

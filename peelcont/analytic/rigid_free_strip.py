@@ -1,4 +1,4 @@
-"""Free rigid strip, lift and rotation both free: P∞,free (SPEC §6, S8b).
+"""Free rigid strip, lift and rotation both free: P∞,free (docs/theory.md §6, S8b).
 
 A rigid strip pulled up at its right end X = L cannot hinge at x = 0: with nothing
 holding it there, its left corner presses slightly into the Lennard-Jones wall. With
@@ -17,7 +17,7 @@ v in doubling steps from 1e-6 r0, so the bracket is at most twice as far from v 
 nearest root below it (the one continuous with the branch), and polished with
 ``brentq``. The peak of P is refined by a bounded optimiser in log α
 between the scan neighbours of the largest P. This is the limit the beam tends to as
-E → ∞ (SPEC §8), not P∞,2 of (S8), which assumes a hinge (v = 0).
+E → ∞ (docs/theory.md §8), not P∞,2 of (S8), which assumes a hinge (v = 0).
 """
 
 from __future__ import annotations

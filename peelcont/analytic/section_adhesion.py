@@ -2,7 +2,7 @@
 
 A section of thickness h with axis height r_M and rotation θ has its faces at
 r1,2 = r_M ∓ (h/2) c, c = cos θ. Its adhesion energy per reference length and the loads
-conjugate to r_M and θ are (SPEC §5)
+conjugate to r_M and θ are (docs/theory.md §5)
 
 .. math::
 

@@ -1,4 +1,4 @@
-"""Pseudo-arclength continuation of conservative equilibrium problems (SPEC §8).
+"""Pseudo-arclength continuation of conservative equilibrium problems (docs/theory.md §8).
 
 Generic: the engine knows residuals, banded tangents and, where a problem has them,
 energies and reactions, never beams. A problem implements the protocol of
@@ -36,7 +36,7 @@ from peelcont.continuation.checkpoint import CheckpointError, load_checkpoint, s
 from peelcont.continuation.counters import Counters
 from peelcont.continuation.events import (Event, NearSingularEvent, StabilityLossEvent,
                                           StopCondition)
-from peelcont.continuation.options import (BORDERED_SOLVERS, SPECIAL_KINDS, STOP_CONDITIONS,
+from peelcont.continuation.options import (BORDERED_SOLVERS, LOCATE_KINDS, STOP_CONDITIONS,
                                            ContinuationOptions, OptionsError)
 from peelcont.continuation.point import Point
 from peelcont.continuation.problem import (ContinuationProblem, Linearization, Problem,
@@ -47,7 +47,7 @@ from peelcont.continuation.stepper import Progress, Stepper, continuation
 __all__ = [
     "BORDERED_SOLVERS", "Branch", "CheckpointError", "ContinuationOptions",
     "ContinuationProblem", "Counters", "Event", "Linearization", "NearSingularEvent",
-    "OptionsError", "Point", "Problem", "Progress", "SPECIAL_KINDS", "STOP_CONDITIONS",
+    "OptionsError", "Point", "Problem", "Progress", "LOCATE_KINDS", "STOP_CONDITIONS",
     "SpecialPoint", "StabilityLossEvent", "StopCondition", "Stepper", "continuation",
     "load_checkpoint", "save_checkpoint", "validate_problem",
 ]

@@ -25,7 +25,7 @@ minimum with ``record`` is reported in the one list ``Branch.special_points`` wi
 ``status`` "located" or "bracketed".
 
 =======================  ==================================  ==============================
-event                    test function ψ                     special point (SPEC §8)
+event                    test function ψ                     special point (theory §8)
 =======================  ==================================  ==============================
 FoldEvent                dλ/ds (λ-part of the unit tangent)  fold in λ (K_qq singular)
 BranchPointEvent         crossing eigenvalue μ_m of K_qq;    simple branch point: det of

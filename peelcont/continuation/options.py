@@ -8,9 +8,9 @@ scales`): arc lengths are measured in
 
 with w_i from ``problem.norm_weights()`` where the problem states them (the peeling
 model: 1 for lengths, a length for rotations, so that a rotation and a displacement of
-the same geometric size count the same; for the beam, SPEC §2, every length is in nm, so
-arc lengths are nm too) and w_λ = ``lambda_weight``; where it states none, w_i = 1/Q and
-w_λ = ``lambda_weight``/Λ with Q and Λ taken from its initial state, so that the
+the same geometric size count the same; for the beam, docs/theory.md §2, every length is in
+nm, so arc lengths are nm too) and w_λ = ``lambda_weight``; where it states none, w_i = 1/Q
+and w_λ = ``lambda_weight``/Λ with Q and Λ taken from its initial state, so that the
 unknowns' and λ's units do not matter. ``max_lambda_step`` is then in units of Λ, the
 residual test relative to the force scale F. The λ bounds are always in λ's units.
 """
@@ -40,8 +40,8 @@ PREDICTORS = ("hermite", "quadratic", "tangent")
 #: Factorizations of K_qq: "auto" (LDLᵀ, banded LU on breakdown) or "lu" (always LU).
 FACTORIZATIONS = ("auto", "lu")
 
-#: Special points the stepper can locate (SPEC §8); ``locate`` selects a subset.
-SPECIAL_KINDS = ("fold", "branch-point", "reaction-extremum", "snap-off", "near-singular")
+#: Special points the stepper can locate (docs/theory.md §8); ``locate`` selects a subset.
+LOCATE_KINDS = ("fold", "branch-point", "reaction-extremum", "snap-off", "near-singular")
 
 
 class OptionsError(PeelcontError, ValueError):
@@ -167,7 +167,7 @@ class ContinuationOptions(CoreOptions):
         ``"auto"`` (banded LDLᵀ, LU only on breakdown) or ``"lu"`` (always LAPACK's
         banded LU, with the inertia counted from eigenvalues: slower, for verification).
     locate : tuple of str
-        Which of :data:`SPECIAL_KINDS` are detected and located.
+        Which of :data:`LOCATE_KINDS` are detected and located.
     location_tolerance : float
         Special points are located to this arc-length precision (bracket width); their
         ``precision`` field reports what was reached.
@@ -222,7 +222,7 @@ class ContinuationOptions(CoreOptions):
     bordered_solver: str = "deflated"
     predictor: str = "hermite"
     factorization: str = "auto"
-    locate: tuple = field(default=SPECIAL_KINDS)
+    locate: tuple = field(default=LOCATE_KINDS)
     location_tolerance: float = 1e-10
     max_location_iterations: int = 60
     minimum_tolerance: float = 1e-5
@@ -351,9 +351,9 @@ def _check_choices(opts: ContinuationOptions) -> None:
     if isinstance(opts.locate, str):
         object.__setattr__(opts, "locate", (opts.locate,))
     locate = tuple(opts.locate)
-    unknown = [k for k in locate if k not in SPECIAL_KINDS]
+    unknown = [k for k in locate if k not in LOCATE_KINDS]
     if unknown:
-        opts._fail("locate", f"unknown kinds {unknown}; allowed: {', '.join(SPECIAL_KINDS)}")
+        opts._fail("locate", f"unknown kinds {unknown}; allowed: {', '.join(LOCATE_KINDS)}")
     object.__setattr__(opts, "locate", locate)
     if opts.stop == "snap-off" and "snap-off" not in locate:
         opts._fail("stop", "'snap-off' needs 'snap-off' in locate")

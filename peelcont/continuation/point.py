@@ -76,7 +76,7 @@ class Point:
 
     @property
     def stable(self) -> bool:
-        """Stable iff K_qq is positive definite: no negative eigenvalue (SPEC §8)."""
+        """Stable iff K_qq is positive definite: no negative eigenvalue (theory §8)."""
         return self.inertia == 0
 
     @property

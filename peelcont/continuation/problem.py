@@ -43,7 +43,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-#: The two kinds of control parameter and the work each does (S-numbers in SPEC §8).
+#: The two kinds of control parameter and the work each does (S-numbers in theory §8).
 CONTROL_KINDS = ("kinematic", "load")
 
 

@@ -1,7 +1,7 @@
 r"""Pseudo-arclength (Riks) continuation: tangent predictor and bordered Newton corrector.
 
 Unknowns x = (q, λ). From an accepted point x₀ with unit tangent t₀ a step of arc length
-h predicts x_p = x₀ + h t₀ and corrects by Newton on the extended system (SPEC §8)
+h predicts x_p = x₀ + h t₀ and corrects by Newton on the extended system (docs/theory.md §8)
 
 .. math::
 

@@ -1,4 +1,4 @@
-"""Special points: records, and their location on the re-solved branch (SPEC §8).
+"""Special points: records, and their location on the re-solved branch (docs/theory.md §8).
 
 A sign change of a test function ψ (see :mod:`~peelcont.continuation.events`) between
 accepted points a and b brackets a special point. It is located by root finding in the

@@ -4,9 +4,9 @@ satisfy is a model's post-processing, e.g. :class:`peelcont.model.PeelingBranch`
 For a kinematic control the work done on the system is W = ∫ P dλ (P the reaction); for
 a dead load it is W = ∫ λ dP (P the displacement along the load). Because the system is
 conservative, W between two equilibria equals the change of the stored energy
-``energies["total"]`` (SPEC §8: W_peel = Π(snap-off) − Π(initial)); their difference
-measures the quadrature error of W and the consistency of the problem's energy, reaction
-and residual.
+``energies["total"]`` (docs/theory.md §8: W_peel = Π(snap-off) − Π(initial)); their
+difference measures the quadrature error of W and the consistency of the problem's energy,
+reaction and residual.
 
 Quadrature: on each step the branch is parametrized by the pseudo-arclength σ ∈ [0, h]
 of that step, σ(x) = ⟨t_a, x − x_a⟩_W. Both f (the integrand) and g (the integrator)

@@ -44,7 +44,7 @@ factorization of K:
 
 Each call also returns the sign of det M, obtained from the same arithmetic (the product
 of the signs of the eliminated pivots and of the determinant of the small system). It is
-the branch-point test function of the continuation (SPEC §8).
+the branch-point test function of the continuation (docs/theory.md §8).
 
 The choice: ``"deflated"`` is the engine's default because it costs the same as plain
 elimination, stays accurate at and next to an exact fold (tested against dense solves

@@ -1,9 +1,9 @@
-"""Lowest eigenpairs of a symmetric banded matrix (stability diagnostics, SPEC §8).
+"""Lowest eigenpairs of a symmetric banded matrix (stability diagnostics, theory §8).
 
 The inertia decides stability and comes free with the LDLᵀ; the eigenvalues tell *how*
-stable a state is (how close the path comes to a fold: the near-singular points of SPEC
-§8). LAPACK's banded path (``dsbevx`` behind :func:`scipy.linalg.eig_banded` with
-``select='i'``) first reduces the band to tridiagonal form, which costs O(n² kd) —
+stable a state is (how close the path comes to a fold: the near-singular points of
+docs/theory.md §8). LAPACK's banded path (``dsbevx`` behind :func:`scipy.linalg.eig_banded`
+with ``select='i'``) first reduces the band to tridiagonal form, which costs O(n² kd) —
 more than everything else a continuation point costs — so the few lowest eigenpairs come
 from
 

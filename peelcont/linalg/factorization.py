@@ -1,7 +1,7 @@
 """One factorization of the banded tangent that serves every use of it.
 
 The corrector factors K_qq once per Newton iteration (and once at each accepted point);
-that one factorization gives the two bordered solves, the inertia (stability, SPEC §8)
+that one factorization gives the two bordered solves, the inertia (stability, theory §8)
 and the sign of det K (branch-point test). :func:`factor_symmetric_banded` returns
 
 * :class:`LDLTFactorization` — the banded LDLᵀ of :mod:`peelcont.linalg.ldlt`, normally;

@@ -5,7 +5,7 @@ diagonal. Without pivoting the band is preserved and the cost is O(n kd²) for t
 factorization and O(n kd) per solve, with no fill-in and no dense matrix. By Sylvester's
 law of inertia, L D Lᵀ is a congruence, so the number of negative pivots d_j is the number
 of negative eigenvalues of K; it comes for free with the factorization that the Newton
-corrector needs anyway, which is why stability (SPEC §8) costs nothing extra.
+corrector needs anyway, which is why stability (docs/theory.md §8) costs nothing extra.
 
 Symmetric indefinite elimination without pivoting is backward stable only while the
 entries of the Schur complements stay bounded. The factorization therefore watches the

@@ -1,4 +1,4 @@
-"""The discretised peeling problem (SPEC §3–§5, §8): mesh, kernels, assembly, controls."""
+"""The discretised peeling problem (theory §3–§5, §8): mesh, kernels, assembly, controls."""
 
 from peelcont.model.branch import PeelingBranch
 from peelcont.model.equilibrium import EquilibriumError, InitialEquilibrium, newton_at, solve_initial

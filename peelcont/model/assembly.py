@@ -1,4 +1,5 @@
-"""Banded assembly of the strip's residual, tangent and energies (SPEC S2, S7), in numba.
+"""Banded assembly of the strip's residual, tangent and energies (docs/theory.md S2, S7),
+in numba.
 
 The loops over elements and quadrature points are generated per kernel combination
 (``peelcont._generated.assembly``, from ``symbolic/assembly.py``, chosen by

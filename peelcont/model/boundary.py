@@ -1,4 +1,4 @@
-"""Boundary conditions and the control parameter λ of each ``loading.control`` (SPEC §3).
+"""Boundary conditions and the control parameter λ of each ``loading.control`` (theory §3).
 
 =============  =================================  ==============  ====================
 control        prescribed                         λ               reaction

@@ -1,8 +1,8 @@
-"""The initial equilibrium at λ = 0 (SPEC §8): Newton from the reference configuration.
+"""The initial equilibrium at λ = 0 (theory §8): Newton from the reference configuration.
 
 The reference axis sits at the thick-film gap r_eq; with a finite height the upper face
 pulls slightly, so the adhered strip settles at the root of T(r1) − T(r1 + h) = 0, a
-little closer to the substrate (SPEC §6). The banded tangent at λ = 0 is positive
+little closer to the substrate (docs/theory.md §6). The banded tangent at λ = 0 is positive
 definite (a stable, flat strip), so each Newton step is one banded Cholesky solve.
 """
 

@@ -1,4 +1,4 @@
-"""Choose the generated code a scene's effects call for (SPEC §5, §7).
+"""Choose the generated code a scene's effects call for (docs/theory.md §5, §7).
 
 Each combination of beam element (Reissner / shear-rigid) and adhesion kernel (eight
 effect combinations: the 1/cos θ factor, the rotated fibre heights that carry the

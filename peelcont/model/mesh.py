@@ -1,4 +1,4 @@
-"""Mesh of the strip and its degree-of-freedom map (SPEC §4, §5).
+"""Mesh of the strip and its degree-of-freedom map (docs/theory.md §4, §5).
 
 Two-node elements of equal length ℓ = L / n on X ∈ [0, L]. Unknowns are ordered node by
 node, ``(u_x, u_y, θ)`` of node 0, then node 1, …, so the tangent of the whole strip is

@@ -1,4 +1,4 @@
-"""The discretised peeling problem: the engine's problem protocol for one scene (SPEC §8).
+"""The discretised peeling problem: the engine's problem protocol for one scene (theory §8).
 
 :class:`PeelingProblem` is the only place that knows about beams. It owns the mesh,
 the chosen kernels, the boundary conditions of the scene's control and preallocated
@@ -36,7 +36,7 @@ class PeelingProblem(ContinuationProblem):
 
     Notes
     -----
-    The reference axis is at ``y0 = r_eq + h/2`` (SPEC §4) with the thick-film gap
+    The reference axis is at ``y0 = r_eq + h/2`` (docs/theory.md §4) with the thick-film gap
     ``r_eq = 15^(−1/6) r0``. Energies are per unit width [nJ/m]; residual entries are
     forces [N/m] for displacement DOFs and moments [nN] for rotations.
     """
@@ -202,7 +202,7 @@ class PeelingProblem(ContinuationProblem):
 
     def force_scale(self) -> float:
         """Typical nodal force [N/m], so that the Newton tolerance is relative: the
-        adhesive force on one element at the maximum tension, ``ℓ |T_min|`` (SPEC §6)."""
+        adhesive force on one element at the maximum tension, ``ℓ |T_min|`` (theory §6)."""
         a = self.scene.adhesion
         t_min = math.sqrt(5.0) * a.hamaker / (9.0 * math.pi * a.r0**3)
         return self.mesh.element_length * t_min
@@ -253,7 +253,7 @@ class PeelingProblem(ContinuationProblem):
         the substrate — contact the beam model does not represent (adhesion acts on the
         bottom face over X ∈ [0, L_c] only) — and stiff strips meet the exactly vertical
         state, a symmetric bifurcation whose mirror branch only retraces states already
-        passed; the corrector then stalls there (SPEC §9's vertical sections).
+        passed; the corrector then stalls there (the vertical sections of theory §9).
         """
         if self._events is None:
             self._events = [StopCondition("detached", self._detached)]

@@ -3,7 +3,7 @@
 A scene file has optional top-level ``name`` and ``description`` and the tables
 ``[geometry]``, ``[material]``, ``[adhesion]``, ``[mesh]``, ``[beam]``,
 ``[loading]``, ``[continuation]`` and ``[output]``; every key has a default, a
-unit (SPEC §2) and an allowed range, documented on its section class.
+unit (docs/theory.md §2) and an allowed range, documented on its section class.
 
 >>> from peelcont.scene import load_scene
 >>> scene = load_scene("gecko", ["material.E=20"])

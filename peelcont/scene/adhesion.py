@@ -1,4 +1,5 @@
-"""The ``[adhesion]`` section: Lennard-Jones law and which of its effects are on (SPEC §5)."""
+"""The ``[adhesion]`` section: Lennard-Jones law and which of its effects are on
+(docs/theory.md §5)."""
 
 from __future__ import annotations
 
@@ -16,7 +17,7 @@ class Adhesion(Section):
     ----------
     hamaker : float
         Hamaker constant A_H in GPa·nm³, ``1e-9 <= hamaker <= 1e3`` (real ones are
-        0.01–1; 1e300 overflowed the analytic limits). Default 0.1 (1e-19 J, SPEC §3).
+        0.01–1; 1e300 overflowed the analytic limits). Default 0.1 (1e-19 J, theory §3).
     r0 : float
         Lennard-Jones equilibrium distance r0 in nm, ``0.001 <= r0 <= 10``.
         Default 0.4.

@@ -1,4 +1,4 @@
-"""The ``[beam]`` section: which beam theory (SPEC §4)."""
+"""The ``[beam]`` section: which beam theory (docs/theory.md §4)."""
 
 from __future__ import annotations
 

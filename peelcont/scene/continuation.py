@@ -1,7 +1,7 @@
 """The ``[continuation]`` section: options of the arc-length engine, as a scene states them.
 
 Only types and ranges are checked here; what the numbers do is the engine's
-business (SPEC §8), and their defaults are the engine's too (one table,
+business (docs/theory.md §8), and their defaults are the engine's too (one table,
 :mod:`peelcont.defaults`). Step lengths are measured in the engine's scaled norm,
 ‖(Δu, ℓ Δθ, w Δλ)‖, with displacements in nm, rotations multiplied by the length
 ℓ = ``rotation_length`` and Δλ by ``lambda_weight``: without the scaling a step
@@ -39,7 +39,7 @@ SCENE_ONLY = ("rotation_length",)
 
 @dataclass(frozen=True)
 class Continuation(Section):
-    """Pseudo-arclength continuation options of a scene (SPEC §8).
+    """Pseudo-arclength continuation options of a scene (docs/theory.md §8).
 
     Every key but ``rotation_length`` is an option of
     :class:`peelcont.continuation.ContinuationOptions` under the same name
@@ -61,7 +61,7 @@ class Continuation(Section):
     max_lambda_step : float
         Cap on |Δλ| per step, for dense output of the curve, ``> 0``; in nm for
         displacement control, rad for rotation, N/m for force. Default 0.25
-        (Δu ≤ 0.25 nm, SPEC §3).
+        (Δu ≤ 0.25 nm, docs/theory.md §3).
     target_iterations : int
         Newton iterations per step the step control aims at,
         ``1 <= target_iterations <= max_iterations``. Default 4.
@@ -87,7 +87,7 @@ class Continuation(Section):
         with the substrate, would pass through it).
     stop : {"detached", "snap-off", "lambda_max"}
         What ends a successful run: full detachment of the strip, the first loss
-        of stability (snap-off, SPEC §8), or λ > ``lambda_max`` only. Exceeding
+        of stability (snap-off, docs/theory.md §8), or λ > ``lambda_max`` only. Exceeding
         ``lambda_max`` or ``max_steps`` always stops. Default ``"detached"``.
     rotation_length : float or None
         Length ℓ in nm that multiplies rotations in the arc-length norm,

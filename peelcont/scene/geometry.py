@@ -1,4 +1,4 @@
-"""The ``[geometry]`` section: the strip's length, height and adhesive part (SPEC §3)."""
+"""The ``[geometry]`` section: the strip's length, height and adhesive part (theory §3)."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from peelcont.scene.section import Section
 
 @dataclass(frozen=True)
 class Geometry(Section):
-    """Undeformed strip, per unit width (SPEC §3).
+    """Undeformed strip, per unit width (docs/theory.md §3).
 
     The strip occupies X ∈ [0, length]; its bottom face adheres to the substrate over
     X ∈ [0, adhesive_length], and the right end X = length carries the control.

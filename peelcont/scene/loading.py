@@ -1,4 +1,4 @@
-"""The ``[loading]`` section: what the continuation parameter λ controls (SPEC §3)."""
+"""The ``[loading]`` section: what the continuation parameter λ controls (theory §3)."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ CONTROLS = ("displacement", "rotation", "force", "spring")
 
 @dataclass(frozen=True)
 class Loading(Section):
-    """The control at the right end X = L, and so the meaning of λ (SPEC §3).
+    """The control at the right end X = L, and so the meaning of λ (docs/theory.md §3).
 
     Parameters
     ----------

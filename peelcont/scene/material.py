@@ -1,4 +1,4 @@
-"""The ``[material]`` section: linear elastic, isotropic strip (SPEC §3, §4)."""
+"""The ``[material]`` section: linear elastic, isotropic strip (docs/theory.md §3, §4)."""
 
 from __future__ import annotations
 
@@ -18,9 +18,9 @@ class Material(Section):
         Young's modulus in GPa, ``1e-9 <= E <= 1e9`` (1 Pa to far beyond any solid: the
         stiff end reaches the rigid-strip limits of the studies, E/E0 = 1e8, and the
         stiffnesses and analytic limits stay inside double precision with every Hamaker
-        constant and height allowed). Default 2 (E0 of SPEC §3). It enters
+        constant and height allowed). Default 2 (E0 of docs/theory.md §3). It enters
         EA = E h and EI = E h³/12 as it is, not as the plane-strain modulus
-        E/(1 − ν²): the reference Kendall value assumes EA = E h (SPEC §3).
+        E/(1 − ν²): the reference Kendall value assumes EA = E h (docs/theory.md §3).
     nu : float
         Poisson's ratio, ``-1 < nu < 0.5``. Default 0.2. It enters the shear
         modulus only.

@@ -1,4 +1,4 @@
-"""The ``[mesh]`` section: the finite-element discretisation of the strip (SPEC §4)."""
+"""The ``[mesh]`` section: the finite-element discretisation of the strip (theory §4)."""
 
 from __future__ import annotations
 
@@ -27,7 +27,7 @@ class Mesh(Section):
         their estimated memory must fit in the machine's available memory. Default 300,
         with which L_c = 150 nm of the reference strip falls on a node. A soft
         strip needs more: its process zone shrinks, and too coarse a mesh snaps
-        early, element by element (SPEC §8); a run warns when the mesh cannot
+        early, element by element (docs/theory.md §8); a run warns when the mesh cannot
         resolve the zone. ``"auto"``: the fewest elements that resolve it and meet
         ``target_error`` by the rule of docs/mesh.md
         (:func:`peelcont.model.adequacy.elements_for`).

@@ -86,7 +86,7 @@ class Param:
     label : str
         Short meaning, used in the comments of a written scene.
     unit : str
-        Unit (SPEC §2), empty when dimensionless. ASCII, because it is printed.
+        Unit (docs/theory.md §2), empty when dimensionless. ASCII, because it is printed.
     gt, ge, lt, le : float or None
         Strict and non-strict lower and upper bounds.
     choices : tuple of str

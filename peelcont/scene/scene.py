@@ -24,7 +24,7 @@ class Scene:
     """A complete scene: the strip, its adhesion, the control and the engine options.
 
     Every section validates itself on construction, so a Scene that exists is
-    valid. The defaults are the gecko spatula strip of SPEC §3 under displacement
+    valid. The defaults are the gecko spatula strip of docs/theory.md §3 under displacement
     control. Change a scene with :func:`dataclasses.replace`.
 
     Parameters
@@ -72,7 +72,7 @@ class Scene:
                 raise SceneValueError(name, getattr(self, name),
                                       f"must be a {cls.__name__} section")
 
-    # --- section stiffnesses per unit width (SPEC §3) -----------------------------
+    # --- section stiffnesses per unit width (docs/theory.md §3) ---------------------------
 
     @property
     def G(self) -> float:
@@ -81,7 +81,7 @@ class Scene:
 
     @property
     def EA(self) -> float:
-        """Axial stiffness EA = E h in N/m (E itself, not E/(1 − ν²); SPEC §3)."""
+        """Axial stiffness EA = E h in N/m (E itself, not E/(1 − ν²); docs/theory.md §3)."""
         return self.material.E * self.geometry.height
 
     @property

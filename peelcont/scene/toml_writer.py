@@ -44,7 +44,7 @@ def scene_to_toml(scene: Scene) -> str:
         ``name`` and ``description``, then one table per section in the order of
         :data:`~peelcont.scene.scene.SECTION_TYPES`.
     """
-    lines = ["# peelcont scene. Units (SPEC section 2): nm, GPa, N/m, nN, GPa*nm^3.",
+    lines = ["# peelcont scene. Units (docs/theory.md section 2): nm, GPa, N/m, nN, GPa*nm^3.",
              f"name = {toml_string(scene.name)}",
              f"description = {toml_string(scene.description)}"]
     for section_name, cls in SECTION_TYPES.items():

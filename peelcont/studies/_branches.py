@@ -1,9 +1,9 @@
 """What the FE studies share: a strip of the gecko family, its traced branches, its shapes.
 
-A :class:`Strip` is the gecko scene (SPEC §3) with E = ``E_ratio`` E0 and
+A :class:`Strip` is the gecko scene (docs/theory.md §3) with E = ``E_ratio`` E0 and
 A_H = ``A_ratio`` A_H0 on a mesh of ``elements`` elements. Two traces of its
-displacement-controlled branch (SPEC §8, the scene's Δu ≤ 0.25 nm; the inertia of the
-LDLᵀ factorization decides stability at no extra cost, eigenvalues are traced only when
+displacement-controlled branch (docs/theory.md §8, the scene's Δu ≤ 0.25 nm; the inertia of
+the LDLᵀ factorization decides stability at no extra cost, eigenvalues are traced only when
 the strip asks for them), both by :func:`peelcont.api.trace_scene`, so a branch ends
 where ``peelcont run`` ends the same scene, and a re-solve:
 
@@ -46,17 +46,17 @@ from peelcont.linalg import lowest_eigenvalues
 from peelcont.model import PeelingProblem, newton_at
 
 #: Young's modulus E0 [GPa] and Hamaker constant A_H0 [GPa·nm³] of the reference strip
-#: (SPEC §3); the gecko scene's values.
+#: (docs/theory.md §3); the gecko scene's values.
 E0 = 2.0
 A_H0 = 0.1
 
-#: E/E0 of Fig 8a (SPEC §10); the Fig 8b strips (E0, A_H/A_H0 = 1/γ) are their images
-#: under the scaling identity.
+#: E/E0 of Fig 8a (docs/theory.md §10); the Fig 8b strips (E0, A_H/A_H0 = 1/γ) are their
+#: images under the scaling identity.
 FIG8A_RATIOS = (0.1, 0.3, 1.0, 3.0, 10.0, 100.0, 1e3, 1e4)
 
 #: Strips this stiff also trace the lowest eigenvalue of K_qq, so that a near-singular
-#: point (SPEC §8: the path passing close to a fold without snapping) is reported; it
-#: costs an eigenvalue solve per point, which the softer strips, far from any such
+#: point (docs/theory.md §8: the path passing close to a fold without snapping) is reported;
+#: it costs an eigenvalue solve per point, which the softer strips, far from any such
 #: point, are spared.
 NEAR_SINGULAR_FROM = 1e3
 
@@ -75,7 +75,7 @@ class Strip:
     E_ratio, A_ratio : float
         E/E0 and A_H/A_H0.
     elements : int
-        Mesh elements (SPEC §3: 300).
+        Mesh elements (docs/theory.md §3: 300).
     lambda_max : float or None
         If set, traces end at this u [nm] (a quick run that needs only the start of the
         branch); None: :func:`trace_to_snap_off` ends past the snap-off point and
@@ -212,7 +212,7 @@ def state_at(problem, branch, u: float, first: int = 0, last: int | None = None,
 def outline(problem, q, lam):
     """The strip's outline to scale: bottom face then top face reversed, closed, [nm].
 
-    The faces are the axis ± (h/2) n with the director n = (−sin θ, cos θ) (SPEC §4).
+    The faces are the axis ± (h/2) n with the director n = (−sin θ, cos θ) (theory §4).
     """
     x, y, th = problem.deformed_axis(q, lam)
     dx, dy = -0.5 * problem.h * np.sin(th), 0.5 * problem.h * np.cos(th)
@@ -257,7 +257,7 @@ def stability_pieces(branch, last: int | None = None):
 
 
 def branch_numbers(trace: Trace) -> dict:
-    """Key numbers of a traced branch (SPEC §8), JSON-safe (None where undefined).
+    """Key numbers of a traced branch (docs/theory.md §8), JSON-safe (None where undefined).
 
     ``near_singular`` lists the near-singular points before the snap-off point (only
     found when the strip traces eigenvalues).

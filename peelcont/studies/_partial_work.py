@@ -1,5 +1,5 @@
 """The plot Figs 4 and 5 share: w_T/w∞ and w_M/w∞ (S9) against one parameter, one line
-per value of the other, with the SPEC §6 check value starred."""
+per value of the other, with the docs/theory.md §6 check value starred."""
 
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ def plot_partial_works(result, x_key: str, xlabel: str, families, family_label):
                         label=family_label(value).replace("=", " = ") + " nm")
     for ax, part in zip(axes, ("w_T", "w_M")):
         ax.plot(check[x_key], check[f"{part}_over_w_inf"], "k*", ms=9,
-                label=f"h = {check['h']:g}, R0 = {check['R0']:g} (SPEC check)")
+                label=f"h = {check['h']:g}, R0 = {check['R0']:g} (check value)")
         ax.set(xlabel=xlabel, ylabel=f"{part} / w∞", title=f"{part}, α_d = 90°")
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize="small")

@@ -1,9 +1,9 @@
 """Accuracy against cost: mesh, adhesion quadrature, step length and tolerance of the gecko run.
 
-The reference problem (scene ``gecko``, E = E0, SPEC §3) traced from u = 0 to its
+The reference problem (scene ``gecko``, E = E0, docs/theory.md §3) traced from u = 0 to its
 snap-off point (``stop = "snap-off"``), with three results: the peak force, the snap-off
-displacement u_s and the peeling work W_peel = ∫ P du up to u_s (SPEC §8). One knob is
-varied at a time from the scene's settings (300 elements, 4 adhesion Gauss points,
+displacement u_s and the peeling work W_peel = ∫ P du up to u_s (docs/theory.md §8). One
+knob is varied at a time from the scene's settings (300 elements, 4 adhesion Gauss points,
 max_step = 50, max_lambda_step = 0.25 nm, tolerance = 1e-8), with the eigenvalue report
 off (stability and the snap-off point come from the inertia of the LDLᵀ factorization):
 

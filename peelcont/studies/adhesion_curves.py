@@ -1,11 +1,11 @@
 """Fig 8b: P(u) for A_H/A_H0 = 10, 3.33, 1, 0.333, 0.1 at E = E0, and the scaling identity.
 
-The gecko scene (SPEC §3, 300 elements, Δu ≤ 0.25 nm) at E = E0 with the Hamaker
+The gecko scene (docs/theory.md §3, 300 elements, Δu ≤ 0.25 nm) at E = E0 with the Hamaker
 constant A_H = ratio · A_H0, traced like Fig 8a (``stiffness-curves``): from u = 0 to a
 little past the snap-off point (10 % of its u in arc length), stable solid, unstable
 dashed, snap-off starred, logarithmic axes.
 
-Scaling identity (SPEC §8, exact): Π_int is linear in E and Π_c in A_H, so
+Scaling identity (docs/theory.md §8, exact): Π_int is linear in E and Π_c in A_H, so
 Π(γE, A_H) = γ Π(E, A_H/γ): the two strips have the same equilibria at every u and
 P(γE, A_H) = γ P(E, A_H/γ). The Fig 8b strip A_H/A_H0 = 1/γ is therefore the Fig 8a
 strip E/E0 = γ with forces divided by γ (3.33 and 0.333 are 1/0.3 and 1/3 exactly).
@@ -50,7 +50,7 @@ NAME = "adhesion-curves"
 GAMMAS = (0.1, 0.3, 1.0, 3.0, 10.0)
 QUICK_GAMMAS = (1.0, 3.0, 10.0)
 
-#: Mesh elements (SPEC §3), and in quick mode.
+#: Mesh elements (docs/theory.md §3), and in quick mode.
 ELEMENTS = 300
 QUICK_ELEMENTS = 150
 

@@ -1,7 +1,7 @@
 """Loading device: the snap-off point and peeling work under a spring of stiffness k, rigid to soft.
 
-Beyond the paper. The gecko strip of SPEC §3 (300 elements, E = E0) pulled through a
-linear spring of stiffness k per unit width (``loading.control = "spring"``,
+Beyond the paper. The gecko strip of docs/theory.md §3 (300 elements, E = E0) pulled
+through a linear spring of stiffness k per unit width (``loading.control = "spring"``,
 peelcont/model/device.py). Its equilibria are the displacement-controlled ones; it
 snaps where dP/du = −k on the displacement branch. From one traced displacement branch
 the snap point is read for every k from 1e-8 to 10 GPa (post-processing); at

@@ -1,6 +1,6 @@
 """The continuous Table 1: the snap-off fold and its peeling work as functions of E, and the cusp.
 
-Beyond the paper. The gecko strip of SPEC §3 (300 elements, A_H = A_H0): its snap-off
+Beyond the paper. The gecko strip of theory §3 (300 elements, A_H = A_H0): its snap-off
 fold at E = E0 is continued in E from E/E0 = 0.1 to 1e4 by the fold-curve continuation
 of :mod:`peelcont.codim2` (the minimally augmented fold system, docs/folds.md), with a
 fold located exactly at each E/E0 of Fig 8a. Going up in E the snap-off u falls from

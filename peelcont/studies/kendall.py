@@ -1,8 +1,8 @@
 """Fig 2: Kendall's peeling force F(α) for w = w∞/2, w∞, 2w∞, normalised by EA and by F_ref.
 
-Kendall's energy balance for an extensible strip without bending stiffness (SPEC §6),
+Kendall's energy balance for an extensible strip without bending stiffness (theory §6),
 F/EA = √((1 − cos α)² + 2w/(Eh)) − (1 − cos α), for the reference strip E = 2 GPa,
-h = 10 nm (EA = E h = 20 N/m, SPEC §3) and the Lennard-Jones work of adhesion
+h = 10 nm (EA = E h = 20 N/m, docs/theory.md §3) and the Lennard-Jones work of adhesion
 w∞ = 30.66 mJ/m² (A_H = 0.1 GPa·nm³, r0 = 0.4 nm), at w = γ w∞ with γ = 1/2, 1, 2,
 for α from 0 to 180° (181 angles; 19 in quick mode).
 
@@ -29,7 +29,7 @@ from peelcont.studies._common import figure, study_main, write_study
 
 NAME = "kendall"
 
-#: Young's modulus, GPa, and thickness, nm, of the reference strip (SPEC §3).
+#: Young's modulus, GPa, and thickness, nm, of the reference strip (docs/theory.md §3).
 E = 2.0
 H = 10.0
 
@@ -40,7 +40,7 @@ GAMMAS = (0.5, 1.0, 2.0)
 ANGLES_DEG = np.linspace(0.0, 180.0, 181)
 QUICK_ANGLES_DEG = np.linspace(0.0, 180.0, 19)
 
-#: Angle of the key force value (SPEC §6 quotes Kendall at 90°), degrees.
+#: Angle of the key force value (docs/theory.md §6 quotes Kendall at 90°), degrees.
 KEY_ANGLE_DEG = 90.0
 
 

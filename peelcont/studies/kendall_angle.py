@@ -1,6 +1,6 @@
 """Force-controlled peel of a soft strip at several angles against Kendall (beyond the paper).
 
-Scene ``kendall-angle``: the SPEC §3 strip with E = E0/10 = 0.2 GPa (EA = E h = 2 N/m),
+Scene ``kendall-angle``: the theory §3 strip with E = E0/10 = 0.2 GPa (EA = E h = 2 N/m),
 600 elements, a dead force of magnitude λ at X = L at the angle α to the substrate, the
 left end held horizontally (u_x(0) = 0); the reaction is the displacement δ of X = L
 along the force. Angles 30°, 45°, 60°, 90°, 120° (quick mode: 45° and 90° on 300
@@ -18,8 +18,8 @@ clear of the left end); a run stops once the front passes :data:`FRONT_STOP`. Th
 median is insensitive to the ripple of the element-by-element detachment (±0.15 % on
 300 elements, ±0.01 % on 600).
 
-References. Kendall (SPEC §6), F/EA = √((1 − cos α)² + 2w/(Eh)) − (1 − cos α), assumes
-an unstressed adhered part. Holding the left end makes the adhered part carry the
+References. Kendall (docs/theory.md §6), F/EA = √((1 − cos α)² + 2w/(Eh)) − (1 − cos α),
+assumes an unstressed adhered part. Holding the left end makes the adhered part carry the
 horizontal component F cos α (frictionless contact), pre-stretched by
 ε_a = F cos α / EA. Advancing the front by dc then moves the load point by
 [(1 + ε_p) − (1 + ε_a) cos α] dc (ε_p = F/EA in the peeled arm) and converts adhered
@@ -30,8 +30,8 @@ into peeled strip, ½ EA (ε_p² − ε_a²) dc; the energy balance with w dc gi
 which is Kendall's at 90° and above it for smaller angles, by about
 cos²α f / (2 (1 − cos α + f)) while that is small (+3.8 % at 45°, +21 % at 30° for
 this soft strip: not negligible).
-Both are evaluated with SPEC's thick-film w∞ and with the finite-h work of adhesion
-w_h (``work_of_adhesion_finite_h``, 0.08 % lower: the upper face's attraction).
+Both are evaluated with the thick-film w∞ of docs/theory.md §6 and with the finite-h work of
+adhesion w_h (``work_of_adhesion_finite_h``, 0.08 % lower: the upper face's attraction).
 
 Run: ``peelcont study kendall-angle [--quick]`` or ``python studies/kendall_angle.py
 [--quick] [--out DIR]``; writes ``kendall-angle.csv`` (one row per angle),
@@ -200,7 +200,7 @@ def plot(result):
         return force * (1 - np.cos(np.radians(deg))) / w
 
     right.plot(degrees, [scaled(kendall_force(e, h, w, math.radians(d)), d) for d in degrees],
-               "--", color="C1", label="Kendall (SPEC §6)")
+               "--", color="C1", label="Kendall (docs/theory.md §6)")
     right.plot(degrees, [scaled(held_kendall_force(e, h, w, math.radians(d)), d)
                          for d in degrees], "-", color="C2", label="Kendall, adhered part held")
     right.plot([r["angle_deg"] for r in rows],

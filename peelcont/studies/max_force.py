@@ -1,6 +1,6 @@
 """Fig 10: maximum peeling force against the bending stiffness EI/EI0, with its limits.
 
-The gecko strip of SPEC §3 under displacement control (scene ``gecko``), with the
+The gecko strip of docs/theory.md §3 under displacement control (scene ``gecko``), with the
 Young's modulus scaled, E = (EI/EI0) E0 (h is fixed, so EI/EI0 = E/E0), for 25 values
 log-spaced from EI/EI0 = 1/30 to 1e6, E0 itself, and on to 1e7 and 1e8 (quick mode:
 0.1, 1, 1e3, 1e6). Each branch is traced from u = 0 until its force has fallen :data:`DROP` below
@@ -20,7 +20,7 @@ to a multiple of 4 so that L_c = 150 nm falls on a node; stiff strips keep the
 scene's 300 elements. Quick mode uses 300 elements throughout (E0/10 then rides its
 element ripples, 0.2 % high).
 
-Limits drawn: Kendall's 90° force for each E (SPEC §6; it depends on E through the
+Limits drawn: Kendall's 90° force for each E (docs/theory.md §6; it depends on E through the
 stretch of the peeled arm, 30.641 mN/m at E0, w∞ as E → ∞), P∞,2 (S8, rigid strip
 hinged at its bottom-left corner) and P∞,free (S8b, free rigid strip), the limit the
 beam model approaches as E → ∞. A full run also traces a few branches to snap-off
@@ -50,7 +50,7 @@ from peelcont.studies._sweep import strip_ratio, sweep_rows
 
 NAME = "max-force"
 
-#: Reference Young's modulus E0, GPa, and strip thickness, nm (SPEC §3).
+#: Reference Young's modulus E0, GPa, and strip thickness, nm (docs/theory.md §3).
 E0 = 2.0
 HEIGHT = 10.0
 
@@ -133,8 +133,8 @@ def refine_maximum(problem, us, forces, best, best_q):
 
 
 def kendall_90(ratio, w=None):
-    """Kendall's 90° force of the strip with E = ratio E0 (SPEC §6), N/m; w defaults to
-    w∞ (SPEC's thick film; the finite-h w_h is 0.08 % lower)."""
+    """Kendall's 90° force of the strip with E = ratio E0 (theory §6), N/m; w defaults to
+    w∞ (the thick film of docs/theory.md §6; the finite-h w_h is 0.08 % lower)."""
     w = work_of_adhesion() if w is None else w
     return kendall_force(E0 * ratio, HEIGHT, w, math.pi / 2)
 

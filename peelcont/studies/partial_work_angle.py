@@ -1,16 +1,16 @@
 """Fig 6: partial works of adhesion w_T, w_M (S9) versus the final peeling angle α_d.
 
-A section of thickness h is peeled along a circle of radius R0 up to α_d (SPEC §6, S9;
-A_H = 0.1 GPa·nm³, r0 = 0.4 nm, the thick-film gap r_eq), works normalised by
+A section of thickness h is peeled along a circle of radius R0 up to α_d (docs/theory.md §6,
+S9; A_H = 0.1 GPa·nm³, r0 = 0.4 nm, the thick-film gap r_eq), works normalised by
 w∞ = 30.66 mJ/m². Parameters: α_d from 0 to 90° (91 angles; 10 in quick mode) for
 (h, R0) = (10, 50) nm, the reference strip near its pure-bending radius 52 nm, and
 (10, 5), (10, 500), (1, 50) nm to show how R0 and h move the saturation.
 
-Key numbers: for each case w_T/w∞ and w_M/w∞ at 90° (the SPEC check for (10, 50):
-0.9136 and 0.0856), and the saturation angle α_99 at which w_T + w_M reaches 99 % of
-its 90° value, by root finding (SPEC: saturation needs α_d ≳ 20° for the reference
-strip). The bottom face opens as r1 − r_eq ≈ (R0 + h/2) α²/2, and adhesion is spent
-within a few r0 of the substrate, so α_99 shrinks roughly like 1/√R0.
+Key numbers: for each case w_T/w∞ and w_M/w∞ at 90° (the check of docs/theory.md §6 for
+(10, 50): 0.9136 and 0.0856), and the saturation angle α_99 at which w_T + w_M reaches 99 %
+of its 90° value, by root finding (docs/theory.md §6: saturation needs α_d ≳ 20° for the
+reference strip). The bottom face opens as r1 − r_eq ≈ (R0 + h/2) α²/2, and adhesion is
+spent within a few r0 of the substrate, so α_99 shrinks roughly like 1/√R0.
 
 Run: ``peelcont study partial-work-angle [--quick]`` or
 ``python studies/partial_work_angle.py [--quick] [--out DIR]``.
@@ -29,7 +29,7 @@ from peelcont.studies._common import figure, study_main, write_study
 
 NAME = "partial-work-angle"
 
-#: (h, R0) of each curve, nm; the first is the SPEC check point.
+#: (h, R0) of each curve, nm; the first is the check point of docs/theory.md §6.
 CASES = ((10.0, 50.0), (10.0, 5.0), (10.0, 500.0), (1.0, 50.0))
 
 #: Final peeling angles, degrees.

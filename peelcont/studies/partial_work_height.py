@@ -1,14 +1,14 @@
 """Fig 5: partial works of adhesion w_T, w_M (S9) versus the thickness h, for six R0.
 
-A section of thickness h is peeled along a circle of radius R0 up to α_d = 90° (SPEC §6,
+A section of thickness h is peeled along a circle of radius R0 up to α_d = 90° (theory §6,
 S9; A_H = 0.1 GPa·nm³, r0 = 0.4 nm, the thick-film gap r_eq), works normalised by
 w∞ = 30.66 mJ/m². Parameters: R0 = 5, 10, 20, 50, 100, 500 nm; h log-spaced over
 0.1…100 nm (61 thicknesses; 7 in quick mode).
 
-Key numbers: the SPEC check at h = 10 nm, R0 = 50 nm (w_T/w∞ = 0.9136,
+Key numbers: the check of docs/theory.md §6 at h = 10 nm, R0 = 50 nm (w_T/w∞ = 0.9136,
 w_M/w∞ = 0.0856); for each R0 the thickness at which the total (w_T + w_M) reaches
-95 % of w∞ (SPEC: the total falls well below w∞ under h ≈ 1 nm and tends to it for
-h ≳ 3 nm), by root finding in log h, and the totals at h = 3 nm and at the thinnest h.
+95 % of w∞ (docs/theory.md §6: the total falls well below w∞ under h ≈ 1 nm and tends to it
+for h ≳ 3 nm), by root finding in log h, and the totals at h = 3 nm and at the thinnest h.
 The total is W(α_d) − W(0) of (S6), so it hardly depends on R0: the thin film loses
 adhesion because its upper face pulls back, V(r_eq + h) in W(0). R0 only shifts the
 split between w_T and w_M.
@@ -41,10 +41,10 @@ QUICK_HEIGHTS = np.logspace(-1.0, 2.0, 7)
 #: Final peeling angle, rad.
 ALPHA_D = math.pi / 2
 
-#: SPEC §6 check point (h, R0), nm.
+#: docs/theory.md §6 check point (h, R0), nm.
 CHECK = (10.0, 50.0)
 
-#: Fraction of w∞ whose thickness is reported, and a thickness "≳ 3 nm" of SPEC §6.
+#: Fraction of w∞ whose thickness is reported, and a thickness "≳ 3 nm" of theory §6.
 TOTAL_FRACTION = 0.95
 THICK = 3.0
 

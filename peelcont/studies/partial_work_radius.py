@@ -1,15 +1,15 @@
 """Fig 4: partial works of adhesion w_T, w_M (S9) versus the peeling radius R0, for five h.
 
-A section of thickness h is peeled along a circle of radius R0 up to α_d = 90° (SPEC §6,
-S9; A_H = 0.1 GPa·nm³, r0 = 0.4 nm, the thick-film gap r_eq); w_T is the work of the
-line force, w_M that of the line moment, both normalised by w∞ = 30.66 mJ/m².
+A section of thickness h is peeled along a circle of radius R0 up to α_d = 90°
+(docs/theory.md §6, S9; A_H = 0.1 GPa·nm³, r0 = 0.4 nm, the thick-film gap r_eq); w_T is the
+work of the line force, w_M that of the line moment, both normalised by w∞ = 30.66 mJ/m².
 Parameters: h = 0.5, 1, 3, 10, 30 nm; R0 log-spaced over 1…1000 nm (61 radii; 7 in
 quick mode).
 
-Key numbers: the SPEC check at h = 10 nm, R0 = 50 nm (w_T/w∞ = 0.9136,
+Key numbers: the check of docs/theory.md §6 at h = 10 nm, R0 = 50 nm (w_T/w∞ = 0.9136,
 w_M/w∞ = 0.0856); for each h the total (w_T + w_M)/w∞ at R0 = 1000 nm (→ 1 for
 h ≳ 3 nm, well below 1 under h ≈ 1 nm); and the ratio h/R0 at which w_M reaches 5 % of
-the total (SPEC: about 0.1), found by root finding in log R0, not read off the grid.
+the total (theory §6: about 0.1), found by root finding in log R0, not read off the grid.
 
 Run: ``peelcont study partial-work-radius [--quick]`` or
 ``python studies/partial_work_radius.py [--quick] [--out DIR]``.
@@ -39,7 +39,7 @@ QUICK_RADII = np.logspace(0.0, 3.0, 7)
 #: Final peeling angle, rad.
 ALPHA_D = math.pi / 2
 
-#: SPEC §6 check point (h, R0), nm.
+#: docs/theory.md §6 check point (h, R0), nm.
 CHECK = (10.0, 50.0)
 
 #: Share of w_M in the total whose crossing is reported.

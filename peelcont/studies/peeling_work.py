@@ -1,9 +1,9 @@
 """Table 1: peeling work up to the snap-off point for each E/E0 of Fig 8a, both ways.
 
-The strips of Fig 8a (``stiffness-curves``: the gecko scene of SPEC §3 with
+The strips of Fig 8a (``stiffness-curves``: the gecko scene of docs/theory.md §3 with
 E/E0 = 0.1, 0.3, 1, 3, 10, 100, 1e3, 1e4, A_H = A_H0, 300 elements, Δu ≤ 0.25 nm),
-each traced from u = 0 to its snap-off point (SPEC §8: the first loss of stability),
-and the peeling work computed two ways:
+each traced from u = 0 to its snap-off point (docs/theory.md §8: the first loss of
+stability), and the peeling work computed two ways:
 
 - ``W_integral`` = ∫_0^{u_s} P du along the stable branch (Hermite quadrature of each
   step from its end values and slopes, up to the located snap-off point);
@@ -11,11 +11,11 @@ and the peeling work computed two ways:
   system is conservative, so the two must agree; their relative difference measures the
   quadrature error of the integral and the consistency of energy, residual and reaction.
 
-Also listed: the snap-off u, the work over the limit work w∞ L_c = 4.5997 nJ/m (SPEC
+Also listed: the snap-off u, the work over the limit work w∞ L_c = 4.5997 nJ/m (theory
 §6: the adhesion energy of the whole adhesive length), and the split of W_energy into
 the adhesion released, Π_c(s) − Π_c(0), and the elastic energy stored at the snap-off,
 Π_int(s) (Π_int(0) = 0: the initial strip is flat and unstrained). The initial adhesion
-energy Π_c(0) is checked against the flat film's −w_h L_c (SPEC §6, finite h).
+energy Π_c(0) is checked against the flat film's −w_h L_c (docs/theory.md §6, finite h).
 
 The work exceeds w∞ L_c for 0.3 ≤ E/E0 ≤ 100: the stored elastic energy outweighs the
 adhesion still held at the snap-off. At E/E0 = 1e4 the snap-off is where the strip,
@@ -42,7 +42,7 @@ from peelcont.studies._sweep import strip_ratio, sweep_rows
 
 NAME = "peeling-work"
 
-#: Thickness and adhesive length of the strip, nm (SPEC §3).
+#: Thickness and adhesive length of the strip, nm (docs/theory.md §3).
 HEIGHT, ADHESIVE_LENGTH = 10.0, 150.0
 
 #: The strips: Fig 8a's (same settings as ``stiffness-curves``, so a test session
@@ -128,12 +128,12 @@ def plot(result):
     left.semilogx(ratios, [r["elastic_energy_at_snap_off"] for r in rows], "^--", ms=4,
                   label="elastic energy stored Π_int(s)")
     left.axhline(result["key"]["limit_work"], color="k", ls=":", lw=1,
-                 label="w∞ L_c (SPEC §6)")
+                 label="w∞ L_c (docs/theory.md §6)")
     left.set(xlabel="E / E0", ylabel="energy (nJ/m)",
              title="Table 1: peeling work up to the snap-off point")
     right.loglog(ratios, [max(r["relative_difference"], 1e-16) for r in rows], "o-")
     right.set(xlabel="E / E0", ylabel="|∫P du − ΔΠ| / |ΔΠ|",
-              title="energy identity (SPEC §8)")
+              title="energy identity (docs/theory.md §8)")
     for ax in (left, right):
         ax.grid(alpha=0.3, which="both")
     left.legend(fontsize="small")

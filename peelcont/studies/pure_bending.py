@@ -1,16 +1,16 @@
-"""Pure-bending peel: the end moment's plateau against SPEC §6's analytic moment.
+"""Pure-bending peel: the end moment's plateau against the analytic moment of theory §6.
 
-Scene ``pure-bending``: the gecko strip of SPEC §3 (E = 2 GPa, h = 10 nm, L = 200 nm,
+Scene ``pure-bending``: the gecko strip of theory §3 (E = 2 GPa, h = 10 nm, L = 200 nm,
 L_c = 150 nm) with its end rotation θ(L) prescribed up to 2.5 rad in steps of at most
 0.01 rad, u_x(L) and u_y(L) free, u_x(0) = 0; the reaction is the end moment M. Meshes
 of 150, 300 (the scene's), 600 and 1200 elements (quick mode: 300, steps up to 0.02 rad).
 
 An inextensible strip peeled by a moment alone detaches along a circle of radius
 R0 = EI/M, and the energy balance of the advancing front, M²/(2 EI) = w, gives the
-plateau M = E h² √(w / (6 E h)) = 3.1971 nN with SPEC's thick-film w∞ (R0 = 52.13 nm).
-The model's film of finite thickness adheres with w_h = 0.08 % less than w∞ (the upper
-face's attraction, ``work_of_adhesion_finite_h``), so its exact plateau is 0.04 % lower;
-both references are reported.
+plateau M = E h² √(w / (6 E h)) = 3.1971 nN with the thick-film w∞ of docs/theory.md §6
+(R0 = 52.13 nm). The model's film of finite thickness adheres with w_h = 0.08 % less than w∞
+(the upper face's attraction, ``work_of_adhesion_finite_h``), so its exact plateau is 0.04 %
+lower; both references are reported.
 
 The front is where the bottom face leaves the maximum-tension gap 5^(−1/6) r0, searched
 on the nodes of [0, L_c] from X = 0 upwards. The plateau moment is the median of M while
@@ -38,7 +38,7 @@ from peelcont.studies._common import figure, study_main, write_study
 
 NAME = "pure-bending"
 
-#: Young's modulus, GPa, and thickness, nm (SPEC §3, the scene's values).
+#: Young's modulus, GPa, and thickness, nm (docs/theory.md §3, the scene's values).
 E = 2.0
 HEIGHT = 10.0
 
@@ -160,7 +160,7 @@ def plot(result):
         on = front <= PLATEAU_WINDOW[1] + 25.0
         right.plot(np.array(c["theta"])[on], np.array(c["M"])[on] / key["M_analytic"] - 1,
                    color=f"C{i}", lw=1.2, label=f"{n} elements")
-    for value, style, label in ((key["M_analytic"], "--", "E h² √(w∞/(6Eh)) (SPEC §6)"),
+    for value, style, label in ((key["M_analytic"], "--", "E h² √(w∞/(6Eh)) (theory §6)"),
                                 (key["M_analytic_finite_h"], ":", "same with w_h")):
         left.axhline(value, color="k", ls=style, lw=0.9, label=label)
         right.axhline(value / key["M_analytic"] - 1, color="k", ls=style, lw=0.9, label=label)

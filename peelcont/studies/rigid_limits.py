@@ -1,14 +1,14 @@
 """Rigid limits: P∞,1 and the hinged strip's P∞,2(α) (S8) with its maximum; P∞,free (S8b).
 
-The reference strip (SPEC §3: L = 200 nm, h = 10 nm, L_c = 150 nm, A_H = 0.1 GPa·nm³,
-r0 = 0.4 nm) made rigid, in three ways (SPEC §6):
+The reference strip (docs/theory.md §3: L = 200 nm, h = 10 nm, L_c = 150 nm,
+A_H = 0.1 GPa·nm³, r0 = 0.4 nm) made rigid, in three ways (docs/theory.md §6):
 
 - lifted without rotating, P∞,1 = −L_c T_min: the whole adhesive length at the maximum
   tension at once;
 - hinged at its bottom-left corner and rotated by α, P(α) of (S8), whose maximum over α
-  is P∞,2 (SPEC: 6.5062 N/m at α ≈ 5.12e-4 rad);
+  is P∞,2 (docs/theory.md §6: 6.5062 N/m at α ≈ 5.12e-4 rad);
 - free, lift v and rotation α both free (S8b): its branch from u = 0 and its peak
-  P∞,free (SPEC: 5.529 N/m at u ≈ 0.133 nm), the limit the beam tends to as E → ∞.
+  P∞,free (theory §6: 5.529 N/m at u ≈ 0.133 nm), the limit the beam tends to as E → ∞.
 
 Curves over α log-spaced in 1e-6…1e-1 rad (121 angles; 26 in quick mode); the maxima
 are refined by the models themselves, so the key numbers do not depend on the grid.
@@ -38,7 +38,7 @@ from peelcont.studies._common import figure, study_main, write_study
 
 NAME = "rigid-limits"
 
-#: Strip length, thickness and adhesive length, nm (SPEC §3).
+#: Strip length, thickness and adhesive length, nm (docs/theory.md §3).
 LENGTH = 200.0
 HEIGHT = 10.0
 ADHESIVE_LENGTH = 150.0

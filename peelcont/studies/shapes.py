@@ -1,13 +1,13 @@
 """Fig 7: the deformed E0 strip at u = 0, at the force peak, at 50 and 100 nm and at snap-off.
 
-The gecko scene (SPEC §3: L = 200 nm, h = 10 nm, L_c = 150 nm, E = E0 = 2 GPa,
-A_H0 = 0.1 GPa·nm³, 300 elements) traced from u = 0 to its snap-off point (SPEC §8).
+The gecko scene (docs/theory.md §3: L = 200 nm, h = 10 nm, L_c = 150 nm, E = E0 = 2 GPa,
+A_H0 = 0.1 GPa·nm³, 300 elements) traced from u = 0 to its snap-off point (theory §8).
 The shapes are states of that branch: the initial equilibrium, the located reaction
 maximum, the located snap-off point (a fold), and the equilibria at exactly u = 50 and
 100 nm, re-solved by Newton at fixed u (:func:`peelcont.model.newton_at`) from the
 nearest state of the stable branch. Each is drawn to scale (equal axes, both faces:
-the axis ± (h/2) n, SPEC §4) above the substrate y ≤ 0, with the end of the adhesive
-part X = L_c marked.
+the axis ± (h/2) n, docs/theory.md §4) above the substrate y ≤ 0, with the end of the
+adhesive part X = L_c marked.
 
 Key numbers per shape: u, P, end rotation θ(L), the peel front (the largest X up to
 which the bottom face stays within 1 nm of the substrate), the gap of the free end,
@@ -15,9 +15,9 @@ energies, and the statics of the non-adhesive arm X ∈ [L_c, L]: no adhesion ac
 there, so each of its sections must carry exactly the end's force (0, P) and the moment
 P (x(L) − x) of it (``_branches.arm_statics``; an independent check of the discrete
 equilibrium, to round-off). The initial strip is flat: its gap is the finite-h film's
-(SPEC §6). The sharpest bend, at the peel front, has a radius close to the pure-bending
-radius R0 = h √(E h / (24 w∞)) = 52.13 nm (SPEC §6), the radius at which the bending
-energy EI κ²/2 stored per unit length peeled equals w∞; measured 1.12–1.22 R0, the
+(theory §6). The sharpest bend, at the peel front, has a radius close to the pure-bending
+radius R0 = h √(E h / (24 w∞)) = 52.13 nm (docs/theory.md §6), the radius at which the
+bending energy EI κ²/2 stored per unit length peeled equals w∞; measured 1.12–1.22 R0, the
 Lennard-Jones process zone spreading the bend. The free end slides towards the pulled
 one on the frictionless substrate (88 nm by the snap-off).
 

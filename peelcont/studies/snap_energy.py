@@ -1,10 +1,10 @@
 """Snap energy: the energy each Fig 8a strip releases when it snaps at its snap-off point.
 
 Beyond the paper. For E/E0 = 0.1, 0.3, 1, 3, 10, 100, 1e3, 1e4 (the gecko scene of
-SPEC §3, A_H = A_H0, 300 elements, 600 for E0/10 (see :data:`ELEMENTS`),
+docs/theory.md §3, A_H = A_H0, 300 elements, 600 for E0/10 (see :data:`ELEMENTS`),
 Δu ≤ 0.25 nm): under displacement control the strip cannot follow its branch past the
-snap-off point u_s (a fold: the first loss of stability, SPEC §8); it jumps at fixed
-u = u_s to another stable equilibrium, and the energy released (into vibration,
+snap-off point u_s (a fold: the first loss of stability, docs/theory.md §8); it jumps at
+fixed u = u_s to another stable equilibrium, and the energy released (into vibration,
 eventually heat) is
 
     ΔΠ = Π(snap-off state) − Π(stable state after, at u = u_s),   Π = Π_int + Π_c.
@@ -27,8 +27,8 @@ substrate unless u_s > L − y0; when it would touch (gap of its free end below
 :data:`DETACHED_GAP`), Newton relaxes the straight strip standing on its free end
 instead, and that state is reported if it converges and is stable.
 
-Check (the energy identity along the branch, SPEC §8): the system is conservative, so
-Π(after) − Π(snap-off) also equals the work ∫ P du along the branch from the snap-off
+Check (the energy identity along the branch, docs/theory.md §8): the system is conservative,
+so Π(after) − Π(snap-off) also equals the work ∫ P du along the branch from the snap-off
 point to the state after (unstable part included; the released energy is the area
 the branch encloses between u_s and its return). ``area_difference_over_peeling_work``
 compares the two, relative to the peeling work: the quadrature error of a work integral

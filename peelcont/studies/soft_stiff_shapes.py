@@ -1,7 +1,7 @@
 """Fig 9: shapes of the stiff/weak (E/A_H = 10 E0/A_H0) and soft/strong (A_H/E = 10 A_H0/E0) strip.
 
-Two strips of the gecko scene (SPEC §3, 300 elements): stiff/weak E = 10 E0 and
-soft/strong E = E0/10, both at A_H = A_H0. By the scaling identity (SPEC §8,
+Two strips of the gecko scene (docs/theory.md §3, 300 elements): stiff/weak E = 10 E0 and
+soft/strong E = E0/10, both at A_H = A_H0. By the scaling identity (docs/theory.md §8,
 Π(γE, A_H) = γ Π(E, A_H/γ)) the equilibrium shapes depend on E/A_H only, so these are
 also the shapes of E0 with A_H = A_H0/10 and 10 A_H0, with forces scaled by 1/10 and 10.
 (``adhesion-curves`` checks the identity on the force curves.)
@@ -15,8 +15,8 @@ What the figure shows: the stiff/weak strip lifts a long, gently curved arm and 
 early (u_s ≈ 68 nm), its free end barely sliding; the soft/strong one bends sharply at
 the front and peels Kendall-like, its arm nearly vertical, up to u_s ≈ 185 nm, while its
 adhered part slides towards the pulled end. The sharpest bend has a radius of order the
-pure-bending radius R0 = h √(E h / (24 w∞)) (SPEC §6: 16.5 nm and 165 nm, in the ratio
-√100 = 10 of the two strips), a little above it (the process zone spreads the bend);
+pure-bending radius R0 = h √(E h / (24 w∞)) (docs/theory.md §6: 16.5 nm and 165 nm, in the
+ratio √100 = 10 of the two strips), a little above it (the process zone spreads the bend);
 reported as ``min_curvature_radius_over_R0``.
 
 Quick mode: the stiff strip on 150 elements; the soft one on 300 (150 elements snap

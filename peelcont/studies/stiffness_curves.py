@@ -1,9 +1,9 @@
 """Fig 8a: peeling force P(u) of the gecko strip for E/E0 = 0.1, 0.3, 1, 3, 10, 100, 1e3, 1e4.
 
-The gecko scene (SPEC §3: L = 200 nm, h = 10 nm, L_c = 150 nm, E0 = 2 GPa,
+The gecko scene (docs/theory.md §3: L = 200 nm, h = 10 nm, L_c = 150 nm, E0 = 2 GPa,
 A_H = A_H0 = 0.1 GPa·nm³, r0 = 0.4 nm, 300 elements, Δu ≤ 0.25 nm) with E = ratio · E0,
-its right end lifted by u under displacement control (SPEC §8). Stable branch solid,
-unstable dashed, snap-off point (first loss of stability) starred.
+its right end lifted by u under displacement control (docs/theory.md §8). Stable branch
+solid, unstable dashed, snap-off point (first loss of stability) starred.
 
 Each branch is traced from u = 0 to a little past its snap-off point: on along the
 unstable branch for 10 % of the snap-off u in arc length, which shows the fold turning
@@ -18,17 +18,17 @@ symmetric-logarithmic P axis (linear for |P| < 1e-3 N/m), where the stiffest str
 snap-off (standing on its free end, P < 0) shows too.
 
 What to read off (the checks of ``tests/studies/test_fe_studies.py``): as E → 0 the
-peak tends to Kendall's 90° force (SPEC §6, 30.641 mN/m; 1.02 times it at E0/10); as
-E → ∞ it rises towards the free rigid strip's P∞,free = 5.529 N/m (S8b) and its u
+peak tends to Kendall's 90° force (docs/theory.md §6, 30.641 mN/m; 1.02 times it at E0/10);
+as E → ∞ it rises towards the free rigid strip's P∞,free = 5.529 N/m (S8b) and its u
 shrinks towards that limit's 0.133 nm. Strips with E ≥ 1e3 E0 also trace the lowest
-eigenvalue of K_qq, so that a near-singular point (SPEC §8) before the snap-off is
+eigenvalue of K_qq, so that a near-singular point (docs/theory.md §8) before the snap-off is
 reported: at 1e4 E0 the path passes a near-fold at u ≈ 1.7 nm without snapping, and the
 first loss of stability is only where the strip, pivoting on its free corner, stands up
 on its free end (u ≈ 195 nm).
 
-Soft strips need fine meshes (SPEC §8): with 150 elements E0/10 snaps early, element by
-element, at u ≈ 42 nm, right at its peak; 300 elements resolve it (600 elements move its
-peak by −0.2 % and its snap-off u by −0.005 %).
+Soft strips need fine meshes (docs/theory.md §8): with 150 elements E0/10 snaps early,
+element by element, at u ≈ 42 nm, right at its peak; 300 elements resolve it (600 elements
+move its peak by −0.2 % and its snap-off u by −0.005 %).
 
 Quick mode: E/E0 = 0.1 (300 elements, traced only to u = 60 nm, past its peak at 47 nm:
 tracing on to its snap-off is the long part of the full run), 1 and 1e4 (150 elements).
@@ -52,7 +52,7 @@ from peelcont.studies._common import figure, study_main, write_study
 
 NAME = "stiffness-curves"
 
-#: Strip geometry (SPEC §3), nm: for the analytic limits.
+#: Strip geometry (docs/theory.md §3), nm: for the analytic limits.
 LENGTH, HEIGHT, ADHESIVE_LENGTH = 200.0, 10.0, 150.0
 
 #: The strips: Fig 8a's E/E0 on the reference mesh.
@@ -68,7 +68,7 @@ SYMLOG_LINEAR = 1e-3
 
 
 def limits() -> dict:
-    """The analytic limits of the family (SPEC §6): Kendall at 90° and P∞,free."""
+    """The analytic limits of the family (docs/theory.md §6): Kendall at 90° and P∞,free."""
     free = rigid_free_strip(length=LENGTH, adhesive_length=ADHESIVE_LENGTH, hamaker=A_H0)
     return {"kendall_force_90": float(kendall_force(E0, HEIGHT, work_of_adhesion(A_H0),
                                                     math.pi / 2)),

@@ -1,1 +1,1 @@
-"""Tests of the analytic reference models (SPEC §6)."""
+"""Tests of the analytic reference models (docs/theory.md §6)."""

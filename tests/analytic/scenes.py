@@ -2,7 +2,7 @@
 
 from types import SimpleNamespace
 
-#: The SPEC §3 gecko strip.
+#: The docs/theory.md §3 gecko strip.
 GECKO = {"length": 200.0, "height": 10.0, "adhesive_length": 150.0,
          "E": 2.0, "nu": 0.2, "shear_factor": 5.0 / 6.0, "hamaker": 0.1, "r0": 0.4}
 

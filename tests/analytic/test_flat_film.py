@@ -1,4 +1,5 @@
-"""Flat film (SPEC §6): gaps, works of adhesion and maximum tension, from their definitions."""
+"""Flat film (docs/theory.md §6): gaps, works of adhesion and maximum tension, from their
+definitions."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""Kendall's peeling force (SPEC §6): energy balance, limits of SPEC §6 and Fig. 2."""
+"""Kendall's peeling force (theory §6): energy balance, limits of theory §6 and Fig. 2."""
 
 import math
 
@@ -29,7 +29,8 @@ def test_energy_balance(alpha, E, gamma):
 
 @pytest.mark.parametrize("gamma", [0.5, 2.0])
 def test_ratio_is_sqrt_gamma_at_zero_angle(gamma):
-    """SPEC §6: F/F_ref → √γ at α = 0, F_ref the force at w∞ and the same angle."""
+    """docs/theory.md §6: F/F_ref → √γ at α = 0, F_ref the force at w∞ and the
+    same angle."""
     ratio = kendall_force(2.0, 10.0, gamma * W_INF, 0.0) / kendall_force(2.0, 10.0, W_INF, 0.0)
     assert ratio == pytest.approx(math.sqrt(gamma), rel=1e-14)
 
@@ -37,7 +38,7 @@ def test_ratio_is_sqrt_gamma_at_zero_angle(gamma):
 @pytest.mark.parametrize("gamma", [0.5, 2.0])
 @pytest.mark.parametrize("alpha", [math.radians(30), math.pi / 2, math.pi])
 def test_ratio_tends_to_gamma_when_inextensible(alpha, gamma):
-    """SPEC §6: F/F_ref → γ when w/(E h) ≪ 1 − cos α, here 1.5e-9."""
+    """docs/theory.md §6: F/F_ref → γ when w/(E h) ≪ 1 − cos α, here 1.5e-9."""
     E = 2e6
     ratio = kendall_force(E, 10.0, gamma * W_INF, alpha) / kendall_force(E, 10.0, W_INF, alpha)
     assert ratio == pytest.approx(gamma, rel=1e-7)

@@ -1,5 +1,5 @@
-"""Partial work of adhesion (S9): SPEC check values and known behaviour, and the exact
-identity w_T + w_M = W(α_d) − W(0) that follows from F, M_c being −∇W."""
+"""Partial work of adhesion (S9): check values of docs/theory.md §6 and known behaviour, and
+the exact identity w_T + w_M = W(α_d) − W(0) that follows from F, M_c being −∇W."""
 
 import math
 
@@ -17,20 +17,20 @@ from peelcont.analytic import (
     work_of_adhesion,
 )
 
-from .spec_values import PARTIAL_WORK_CHECK, assert_matches_spec
+from .theory_values import PARTIAL_WORK_CHECK, assert_matches_theory
 
 W_INF = work_of_adhesion()
 
 
 @pytest.mark.parametrize("gap_choice", ["thick film (S9 as written)", "finite h"])
-def test_spec_check_values(gap_choice):
-    """SPEC §6: h = 10, R0 = 50, α_d = π/2 → w_T/w∞ = 0.9136, w_M/w∞ = 0.0856 (with
-    either gap: they differ by ~1e-7, below the check's four decimals)."""
+def test_theory_check_values(gap_choice):
+    """docs/theory.md §6: h = 10, R0 = 50, α_d = π/2 → w_T/w∞ = 0.9136, w_M/w∞ = 0.0856
+    (with either gap: they differ by ~1e-7, below the check's four decimals)."""
     h, R0 = PARTIAL_WORK_CHECK["h"], PARTIAL_WORK_CHECK["R0"]
     gap = None if gap_choice.startswith("thick") else equilibrium_gap_finite_h(h)
     w = partial_work(h, R0, math.pi / 2, gap=gap)
-    assert_matches_spec(w.w_T / W_INF, PARTIAL_WORK_CHECK["w_T"], approximate=True)
-    assert_matches_spec(w.w_M / W_INF, PARTIAL_WORK_CHECK["w_M"], approximate=True)
+    assert_matches_theory(w.w_T / W_INF, PARTIAL_WORK_CHECK["w_T"], approximate=True)
+    assert_matches_theory(w.w_M / W_INF, PARTIAL_WORK_CHECK["w_M"], approximate=True)
 
 
 def _energy(r_m, alpha, h):
@@ -74,13 +74,13 @@ def test_against_direct_quadrature_of_s9(h, R0):
 @pytest.mark.parametrize("R0", [5.0, 50.0, 500.0])
 @pytest.mark.parametrize("h", [3.0, 5.0, 10.0, 30.0])
 def test_total_tends_to_work_of_adhesion(h, R0):
-    """SPEC §6: w_T + w_M → w∞ for h ≳ 3 nm (here within 2 %)."""
+    """docs/theory.md §6: w_T + w_M → w∞ for h ≳ 3 nm (here within 2 %)."""
     w = partial_work(h, R0)
     assert (w.w_T + w.w_M) / W_INF == pytest.approx(1.0, abs=0.02)
 
 
 def test_thin_film_total_falls_below():
-    """SPEC §6: below h ≈ 1 nm the total falls well below w∞."""
+    """docs/theory.md §6: below h ≈ 1 nm the total falls well below w∞."""
     w = partial_work(0.5, 50.0)
     assert (w.w_T + w.w_M) / W_INF < 0.9
 
@@ -88,14 +88,14 @@ def test_thin_film_total_falls_below():
 @pytest.mark.parametrize("h, R0, above", [(10, 50, True), (2, 10, True), (1, 5, True),
                                           (2.5, 50, False), (10, 200, False)])
 def test_moment_share_grows_with_h_over_R0(h, R0, above):
-    """SPEC §6: w_M exceeds 5 % of the total when h/R0 > 0.1 (here checked at h/R0 = 0.2
-    and 0.05; the crossing itself is near h/R0 ≈ 0.12)."""
+    """docs/theory.md §6: w_M exceeds 5 % of the total when h/R0 > 0.1 (here checked at
+    h/R0 = 0.2 and 0.05; the crossing itself is near h/R0 ≈ 0.12)."""
     w = partial_work(h, R0)
     assert (w.w_M / (w.w_T + w.w_M) > 0.05) is above
 
 
 def test_saturation_in_peeling_angle():
-    """SPEC §6: saturation needs α_d ≳ 20°; the works only grow with α_d."""
+    """docs/theory.md §6: saturation needs α_d ≳ 20°; the works only grow with α_d."""
     degrees = [2, 5, 10, 20, 30, 45, 60, 90]
     works = np.array([partial_work(10.0, 50.0, math.radians(d)) for d in degrees])
     full = works[-1]

@@ -1,4 +1,5 @@
-"""Pure-bending peel (SPEC §6): the moment and radius against EI and the energy balance."""
+"""Pure-bending peel (docs/theory.md §6): the moment and radius against EI and the
+energy balance."""
 
 import pytest
 

@@ -1,4 +1,4 @@
-"""reference_values and its table: every SPEC §6 row, JSON, the table layout, the CLI."""
+"""reference_values and its table: every theory §6 row, JSON, the table layout, the CLI."""
 
 import json
 import math
@@ -19,7 +19,7 @@ from peelcont.analytic import (
 from peelcont.analytic.reference_rows import REFERENCE_ROWS
 
 from .scenes import make_scene
-from .spec_values import SPEC_TABLE, assert_matches_spec
+from .theory_values import THEORY_TABLE, assert_matches_theory
 
 REQUIRED_KEYS = {
     "work_of_adhesion", "equilibrium_gap", "equilibrium_gap_finite_h", "kendall_force_90",
@@ -29,12 +29,12 @@ REQUIRED_KEYS = {
 }
 
 
-@pytest.mark.parametrize("key, stated, factor, approximate", SPEC_TABLE,
-                         ids=[row[0] for row in SPEC_TABLE])
-def test_spec_table_row(gecko_reference, key, stated, factor, approximate):
-    """Each SPEC §6 value: relative 1e-4, or half a unit in its last digit where SPEC
-    says ≈ (spec_values docstring)."""
-    assert_matches_spec(gecko_reference[key], stated, factor, approximate)
+@pytest.mark.parametrize("key, stated, factor, approximate", THEORY_TABLE,
+                         ids=[row[0] for row in THEORY_TABLE])
+def test_theory_table_row(gecko_reference, key, stated, factor, approximate):
+    """Each docs/theory.md §6 value: relative 1e-4, or half a unit in its last digit where
+    docs/theory.md §6 says ≈ (theory_values docstring)."""
+    assert_matches_theory(gecko_reference[key], stated, factor, approximate)
 
 
 def test_keys_types_and_json(gecko_reference):

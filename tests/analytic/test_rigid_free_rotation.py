@@ -17,7 +17,7 @@ from peelcont.analytic import (
     traction_star,
 )
 
-from .spec_values import assert_matches_spec
+from .theory_values import assert_matches_theory
 
 GECKO = dict(length=200.0, height=10.0, adhesive_length=150.0)
 
@@ -71,7 +71,7 @@ def test_maximum_is_stationary():
     best = rigid_free_rotation(**GECKO)
     for factor in (0.99, 0.999, 1.001, 1.01):
         assert free_rotation_force(best.angle * factor, **GECKO) < best.force
-    assert_matches_spec(best.angle, "5.12e-4", approximate=True)
+    assert_matches_theory(best.angle, "5.12e-4", approximate=True)
 
 
 @pytest.mark.parametrize("gamma", [0.1, 10.0])

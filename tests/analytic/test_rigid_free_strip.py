@@ -12,7 +12,7 @@ from peelcont.analytic import (
     traction,
 )
 
-from .spec_values import assert_matches_spec
+from .theory_values import assert_matches_theory
 
 GECKO = dict(length=200.0, adhesive_length=150.0)
 
@@ -29,9 +29,9 @@ def branch():
 
 @pytest.mark.parametrize("field, stated", [("force", "5.529"), ("u", "0.133"),
                                            ("v", "-0.028")])
-def test_peak_matches_spec(peak, field, stated):
-    """SPEC §6 / (S8b): 5.529 N/m at u ≈ 0.133 nm, v ≈ −0.028 nm."""
-    assert_matches_spec(getattr(peak, field), stated, approximate=True)
+def test_peak_matches_theory(peak, field, stated):
+    """docs/theory.md §6 / (S8b): 5.529 N/m at u ≈ 0.133 nm, v ≈ −0.028 nm."""
+    assert_matches_theory(getattr(peak, field), stated, approximate=True)
 
 
 def test_peak_geometry(peak):

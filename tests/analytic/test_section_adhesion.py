@@ -77,7 +77,7 @@ def test_continuous_across_series_switch(r_m, h):
 
 @pytest.mark.parametrize("r_m, h", [(5.5, 10.0), (0.6, 0.5)])
 def test_vertical_section_limit(r_m, h):
-    """cos θ = 0: W = h T(r_M), F = −h T'(r_M), M_c = 0 (SPEC §5 hazards)."""
+    """cos θ = 0: W = h T(r_M), F = −h T'(r_M), M_c = 0 (docs/theory.md §5 hazards)."""
     energy, force, moment = section_adhesion(r_m, math.pi / 2, h)
     assert float(energy) == pytest.approx(h * traction(r_m), rel=1e-14)
     assert float(force) == pytest.approx(-h * traction_derivative(r_m, 1), rel=1e-14)

@@ -1,7 +1,7 @@
 """The lowest eigenvalues the engine reports along a gecko branch — warm-started from
-the previous point's eigenvectors — are those of the tangent at each state (SPEC §8),
-checked against LAPACK's dense-band eigensolver, on the stable part, past the snap-off
-(K indefinite) and at the located near-singular points."""
+the previous point's eigenvectors — are those of the tangent at each state
+(docs/theory.md §8), checked against LAPACK's dense-band eigensolver, on the stable part,
+past the snap-off (K indefinite) and at the located near-singular points."""
 
 import numpy as np
 import scipy.linalg

@@ -1,8 +1,8 @@
-"""The gecko strip's branch (SPEC §3, §8) against independent references.
+"""The gecko strip's branch (docs/theory.md §3, §8) against independent references.
 
 References: a dense displacement-controlled Newton solve (same model, no continuation),
-the energy identity, Kendall's 90° force (SPEC §6, soft limit), the free rigid strip's
-P∞,free (SPEC S8b, stiff limit).
+the energy identity, Kendall's 90° force (docs/theory.md §6, soft limit), the free rigid
+strip's P∞,free (docs/theory.md S8b, stiff limit).
 """
 
 from __future__ import annotations
@@ -14,8 +14,8 @@ import pytest
 
 from tests.branches.common import E0, march, no_nan, traced
 
-KENDALL_90 = 30.641e-3   # N/m, SPEC §6
-P_INF_FREE = 5.529       # N/m, SPEC §6 (S8b)
+KENDALL_90 = 30.641e-3   # N/m, docs/theory.md §6
+P_INF_FREE = 5.529       # N/m, docs/theory.md §6 (S8b)
 SNAP = ('continuation.stop="snap-off"',)
 
 

@@ -1,5 +1,5 @@
-"""Hard cases of SPEC §9: each traced branch has no NaN, a converged corrector at every
-point, the reference settings' snap-off point, and the energy identity.
+"""Hard cases of docs/theory.md §9: each traced branch has no NaN, a converged corrector at
+every point, the reference settings' snap-off point, and the energy identity.
 
 Cheap variants run by default; the full ones are marked ``slow``.
 """

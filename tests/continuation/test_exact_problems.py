@@ -19,7 +19,7 @@ import pytest
 
 from peelcont.continuation import continuation
 from tests.continuation.options_exact import exact_options
-from tests.problems.catalog import SPECIAL
+from tests.problems.catalog import WITH_EVENTS
 
 VARIANTS = {
     "deflated": {},
@@ -59,14 +59,14 @@ def branches():
     def get(name, variant):
         key = (name, variant)
         if key not in cache:
-            p = SPECIAL[name]()
+            p = WITH_EVENTS[name]()
             cache[key] = (p, run(p, **VARIANTS[variant]))
         return cache[key]
     return get
 
 
 @pytest.mark.parametrize("variant", sorted(VARIANTS))
-@pytest.mark.parametrize("name", sorted(SPECIAL))
+@pytest.mark.parametrize("name", sorted(WITH_EVENTS))
 def test_branch_is_complete_and_exact(branches, name, variant):
     p, b = branches(name, variant)
     assert b.status == "finished", b.message
@@ -84,7 +84,7 @@ def test_branch_is_complete_and_exact(branches, name, variant):
 
 
 @pytest.mark.parametrize("variant", sorted(VARIANTS))
-@pytest.mark.parametrize("name", sorted(SPECIAL))
+@pytest.mark.parametrize("name", sorted(WITH_EVENTS))
 def test_special_points_are_the_exact_ones(branches, name, variant):
     p, b = branches(name, variant)
     found = [sp for sp in b.special_points if sp.kind != "snap-off"]
@@ -102,7 +102,7 @@ def test_special_points_are_the_exact_ones(branches, name, variant):
 
 
 @pytest.mark.parametrize("variant", sorted(VARIANTS))
-@pytest.mark.parametrize("name", sorted(SPECIAL))
+@pytest.mark.parametrize("name", sorted(WITH_EVENTS))
 def test_snap_off_point_and_stability(branches, name, variant):
     p, b = branches(name, variant)
     ex = p.snap_off
@@ -124,7 +124,7 @@ def test_snap_off_point_and_stability(branches, name, variant):
     assert flips.tolist() == singular
 
 
-@pytest.mark.parametrize("name", sorted(SPECIAL))
+@pytest.mark.parametrize("name", sorted(WITH_EVENTS))
 def test_large_steps_do_not_jump_branches(branches, name):
     p, fine = branches(name, "dense-output")
     _, coarse = branches(name, "large-steps")
@@ -139,8 +139,8 @@ def test_large_steps_do_not_jump_branches(branches, name):
     assert len(coarse) < len(fine)
 
 
-WITH_MINIMA = sorted(n for n in SPECIAL
-                     if any(e.kind == "near-singular" for e in SPECIAL[n]().expected))
+WITH_MINIMA = sorted(n for n in WITH_EVENTS
+                     if any(e.kind == "near-singular" for e in WITH_EVENTS[n]().expected))
 
 
 @pytest.mark.parametrize("name", WITH_MINIMA)
@@ -153,7 +153,7 @@ def test_near_singular_minima_cost_few_solves_and_tightening_changes_nothing(bra
     p, b = branches(name, "deflated")
     minima = [sp for sp in b.special_points if sp.kind == "near-singular"]
     assert minima
-    tight = run(SPECIAL[name](), minimum_tolerance=1e-9)
+    tight = run(WITH_EVENTS[name](), minimum_tolerance=1e-9)
     tight_minima = [sp for sp in tight.special_points if sp.kind == "near-singular"]
     assert len(tight_minima) == len(minima)
     for sp, st in zip(minima, tight_minima):

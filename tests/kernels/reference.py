@@ -1,5 +1,5 @@
 """Independent references for the generated kernels: the same sympy expressions
-evaluated with mpmath at 50 significant digits, and the SPEC §5 laws written out."""
+evaluated with mpmath at 50 significant digits, and the theory §5 laws written out."""
 
 from __future__ import annotations
 
@@ -48,7 +48,7 @@ def beam_reference(shear: bool):
     return ref
 
 
-# SPEC §5 laws written out independently of symbolic/ (numpy, double precision).
+# docs/theory.md §5 laws written out independently of symbolic/ (numpy, double precision).
 def T(r, A=0.1, r0=0.4):
     q = r0 / r
     return A / (2 * math.pi * r0**3) * (q**9 / 45 - q**3 / 3)

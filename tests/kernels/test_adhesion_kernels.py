@@ -1,4 +1,4 @@
-"""Generated adhesion kernels (S6) against mpmath, finite differences and SPEC §5."""
+"""Generated adhesion kernels (S6) against mpmath, finite differences and theory §5."""
 
 from __future__ import annotations
 
@@ -149,7 +149,7 @@ def test_gradient_and_hessian_against_finite_differences(stem, x):
 @pytest.mark.parametrize("th", [0.0, 0.3, -0.7, 1.2, 1.5, 2.5, -2.9])
 @pytest.mark.parametrize("rM", [5.3, 6.5, 12.0, 40.0])
 def test_line_force_and_moment_identities(rM, th):
-    """−∂W/∂r_M = (T(r1) − T(r2))/cos θ and −∂W/∂θ = M_c (SPEC §5)."""
+    """−∂W/∂r_M = (T(r1) − T(r2))/cos θ and −∂W/∂θ = M_c (docs/theory.md §5)."""
     h = 10.0
     c = math.cos(th)
     if rM - 0.5 * h * abs(c) < 0.25:
@@ -211,7 +211,7 @@ def test_closed_form_equals_thickness_quadrature(gap, th):
 
 def test_flat_section_at_equilibrium_gap_is_minus_work_of_adhesion():
     """θ = 0, r1 = r_eq: W = −w∞ exactly for the thick film, and −w∞ + V(r_eq + h) with
-    the upper face (SPEC §5, §6)."""
+    the upper face (docs/theory.md §5, §6)."""
     A, r0, h = 0.1, 0.4, 10.0
     r_eq = 15 ** (-1 / 6) * r0
     w_inf = 15 ** (1 / 3) * A / (16 * math.pi * r0**2)

@@ -1,4 +1,5 @@
-"""Generated LJ laws (S3–S5) against the SPEC formulas and their defining relations."""
+"""Generated LJ laws (S3–S5) against the formulas of docs/theory.md §5 and their defining
+relations."""
 
 import math
 
@@ -10,7 +11,7 @@ from tests.kernels.reference import T, T_star, V, relerr
 
 
 @pytest.mark.parametrize("r", [0.2, 0.254709, 0.4, 1.0, 7.5, 200.0])
-def test_laws_match_spec(r):
+def test_laws_match_theory(r):
     # T vanishes at r_eq by cancellation of its two terms: floor at their size
     assert relerr(gen.lj_energy_density(r, 0.1, 0.4), T(r), floor=0.1) <= 1e-14
     assert relerr(gen.lj_first_moment(r, 0.1, 0.4), T_star(r)) <= 1e-14
@@ -29,7 +30,7 @@ def test_derivative_relations(r):
 
 def test_equilibrium_distance_and_maximum_tension():
     """B vanishes at r = 5^(−1/6) r0, where T takes its minimum T_min = −√5 A/(9π r0³)
-    (SPEC §6: −0.123570 GPa)."""
+    (docs/theory.md §6: −0.123570 GPa)."""
     r_star = 5 ** (-1 / 6) * 0.4
     assert abs(gen.lj_body_force(r_star, 0.1, 0.4)) < 1e-13
     assert relerr(gen.lj_energy_density(r_star, 0.1, 0.4), -0.123570) <= 1e-5

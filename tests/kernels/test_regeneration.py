@@ -1,4 +1,4 @@
-"""The committed kernels are exactly what symbolic/ generates (SPEC §7)."""
+"""The committed kernels are exactly what symbolic/ generates (docs/theory.md §7)."""
 
 import os
 import subprocess

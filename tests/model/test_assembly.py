@@ -1,4 +1,4 @@
-"""Assembled residual and tangent of the whole strip (SPEC S2, S7, §8)."""
+"""Assembled residual and tangent of the whole strip (docs/theory.md S2, S7, §8)."""
 
 from __future__ import annotations
 
@@ -138,7 +138,7 @@ def test_rigid_horizontal_translation_costs_nothing():
 
 
 def test_no_horizontal_reaction_at_equilibrium():
-    """At equilibrium the reaction of the u_x(L) = 0 support vanishes (SPEC §3)."""
+    """At equilibrium the reaction of the u_x(L) = 0 support vanishes (theory §3)."""
     from peelcont.model import newton_at
     p = problem(elements=60)
     q0, _ = p.initial_state()

@@ -19,7 +19,7 @@ REPO = Path(__file__).resolve().parents[2]
 
 
 def finite_h_gap(h=10.0, A=0.1, r0=0.4):
-    """Root of T(r1) − T(r1 + h) = 0 near r_eq (SPEC §6), written out independently."""
+    """Root of T(r1) − T(r1 + h) = 0 near r_eq (theory §6), written out independently."""
     r_eq = 15 ** (-1 / 6) * r0
     return brentq(lambda r: T(r, A, r0) - T(r + h, A, r0), 0.9 * r_eq, 1.1 * r_eq, xtol=1e-15)
 
@@ -47,7 +47,7 @@ def test_thick_film_settles_at_r_eq():
 
 @pytest.mark.parametrize("gamma", [10.0, 0.1])
 def test_scaling_identity_on_a_deformed_state(gamma):
-    """P(γE, A_H) = γ P(E, A_H/γ) at equal u (SPEC §8): exact at every state."""
+    """P(γE, A_H) = γ P(E, A_H/γ) at equal u (docs/theory.md §8): exact at every state."""
     a = problem(elements=40, material={"E": 2.0 * gamma})
     b = problem(elements=40, adhesion={"hamaker": 0.1 / gamma})
     q, lam = deformed_state(a, np.random.default_rng(21))
@@ -179,7 +179,7 @@ def test_force_scale_follows_adhesion_and_the_stiffness_round_off_floor():
 
     soft = problem(elements=300)
     le = 200 / 300
-    t_min = math.sqrt(5) * 0.1 / (9 * math.pi * 0.4**3)  # SPEC §6: 0.123570 GPa
+    t_min = math.sqrt(5) * 0.1 / (9 * math.pi * 0.4**3)  # docs/theory.md §6: 0.123570 GPa
     assert math.isclose(soft.force_scale(), le * t_min, rel_tol=1e-12)
     tol = soft.scene.continuation.tolerance
     opts = ContinuationOptions(tolerance=tol)

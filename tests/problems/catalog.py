@@ -9,7 +9,7 @@ from tests.problems.snap_through import SnapThrough1D
 from tests.problems.von_mises import SteepVonMisesLoad, VonMisesLoad, VonMisesSpring
 
 #: Problems with special points to locate (name -> factory).
-SPECIAL = {
+WITH_EVENTS = {
     "snap-through-1dof": SnapThrough1D,
     "von-mises-load": VonMisesLoad,
     "von-mises-spring": VonMisesSpring,
@@ -28,4 +28,4 @@ EDGE = {"barrier": Barrier, "fold-start": FoldStart}
 HARD = {"close-fold-cubic": CloseFoldCubic, "sine-load": lambda: SineLoad(1.01),
         "sine-load-scaled": lambda: Scaled(SineLoad(1.5), 1e-3, 1e2)}
 
-ALL = {**SPECIAL, **EDGE, **HARD}
+ALL = {**WITH_EVENTS, **EDGE, **HARD}

@@ -38,7 +38,7 @@ def test_builtin_scene_puts_the_adhesive_end_on_a_node(name):
     assert nodes == pytest.approx(round(nodes), abs=1e-9)
 
 
-def test_gecko_is_the_reference_strip_of_spec_3():
+def test_gecko_is_the_reference_strip_of_theory_3():
     scene = load_scene("gecko")
     assert scene.geometry == Geometry(length=200, height=10, adhesive_length=150)
     assert scene.material == Material(E=2, nu=0.2, shear_factor=5 / 6)
@@ -62,7 +62,7 @@ def test_pure_bending_is_the_gecko_strip_under_rotation_control():
     assert scene.continuation.stop == "lambda_max"
     assert 1.5 <= scene.continuation.lambda_max <= 3.0            # rad
     assert scene.continuation.max_lambda_step == 0.01             # rad
-    # the plateau starts when the 50 nm free arm is bent to R0 = 52.13 nm (SPEC §6)
+    # the plateau starts when the 50 nm free arm is bent to R0 = 52.13 nm (theory §6)
     assert scene.continuation.lambda_max > (scene.geometry.length
                                             - scene.geometry.adhesive_length) / 52.13
 
@@ -73,7 +73,7 @@ def test_kendall_angle_is_a_soft_strip_under_force_control_at_45_degrees():
     assert scene.loading.angle == 45.0
     assert scene.material.E == 0.2
     assert scene.mesh.elements == 600
-    # Kendall's force (SPEC §6) lies well inside the continuation's lambda range
+    # Kendall's force (docs/theory.md §6) lies well inside the continuation's lambda range
     w = 15 ** (1 / 3) * scene.adhesion.hamaker / (16 * math.pi * scene.adhesion.r0**2)
     c = 1 - math.cos(math.radians(scene.loading.angle))
     kendall = scene.EA * (math.sqrt(c * c + 2 * w / scene.EA) - c)

@@ -52,10 +52,10 @@ def test_every_key_is_documented_in_the_class_docstring(cls):
         assert f"\n    {name} : " in doc, f"{cls.__name__}.{name} missing from Parameters"
 
 
-# --- derived stiffnesses (SPEC §3) ---------------------------------------------------
+# --- derived stiffnesses (docs/theory.md §3) ----------------------------------------------
 
 
-def test_gecko_stiffnesses_are_the_spec_numbers():
+def test_gecko_stiffnesses_are_the_theory_numbers():
     scene = Scene()
     assert scene.EA == pytest.approx(20.0, rel=1e-15)           # N/m
     assert scene.EI == pytest.approx(166.6666666666667, rel=1e-14)  # nN nm
@@ -82,7 +82,7 @@ def test_stiffness_formulas(E, h, nu, k_s, elements):
     assert scene.G == pytest.approx(G)
     assert scene.GA_s == pytest.approx(k_s * G * h)
     assert scene.element_length == pytest.approx(200.0 / elements)
-    # E itself, not the plane-strain modulus E / (1 - nu^2) (SPEC §3)
+    # E itself, not the plane-strain modulus E / (1 - nu^2) (docs/theory.md §3)
     if nu != 0:
         assert scene.EA != pytest.approx(E * h / (1 - nu**2))
 
@@ -166,7 +166,7 @@ def test_out_of_range_value_names_the_key_path(cls, kwargs, path, fragment):
     assert "\n" not in message
 
 
-def test_out_of_range_message_reads_like_the_spec_example():
+def test_out_of_range_message_names_the_allowed_range():
     with pytest.raises(SceneError, match=r"^material\.nu = 0\.7: must satisfy -1 < nu < 0\.5$"):
         Material(nu=0.7)
 

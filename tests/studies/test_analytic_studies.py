@@ -1,9 +1,10 @@
 """The analytic studies of issue 5 in quick mode, and the ``peelcont study`` command.
 
-Every reference is SPEC §6 (its table as transcribed once in
-``tests/analytic/spec_values.py``) or physics that SPEC states; none is a study's own
-earlier output. The key numbers do not depend on the grid (maxima and crossings are
-refined by root finding), so the quick runs are checked against the full SPEC digits.
+Every reference is docs/theory.md §6 (its table as transcribed once in
+``tests/analytic/theory_values.py``) or physics that docs/theory.md states; none is a
+study's own earlier output. The key numbers do not depend on the grid (maxima and crossings
+are refined by root finding), so the quick runs are checked against the full digits of
+docs/theory.md §6.
 """
 
 from __future__ import annotations
@@ -25,7 +26,7 @@ import peelcont
 from peelcont import studies_cli
 from peelcont.cli import main
 
-from ..analytic.spec_values import PARTIAL_WORK_CHECK, SPEC_TABLE, assert_matches_spec
+from ..analytic.theory_values import PARTIAL_WORK_CHECK, THEORY_TABLE, assert_matches_theory
 from tests.studies.contract import assert_follows_contract
 
 #: The source checkout these tests run in (its studies/ holds the scripts).
@@ -34,19 +35,22 @@ REPOSITORY = Path(__file__).resolve().parents[2]
 ANALYTIC = ("kendall", "partial-work-radius", "partial-work-height", "partial-work-angle",
             "rigid-limits")
 
-SPEC = {key: (stated, factor, approximate) for key, stated, factor, approximate in SPEC_TABLE}
+THEORY = {key: (stated, factor, approximate)
+          for key, stated, factor, approximate in THEORY_TABLE}
 
 
-def assert_spec(value, key):
-    stated, factor, approximate = SPEC[key]
-    assert_matches_spec(value, stated, factor, approximate)
+def assert_theory(value, key):
+    stated, factor, approximate = THEORY[key]
+    assert_matches_theory(value, stated, factor, approximate)
 
 
 def assert_check_values(check):
-    """SPEC §6 (S9) check: h = 10 nm, R0 = 50 nm, α_d = π/2."""
+    """docs/theory.md §6 (S9) check: h = 10 nm, R0 = 50 nm, α_d = π/2."""
     assert (check["h"], check["R0"]) == (PARTIAL_WORK_CHECK["h"], PARTIAL_WORK_CHECK["R0"])
-    assert_matches_spec(check["w_T_over_w_inf"], PARTIAL_WORK_CHECK["w_T"], approximate=True)
-    assert_matches_spec(check["w_M_over_w_inf"], PARTIAL_WORK_CHECK["w_M"], approximate=True)
+    assert_matches_theory(check["w_T_over_w_inf"], PARTIAL_WORK_CHECK["w_T"],
+                          approximate=True)
+    assert_matches_theory(check["w_M_over_w_inf"], PARTIAL_WORK_CHECK["w_M"],
+                          approximate=True)
 
 
 @functools.cache
@@ -81,20 +85,20 @@ def test_write_produces_csv_json_png_atomically(name, tmp_path):
 
 # --- kendall (Fig 2) ----------------------------------------------------------------
 
-def test_kendall_matches_spec():
+def test_kendall_matches_theory():
     key = quick("kendall")["key"]
-    assert_spec(key["w_inf"], "work_of_adhesion")
-    assert_spec(key["w_inf_over_Eh"], "work_of_adhesion_over_Eh")
-    assert_spec(key["force_90"], "kendall_force_90")
+    assert_theory(key["w_inf"], "work_of_adhesion")
+    assert_theory(key["w_inf_over_Eh"], "work_of_adhesion_over_Eh")
+    assert_theory(key["force_90"], "kendall_force_90")
     assert key["force_90_by_gamma"]["gamma=1"] == key["force_90"]
 
 
 def test_kendall_normalised_limits():
-    """SPEC §6: F/F_ref = √γ at α = 0 and → γ when w/(Eh) ≪ 1 − cos α. Expanding
+    """docs/theory.md §6: F/F_ref = √γ at α = 0 and → γ when w/(Eh) ≪ 1 − cos α. Expanding
     Kendall's root, F/F_ref = γ (1 − O((γ − 1) w/(Eh))) at 180°, so the deviation is
     bounded by w∞/(Eh) itself."""
     key = quick("kendall")["key"]
-    small = float(SPEC["work_of_adhesion_over_Eh"][0])
+    small = float(THEORY["work_of_adhesion_over_Eh"][0])
     for gamma in (0.5, 1.0, 2.0):
         label = f"gamma={gamma:g}"
         assert key["F_over_Fref_at_0"][label] == pytest.approx(math.sqrt(gamma), rel=1e-12)
@@ -117,14 +121,14 @@ def test_kendall_curves():
 
 def test_partial_work_radius():
     key = quick("partial-work-radius")["key"]
-    assert_spec(key["w_inf"], "work_of_adhesion")
+    assert_theory(key["w_inf"], "work_of_adhesion")
     assert_check_values(key["check"])
     totals = key["total_over_w_inf_at_R0_max"]
-    for h in ("3", "10", "30"):  # SPEC: w_T + w_M → w∞ for h ≳ 3 nm
+    for h in ("3", "10", "30"):  # docs/theory.md §6: w_T + w_M → w∞ for h ≳ 3 nm
         assert totals[f"h={h}"] == pytest.approx(1.0, abs=0.02)
-    assert totals["h=0.5"] < 0.9  # SPEC: well below w∞ under h ≈ 1 nm
+    assert totals["h=0.5"] < 0.9  # docs/theory.md §6: well below w∞ under h ≈ 1 nm
     crossings = key["moment_share_crossing_h_over_R0"]
-    for h in ("3", "10", "30"):  # SPEC: w_M exceeds 5 % of the total when h/R0 > 0.1
+    for h in ("3", "10", "30"):  # theory §6: w_M exceeds 5 % of the total when h/R0 > 0.1
         assert 0.1 / 1.5 < crossings[f"h={h}"] < 0.1 * 1.5
 
 
@@ -143,7 +147,8 @@ def test_partial_work_height():
     assert_check_values(key["check"])
     assert set(key["h_at_total_fraction"]) == {f"R0={r:g}" for r in (5, 10, 20, 50, 100, 500)}
     for radius, h in key["h_at_total_fraction"].items():
-        # SPEC: well below w∞ under h ≈ 1 nm, w∞ for h ≳ 3 nm; 95 % lies in between
+        # docs/theory.md §6: well below w∞ under h ≈ 1 nm, w∞ for h ≳ 3 nm; 95 % lies
+        # in between
         assert 0.5 < h < 3.0, radius
         assert key["total_over_w_inf_at_h_thick"][radius] == pytest.approx(1.0, abs=0.02)
         assert key["total_over_w_inf_at_h_min"][radius] < 0.9
@@ -153,7 +158,7 @@ def test_partial_work_angle():
     key = quick("partial-work-angle")["key"]
     cases = key["cases"]
     assert_check_values(cases["h=10,R0=50"])
-    # SPEC: saturation needs α_d ≳ 20° (reference strip, R0 near its 52 nm)
+    # docs/theory.md §6: saturation needs α_d ≳ 20° (reference strip, R0 near its 52 nm)
     assert 10.0 < cases["h=10,R0=50"]["saturation_angle_deg"] < 25.0
     # the face opens like R0 α²/2: a wider circle saturates at a smaller angle
     angles = [cases[f"h=10,R0={r}"]["saturation_angle_deg"] for r in (5, 50, 500)]
@@ -173,14 +178,14 @@ def test_partial_work_angle_curves_grow_and_saturate():
 
 # --- rigid limits -------------------------------------------------------------------
 
-def test_rigid_limits_match_spec():
+def test_rigid_limits_match_theory():
     key = quick("rigid-limits")["key"]
-    assert_spec(key["P_inf_1"], "rigid_fixed_rotation_force")
-    assert_spec(key["P_inf_2"]["force"], "rigid_free_rotation_force")
-    assert_spec(key["P_inf_2"]["angle"], "rigid_free_rotation_angle")
-    assert_spec(key["P_inf_free"]["force"], "rigid_free_strip_force")
-    assert_spec(key["P_inf_free"]["u"], "rigid_free_strip_u")
-    assert_spec(key["P_inf_free"]["v"], "rigid_free_strip_v")
+    assert_theory(key["P_inf_1"], "rigid_fixed_rotation_force")
+    assert_theory(key["P_inf_2"]["force"], "rigid_free_rotation_force")
+    assert_theory(key["P_inf_2"]["angle"], "rigid_free_rotation_angle")
+    assert_theory(key["P_inf_free"]["force"], "rigid_free_strip_force")
+    assert_theory(key["P_inf_free"]["u"], "rigid_free_strip_u")
+    assert_theory(key["P_inf_free"]["v"], "rigid_free_strip_v")
 
 
 def test_rigid_limits_order_and_curves():
@@ -210,7 +215,7 @@ def test_study_runs_and_writes_into_the_output_folder(tmp_path, monkeypatch, cap
     assert main(["study", "kendall", "--quick"]) == 0
     lines = capsys.readouterr().out.splitlines()
     printed = {k: v for k, _, v in (line.partition(" = ") for line in lines[:-1])}
-    assert_spec(float(printed["force_90"]), "kendall_force_90")  # printed to 6 digits
+    assert_theory(float(printed["force_90"]), "kendall_force_90")  # printed to 6 digits
     assert lines[-1].startswith("kendall: run ") and "(quick)" in lines[-1]
     assert {p.name for p in tmp_path.iterdir()} == {"kendall.csv", "kendall.json",
                                                    "kendall.png"}

@@ -44,7 +44,7 @@ def test_peer_run_and_horizontal_reaction():
     assert np.all(res.newton_iterations >= 1)
     assert res.wall_time > 0 and res.setup_time > 0
     # u_x(L) = 0 only removes the rigid slide of the frictionless strip: its reaction
-    # vanishes by equilibrium (SPEC §3)
+    # vanishes by equilibrium (docs/theory.md §3)
     model = peer.PeerModel(ELEMENTS)
     R, _ = model.assemble(res.displacements)
     assert abs(R[model.prescribed[0]]) <= 1e-8 * abs(res.P[-1])

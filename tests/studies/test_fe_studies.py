@@ -1,12 +1,13 @@
 """The FE studies of issue 5 in quick mode: Figs 7, 8a, 8b, 9, Table 1 and the snap energy.
 
-Every reference is independent of the studies' output: SPEC §6 values (Kendall's 90°
-force, the free rigid strip's P∞,free, the finite-h film's gap and adhesion energy, the
-pure-bending radius, the Lennard-Jones potential V of S5), SPEC §4's boundary
-conditions, the statics of the unloaded arm, the scaling identity between Figs 8a and
-8b, and the energy identity of a conservative system (SPEC §8). No number is a study's
-earlier output pasted in. The quick runs share their traced branches within the session
-(``peelcont/studies/_branches.py`` caches them), so the module costs about 20 s.
+Every reference is independent of the studies' output: docs/theory.md §6 values (Kendall's
+90° force, the free rigid strip's P∞,free, the finite-h film's gap and adhesion energy, the
+pure-bending radius, the Lennard-Jones potential V of S5), the boundary
+conditions of docs/theory.md §4, the statics of the unloaded arm, the scaling identity
+between Figs 8a and 8b, and the energy identity of a conservative system
+(docs/theory.md §8). No number is a study's earlier output pasted in. The quick runs share
+their traced branches within the session (``peelcont/studies/_branches.py`` caches them), so
+the module costs about 20 s.
 """
 
 from __future__ import annotations
@@ -23,24 +24,25 @@ from peelcont import studies_cli
 from peelcont.analytic import (equilibrium_gap, equilibrium_gap_finite_h,
                                traction_potential, work_of_adhesion_finite_h)
 
-from ..analytic.spec_values import SPEC_TABLE, assert_matches_spec
+from ..analytic.theory_values import THEORY_TABLE, assert_matches_theory
 from tests.studies.contract import assert_follows_contract
 
 FE = ("shapes", "stiffness-curves", "adhesion-curves", "soft-stiff-shapes", "peeling-work",
       "snap-energy")
 
-SPEC = {key: (stated, factor, approximate) for key, stated, factor, approximate in SPEC_TABLE}
+THEORY = {key: (stated, factor, approximate)
+          for key, stated, factor, approximate in THEORY_TABLE}
 
-#: Strip geometry (SPEC §3), nm.
+#: Strip geometry (docs/theory.md §3), nm.
 L, H, L_C = 200.0, 10.0, 150.0
 
-#: SPEC §8: the two peeling works must agree; the engine's default tolerance.
+#: docs/theory.md §8: the two peeling works must agree; the engine's default tolerance.
 WORK_TOLERANCE = 1e-6
 
 
-def assert_spec(value, key):
-    stated, factor, approximate = SPEC[key]
-    assert_matches_spec(value, stated, factor, approximate)
+def assert_theory(value, key):
+    stated, factor, approximate = THEORY[key]
+    assert_matches_theory(value, stated, factor, approximate)
 
 
 @functools.cache
@@ -91,9 +93,9 @@ def test_shapes_are_the_requested_states():
 
 
 def test_shapes_initial_strip_is_the_flat_film():
-    """SPEC §6: the adhered strip settles flat at the finite-h film's equilibrium gap,
-    a little above the thick-film r_eq at which SPEC §4 places the reference axis and so
-    the held end X = L (the smallest gap)."""
+    """docs/theory.md §6: the adhered strip settles flat at the finite-h film's equilibrium
+    gap, a little above the thick-film r_eq at which docs/theory.md §4 places the reference
+    axis and so the held end X = L (the smallest gap)."""
     initial = quick("shapes")["key"]["shapes"]["initial"]
     assert initial["max_abs_rotation_deg"] < 1e-4
     assert initial["free_end_gap"] == pytest.approx(equilibrium_gap_finite_h(H), rel=1e-12)
@@ -105,8 +107,8 @@ def test_shapes_initial_strip_is_the_flat_film():
 
 
 def test_shapes_satisfy_the_boundary_conditions_and_arm_statics():
-    """SPEC §3/§4: the pulled end sits at (L, y0 + u) with y0 = r_eq + h/2; the unloaded
-    arm X > L_c carries exactly the end force and its moment."""
+    """docs/theory.md §3/§4: the pulled end sits at (L, y0 + u) with y0 = r_eq + h/2; the
+    unloaded arm X > L_c carries exactly the end force and its moment."""
     key = quick("shapes")["key"]
     y0 = equilibrium_gap() + 0.5 * H
     for name, s in key["shapes"].items():
@@ -118,7 +120,7 @@ def test_shapes_satisfy_the_boundary_conditions_and_arm_statics():
 def test_shapes_peel_progressively():
     """Physics: as u grows the front recedes from L_c, the free end slides towards the
     pulled one (frictionless), the arm turns up; the force peak lies between Kendall's
-    force and the free rigid strip's (SPEC §6)."""
+    force and the free rigid strip's (docs/theory.md §6)."""
     shapes = list(quick("shapes")["key"]["shapes"].values())
     fronts = [s["peel_front_X"] for s in shapes]
     slides = [s["free_end_x"] for s in shapes]
@@ -127,32 +129,32 @@ def test_shapes_peel_progressively():
     assert all(a < b for a, b in zip(slides, slides[1:]))
     assert all(a < b for a, b in zip(turns, turns[1:])) and turns[-1] < 90.0
     peak = quick("shapes")["key"]["peak_force"]
-    assert float(SPEC["kendall_force_90"][0]) * 1e-3 < peak < float(
-        SPEC["rigid_free_strip_force"][0])
+    assert float(THEORY["kendall_force_90"][0]) * 1e-3 < peak < float(
+        THEORY["rigid_free_strip_force"][0])
 
 
 def test_shapes_front_curvature_is_set_by_the_work_of_adhesion():
-    """SPEC §6: bending energy EI κ²/2 = w∞ at the front gives the radius R0 = 52.130 nm;
-    the Lennard-Jones process zone spreads the bend, so the sharpest radius is a little
-    larger (the cohesive zone is some R0/10 long)."""
+    """docs/theory.md §6: bending energy EI κ²/2 = w∞ at the front gives the radius
+    R0 = 52.130 nm; the Lennard-Jones process zone spreads the bend, so the sharpest radius
+    is a little larger (the cohesive zone is some R0/10 long)."""
     key = quick("shapes")["key"]
-    assert_spec(key["pure_bending_radius"], "pure_bending_radius")
+    assert_theory(key["pure_bending_radius"], "pure_bending_radius")
     for name in ("u=50", "u=100", "snap-off"):
         assert 1.0 < key["min_curvature_radius_over_R0"][name] < 1.3, name
 
 
 # --- stiffness-curves (Fig 8a) --------------------------------------------------------
 
-def test_stiffness_curves_limits_are_spec_values():
+def test_stiffness_curves_limits_are_theory_values():
     key = quick("stiffness-curves")["key"]
-    assert_spec(key["kendall_force_90"], "kendall_force_90")
-    assert_spec(key["P_inf_free"], "rigid_free_strip_force")
-    assert_spec(key["P_inf_free_u"], "rigid_free_strip_u")
+    assert_theory(key["kendall_force_90"], "kendall_force_90")
+    assert_theory(key["P_inf_free"], "rigid_free_strip_force")
+    assert_theory(key["P_inf_free_u"], "rigid_free_strip_u")
 
 
 def test_stiffness_curves_softest_tends_to_kendall():
-    """SPEC §8: as E → 0 the peak force tends to Kendall's 90° value, from above (bending
-    stiffness only adds to the force), and the approach is monotone in E."""
+    """docs/theory.md §8: as E → 0 the peak force tends to Kendall's 90° value, from above
+    (bending stiffness only adds to the force), and the approach is monotone in E."""
     key = quick("stiffness-curves")["key"]
     strips = key["strips"]
     ratios = [strips[k]["peak_force"] / key["kendall_force_90"] for k in strips]
@@ -162,8 +164,8 @@ def test_stiffness_curves_softest_tends_to_kendall():
 
 
 def test_stiffness_curves_stiffest_tends_to_the_free_rigid_strip():
-    """SPEC §8: as E → ∞ the peak force rises towards P∞,free (S8b) from below and its u
-    falls towards that limit's u ≈ 0.133 nm."""
+    """docs/theory.md §8: as E → ∞ the peak force rises towards P∞,free (S8b) from below and
+    its u falls towards that limit's u ≈ 0.133 nm."""
     key = quick("stiffness-curves")["key"]
     strips = list(key["strips"].values())
     gaps = [key["P_inf_free"] - s["peak_force"] for s in strips]
@@ -174,8 +176,8 @@ def test_stiffness_curves_stiffest_tends_to_the_free_rigid_strip():
 
 
 def test_stiffness_curves_energy_identity_and_stiff_near_fold():
-    """SPEC §8: the two peeling works agree on every strip; a stiff strip (E ≳ 1e3 E0)
-    reports how close it came to a fold before its snap-off."""
+    """docs/theory.md §8: the two peeling works agree on every strip; a stiff strip (E ≳
+    1e3 E0) reports how close it came to a fold before its snap-off."""
     strips = quick("stiffness-curves")["key"]["strips"]
     for label, s in strips.items():
         assert s["work_relative_difference"] < WORK_TOLERANCE, label
@@ -190,8 +192,8 @@ def test_stiffness_curves_energy_identity_and_stiff_near_fold():
 # --- adhesion-curves (Fig 8b) ---------------------------------------------------------
 
 def test_adhesion_curves_match_fig8a_by_scaling():
-    """SPEC §8: P(γE, A_H) = γ P(E, A_H/γ) at equal u, exactly; independent traces agree
-    to the Newton and location tolerances."""
+    """docs/theory.md §8: P(γE, A_H) = γ P(E, A_H/γ) at equal u, exactly; independent traces
+    agree to the Newton and location tolerances."""
     key = quick("adhesion-curves")["key"]
     assert key["scaling_max_relative_difference"] < 1e-8
     nontrivial = [c for c in key["scaling"].values() if c["gamma"] != 1.0]
@@ -215,8 +217,8 @@ def test_adhesion_curves_weaker_adhesion_peels_at_lower_force_and_smaller_u():
 # --- soft-stiff-shapes (Fig 9) --------------------------------------------------------
 
 def test_soft_stiff_shapes_bend_on_the_pure_bending_scale():
-    """SPEC §6: R0 ∝ √E, so the soft (E0/10) and stiff (10 E0) strips' fronts differ in
-    radius by √100 = 10; each sharpest radius lies a little above its R0."""
+    """docs/theory.md §6: R0 ∝ √E, so the soft (E0/10) and stiff (10 E0) strips' fronts
+    differ in radius by √100 = 10; each sharpest radius lies a little above its R0."""
     key = quick("soft-stiff-shapes")["key"]
     stiff, soft = key["stiff/weak"], key["soft/strong"]
     assert stiff["pure_bending_radius"] / soft["pure_bending_radius"] == pytest.approx(10.0)
@@ -229,20 +231,20 @@ def test_soft_stiff_shapes_bend_on_the_pure_bending_scale():
 
 
 def test_soft_strip_peels_like_kendall_at_90_degrees():
-    """Kendall's limit (SPEC §6): a soft strip's arm stands up (α → 90°) and the force
-    settles near Kendall's 90° value; the stiff strip's arm stays inclined."""
+    """Kendall's limit (docs/theory.md §6): a soft strip's arm stands up (α → 90°) and the
+    force settles near Kendall's 90° value; the stiff strip's arm stays inclined."""
     key = quick("soft-stiff-shapes")["key"]
     soft_end = key["soft/strong"]["shapes"]["end of trace"]
     stiff_end = key["stiff/weak"]["shapes"]["snap-off"]
     assert soft_end["end_rotation_deg"] > 75.0 > 45.0 > stiff_end["end_rotation_deg"]
-    kendall = float(SPEC["kendall_force_90"][0]) * 1e-3
+    kendall = float(THEORY["kendall_force_90"][0]) * 1e-3
     assert soft_end["P"] == pytest.approx(kendall, rel=0.03)
 
 
 # --- peeling-work (Table 1) -----------------------------------------------------------
 
 def test_peeling_work_both_ways_agree():
-    """SPEC §8: W = ∫ P du = Π(snap-off) − Π(0) for a conservative system."""
+    """docs/theory.md §8: W = ∫ P du = Π(snap-off) − Π(0) for a conservative system."""
     result = quick("peeling-work")
     key = result["key"]
     assert key["max_relative_difference"] < WORK_TOLERANCE
@@ -255,10 +257,10 @@ def test_peeling_work_both_ways_agree():
 
 
 def test_peeling_work_starts_from_the_flat_film():
-    """SPEC §6: the initial adhesion energy is the finite-h film's, −w_h L_c, and the
-    strip is (all but) unstrained; the limit work w∞ L_c is SPEC's 4.5997 nJ/m."""
+    """docs/theory.md §6: the initial adhesion energy is the finite-h film's, −w_h L_c, and
+    the strip is (all but) unstrained; the limit work w∞ L_c is 4.5997 nJ/m (theory §6)."""
     key = quick("peeling-work")["key"]
-    assert_spec(key["limit_work"], "limit_work")
+    assert_theory(key["limit_work"], "limit_work")
     flat = -work_of_adhesion_finite_h(H) * L_C
     assert key["flat_film_adhesion_energy"] == pytest.approx(flat, rel=1e-12)
     for label, row in key["strips"].items():
@@ -285,8 +287,8 @@ def test_peeling_work_markdown_table():
 def test_snap_energy_e0_lands_on_the_branch():
     """The E0 strip snaps onto a stable state of its own branch; the energy released
     equals the area the branch encloses from the snap-off point to that state (the energy
-    identity along the unstable part, SPEC §8), and the strip that lands there has let go
-    of nearly everything: the force it needs is almost nothing."""
+    identity along the unstable part, docs/theory.md §8), and the strip that lands there has
+    let go of nearly everything: the force it needs is almost nothing."""
     row = quick("snap-energy")["key"]["strips"]["E/E0=1"]
     assert row["state_after"] == "on the branch"
     assert row["candidates"] and row["segment_u"][0] < row["snap_off_u"] < row["segment_u"][1]

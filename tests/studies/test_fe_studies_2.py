@@ -1,11 +1,11 @@
 """The FE studies max-force, kendall-angle, pure-bending and accuracy-cost in quick mode.
 
-References, none of them a study's own output: SPEC §6 (its table as transcribed in
-``tests/analytic/spec_values.py``); Kendall's formula and the pure-bending moment
-evaluated here from SPEC's expressions; the finite-thickness work of adhesion computed
-here from (S4)/(S5); the energy balance of a peel whose adhered part is held at X = 0
-(derived in ``studies/kendall_angle.py``, solved here as a quadratic with numpy); the
-free rigid strip's P∞,free (S8b); the formal second order of the discretisation.
+References, none of them a study's own output: docs/theory.md §6 (its table as transcribed
+in ``tests/analytic/theory_values.py``); Kendall's formula and the pure-bending moment
+evaluated here from the expressions of docs/theory.md §6; the finite-thickness work of
+adhesion computed here from (S4)/(S5); the energy balance of a peel whose adhered part is
+held at X = 0 (derived in ``studies/kendall_angle.py``, solved here as a quadratic with
+numpy); the free rigid strip's P∞,free (S8b); the formal second order of the discretisation.
 """
 
 from __future__ import annotations
@@ -22,22 +22,23 @@ from scipy.optimize import brentq
 from peelcont import studies_cli
 from peelcont.cli import main
 
-from ..analytic.spec_values import SPEC_TABLE, assert_matches_spec
+from ..analytic.theory_values import THEORY_TABLE, assert_matches_theory
 from tests.studies.contract import assert_follows_contract
 
 FE = ("max-force", "kendall-angle", "pure-bending", "accuracy-cost")
 
-SPEC = {key: (stated, factor, approximate) for key, stated, factor, approximate in SPEC_TABLE}
+THEORY = {key: (stated, factor, approximate)
+          for key, stated, factor, approximate in THEORY_TABLE}
 
-HAMAKER, R0, H = 0.1, 0.4, 10.0           # GPa nm³, nm, nm (SPEC §3)
-W_INF = float(SPEC["work_of_adhesion"][0]) * 1e-3   # J/m²
-P_INF_FREE = float(SPEC["rigid_free_strip_force"][0])
-P_INF_2 = float(SPEC["rigid_free_rotation_force"][0])
+HAMAKER, R0, H = 0.1, 0.4, 10.0           # GPa nm³, nm, nm (docs/theory.md §3)
+W_INF = float(THEORY["work_of_adhesion"][0]) * 1e-3   # J/m²
+P_INF_FREE = float(THEORY["rigid_free_strip_force"][0])
+P_INF_2 = float(THEORY["rigid_free_rotation_force"][0])
 
 
-def assert_spec(value, key):
-    stated, factor, approximate = SPEC[key]
-    assert_matches_spec(value, stated, factor, approximate)
+def assert_theory(value, key):
+    stated, factor, approximate = THEORY[key]
+    assert_matches_theory(value, stated, factor, approximate)
 
 
 @functools.cache
@@ -47,7 +48,7 @@ def quick(name):
 
 
 def kendall(E, alpha, w=W_INF):
-    """SPEC §6: F = EA (√((1 − cos α)² + 2w/(Eh)) − (1 − cos α)), EA = E h."""
+    """docs/theory.md §6: F = EA (√((1 − cos α)² + 2w/(Eh)) − (1 − cos α)), EA = E h."""
     a = 1.0 - math.cos(alpha)
     return E * H * (math.sqrt(a * a + 2.0 * w / (E * H)) - a)
 
@@ -99,16 +100,16 @@ def test_finite_h_work_is_just_below_w_inf():
 
 # --- max-force (Fig 10) -------------------------------------------------------------
 
-def test_max_force_limits_match_spec():
+def test_max_force_limits_match_theory():
     limits = quick("max-force")["key"]["limits"]
-    assert_spec(limits["kendall_90_E0"], "kendall_force_90")
-    assert_spec(limits["P_inf_2"], "rigid_free_rotation_force")
-    assert_spec(limits["P_inf_free"], "rigid_free_strip_force")
+    assert_theory(limits["kendall_90_E0"], "kendall_force_90")
+    assert_theory(limits["P_inf_2"], "rigid_free_rotation_force")
+    assert_theory(limits["P_inf_free"], "rigid_free_strip_force")
 
 
 def test_max_force_soft_end_approaches_kendall():
-    """SPEC §8: as E → 0 the maximum tends to Kendall's 90° force (at that E). At E0/10
-    a bending overshoot of a few per cent remains, always above Kendall."""
+    """docs/theory.md §8: as E → 0 the maximum tends to Kendall's 90° force (at that E). At
+    E0/10 a bending overshoot of a few per cent remains, always above Kendall."""
     soft = quick("max-force")["key"]["softest"]
     E = 2.0 * soft["EI_over_EI0"]
     assert soft["EI_over_EI0"] <= 0.1
@@ -116,19 +117,20 @@ def test_max_force_soft_end_approaches_kendall():
 
 
 def test_max_force_reference_strip_is_near_twice_kendall():
-    """SPEC §1: for the gecko spatula the peak force is close to twice Kendall's."""
+    """docs/theory.md §1: for the gecko spatula the peak force is close to twice
+    Kendall's."""
     e0 = quick("max-force")["key"]["E0"]
-    assert 1.6 < e0["P_max"] / (float(SPEC["kendall_force_90"][0]) * 1e-3) < 2.0
+    assert 1.6 < e0["P_max"] / (float(THEORY["kendall_force_90"][0]) * 1e-3) < 2.0
 
 
 def test_max_force_stiff_end_approaches_the_free_rigid_strip():
-    """SPEC §8 (S8b): as E → ∞ the maximum tends to P∞,free from below, not to P∞,2;
-    its lift to the free strip's u ≈ 0.133 nm."""
+    """docs/theory.md §8 (S8b): as E → ∞ the maximum tends to P∞,free from below, not to
+    P∞,2; its lift to the free strip's u ≈ 0.133 nm."""
     stiff = quick("max-force")["key"]["at_1e6"]
     assert stiff["EI_over_EI0"] == pytest.approx(1e6)
     assert 0.97 < stiff["P_max"] / P_INF_FREE < 1.0
     assert stiff["P_max"] < P_INF_2
-    assert float(SPEC["rigid_free_strip_u"][0]) < stiff["u_at_max"] < 0.2
+    assert float(THEORY["rigid_free_strip_u"][0]) < stiff["u_at_max"] < 0.2
 
 
 def test_max_force_grows_and_moves_to_small_lifts_with_stiffness():
@@ -148,7 +150,7 @@ def test_max_force_grows_and_moves_to_small_lifts_with_stiffness():
 
 def test_kendall_angle_plateau_at_90_degrees_is_kendall():
     """At 90° the adhered part carries no tension: Kendall's formula holds exactly, with
-    the film's own work of adhesion; SPEC's w∞ is 0.08 % above it."""
+    the film's own work of adhesion; the w∞ of docs/theory.md §6 is 0.08 % above it."""
     row = next(r for r in quick("kendall-angle")["rows"] if r["angle_deg"] == 90.0)
     E = 0.2
     assert row["plateau_force"] == pytest.approx(kendall(E, math.pi / 2), rel=2e-3)
@@ -181,14 +183,15 @@ def test_kendall_angle_small_angles_exceed_kendall_by_the_adhered_tension():
 
 # --- pure-bending -------------------------------------------------------------------
 
-def test_pure_bending_analytic_values_match_spec():
+def test_pure_bending_analytic_values_match_theory():
     key = quick("pure-bending")["key"]
-    assert_spec(key["M_analytic"], "pure_bending_moment")
-    assert_spec(key["R0"], "pure_bending_radius")
+    assert_theory(key["M_analytic"], "pure_bending_moment")
+    assert_theory(key["R0"], "pure_bending_radius")
 
 
 def test_pure_bending_plateau_is_the_analytic_moment():
-    """M = √(2 EI w): within 0.1 % of SPEC's value with w∞, within 1e-4 with w_h."""
+    """M = √(2 EI w): within 0.1 % of the value of docs/theory.md §6 with w∞, within
+    1e-4 with w_h."""
     key = quick("pure-bending")["key"]
     EI = 2.0 * H**3 / 12.0
     assert abs(key["relative_difference"]) < 1e-3
@@ -199,7 +202,8 @@ def test_pure_bending_plateau_is_the_analytic_moment():
 def test_pure_bending_front_rolls_a_circle_of_radius_R0():
     """On the plateau the front advances R0 = EI/M per radian of end rotation."""
     key = quick("pure-bending")["key"]
-    assert key["front_speed"] == pytest.approx(float(SPEC["pure_bending_radius"][0]), rel=1e-3)
+    assert key["front_speed"] == pytest.approx(float(THEORY["pure_bending_radius"][0]),
+                                               rel=1e-3)
 
 
 def test_pure_bending_prints_the_relative_difference(tmp_path, monkeypatch, capsys):
@@ -208,7 +212,7 @@ def test_pure_bending_prints_the_relative_difference(tmp_path, monkeypatch, caps
     printed = dict(line.split(" = ") for line in capsys.readouterr().out.splitlines()
                    if " = " in line)
     assert abs(float(printed["relative_difference"])) < 1e-3
-    assert_spec(float(printed["M_analytic"]), "pure_bending_moment")
+    assert_theory(float(printed["M_analytic"]), "pure_bending_moment")
 
 
 # --- accuracy-cost ------------------------------------------------------------------

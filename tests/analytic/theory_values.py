@@ -1,15 +1,16 @@
-"""The numbers SPEC §6 states, transcribed as printed (strings keep their precision).
+"""The numbers of docs/theory.md §6, transcribed as printed (strings keep their precision).
 
 Each entry: key of :func:`peelcont.analytic.reference_values`, the value as printed,
-the factor to the key's unit, and whether SPEC marks it as approximate ("≈", or a
-value quoted to fewer digits in the running text). Exact rows are checked to relative
+the factor to the key's unit, and whether docs/theory.md §6 marks it as approximate ("≈",
+or a value quoted to fewer digits in the running text). Exact rows are checked to relative
 1e-4; approximate ones to half a unit in their last printed digit.
 """
 
 from decimal import Decimal
 
-#: SPEC §6 table (A_H = 0.1 GPa·nm³, r0 = 0.4 nm, E = 2 GPa, h = 10 nm, L_c = 150 nm).
-SPEC_TABLE = (
+#: docs/theory.md §6 table (A_H = 0.1 GPa·nm³, r0 = 0.4 nm, E = 2 GPa, h = 10 nm,
+#: L_c = 150 nm).
+THEORY_TABLE = (
     ("equilibrium_gap", "0.254709", 1.0, False),
     ("work_of_adhesion", "30.6648", 1e-3, False),          # mJ/m² → J/m²
     ("work_of_adhesion_over_Eh", "1.53324e-3", 1.0, False),
@@ -37,8 +38,9 @@ def half_unit(stated):
     return 0.5 * 10.0 ** Decimal(stated).as_tuple().exponent
 
 
-def assert_matches_spec(value, stated, factor=1.0, approximate=False):
-    """Assert ``value`` agrees with the printed SPEC number ``stated`` (module docstring)."""
+def assert_matches_theory(value, stated, factor=1.0, approximate=False):
+    """Assert ``value`` agrees with the number ``stated`` as printed in docs/theory.md §6
+    (module docstring)."""
     expected = float(stated) * factor
     if approximate:
         tol = half_unit(stated) * factor
