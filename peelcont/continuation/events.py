@@ -59,6 +59,7 @@ import dataclasses
 import math
 from abc import ABC, abstractmethod
 
+from peelcont.continuation.pairs import slope_roots
 from peelcont.continuation.special_points import locate_minimum, locate_root
 
 
@@ -195,23 +196,9 @@ class ReactionExtremumEvent(Event):
         c = metric.inner(a.tq, a.tl, b.tq, b.tl)
         if not (h > 0 and c > 0):
             return None
-        p0, p1 = a.reaction, b.reaction
-        d0, d1 = a.reaction_rate, b.reaction_rate / c
-        # dP/dσ = (A t² + B t + C) at t = σ/h
-        A = 6.0 * (p0 - p1) / h + 3.0 * (d0 + d1)
-        B = 6.0 * (p1 - p0) / h - 4.0 * d0 - 2.0 * d1
-        C = d0
-        roots = []
-        if abs(A) <= 1e-14 * (abs(B) + abs(C)):
-            if B != 0.0:
-                roots = [-C / B]
-        else:
-            disc = B * B - 4.0 * A * C
-            if disc >= 0.0:
-                q = -0.5 * (B + math.copysign(math.sqrt(disc), B))
-                roots = [q / A] + ([C / q] if q != 0.0 else [])
-        inside = [t for t in roots if 0.0 < t < 1.0]
-        return h * inside[0] if len(inside) == 1 else None
+        roots, _ = slope_roots(0.0, a.reaction, a.reaction_rate, h, b.reaction,
+                               b.reaction_rate / c)
+        return roots[0] if len(roots) == 1 else None
 
 
 class BranchPointEvent(Event):
