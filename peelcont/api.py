@@ -495,10 +495,11 @@ def _write(traced: TracedScene, out: Path, plot: bool, checkpoint: Path) -> str 
                           "stop_signal": traced.stop_signal,
                           "changed": [[k, v] for k, v in traced.changed]}
         atomic_write_json(paths["json"], summary)
-        atomic_write_text(out / f"{name}.scene.toml",
-                          "\n".join(_provenance_lines(identity)) + "\n"
-                          + scene_to_toml(traced.scene) if identity else
-                          scene_to_toml(traced.scene))
+        header = "\n".join(_provenance_lines(identity)) + "\n" if identity else ""
+        atomic_write_text(out / f"{name}.scene.toml", header + scene_to_toml(traced.scene))
+        # the csv too, as '#' comment lines above its header row (numpy's loadtxt skips
+        # them; pandas.read_csv with comment="#")
+        atomic_write_text(paths["csv"], header + branch.csv_text())
         if plot and len(branch) > 1:
             write_plot(branch, traced.problem, out / f"{name}.png", changed=traced.changed,
                        identity=identity)

@@ -47,8 +47,10 @@ def test_checkpoint_and_results_record_the_scene_hash_and_code_version(partial):
     npz = load_npz(partial / "gecko.npz")
     assert str(npz["run_scene_sha256"]) == meta["scene_sha256"]
     assert str(npz["run_code_version"]) == meta["code_version"]
-    toml = (partial / "gecko.scene.toml").read_text()
-    assert toml.startswith(f"# scene sha256 {meta['scene_sha256']}, {meta['code_version']}")
+    first = f"# scene sha256 {meta['scene_sha256']}, {meta['code_version']}"
+    assert (partial / "gecko.scene.toml").read_text().startswith(first)
+    csv_lines = (partial / "gecko.csv").read_text().splitlines()
+    assert csv_lines[0] == first and csv_lines[1].startswith("index,lam,reaction,")
 
 
 @pytest.mark.parametrize("override, key", [
