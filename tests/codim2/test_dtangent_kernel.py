@@ -25,8 +25,23 @@ def full_tangent_times(problem, u, v):
 @pytest.mark.parametrize("rotation,upper", [(True, True), (True, False), (False, True),
                                             (False, False)])
 def test_dtangent_matches_central_differences(shear, rotation, upper):
-    scene = load_scene("gecko", {"beam.shear": shear, "adhesion.section_rotation": rotation,
-                                 "adhesion.upper_face": upper, "mesh.elements": 60})
+    check_dtangent({"beam.shear": shear, "adhesion.section_rotation": rotation,
+                    "adhesion.upper_face": upper})
+
+
+@pytest.mark.parametrize("cos_factor,moment", [(True, False), (False, True)])
+@pytest.mark.parametrize("upper", [True, False])
+@pytest.mark.parametrize("shear", [True, pytest.param(False, marks=pytest.mark.slow)])
+def test_dtangent_of_the_separate_switches_matches_central_differences(cos_factor, moment,
+                                                                        upper, shear):
+    """The 1/cos θ factor alone and the adhesion moment alone (adhesion.cos_factor,
+    adhesion.moment): the other four adhesion kernels of the fold system."""
+    check_dtangent({"beam.shear": shear, "adhesion.cos_factor": cos_factor,
+                    "adhesion.moment": moment, "adhesion.upper_face": upper})
+
+
+def check_dtangent(overrides):
+    scene = load_scene("gecko", {**overrides, "mesh.elements": 60})
     p = PeelingProblem(scene)
     q0, _ = p.initial_state()
     rng = np.random.default_rng(7)
