@@ -99,7 +99,8 @@ def test_a_full_disk_stops_with_one_line_and_keeps_the_last_checkpoint(reference
                        cwd=tmp_path, env=_env(), capture_output=True, text=True, timeout=300,
                        preexec_fn=_limit_file_size(100_000))
     assert r.returncode == 1, r.stderr
-    lines = r.stderr.strip().splitlines()
+    # the error is one line; the warnings about the scene (a coarse mesh) stand apart
+    lines = [ln for ln in r.stderr.strip().splitlines() if "WARNING" not in ln]
     assert len(lines) == 1 and lines[0].startswith("peelcont: error: cannot write "), r.stderr
     assert "File too large" in lines[0] and "last good checkpoint" in lines[0]
     assert "status: interrupted" in r.stdout  # the summary of what was computed
@@ -108,7 +109,13 @@ def test_a_full_disk_stops_with_one_line_and_keeps_the_last_checkpoint(reference
     resumed = _cli(["run", *DISP_LONG, "--out", "full", "--set", "output.checkpoint_every=5",
                     "--resume"], tmp_path)
     assert resumed.returncode == 0, resumed.stderr
-    assert (tmp_path / "full" / "gecko.csv").read_bytes() == references["displacement"]["csv"]
+
+    def data(csv: bytes) -> bytes:
+        """The csv without its '#' provenance lines: this run's scene differs from the
+        reference's in output.checkpoint_every, so the hash it records does too."""
+        return b"".join(ln for ln in csv.splitlines(keepends=True) if not ln.startswith(b"#"))
+    assert data((tmp_path / "full" / "gecko.csv").read_bytes()) == data(
+        references["displacement"]["csv"])
 
 
 @pytest.mark.parametrize("command", [["analytic"], ["scenes"], ["show-scene", "gecko"]])
