@@ -227,6 +227,8 @@ def reaction_ripples(branch, element_length: float) -> Ripples:
     so = getattr(branch, "snap_off", None)
     end = so.index + 1 if so is not None else lam.size
     lam, P = lam[:end], P[:end]
+    if lam.size < 3:  # (a branch that failed at its start has no points at all)
+        return Ripples(0, math.nan, math.nan, False)
     rising = np.concatenate([[True], np.diff(lam) > 0])
     lam, P = lam[rising], P[rising]
     if lam.size < 3:

@@ -87,3 +87,11 @@ def test_ripples_are_extrema_about_one_element_apart():
     # extrema ten elements apart are not the mesh's
     slow = smooth + 0.05 * np.sin(2 * np.pi * lam / (10 * le))
     assert not adequacy.reaction_ripples(_Branch(lam, slow), le).mesh_ripples
+
+
+def test_a_branch_without_points_has_no_ripples():
+    """A run that fails at its start (a fuzzed scene found it) reports no extrema."""
+    import numpy as np
+
+    r = adequacy.reaction_ripples(_Branch(np.empty(0), np.empty(0)), 0.5)
+    assert r.extrema == 0 and not r.mesh_ripples
