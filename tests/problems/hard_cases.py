@@ -26,11 +26,28 @@ import numpy as np
 from tests.problems.base import DenseProblem, Expected
 
 
-class CloseFoldCubic(DenseProblem):
+class _LoadOnX(DenseProblem):
+    """A dead load λ on one unknown x whose path is λ = ``_lam(x)``: the reaction is
+    x itself (the displacement along the load)."""
+
     size = 1
     bandwidth = 0
     control_kind = "load"
 
+    def dR_dlam(self, q, lam):
+        return np.array([-1.0])
+
+    def reaction(self, q, lam):
+        return float(q[0])
+
+    def reaction_gradient(self, q, lam):
+        return np.array([1.0]), 0.0
+
+    def path_error(self, q, lam):
+        return abs(lam - self._lam(q[0]))
+
+
+class CloseFoldCubic(_LoadOnX):
     def __init__(self, mu=1e-4, x0=-1.0, x_end=1.0):
         super().__init__()
         self.mu = float(mu)
@@ -52,17 +69,8 @@ class CloseFoldCubic(DenseProblem):
     def hessian(self, q, lam):
         return np.array([[3.0 * q[0] ** 2 - self.mu]])
 
-    def dR_dlam(self, q, lam):
-        return np.array([-1.0])
-
-    def reaction(self, q, lam):
-        return float(q[0])
-
-    def reaction_gradient(self, q, lam):
-        return np.array([1.0]), 0.0
-
-    def path_error(self, q, lam):
-        return abs(lam - (q[0] ** 3 - self.mu * q[0]))
+    def _lam(self, x):
+        return x ** 3 - self.mu * x
 
     @property
     def fold_x(self):
@@ -75,15 +83,11 @@ class CloseFoldCubic(DenseProblem):
                      for x in self.fold_x)
 
 
-class SineLoad(DenseProblem):
+class SineLoad(_LoadOnX):
     """x + a sin(bx) = λ, load control from x = x0 to x = x_end: with c = ab,
     R = x + a sin(bx) − λ, K = 1 + c cos(bx), folds at bx = ±arccos(−1/c) + 2πm for
     c > 1 (the pairs around bx = π(2m + 1) are 2(π − arccos(−1/c))/b apart). ``a`` is
     the product c = ab, so that b changes only the branch's length scale."""
-
-    size = 1
-    bandwidth = 0
-    control_kind = "load"
 
     def __init__(self, a=1.01, x_end=12 * math.pi + 1.0, x0=0.5, b=1.0):
         super().__init__()
@@ -108,17 +112,6 @@ class SineLoad(DenseProblem):
     def hessian(self, q, lam):
         return np.array([[1.0 + self.c * math.cos(self.b * q[0])]])
 
-    def dR_dlam(self, q, lam):
-        return np.array([-1.0])
-
-    def reaction(self, q, lam):
-        return float(q[0])
-
-    def reaction_gradient(self, q, lam):
-        return np.array([1.0]), 0.0
-
-    def path_error(self, q, lam):
-        return abs(lam - self._lam(q[0]))
 
     def lam_of(self, x):
         return self._lam(x)
