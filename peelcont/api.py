@@ -474,32 +474,24 @@ def _provenance_lines(identity: dict) -> list[str]:
 def _write(traced: TracedScene, out: Path, plot: bool, checkpoint: Path) -> str | None:
     """The run's files in ``out``, each written atomically and each recording the run's
     identity. Returns None, or what could not be written (the checkpoint is then kept)."""
-    import json
-
-    from peelcont.io import atomic_save_npz, atomic_write_json, atomic_write_text, load_npz
+    from peelcont.io import atomic_write_text
     from peelcont.runner import write_plot
     from peelcont.scene import scene_to_toml
 
     branch, name, identity = traced.branch, traced.scene.name, traced.identity or {}
+    # the identity goes into each file: the npz as two text arrays (no pickle), the json
+    # as a "run" record with the compile and stepping times apart, the csv and the scene
+    # as '#' lines above their contents (numpy's loadtxt skips them; pandas.read_csv
+    # with comment="#")
+    header = "\n".join(_provenance_lines(identity)) + "\n" if identity else ""
+    run = {**{k: v for k, v in identity.items() if k != "options"},
+           "wall_time": traced.wall_time, "compile_time": traced.compile_time,
+           "stop_signal": traced.stop_signal, "changed": [[k, v] for k, v in traced.changed]}
     try:
-        paths = branch.save(out, name)
-        # the identity goes into each file: the npz as two text arrays (no pickle), the
-        # json as a "run" record with the compile and stepping times apart
-        arrays = load_npz(paths["npz"])
-        arrays["run_scene_sha256"] = _text_array(identity.get("scene_sha256", ""))
-        arrays["run_code_version"] = _text_array(identity.get("code_version", ""))
-        atomic_save_npz(paths["npz"], arrays)
-        summary = json.loads(Path(paths["json"]).read_text(encoding="utf-8"))
-        summary["run"] = {**{k: v for k, v in identity.items() if k != "options"},
-                          "wall_time": traced.wall_time, "compile_time": traced.compile_time,
-                          "stop_signal": traced.stop_signal,
-                          "changed": [[k, v] for k, v in traced.changed]}
-        atomic_write_json(paths["json"], summary)
-        header = "\n".join(_provenance_lines(identity)) + "\n" if identity else ""
+        branch.save(out, name, csv_header=header, summary={"run": run},
+                    arrays={"run_scene_sha256": _text_array(identity.get("scene_sha256", "")),
+                            "run_code_version": _text_array(identity.get("code_version", ""))})
         atomic_write_text(out / f"{name}.scene.toml", header + scene_to_toml(traced.scene))
-        # the csv too, as '#' comment lines above its header row (numpy's loadtxt skips
-        # them; pandas.read_csv with comment="#")
-        atomic_write_text(paths["csv"], header + branch.csv_text())
         if plot and len(branch) > 1:
             write_plot(branch, traced.problem, out / f"{name}.png", changed=traced.changed,
                        identity=identity)

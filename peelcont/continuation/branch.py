@@ -191,15 +191,20 @@ class Branch:
                               for c, kind in zip(cols, kinds)])
         return buf.getvalue()
 
-    def save(self, directory, stem: str = "branch") -> dict:
+    def save(self, directory, stem: str = "branch", *, arrays=None, summary=None,
+             csv_header: str = "") -> dict:
         """Write ``STEM.npz``, ``STEM.csv`` and ``STEM.json`` into ``directory`` (created
-        if missing), each atomically. Returns the paths by suffix."""
+        if missing), each atomically. Returns the paths by suffix.
+
+        ``arrays`` (extra npz entries), ``summary`` (extra top-level JSON fields) and
+        ``csv_header`` (lines above the csv's header row) add a caller's records, e.g. a
+        run's identity, in the same single write of each file."""
         d = Path(directory)
         d.mkdir(parents=True, exist_ok=True)
         paths = {"npz": d / f"{stem}.npz", "csv": d / f"{stem}.csv", "json": d / f"{stem}.json"}
-        atomic_save_npz(paths["npz"], self._arrays())
-        atomic_write_text(paths["csv"], self.csv_text())
-        atomic_write_json(paths["json"], self.summary())
+        atomic_save_npz(paths["npz"], {**self._arrays(), **(arrays or {})})
+        atomic_write_text(paths["csv"], csv_header + self.csv_text())
+        atomic_write_json(paths["json"], {**self.summary(), **(summary or {})})
         return paths
 
     @classmethod
