@@ -49,6 +49,16 @@ THREAD_ENV = {v: "1" for v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_N
 #: How many times a point is handed to a worker before it is recorded as lost.
 MAX_ATTEMPTS = 3
 
+#: Dask settings of the workers of a ``--scheduler local`` cluster. A Dask worker runs
+#: its point in a thread while its event loop wakes up for the statistical profiler
+#: (every 10 ms by default), the event-loop tick (20 ms) and the system monitor
+#: (0.5 s); each wake-up takes the interpreter lock from the point. With these the
+#: points compute as fast as in the process pool (``studies/benchmark_sweep.py``).
+#: docs/sweep.md gives the same settings for the workers of an existing cluster.
+QUIET_WORKER = {"distributed.worker.profile.enabled": False,
+                "distributed.admin.tick.interval": "1s",
+                "distributed.admin.system-monitor.interval": "5s"}
+
 DASK_MISSING = ('--scheduler needs dask.distributed, which is not installed: '
                 'pip install -e ".[dask]" (or pip install "dask[distributed]")')
 
@@ -295,7 +305,7 @@ class Dask:
         if self.address == "local":
             n = self.workers
             with dask.config.set({"distributed.scheduler.allowed-failures":
-                                  self.max_attempts - 1}):
+                                  self.max_attempts - 1, **QUIET_WORKER}):
                 self.cluster = distributed.LocalCluster(
                     n_workers=n, threads_per_worker=1, processes=True,
                     dashboard_address=":0", env=dict(THREAD_ENV), silence_logs=logging.ERROR)

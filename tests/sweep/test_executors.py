@@ -104,3 +104,21 @@ def test_table1_sweep_gives_the_single_runs_numbers(tmp_path, scheduler):
                                     progress=False))
     _check_against(result, reference)
     _check_no_recompilation(result, same_kernels=False)
+
+
+def _worker_wakeups(dask_worker):
+    """The worker's periodic callbacks that wake its event loop, with their periods [ms]."""
+    return {name: pc.callback_time for name, pc in dask_worker.periodic_callbacks.items()}
+
+
+def test_local_cluster_workers_run_without_the_profiler_and_fast_ticks():
+    """A point shares its worker process with the event loop; the local cluster's workers
+    run without the statistical profiler and with slow ticks and system monitor
+    (docs/sweep.md), so that the loop does not keep taking the interpreter lock."""
+    pytest.importorskip("distributed")
+    from peelcont.sweep.executors import Dask
+
+    with Dask("local", 1) as executor:
+        (wakeups,) = executor.client.run(_worker_wakeups).values()
+    assert "profile" not in wakeups and "profile-cycle" not in wakeups
+    assert wakeups["tick"] >= 1000 and wakeups["monitor"] >= 5000
