@@ -143,10 +143,16 @@ def test_a_second_sweep_on_the_same_folder_refuses(tmp_path, reference):
     _same_numbers(last_json(stdout), reference)
 
 
+#: A sweep too long to finish between its first result and the interrupt, even on a
+#: loaded machine where the test's polling sleeps longer than it asks for.
+LONG_ARGS = ("sweep", "gecko", "--param", "material.E=1.5:5:24",
+             *[a for f in FIXED for a in ("--set", f)], "--no-plot", "--json")
+
+
 @pytest.mark.parametrize("workers", ["2", "1"])
-def test_ctrl_c_stops_the_sweep_and_keeps_what_is_finished(tmp_path, reference, workers):
+def test_ctrl_c_stops_the_sweep_and_keeps_what_is_finished(tmp_path, workers):
     out = tmp_path / "s"
-    proc = popen(*ARGS, "--workers", workers, "--out", str(out))
+    proc = popen(*LONG_ARGS, "--workers", workers, "--out", str(out))
     try:
         _wait_for(lambda: len(_results(out)) >= 1, what="the first result")
         os.killpg(proc.pid, signal.SIGINT)  # Ctrl-C reaches the whole process group
@@ -157,6 +163,6 @@ def test_ctrl_c_stops_the_sweep_and_keeps_what_is_finished(tmp_path, reference, 
     assert proc.returncode == 130
     assert "interrupted; the finished points are in" in stderr and "Traceback" not in stderr
     kept = _results(out)
-    assert 1 <= len(kept) < 8
+    assert 1 <= len(kept) < 24
     # only finished points were written: the one cut short is no result
     assert {json.loads(p.read_text())["result"]["status"] for p in kept} == {"finished"}
