@@ -367,14 +367,41 @@ def shape_numbers(problem, q, lam, name: str, adhered_gap: float = 1.0) -> dict:
     return out
 
 
-def draw_shapes(ax, shapes, title: str):
+#: The shapes' legend prints u to this step [nm].
+U_PRINT_STEP = 0.01
+
+
+def force_resolution(branch) -> float:
+    """The smallest force [N/m] the shapes' legend tells from zero: the force of a lift
+    of half its printed u step (:data:`U_PRINT_STEP`) at the branch's initial stiffness
+    (the secant dP/du over its first step). A smaller force belongs to a state whose u
+    prints as 0.00 nm; the flat strip's own (the end held at the thick-film gap while the
+    finite-h film settles a little higher) is far below it."""
+    slope = (branch.reaction[1] - branch.reaction[0]) / (branch.lam[1] - branch.lam[0])
+    return abs(float(slope)) * 0.5 * U_PRINT_STEP
+
+
+def shape_label(name: str, u: float, P: float, resolution: float | None = None) -> str:
+    """A shape's legend entry: its name (a shape named for its u, ``u=50``, by that u
+    alone), u and P in mN/m; a force below ``resolution`` [N/m] as 0, with the bound."""
+    if resolution is not None and abs(P) < resolution:
+        force = f"P = 0 (|P| < {1e3 * resolution:.2g} mN/m)"
+    else:
+        force = f"P = {1e3 * P:.3g} mN/m"
+    if name.startswith("u="):
+        return f"u = {u:g} nm: {force}"
+    return f"{name}: u = {u:.2f} nm, {force}"
+
+
+def draw_shapes(ax, shapes, title: str, resolution: float | None = None):
     """Draw ``shapes`` (name → :func:`shape_numbers` dict) to scale on ``ax``: filled
-    outlines, X = L_c marked by a bar, above a hatched substrate y ≤ 0."""
+    outlines, X = L_c marked by a bar, above a hatched substrate y ≤ 0; legend entries by
+    :func:`shape_label` with the force ``resolution`` [N/m]."""
     for i, (name, s) in enumerate(shapes.items()):
         o, color = s["outline"], f"C{i}"
         ax.fill(o["x"], o["y"], color=color, alpha=0.18, lw=0)
         ax.plot(o["x"], o["y"], color=color, lw=1.2,
-                label=f"{name}: u = {s['u']:.2f} nm, P = {1e3 * s['P']:.3g} mN/m")
+                label=shape_label(name, s["u"], s["P"], resolution))
         ax.plot(*o["L_c"], "|", color="k", ms=8, mew=1.2)
     x_lo, x_hi = ax.get_xlim()
     ax.axhspan(-12.0, 0.0, facecolor="0.88", edgecolor="0.55", hatch="////", lw=0.0)

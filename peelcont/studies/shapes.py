@@ -21,6 +21,12 @@ bending energy EI κ²/2 stored per unit length peeled equals w∞; measured 1.1
 Lennard-Jones process zone spreading the bend. The free end slides towards the pulled
 one on the frictionless substrate (88 nm by the snap-off).
 
+The legend prints a force below ``force_resolution`` as 0 (with the bound): the force of
+a lift of half the legend's u step of 0.01 nm at the branch's initial stiffness
+(``_branches.force_resolution``), i.e. one that no printed u tells from the flat strip.
+The flat strip's own force, of the end held at the thick-film gap while the finite-h film
+settles a little higher, is orders of magnitude below it.
+
 Quick mode: 150 elements.
 
 Run: ``peelcont study shapes [--quick]`` or ``python studies/shapes.py [--quick]
@@ -33,8 +39,9 @@ import sys
 from dataclasses import asdict
 
 from peelcont.analytic import pure_bending_radius, work_of_adhesion
-from peelcont.studies._branches import (draw_shapes, fig8a_strip, shape_numbers,
-                                        stable_part, state_at, trace_to_snap_off)
+from peelcont.studies._branches import (draw_shapes, fig8a_strip, force_resolution,
+                                        shape_numbers, stable_part, state_at,
+                                        trace_to_snap_off)
 from peelcont.studies._common import figure, study_main, write_study
 
 NAME = "shapes"
@@ -80,6 +87,7 @@ def run(quick: bool = False) -> dict:
         "initial_max_rotation_deg": shapes[0]["max_abs_rotation_deg"],
         "arm_statics_max": max(max(s.values()) for s in statics),
         "pure_bending_radius": R0,
+        "force_resolution": force_resolution(branch),
         "min_curvature_radius_over_R0": {s["name"]: s["min_curvature_radius"] / R0
                                          for s in shapes if s["u"] > 0},
         "shapes": {s["name"]: {k: v for k, v in s.items() if k not in ("outline", "name")}
@@ -101,7 +109,7 @@ def plot(result):
     shapes = {name: {**s, "outline": result["outlines"][name]}
               for name, s in result["key"]["shapes"].items()}
     draw_shapes(ax, shapes, "Fig 7: E0 strip to scale (| marks the end of the adhesive "
-                "part X = L_c)")
+                "part X = L_c)", result["key"]["force_resolution"])
     return fig
 
 

@@ -13,9 +13,14 @@ eight loops back to u = 0 on the stable curves this figure is about, at 2 to 6 t
 cost.
 
 Axes are logarithmic, as in the paper: P spans two decades across the family and u
-three. Forces ≤ 0 do not show on them: the right panel repeats the curves with a linear
+three. Forces ≤ 0 do not show on them: the middle panel repeats the curves with a linear
 symmetric-logarithmic P axis (linear for |P| < 1e-3 N/m), where the stiffest strip's
-snap-off (standing on its free end, P < 0) shows too.
+snap-off (standing on its free end, P < 0) shows too. On these axes the soft strips'
+snap-offs (E/E0 ≤ 3, u_s from 111 to 185 nm) lie a few hundredths of a decade apart,
+under one another's stars, and the part past each snap-off spans well under 1 % of its
+u: the right panel shows the snap-offs at u ≥ 90 nm on linear axes, and the bottom row
+each snap-off zoomed (u − u_s from −2 d to d, d the farthest the branch past it gets from
+u_s), where the stable branch visibly folds back into the unstable one, dashed.
 
 What to read off (the checks of ``tests/studies/test_fe_studies.py``): as E → 0 the
 peak tends to Kendall's 90° force (docs/theory.md §6, 30.641 mN/m; 1.02 times it at E0/10);
@@ -44,6 +49,8 @@ import math
 import sys
 from dataclasses import asdict
 
+import numpy as np
+
 from peelcont.analytic import kendall_force, rigid_free_strip, work_of_adhesion
 from peelcont.studies._branches import (A_H0, E0, FIG8A_RATIOS, branch_numbers, cell,
                                         fig8a_strip, rounded, stability_pieces, stable_part,
@@ -65,6 +72,17 @@ U_MIN = 0.01
 
 #: The right panel's P axis is logarithmic beyond ± this force and linear inside [N/m].
 SYMLOG_LINEAR = 1e-3
+
+#: Size of the snap-off stars, points.
+STAR_SIZE = 10
+
+#: Snap-offs at u ≥ this [nm] (the soft strips', a few hundredths of a decade apart on
+#: the log–log axes) are repeated in a panel with linear axes.
+CROWD_FROM_U = 90.0
+
+#: A snap-off zoom shows u − u_s from −ZOOM_BEFORE d to d, d the farthest the branch
+#: past the snap-off gets from u_s (:func:`snap_window`).
+ZOOM_BEFORE = 2.0
 
 
 def limits() -> dict:
@@ -110,39 +128,51 @@ def run(quick: bool = False) -> dict:
             "curves": curves, "table": table}
 
 
-def plot(result):
-    """Fig 8a: log–log P(u) (left) and the same on a symmetric-log P axis (right)."""
-    fig, (left, right) = figure(2, width=6.0, height=4.8)
+def _draw_strip(ax, pieces, numbers, color, label=None, scale=1.0, shift=0.0):
+    """One strip's curve (stable solid, unstable dashed), its snap-off star and near-folds;
+    u is drawn shifted by ``shift`` [nm], P multiplied by ``scale``."""
+    for piece in pieces:
+        style = "-" if piece["stable"] else "--"
+        ax.plot(np.subtract(piece["u"], shift), scale * np.asarray(piece["P"]), style,
+                color=color, lw=1.3, label=label if piece is pieces[0] else None)
+    if numbers["snap_off_u"] is not None:
+        u_s, P_s = numbers["snap_off_u"], numbers["snap_off_force"]
+        if P_s > 0 or ax.get_yscale() != "log":
+            ax.plot([u_s - shift], [scale * P_s], "*", ms=STAR_SIZE, color=color, mec="k",
+                    mew=0.5)
+    for near in numbers["near_singular"]:
+        ax.plot([near["u"] - shift], [scale * near["force"]], "D", ms=6, color=color,
+                mec="k", mew=0.5)
+
+
+def snap_window(pieces, u_s: float):
+    """Limits of a strip's snap-off zoom, in (u − u_s [nm], P [N/m]).
+
+    The pieces after the first (the branch past the snap-off) reach at most ``d`` from
+    u_s in u; the window is u − u_s ∈ [−ZOOM_BEFORE d, d], so that the part past the
+    snap-off spans at least 1/(ZOOM_BEFORE + 1) of the width, and P spans the points
+    inside it, padded by 8 %.
+    """
+    after = [u for piece in pieces[1:] for u in piece["u"]]
+    d = max((abs(u - u_s) for u in after), default=0.0) or 1e-3 * max(u_s, 1.0)
+    lo, hi = -ZOOM_BEFORE * d, d
+    P = [p for piece in pieces for u, p in zip(piece["u"], piece["P"]) if lo <= u - u_s <= hi]
+    pad = 0.08 * (max(P) - min(P)) or 0.05 * abs(max(P)) or 1e-6
+    return (lo, hi), (min(P) - pad, max(P) + pad)
+
+
+def _main_panels(left, right, result, colors):
     strips = result["key"]["strips"]
-    colors = {}
-    for i, (label, pieces) in enumerate(result["curves"].items()):
-        color = colors.setdefault(label, f"C{i % 10}")
-        numbers = strips[label]
-        for piece in pieces:
-            u, P = piece["u"], piece["P"]
-            style = "-" if piece["stable"] else "--"
-            left.plot(u, P, style, color=color, lw=1.3,
-                      label=label if piece is pieces[0] else None)
-            right.plot(u, P, style, color=color, lw=1.3,
-                       label=label if piece is pieces[0] else None)
-        if numbers["snap_off_u"] is not None:
-            u_s, P_s = numbers["snap_off_u"], numbers["snap_off_force"]
-            if P_s > 0:
-                left.plot([u_s], [P_s], "*", ms=11, color=color, mec="k", mew=0.5)
-            right.plot([u_s], [P_s], "*", ms=11, color=color, mec="k", mew=0.5)
-        for near in numbers["near_singular"]:
-            for ax in (left, right):
-                ax.plot([near["u"]], [near["force"]], "D", ms=6, color=color, mec="k",
-                        mew=0.5)
+    for label, pieces in result["curves"].items():
+        for ax in (left, right):
+            _draw_strip(ax, pieces, strips[label], colors[label], label)
     key = result["key"]
     left.axhline(key["kendall_force_90"], color="k", ls=":", lw=1.0,
                  label="Kendall 90° (E → 0)")
     left.axhline(key["P_inf_free"], color="k", ls="-.", lw=1.0,
                  label="P∞,free (rigid, S8b)")
-    left.set(xscale="log", yscale="log", xlim=(U_MIN, 300.0), ylim=(1e-3, 10.0),
-             xlabel="u (nm)", ylabel="P (N/m)",
-             title="Fig 8a: P(u); solid stable, dashed unstable, ★ snap-off, "
-                   "◆ near-fold")
+    left.set(xlim=(U_MIN, 300.0), ylim=(1e-3, 10.0), xlabel="u (nm)", ylabel="P (N/m)",
+             title="Fig 8a: P(u); solid stable, dashed unstable, ★ snap-off, ◆ near-fold")
     right.axhline(0.0, color="k", lw=0.6)
     right.set_yscale("symlog", linthresh=SYMLOG_LINEAR)
     right.set(xscale="log", xlim=(U_MIN, 300.0), ylim=(-10.0, 10.0), xlabel="u (nm)",
@@ -152,6 +182,64 @@ def plot(result):
         ax.grid(alpha=0.3, which="both")
     left.legend(fontsize="small", loc="lower left")
     right.legend(fontsize="small", loc="lower left")
+
+
+def _crowd_panel(ax, result, colors):
+    """The snap-offs at u ≥ CROWD_FROM_U on linear axes, where the soft strips' stars, a
+    few hundredths of a decade apart on the log–log axes, no longer overlap."""
+    strips = result["key"]["strips"]
+    crowd = [label for label, n in strips.items() if n["snap_off_u"] is not None
+             and n["snap_off_u"] >= CROWD_FROM_U and n["snap_off_force"] > 0]
+    if not crowd:
+        ax.set_axis_off()
+        return
+    for label in crowd:
+        _draw_strip(ax, result["curves"][label], strips[label], colors[label], label,
+                    scale=1e3)
+    u = [strips[label]["snap_off_u"] for label in crowd]
+    P = [1e3 * strips[label]["snap_off_force"] for label in crowd]
+    ax.set(xlim=(min(u) - 15.0, max(u) + 10.0), ylim=(0.85 * min(P), 1.15 * max(P)),
+           xlabel="u (nm)", ylabel="P (mN/m)",
+           title=f"snap-offs at u ≥ {CROWD_FROM_U:g} nm, linear axes")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small", loc="upper right")
+
+
+def _zoom_panel(ax, label, pieces, numbers, color):
+    """A strip's snap-off zoomed (:func:`snap_window`): the fold turning back, dashed."""
+    u_s = numbers["snap_off_u"]
+    (x_lo, x_hi), (y_lo, y_hi) = snap_window(pieces, u_s)
+    _draw_strip(ax, pieces, numbers, color, scale=1e3, shift=u_s)
+    ax.set(xlim=(x_lo, x_hi), ylim=(1e3 * y_lo, 1e3 * y_hi), xlabel="u − u_s (nm)")
+    ax.set_title(f"{label}\nu_s = {u_s:.4g} nm", fontsize="small")
+    ax.tick_params(labelsize="x-small")
+    ax.ticklabel_format(useOffset=False)
+    ax.grid(alpha=0.3)
+
+
+def plot(result):
+    """Fig 8a: log–log P(u) (left), the same on a symmetric-log P axis (middle), the
+    crowded soft-strip snap-offs on linear axes (right), and below each strip's
+    snap-off zoomed, where the unstable part past it shows dashed."""
+    from matplotlib.figure import Figure
+
+    colors = {label: f"C{i % 10}" for i, label in enumerate(result["curves"])}
+    zoomed = [label for label, n in result["key"]["strips"].items()
+              if n["snap_off_u"] is not None]
+    fig = Figure(figsize=(15.0, 8.4), layout="constrained")
+    top, bottom = fig.subfigures(2, 1, height_ratios=(1.75, 1.0))
+    left, right, crowd = top.subplots(1, 3, width_ratios=(1.0, 1.0, 0.6))
+    left.set(xscale="log", yscale="log")
+    _main_panels(left, right, result, colors)
+    _crowd_panel(crowd, result, colors)
+    if zoomed:
+        zooms = bottom.subplots(1, len(zoomed), squeeze=False)[0]
+        for ax, label in zip(zooms, zoomed):
+            _zoom_panel(ax, label, result["curves"][label], result["key"]["strips"][label],
+                        colors[label])
+        zooms[0].set_ylabel("P (mN/m)")
+        bottom.suptitle("each snap-off zoomed: the stable branch (solid) folds back "
+                        "unstable (dashed)", fontsize="medium")
     return fig
 
 
