@@ -17,7 +17,9 @@ and every ``peelcont.studies`` module it imports, transitively (``_branches``, `
 ``pure_bending`` …; ``_common`` is among them, as it writes the PNG), and the built-in
 scene files it traces; for the sweep, the ``peelcont.sweep`` modules that parse its values,
 compute a point's record and draw the figure, and the scene. The settings are the mode
-(``quick``: false) or the sweep's command line. The engine, the model and the kernels are
+(``quick``: false) or the sweep's command line, and how the PNG was copied (the study
+figures scaled to 1000 pixels wide with a 256-colour palette, as the gallery's have always
+been; the sweep's figure as the sweep wrote it). The engine, the model and the kernels are
 not inputs: a change there that moves a figure's numbers is what the studies' own tests
 check (against docs/theory.md), not this hash; after one, regenerate the whole gallery.
 
@@ -48,6 +50,9 @@ ROOT = Path(__file__).resolve().parents[2]
 GALLERY_DIR = ROOT / "studies" / "gallery"
 MANIFEST = GALLERY_DIR / "manifest.json"
 
+#: Colours of the palette of a scaled-down gallery PNG.
+COLOURS = 256
+
 #: The command that regenerates one figure (``{name}``), as a user types it in the checkout.
 COMMAND = "python studies/gallery/regenerate.py --only {name}"
 
@@ -74,6 +79,10 @@ class GalleryFigure:
         The built-in scenes it traces (peelcont/scene/builtin/NAME.toml).
     sources : tuple of str
         Further source files (checkout-relative) that compute or draw it.
+    width : int or None
+        The gallery's copy is scaled down to this width in pixels and reduced to a
+        palette of :data:`COLOURS` colours (:func:`gallery_png`), as the README's study
+        figures have been since the gallery began; None: copied as written.
     """
 
     name: str
@@ -84,12 +93,14 @@ class GalleryFigure:
     sweep_png: str = ""
     scenes: tuple = ("gecko",)
     sources: tuple = field(default=())
+    width: int | None = 1000
 
     def settings(self) -> dict:
-        """What it ran with, as hashed."""
+        """What it ran with and how its PNG was copied, as hashed."""
+        copy = {"width": self.width, "colours": COLOURS if self.width else None}
         if self.study is not None:
-            return {"study": self.study, "quick": self.quick}
-        return {"sweep": list(self.sweep_argv), "figure": self.sweep_png}
+            return {"study": self.study, "quick": self.quick, **copy}
+        return {"sweep": list(self.sweep_argv), "figure": self.sweep_png, **copy}
 
 
 #: The gallery: the figures the README shows, each in the mode it shows it in (full mode
@@ -107,7 +118,8 @@ GALLERY = {f.name: f for f in (
                               "--set", "continuation.stop=snap-off", "--no-progress"),
                   sweep_png="peeling_work-vs-material.E.png",
                   sources=("peelcont/sweep/spec.py", "peelcont/sweep/values.py",
-                           "peelcont/sweep/point.py", "peelcont/sweep/figures.py")),
+                           "peelcont/sweep/point.py", "peelcont/sweep/figures.py"),
+                  width=None),
 )}
 
 
@@ -255,6 +267,24 @@ def _make_sweep(figure: GalleryFigure, folder: Path) -> Path:
     return out / figure.sweep_png
 
 
+def gallery_png(made: Path, target: Path, width: int | None) -> None:
+    """Copy the PNG ``made`` to ``target`` atomically: scaled down to ``width`` pixels
+    (if wider; Lanczos) and reduced to :data:`COLOURS` colours, or as it is if ``width``
+    is None."""
+    tmp = target.with_suffix(".png.tmp")
+    if width is None:
+        shutil.copyfile(made, tmp)
+    else:
+        from PIL import Image
+
+        with Image.open(made) as image:
+            rgb = image.convert("RGB")
+        if rgb.width > width:
+            rgb = rgb.resize((width, round(rgb.height * width / rgb.width)), Image.LANCZOS)
+        rgb.quantize(COLOURS).save(tmp, format="PNG", optimize=True)
+    tmp.replace(target)
+
+
 def regenerate(figure: GalleryFigure, root: Path = ROOT) -> dict:
     """Make ``figure`` in a temporary folder, copy its PNG into the gallery and return its
     manifest entry."""
@@ -265,8 +295,7 @@ def regenerate(figure: GalleryFigure, root: Path = ROOT) -> dict:
         if input_hashes(figure, root) != inputs:
             raise RuntimeError(f"{figure.name}: its inputs changed while it was made; "
                                "nothing written")
-        shutil.copyfile(made, target.with_suffix(".png.tmp"))
-        target.with_suffix(".png.tmp").replace(target)
+        gallery_png(made, target, figure.width)
     return entry(figure, root, target, inputs)
 
 

@@ -117,3 +117,15 @@ def test_unknown_figure_is_one_line_and_exit_2(capsys):
     assert exc.value.code == 2
     err = capsys.readouterr().err
     assert len(err.splitlines()) == 1 and "unknown figure 'no-such-figure'" in err
+
+
+def test_gallery_copy_is_scaled_to_the_gallery_width_with_a_palette(tmp_path):
+    from PIL import Image
+
+    made = tmp_path / "made.png"
+    Image.new("RGBA", (2000, 800), (255, 255, 255, 255)).save(made)
+    gallery.gallery_png(made, tmp_path / "scaled.png", 1000)
+    with Image.open(tmp_path / "scaled.png") as scaled:
+        assert scaled.size == (1000, 400) and scaled.mode == "P"
+    gallery.gallery_png(made, tmp_path / "as-made.png", None)
+    assert (tmp_path / "as-made.png").read_bytes() == made.read_bytes()
