@@ -13,20 +13,23 @@ Energy (S2): ``Π_e = ℓ/2 (EA Γ1² + GA_s Γ2² + EI κ²)``. A rigid motion 
 rotation by any angle α: u' = (cos α − 1, sin α), θ = α) gives Γ1 = Γ2 = κ = 0 exactly.
 
 Shear-rigid variant (docs/theory.md §4): the same element with the shear term replaced by
-the penalty ``GA_pen = SHEAR_PENALTY · EI / ℓ²``. The penalty is tied to the element's own
-bending stiffness so that the conditioning does not depend on E or h: the shear
-θ-stiffness ``GA_pen ℓ / 4`` exceeds the bending stiffness ``EI / ℓ`` by
-``SHEAR_PENALTY / 4`` (250), while the residual shear compliance changes deflections by a
-relative ``(ℓ / ℓ_d)² / SHEAR_PENALTY`` over a deformation length ``ℓ_d`` (≈ 2e-5 for the
-gecko strip's process zone of a few nm with ℓ = 0.67 nm).
+the penalty ``GA_pen = SHEAR_PENALTY · EA``, so that a shear strain costs a hundred times
+what the same axial strain does. The residual shear compliance then changes the
+deflection over a length ℓ_d by a relative ``EI / (GA_pen ℓ_d²) = (h / ℓ_d)² /
+(12 SHEAR_PENALTY)``, a fixed fraction ``κ G / (SHEAR_PENALTY E)`` of what the
+shear-flexible beam's own shear changes (independent of the mesh). A penalty tied to
+``EI / ℓ²`` instead grows with the mesh as 1/ℓ², and with it the round-off of the
+penalty's residual entries (``ε GA_pen`` times the displacement gradients): on the gecko
+strip ``1000 EI / ℓ²`` puts that round-off above the Newton tolerance, so that every
+step needs a correction beyond the converged one.
 """
 
 from __future__ import annotations
 
 import sympy as sp
 
-#: Shear penalty of the shear-rigid element, in units of EI/ℓ² (see the module docstring).
-SHEAR_PENALTY = 1000
+#: Shear penalty of the shear-rigid element, in units of EA (see the module docstring).
+SHEAR_PENALTY = 100
 
 le, EA, GA, EI = sp.symbols("le EA GA EI", positive=True)
 ux1, uy1, t1, ux2, uy2, t2 = sp.symbols("ux1 uy1 t1 ux2 uy2 t2", real=True)
@@ -51,7 +54,7 @@ def element_energy(shear: bool = True):
     then ``(le, EA, EI)``.
     """
     g1, g2, kappa = strains()
-    ga = GA if shear else SHEAR_PENALTY * EI / le**2
+    ga = GA if shear else SHEAR_PENALTY * EA
     return le / 2 * (EA * g1**2 + ga * g2**2 + EI * kappa**2)
 
 

@@ -144,7 +144,7 @@ def test_extreme_stiffness_is_finite_and_scales(E):
 
 
 def test_shear_rigid_element_suppresses_shear():
-    """A pure shear state (Γ2 ≠ 0, Γ1 = κ = 0) costs SHEAR_PENALTY·EI/ℓ² in place of GA_s."""
+    """A pure shear state (Γ2 ≠ 0, Γ1 = κ = 0) costs SHEAR_PENALTY·EA in place of GA_s."""
     from symbolic.beam import SHEAR_PENALTY
     le, gam = 0.7, 1e-3
     q = np.array([0, 0, 0, 0, gam * le, 0.0])  # u_y' = γ, θ = 0 → Γ1 = 0, Γ2 = γ
@@ -152,7 +152,7 @@ def test_shear_rigid_element_suppresses_shear():
     e_flex = gen.beam_reissner_energy(le, EA, GA, EI, *q)
     e_rigid = gen.beam_rigid_energy(le, EA, EI, *q)
     assert relerr(e_flex, le / 2 * GA * gam**2) <= 1e-12
-    assert relerr(e_rigid, le / 2 * SHEAR_PENALTY * EI / le**2 * gam**2) <= 1e-12
+    assert relerr(e_rigid, le / 2 * SHEAR_PENALTY * EA * gam**2) <= 1e-12
 
 
 @pytest.mark.parametrize("shear", [True, False])
