@@ -18,12 +18,15 @@ from symbolic.codegen import REPO, header, render_module
 GENERATED = REPO / "peelcont" / "_generated"
 SYMBOLIC = REPO / "symbolic"
 
-#: generated module name → (symbolic module, sources whose hashes go in the header)
+#: generated module name → (symbolic module, sources whose hashes go in the header). A
+#: module's header names the sources of the kernels it calls too: numba's cache of a
+#: jitted caller is keyed on the caller's file content alone, so without them a
+#: regenerated callee would leave the caller's cached machine code stale.
 MODULES = {
     "lennard_jones": (lennard_jones, ("lennard_jones",)),
     "beam": (beam, ("beam",)),
     "adhesion": (adhesion, ("adhesion", "lennard_jones")),
-    "assembly": (assembly, ("assembly",)),
+    "assembly": (assembly, ("assembly", "beam", "adhesion", "lennard_jones")),
     "fold": (fold, ("fold", "beam", "adhesion", "lennard_jones")),
 }
 
