@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from tests.branches.common import E0, no_nan, traced
 
@@ -65,6 +66,7 @@ def test_soft_shear_rigid_strip_reaches_the_kendall_force():
     assert abs(branch.peak_reaction / KENDALL_90 - 1) <= 0.03
 
 
+@pytest.mark.slow
 def test_stiff_shear_rigid_strip_reaches_the_free_rigid_limit():
     """E = 1e6 E0: peak within 3 % of P∞,free (S8b), a limit without elasticity."""
     _, branch = traced(RIGID + (f"material.E={E0 * 1e6}",))
