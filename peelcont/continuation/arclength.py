@@ -17,6 +17,8 @@ system, is ``(W² t_q, w_λ² t_λ)``.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
@@ -39,6 +41,29 @@ def _border_dot(c, q, q0):
     for i in range(q.size):
         s += c[i] * (q[i] - q0[i])
     return s
+
+
+@njit(cache=True)
+def _step_sums(w2, aq, atq, bq, btq, h, btl, dl, wl2):
+    """The W-sums of a step a → b of length h (see :meth:`ArcLengthMetric.step_sums`),
+    each with the arithmetic of :func:`_weighted_dot` on the temporaries it replaces:
+    ⟨t_a, t_b⟩, ‖x_b − (x_a + h t_a)‖² and, with h_b = ⟨t_b, x_b − x_a⟩_W (``dl`` =
+    λ_b − λ_a, ``btl``, ``wl2`` for its λ part), ‖(x_b − x_a) − h_b t_b‖², q parts only."""
+    cosine = 0.0
+    distance = 0.0
+    along = 0.0
+    for i in range(aq.size):
+        cosine += w2[i] * atq[i] * btq[i]
+        d = bq[i] - (aq[i] + h * atq[i])
+        distance += w2[i] * d * d
+        along += w2[i] * btq[i] * (bq[i] - aq[i])
+    hb = along + wl2 * btl * dl
+    across = 0.0
+    if hb > 0:
+        for i in range(aq.size):
+            r = (bq[i] - aq[i]) - hb * btq[i]
+            across += w2[i] * r * r
+    return cosine, distance, hb, across
 
 
 @njit(cache=True)
@@ -77,6 +102,24 @@ class ArcLengthMetric:
         """⟨t0, x − x0⟩_W − h with (c, d) = :meth:`border` of t0: the residual of the
         step's constraint (the same arithmetic as :meth:`inner`, without temporaries)."""
         return float(_border_dot(c, q, q0) + d * (lam - lam0)) - h
+
+    def step_sums(self, a, b, h: float):
+        """(⟨t_a, t_b⟩_W, ‖x_b − x_p‖_W, h_b, ‖r_b‖_W) of the step a → b of length h, in
+        one pass: x_p = x_a + h t_a is the tangent predictor, h_b = ⟨t_b, x_b − x_a⟩_W
+        and r_b = (x_b − x_a) − h_b t_b the backward predictor's miss (nan unless
+        h_b > 0). The same numbers, bit for bit, as :meth:`inner` and :meth:`norm` of
+        the temporaries."""
+        dl = b.lam - a.lam
+        cq, dq, hb, rq = _step_sums(self.w2, a.q, a.tq, b.q, b.tq, float(h), float(b.tl),
+                                    float(dl), self.wl2)
+        dlp = b.lam - (a.lam + h * a.tl)
+        cosine = float(cq + self.wl2 * a.tl * b.tl)
+        distance = float(np.sqrt(float(dq + self.wl2 * dlp * dlp)))
+        hb = float(hb)
+        if not hb > 0:
+            return cosine, distance, hb, math.nan
+        rl = dl - hb * b.tl
+        return cosine, distance, hb, float(np.sqrt(float(rq + self.wl2 * rl * rl)))
 
     def border(self, tq, tl):
         """Gradient of ⟨t, x⟩_W: the row (W² t_q, w_λ² t_λ) of the bordered system."""

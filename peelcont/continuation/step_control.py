@@ -106,12 +106,19 @@ class StepMeasure:
 
 def measure(metric, a, b, h: float, predicted, reaction_scale: float) -> StepMeasure:
     """:class:`StepMeasure` of the step a → b of length h; ``predicted`` = (q, λ) of the
-    tangent predictor."""
-    qp, lp = predicted
-    cosine = metric.inner(a.tq, a.tl, b.tq, b.tl)
-    return StepMeasure(distance=metric.norm(b.q - qp, b.lam - lp), cosine=cosine,
+    tangent predictor, or None for a's own, x_a + h t_a (then every W-sum of the
+    measures comes from one pass over the state, :meth:`ArcLengthMetric.step_sums`)."""
+    if predicted is None:
+        cosine, distance, hb, miss = metric.step_sums(a, b, h)
+        backward = miss / hb if hb > 0 else math.inf
+    else:
+        qp, lp = predicted
+        cosine = metric.inner(a.tq, a.tl, b.tq, b.tl)
+        distance = metric.norm(b.q - qp, b.lam - lp)
+        backward = backward_ratio(metric, a, b)
+    return StepMeasure(distance=distance, cosine=cosine,
                        angle=math.acos(min(1.0, max(-1.0, cosine))),
-                       backward=backward_ratio(metric, a, b), dlam=abs(b.lam - a.lam),
+                       backward=backward, dlam=abs(b.lam - a.lam),
                        reaction_error=reaction_resolution(metric, a, b, h, reaction_scale,
                                                           cosine))
 

@@ -325,7 +325,7 @@ class Stepper:
                                      history=st.recent, start=start)
         if point is None:
             return trial.reject(res.reason, cut(h))
-        m = measure(algo.metric, cur, point, h, algo.predict(cur, h), st.reaction_scale)
+        m = measure(algo.metric, cur, point, h, None, st.reaction_scale)  # from cur's tangent
         rejection = judge(m, h, self.algorithm.step_options)
         if rejection is not None:
             return trial.reject(rejection.reason, rejection.step,

@@ -81,6 +81,7 @@ class PeelingProblem(ContinuationProblem):
         self._which = np.empty(n_q, dtype=np.int64)
         self._series = np.empty(n_q, dtype=np.int64)
         self._events = None
+        self._end_offset = None  # (L, where u_x(L) and u_x(0) come from): _standing_on_end
         self._initial = None
         self._pi_c0 = None
 
@@ -271,9 +272,29 @@ class PeelingProblem(ContinuationProblem):
                          direction=-1)
 
     def _standing_on_end(self, point) -> float:
-        """x(L) − x(0) − h/2 of the axis (see :meth:`events`)."""
-        u = self.full_displacement(point.q, point.lam)
-        return float(self.mesh.X[-1] + u[self.mesh.dof(-1, UX)] - u[UX] - 0.5 * self.h)
+        """x(L) − x(0) − h/2 of the axis (see :meth:`events`), from the two u_x of q (or
+        λ, or 0 where prescribed) without scattering the whole state: the engine asks
+        at both ends of every step."""
+        if self._end_offset is None:
+            length = float(self.mesh.X[-1])
+            self._end_offset = (length, self._dof_source(self.mesh.dof(-1, UX)),
+                                self._dof_source(UX))
+        length, right, left = self._end_offset
+        return float(length + self._dof_value(point, right) - self._dof_value(point, left)
+                     - 0.5 * self.h)
+
+    def _dof_source(self, dof: int) -> int:
+        """Where a nodal DOF's value comes from: its index in q (>= 0), λ (−1) or a
+        prescribed zero (−2), as :func:`~peelcont.model.assembly.scatter_state` fills u."""
+        if dof == self.control.driven:
+            return -1
+        return int(self.free_of[dof]) if self.free_of[dof] >= 0 else -2
+
+    @staticmethod
+    def _dof_value(point, source: int) -> float:
+        if source >= 0:
+            return float(point.q[source])
+        return float(point.lam) if source == -1 else 0.0
 
     def _detached(self, point) -> bool:
         """The ``detached`` condition of a solved point, from its stored energies and
