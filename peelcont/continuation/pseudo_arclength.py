@@ -40,7 +40,7 @@ from peelcont.continuation.point import Point
 from peelcont.continuation.problem import reaction_rate
 from peelcont.continuation.scales import problem_scales
 from peelcont.linalg import factor_symmetric_banded, solve_bordered
-from peelcont.linalg.bordered import factor_solve_bordered
+from peelcont.linalg.bordered import factor_solve_bordered, solve_unit_corner
 from peelcont.linalg.eigen import lowest_eigenpairs
 from peelcont.linalg.eigensolver import METHODS, EigenCounts
 
@@ -260,8 +260,9 @@ class CorrectorResult:
 
     ``converged`` with the state (q, λ), the problem's :class:`~peelcont.continuation.
     problem.Linearization` there (``lin``), the factorization of its tangent with the
-    bordered system it solved (``fact``), and the number of corrections; otherwise
-    ``reason`` says why not.
+    bordered system it solved (``fact``, the border ``border`` and the solution ``sol``
+    of the last correction), and the number of corrections; otherwise ``reason`` says
+    why not.
     """
 
     converged: bool
@@ -271,6 +272,8 @@ class CorrectorResult:
     iterations: int = 0
     reason: str = ""
     fact: object = None
+    border: tuple | None = None
+    sol: object = None
 
     @property
     def ab(self):
@@ -432,7 +435,8 @@ class PseudoArclength:
             step = self._correction(base, h, border, q, lam, lin, it, counters)
             if isinstance(step, str):
                 return CorrectorResult(False, iterations=it, reason=step)
-            fact, dq, dl, rnorm = step
+            fact, sol, rnorm = step
+            dq, dl = sol.x, float(sol.y[0])
             dx_prev, dx = dx, self.metric.norm(dq, dl)
             # The Newton correction from this iterate estimates its error (the next
             # iterate's error is O(dx²)): the iterate is accepted when its residual and
@@ -443,7 +447,8 @@ class PseudoArclength:
                     it >= 2 and dx <= ROUNDING_FLOOR * _EPS * max(1.0, self.metric.norm(q, lam))):
                 if not rnorm <= rtol:
                     logger.debug("corrector stopped at rounding level: |R| = %.3g", rnorm)
-                return CorrectorResult(True, q, lam, lin, it, fact=fact)
+                return CorrectorResult(True, q, lam, lin, it, fact=fact, border=border,
+                                       sol=sol)
             if it == opts.max_iterations:
                 break
             if it >= 1 and dx > dx_prev and dx > itol:
@@ -456,7 +461,8 @@ class PseudoArclength:
 
     def _correction(self, base, h, border, q, lam, lin, it, counters):
         """The Newton correction of iterate ``it`` at (q, λ) with its linearization:
-        (factorization, δq, δλ, max|R|), or the reason why there is none."""
+        (factorization, bordered solution (δq, δλ), max|R|), or the reason why there is
+        none."""
         if not lin.admissible:
             return ("predictor outside the problem's domain" if it == 0
                     else "Newton iterate outside the problem's domain")
@@ -474,14 +480,14 @@ class PseudoArclength:
             return "non-finite tangent"
         if not sol.finite:
             return "singular bordered matrix"
-        return fact, sol.x, float(sol.y[0]), rnorm
+        return fact, sol, rnorm
 
     # --- solved points ----------------------------------------------------------------
 
     def evaluate(self, q, lam, lin, border_q, border_l, counters: Counters, *,
                  n_eigenvalues: int, iterations: int = 0, step: float = 0.0,
                  arc_length: float = 0.0, orient=None, strict: bool = False,
-                 guess: np.ndarray | None = None, fact=None):
+                 guess: np.ndarray | None = None, fact=None, solved=None):
         """Factor K at a converged state and build its :class:`Point`.
 
         ``lin`` is the problem's linearization at (q, λ). The tangent solves
@@ -489,16 +495,21 @@ class PseudoArclength:
         previous tangent (W²t_q, w_λ² t_λ), τ is oriented by continuity. ``orient`` (a
         callable on the unit tangent returning ±1) overrides the sign, for the first
         point. ``fact``, the corrector's factorization of K at this state, saves factoring
-        it again. Returns None if the tangent solve is not finite (or, with ``strict``,
-        if the bordered matrix is singular to working precision).
+        it again; ``solved``, the corrector's last bordered solution with that factor and
+        this very border (``border_q`` the same array), saves its forward sweep
+        (:func:`~peelcont.linalg.bordered.solve_unit_corner`, the same tangent bit for
+        bit). Returns None if the tangent solve is not finite (or, with ``strict``, if
+        the bordered matrix is singular to working precision).
         """
         try:
             if fact is None:
                 fact, sol = self.factor_bordered(lin.tangent, lin.dR_dlam, border_q,
                                                  border_l, self._zeros, 1.0, counters)
             else:
-                sol = self.bordered(fact, lin.dR_dlam, border_q, border_l, self._zeros,
-                                    1.0, counters)
+                sol = None if solved is None else solve_unit_corner(fact, solved)
+                if sol is None:
+                    sol = self.bordered(fact, lin.dR_dlam, border_q, border_l, self._zeros,
+                                        1.0, counters)
         except FloatingPointError:
             return None
         if not sol.finite or (strict and sol.singular):
@@ -605,12 +616,12 @@ class PseudoArclength:
         res = self.correct(base, h, h_ref, counters, q=q, lam=lam)
         if not res.converged:
             return None, res
-        c, d = self.metric.border(base.tq, base.tl)
+        c, d = res.border  # the corrector's: metric.border(base.tq, base.tl)
         point = self.evaluate(res.q, res.lam, res.lin, c, d, counters,
                               n_eigenvalues=n_eigenvalues, iterations=res.iterations,
                               step=h, arc_length=base.arc_length + h,
                               guess=base.eigenvectors if base.eigenvectors.size else None,
-                              fact=res.fact)
+                              fact=res.fact, solved=res.sol)
         if point is None:
             res.converged = False
             res.reason = "singular bordered matrix at the converged point"

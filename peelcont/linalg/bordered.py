@@ -61,7 +61,8 @@ import numpy as np
 from peelcont.linalg.banded import banded_matvec
 from peelcont.linalg.factorization import (GROWTH_LIMIT, LDLTFactorization,
                                            factor_symmetric_banded)
-from peelcont.linalg.ldlt import _all_finite, ldlt_bordered_scalar, ldlt_factor_bordered_scalar
+from peelcont.linalg.ldlt import (_all_finite, ldlt_bordered_scalar, ldlt_factor_bordered_scalar,
+                                  ldlt_unit_corner)
 
 #: Pivots with |d_i| <= DEFLATION_THRESHOLD · max|d| are kept in the small dense system.
 #: Block elimination loses about log10(1/τ) digits in the directions of the eliminated
@@ -109,6 +110,10 @@ class BorderedSolution:
     deflated: int
     method: str
     known_finite: bool | None = field(default=None, repr=False, compare=False)
+    #: (b̂, S): the forward sweep of the border column and the Schur complement of the
+    #: fused solve (:func:`factor_solve_bordered`), with which :func:`solve_unit_corner`
+    #: solves the same matrix for [0; 1]; None from any other path
+    forward: tuple | None = field(default=None, repr=False, compare=False)
 
     @property
     def finite(self) -> bool:
@@ -326,12 +331,32 @@ def factor_solve_bordered(ab, b, c, e: float, f, g: float, *, method: str = "def
         As for :func:`solve_bordered` and :func:`~peelcont.linalg.factor_symmetric_banded`.
     """
     if method == "deflated" and factorization == "auto":
-        (lt, status, norm, neg, zeros, dmin, dmax, solved, x, y, sign, rc,
-         finite) = ldlt_factor_bordered_scalar(ab, GROWTH_LIMIT, b, c, float(e), f, float(g),
-                                               REFINE_BELOW)
+        (lt, status, norm, neg, zeros, dmin, dmax, solved, x, y, sign, rc, finite, bh,
+         S) = ldlt_factor_bordered_scalar(ab, GROWTH_LIMIT, b, c, float(e), f, float(g),
+                                          REFINE_BELOW)
         if solved:
             fact = LDLTFactorization(lt, norm, ab, neg, zeros, dmin, dmax)
             return fact, BorderedSolution(x, np.array([y]), int(sign), float(rc), 0,
-                                          "deflated", known_finite=bool(finite))
+                                          "deflated", known_finite=bool(finite),
+                                          forward=(bh, float(S)))
     fact = factor_symmetric_banded(ab, method=factorization)
     return fact, solve_bordered(fact, b, c, e, f, g, method=method)
+
+
+def solve_unit_corner(fact, sol: BorderedSolution) -> BorderedSolution | None:
+    """The same bordered matrix as ``sol``'s solved for [f; g] = [0; 1]: the tangent of a
+    corrector's converged iterate, from the forward sweep its last Newton correction
+    kept (``sol.forward``), with only the backward sweep left.
+
+    Bit for bit what :func:`solve_bordered` (fact, b, c, e, 0, 1) gives with the b, c, e
+    of ``sol``, wherever that takes its fused path (an LDLᵀ with nothing regularized and
+    ``pivot_ratio >= REFINE_BELOW``); None elsewhere, and where ``sol`` kept no forward
+    sweep: then solve in full.
+    """
+    if (sol.forward is None or fact.method != "ldlt" or fact.regularized
+            or not fact.pivot_ratio >= REFINE_BELOW):
+        return None
+    bh, S = sol.forward
+    x, y = ldlt_unit_corner(fact.lt, bh, S)
+    return BorderedSolution(x, np.array([y]), sol.det_sign, sol.rcond, 0, "deflated",
+                            known_finite=bool(_all_finite(x, y)))

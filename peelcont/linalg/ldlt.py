@@ -435,7 +435,7 @@ def _bordered_scalar_generic(lt, b, c, e, f, g):
     if neg % 2:
         sign = -sign
     rcond = abs(S) / sabs if sabs > 0 else (1.0 if S != 0 else 0.0)
-    return z, y, sign, rcond
+    return z, y, sign, rcond, bh, S
 
 
 @njit(cache=True, error_model="numpy")
@@ -515,7 +515,67 @@ def _bordered_scalar5(lt, b, c, e, f, g):
     if neg % 2:
         sign = -sign
     rcond = abs(S) / sabs if sabs > 0 else (1.0 if S != 0 else 0.0)
-    return z, y, sign, rcond
+    return z, y, sign, rcond, bh, S
+
+
+@njit(cache=True, error_model="numpy")
+def _unit_corner_generic(lt, bh, y):
+    """The backward half of :func:`_bordered_scalar_generic` for the right-hand side
+    [0; 1], given its forward sweep of b (``bh``) and y = 1/S: the same arithmetic as
+    the whole solve with f = 0, g = 1, whose forward sweep of f gives zeros."""
+    n, kd1 = lt.shape
+    kd = kd1 - 1
+    z = np.empty(n)
+    for j in range(n):
+        z[j] = (0.0 - bh[j] * y) / lt[j, 0]
+    for j in range(n - 1, -1, -1):
+        m = min(kd, n - 1 - j)
+        acc = z[j]
+        for i in range(1, m + 1):
+            acc -= lt[j, i] * z[j + i]
+        z[j] = acc
+    return z
+
+
+@njit(cache=True, error_model="numpy")
+def _unit_corner5(lt, bh, y):
+    """:func:`_unit_corner_generic` for kd = 5: the backward sweep of
+    :func:`_bordered_scalar5` with f = 0."""
+    n = lt.shape[0]
+    z = np.zeros(n)
+    for j in range(n - 1, max(n - 6, -1), -1):
+        acc = (0.0 - bh[j] * y) / lt[j, 0]
+        for i in range(n - 1 - j, 0, -1):
+            acc -= lt[j, i] * z[j + i]
+        z[j] = acc
+    if n > 5:
+        x1, x2, x3, x4, x5 = z[n - 5], z[n - 4], z[n - 3], z[n - 2], z[n - 1]
+        for j in range(n - 6, -1, -1):
+            acc = ((0.0 - bh[j] * y) / lt[j, 0] - lt[j, 5] * x5 - lt[j, 4] * x4
+                   - lt[j, 3] * x3 - lt[j, 2] * x2 - lt[j, 1] * x1)
+            z[j] = acc
+            x5, x4, x3, x2, x1 = x4, x3, x2, x1, acc
+    return z
+
+
+def ldlt_unit_corner(lt, bh, S):
+    """x, y of [[K, b], [cᵀ, e]] [x; y] = [0; 1] from a solve of the same bordered
+    matrix by :func:`ldlt_bordered_scalar_kept` (its forward sweep ``bh`` of b and its
+    Schur complement ``S``): only the backward sweep is left, y = 1/S. Bit for bit what
+    :func:`ldlt_bordered_scalar` gives for f = 0, g = 1 (its forward sweep of f = 0 is
+    zeros, the rest the same arithmetic); det_sign and rcond are the first solve's."""
+    y = 1.0 / S
+    if lt.shape[1] == 6:
+        return _unit_corner5(lt, bh, y), y
+    return _unit_corner_generic(lt, bh, y), y
+
+
+def ldlt_bordered_scalar_kept(lt, b, c, e, f, g):
+    """:func:`ldlt_bordered_scalar` that also returns the forward sweep of b and the
+    Schur complement S, with which :func:`ldlt_unit_corner` solves for [0; 1]."""
+    if lt.shape[1] == 6:
+        return _bordered_scalar5(lt, b, c, e, f, g)
+    return _bordered_scalar_generic(lt, b, c, e, f, g)
 
 
 def ldlt_bordered_scalar(lt, b, c, e, f, g):
@@ -528,9 +588,7 @@ def ldlt_bordered_scalar(lt, b, c, e, f, g):
     Returns (x, y, det_sign, rcond) with det_sign the sign of det of the bordered matrix
     and rcond = |S| / Σ|terms of S| (the cancellation in the Schur complement).
     """
-    if lt.shape[1] == 6:
-        return _bordered_scalar5(lt, b, c, e, f, g)
-    return _bordered_scalar_generic(lt, b, c, e, f, g)
+    return ldlt_bordered_scalar_kept(lt, b, c, e, f, g)[:4]
 
 
 def ldlt_factor_bordered_scalar(ab, growth_rel, b, c, e, f, g, min_pivot_ratio):
@@ -544,15 +602,18 @@ def ldlt_factor_bordered_scalar(ab, growth_rel, b, c, e, f, g, min_pivot_ratio):
     Returns
     -------
     (lt, status, norm, negative, zeros, dmin, dmax, solved, x, y, det_sign, rcond,
-    finite) with the first seven as in :func:`ldlt_factor_banded`, the next five as in
-    :func:`ldlt_bordered_scalar` and ``finite`` whether x and y are finite.
+    finite, bh, S) with the first seven as in :func:`ldlt_factor_banded`, the next
+    four as in :func:`ldlt_bordered_scalar`, ``finite`` whether x and y are finite and
+    the last two as in :func:`ldlt_bordered_scalar_kept`.
     """
     lt, status, norm, neg, zeros, dmin, dmax = ldlt_factor_banded(ab, growth_rel)
     if not (status == -1 and zeros.size == 0 and dmax > 0.0
             and dmin >= min_pivot_ratio * dmax):
-        return lt, status, norm, neg, zeros, dmin, dmax, False, _EMPTY, 0.0, 0, 0.0, False
-    x, y, sign, rc = ldlt_bordered_scalar(lt, b, c, e, f, g)
-    return lt, status, norm, neg, zeros, dmin, dmax, True, x, y, sign, rc, _all_finite(x, y)
+        return (lt, status, norm, neg, zeros, dmin, dmax, False, _EMPTY, 0.0, 0, 0.0, False,
+                _EMPTY, 0.0)
+    x, y, sign, rc, bh, S = ldlt_bordered_scalar_kept(lt, b, c, e, f, g)
+    return (lt, status, norm, neg, zeros, dmin, dmax, True, x, y, sign, rc,
+            _all_finite(x, y), bh, S)
 
 
 #: (Two numba calls from Python, not one jitted function calling both: numba compiles a

@@ -274,9 +274,9 @@ def test_bordered_matches_generic_and_dense(n, kind):
     e, g = 0.3, -1.2
     lt = ldlt_factor_banded(banded(A, 5), 1e8)[0]
     x, y, sign, rc = ldlt_bordered_scalar(lt, b, c, e, f, g)
-    x5, y5, sign5, rc5 = _bordered_scalar5(lt, b, c, e, f, g)
+    x5, y5, sign5, rc5 = _bordered_scalar5(lt, b, c, e, f, g)[:4]
     assert np.array_equal(x, x5) and y == y5 and (sign, rc) == (sign5, rc5)
-    xg, yg, signg, rcg = _bordered_scalar_generic(lt, b, c, e, f, g)
+    xg, yg, signg, rcg = _bordered_scalar_generic(lt, b, c, e, f, g)[:4]
     scale = np.abs(xg).max()
     np.testing.assert_allclose(x, xg, rtol=0, atol=1e-13 * scale)
     assert y == pytest.approx(yg, rel=1e-12, abs=1e-13 * scale)
@@ -299,7 +299,7 @@ def test_fused_factor_and_bordered(n):
     b, c, f = rng.standard_normal((3, n))
     before = ab.copy(), b.copy(), c.copy(), f.copy()
     out = ldlt_factor_bordered_scalar(ab, 1e8, b, c, 0.3, f, 0.0, 1e-4)
-    lt, status, norm, neg, zeros, dmin, dmax, solved, x, y, sign, rc, finite = out
+    lt, status, norm, neg, zeros, dmin, dmax, solved, x, y, sign, rc, finite = out[:13]
     assert status == -1 and solved and finite
     assert_same_factorization(out[:7], _ldlt_factor_generic(ab, 1e8))
     xd, yd, signd, cond = dense_bordered(A, b, c, 0.3, f, 0.0)
@@ -312,3 +312,45 @@ def test_fused_factor_and_bordered(n):
     assert not ldlt_factor_bordered_scalar(banded(decouple(A, n // 2), 5), 1e8, b, c, 0.3, f,
                                            0.0, 1e-4)[7]
     assert not ldlt_factor_bordered_scalar(ab, 1e8, b, c, 0.3, f, 0.0, 1.0)[7]
+
+
+@pytest.mark.parametrize("kd", [5, 3])
+@pytest.mark.parametrize("n", [6, 7, 40, 900])
+@pytest.mark.parametrize("kind", ["spd", "indefinite"])
+def test_unit_corner_from_a_kept_forward_sweep_is_the_full_solve(kd, n, kind):
+    """The tangent from the corrector's kept forward sweep (solve_unit_corner) equals
+    the separate bordered solve for [0; 1] bit for bit, and the dense solve to its
+    conditioning."""
+    from peelcont.linalg.bordered import (factor_solve_bordered, solve_bordered,
+                                          solve_unit_corner)
+
+    A = spd(n, 20 + n) if kind == "spd" else dominant_indefinite(n, 20 + n)
+    if kd < 5:  # the same matrix cut to a narrower band
+        A = np.where(np.abs(np.subtract.outer(np.arange(n), np.arange(n))) <= kd, A, 0.0)
+    rng = np.random.default_rng(n + kd)
+    b, c, f = rng.standard_normal((3, n))
+    fact, sol = factor_solve_bordered(banded(A, kd), b, c, 0.3, f, -0.7)
+    u = solve_unit_corner(fact, sol)
+    assert u is not None
+    ref = solve_bordered(fact, b, c, 0.3, np.zeros(n), 1.0)
+    assert np.array_equal(u.x, ref.x) and np.array_equal(u.y, ref.y)
+    assert (u.det_sign, u.rcond, u.finite, u.deflated) == (ref.det_sign, ref.rcond, True, 0)
+    xd, yd, signd, cond = dense_bordered(A, b, c, 0.3, np.zeros(n), 1.0)
+    tol = 1e-14 * cond * max(np.abs(xd).max(), abs(yd))
+    np.testing.assert_allclose(u.x, xd, rtol=0, atol=tol)
+    assert u.det_sign == signd
+
+
+def test_unit_corner_needs_the_fused_solve():
+    """No kept forward sweep (a deflated or generic solve): None, solve in full."""
+    from peelcont.linalg.bordered import (factor_solve_bordered, solve_bordered,
+                                          solve_unit_corner)
+    from peelcont.linalg.factorization import factor_symmetric_banded
+
+    n = 40
+    A = spd(n, 60)
+    b, c, f = np.random.default_rng(1).standard_normal((3, n))
+    fact = factor_symmetric_banded(banded(A, 5))
+    assert solve_unit_corner(fact, solve_bordered(fact, b, c, 0.3, f, 0.0)) is None
+    fact, sol = factor_solve_bordered(banded(A, 5), b, c, 0.3, f, 0.0, method="bed")
+    assert solve_unit_corner(fact, sol) is None
