@@ -116,11 +116,15 @@ def measure(metric, a, b, h: float, predicted, reaction_scale: float) -> StepMea
         cosine = metric.inner(a.tq, a.tl, b.tq, b.tl)
         distance = metric.norm(b.q - qp, b.lam - lp)
         backward = backward_ratio(metric, a, b)
-    return StepMeasure(distance=distance, cosine=cosine,
-                       angle=math.acos(min(1.0, max(-1.0, cosine))),
-                       backward=backward, dlam=abs(b.lam - a.lam),
-                       reaction_error=reaction_resolution(metric, a, b, h, reaction_scale,
-                                                          cosine))
+    # filled into the instance dict (once per step; the frozen dataclass's __init__ sets
+    # each field through object.__setattr__)
+    m = object.__new__(StepMeasure)
+    m.__dict__.update(distance=distance, cosine=cosine,
+                      angle=math.acos(min(1.0, max(-1.0, cosine))), backward=backward,
+                      dlam=abs(b.lam - a.lam),
+                      reaction_error=reaction_resolution(metric, a, b, h, reaction_scale,
+                                                         cosine))
+    return m
 
 
 @dataclass(frozen=True)

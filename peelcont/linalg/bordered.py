@@ -115,6 +115,19 @@ class BorderedSolution:
     #: solves the same matrix for [0; 1]; None from any other path
     forward: tuple | None = field(default=None, repr=False, compare=False)
 
+    @classmethod
+    def scalar(cls, x, y: float, det_sign: int, rcond: float, known_finite: bool,
+               forward=None) -> "BorderedSolution":
+        """A width-1 solution of the fused paths (nothing deflated, method "deflated"),
+        filled into the instance dict: the frozen dataclass's own ``__init__`` sets each
+        field through ``object.__setattr__``, and this runs up to three times a Newton
+        step."""
+        out = object.__new__(cls)
+        out.__dict__.update(x=x, y=np.array([y]), det_sign=int(det_sign), rcond=float(rcond),
+                            deflated=0, method="deflated", known_finite=bool(known_finite),
+                            forward=forward)
+        return out
+
     @property
     def finite(self) -> bool:
         """True if the solution is finite (``known_finite`` if the solver checked)."""
@@ -287,8 +300,7 @@ def solve_bordered(fact, B, C, E, F, G, *, method: str = "deflated",
         # the common case without the generic wrapper: border width 1, nothing to
         # deflate or refine (the same kernel _deflated_ldlt calls; e.g. every tangent)
         x, y, det_sign, rc = ldlt_bordered_scalar(fact.lt, B, C, float(E), F, float(G))
-        return BorderedSolution(x, np.array([y]), int(det_sign), float(rc), 0, "deflated",
-                                known_finite=bool(_all_finite(x, y)))
+        return BorderedSolution.scalar(x, y, det_sign, rc, _all_finite(x, y))
     B, C, E, G, p = _borders(B, C, E, G)
     F = np.asarray(F, dtype=float).reshape(-1)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
@@ -336,9 +348,7 @@ def factor_solve_bordered(ab, b, c, e: float, f, g: float, *, method: str = "def
                                           REFINE_BELOW)
         if solved:
             fact = LDLTFactorization(lt, norm, ab, neg, zeros, dmin, dmax)
-            return fact, BorderedSolution(x, np.array([y]), int(sign), float(rc), 0,
-                                          "deflated", known_finite=bool(finite),
-                                          forward=(bh, float(S)))
+            return fact, BorderedSolution.scalar(x, y, sign, rc, finite, (bh, float(S)))
     fact = factor_symmetric_banded(ab, method=factorization)
     return fact, solve_bordered(fact, b, c, e, f, g, method=method)
 
@@ -358,5 +368,4 @@ def solve_unit_corner(fact, sol: BorderedSolution) -> BorderedSolution | None:
         return None
     bh, S = sol.forward
     x, y = ldlt_unit_corner(fact.lt, bh, S)
-    return BorderedSolution(x, np.array([y]), sol.det_sign, sol.rcond, 0, "deflated",
-                            known_finite=bool(_all_finite(x, y)))
+    return BorderedSolution.scalar(x, y, sol.det_sign, sol.rcond, _all_finite(x, y))
