@@ -104,7 +104,7 @@ class Settings:
             raise ValueError("repeats and calls must be >= 1, sample_states >= 2")
 
 
-FULL = Settings(repeats=7, elements=300, calls=200, sample_states=12)
+FULL = Settings(repeats=11, elements=300, calls=500, sample_states=12)
 QUICK = Settings(repeats=2, elements=60, calls=40, sample_states=4)
 
 
