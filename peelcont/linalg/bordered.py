@@ -61,7 +61,8 @@ import numpy as np
 from peelcont.linalg.banded import banded_matvec
 from peelcont.linalg.factorization import (GROWTH_LIMIT, LDLTFactorization,
                                            factor_symmetric_banded)
-from peelcont.linalg.ldlt import _all_finite, ldlt_bordered_scalar, ldlt_factor_bordered_scalar
+from peelcont.linalg.ldlt import (_all_finite, ldlt_bordered_scalar, ldlt_factor_bordered_scalar,
+                                  ldlt_unit_corner)
 
 #: Pivots with |d_i| <= DEFLATION_THRESHOLD · max|d| are kept in the small dense system.
 #: Block elimination loses about log10(1/τ) digits in the directions of the eliminated
@@ -109,6 +110,23 @@ class BorderedSolution:
     deflated: int
     method: str
     known_finite: bool | None = field(default=None, repr=False, compare=False)
+    #: (b̂, S): the forward sweep of the border column and the Schur complement of the
+    #: fused solve (:func:`factor_solve_bordered`), with which :func:`solve_unit_corner`
+    #: solves the same matrix for [0; 1]; None from any other path
+    forward: tuple | None = field(default=None, repr=False, compare=False)
+
+    @classmethod
+    def scalar(cls, x, y: float, det_sign: int, rcond: float, known_finite: bool,
+               forward=None) -> "BorderedSolution":
+        """A width-1 solution of the fused paths (nothing deflated, method "deflated"),
+        filled into the instance dict: the frozen dataclass's own ``__init__`` sets each
+        field through ``object.__setattr__``, and this runs up to three times a Newton
+        step."""
+        out = object.__new__(cls)
+        out.__dict__.update(x=x, y=np.array([y]), det_sign=int(det_sign), rcond=float(rcond),
+                            deflated=0, method="deflated", known_finite=bool(known_finite),
+                            forward=forward)
+        return out
 
     @property
     def finite(self) -> bool:
@@ -282,8 +300,7 @@ def solve_bordered(fact, B, C, E, F, G, *, method: str = "deflated",
         # the common case without the generic wrapper: border width 1, nothing to
         # deflate or refine (the same kernel _deflated_ldlt calls; e.g. every tangent)
         x, y, det_sign, rc = ldlt_bordered_scalar(fact.lt, B, C, float(E), F, float(G))
-        return BorderedSolution(x, np.array([y]), int(det_sign), float(rc), 0, "deflated",
-                                known_finite=bool(_all_finite(x, y)))
+        return BorderedSolution.scalar(x, y, det_sign, rc, _all_finite(x, y))
     B, C, E, G, p = _borders(B, C, E, G)
     F = np.asarray(F, dtype=float).reshape(-1)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
@@ -326,12 +343,29 @@ def factor_solve_bordered(ab, b, c, e: float, f, g: float, *, method: str = "def
         As for :func:`solve_bordered` and :func:`~peelcont.linalg.factor_symmetric_banded`.
     """
     if method == "deflated" and factorization == "auto":
-        (lt, status, norm, neg, zeros, dmin, dmax, solved, x, y, sign, rc,
-         finite) = ldlt_factor_bordered_scalar(ab, GROWTH_LIMIT, b, c, float(e), f, float(g),
-                                               REFINE_BELOW)
+        (lt, status, norm, neg, zeros, dmin, dmax, solved, x, y, sign, rc, finite, bh,
+         S) = ldlt_factor_bordered_scalar(ab, GROWTH_LIMIT, b, c, float(e), f, float(g),
+                                          REFINE_BELOW)
         if solved:
             fact = LDLTFactorization(lt, norm, ab, neg, zeros, dmin, dmax)
-            return fact, BorderedSolution(x, np.array([y]), int(sign), float(rc), 0,
-                                          "deflated", known_finite=bool(finite))
+            return fact, BorderedSolution.scalar(x, y, sign, rc, finite, (bh, float(S)))
     fact = factor_symmetric_banded(ab, method=factorization)
     return fact, solve_bordered(fact, b, c, e, f, g, method=method)
+
+
+def solve_unit_corner(fact, sol: BorderedSolution) -> BorderedSolution | None:
+    """The same bordered matrix as ``sol``'s solved for [f; g] = [0; 1]: the tangent of a
+    corrector's converged iterate, from the forward sweep its last Newton correction
+    kept (``sol.forward``), with only the backward sweep left.
+
+    Bit for bit what :func:`solve_bordered` (fact, b, c, e, 0, 1) gives with the b, c, e
+    of ``sol``, wherever that takes its fused path (an LDLᵀ with nothing regularized and
+    ``pivot_ratio >= REFINE_BELOW``); None elsewhere, and where ``sol`` kept no forward
+    sweep: then solve in full.
+    """
+    if (sol.forward is None or fact.method != "ldlt" or fact.regularized
+            or not fact.pivot_ratio >= REFINE_BELOW):
+        return None
+    bh, S = sol.forward
+    x, y = ldlt_unit_corner(fact.lt, bh, S)
+    return BorderedSolution.scalar(x, y, sol.det_sign, sol.rcond, _all_finite(x, y))
