@@ -35,6 +35,7 @@ class CoreOptions:
     stop: str = "detached"
     lambda_weight: float = 1.0
     n_eigenvalues: int = 3
+    locate_ripples: bool = False
 
 
 #: Option name → default, for every option a scene can state.

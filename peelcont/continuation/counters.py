@@ -35,6 +35,10 @@ class Counters:
     fold_pairs : int
         Steps retried because they held a pair of folds that the signs of dλ/ds at
         their ends do not show (:mod:`~peelcont.continuation.pairs`).
+    ripple_extrema, ripple_minima : int
+        Reaction extrema and near-singular minima that the problem's ripple rule
+        classified as ripples of its discretization: counted, not located
+        (:class:`~peelcont.continuation.events.Detection`).
     eigen_dense, eigen_warm, eigen_second_guess, eigen_lanczos, eigen_refined, \
 eigen_widened, eigen_fallback : int
         Which method of :class:`peelcont.linalg.EigenSolver` answered each eigensolve
@@ -52,6 +56,8 @@ eigen_widened, eigen_fallback : int
     eigen_solves: int = 0
     location_solves: int = 0
     fold_pairs: int = 0
+    ripple_extrema: int = 0
+    ripple_minima: int = 0
     eigen_dense: int = 0
     eigen_warm: int = 0
     eigen_second_guess: int = 0

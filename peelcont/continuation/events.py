@@ -47,6 +47,14 @@ magnitude, however, is a product of n pivots, useless for root finding; the eige
 K_qq that crosses zero there (index m = the smaller of the two inertias) is a smooth
 test function with a simple root at the same point.
 
+Ripples: a problem may state a rule (``problem.ripple(detection)``, docs/protocol.md)
+that classifies a detected reaction extremum or near-singular minimum, before it is
+located, as a ripple of its discretization (e.g. one per element the peel front
+crosses). Unless ``ContinuationOptions.locate_ripples`` is set, such a detection is
+counted (``Counters.ripple_extrema``, ``ripple_minima``) and not located: it costs no
+solve and is not a special point. The rule sees a :class:`Detection`, built from the
+accepted points alone (:func:`extremum_detection`, :func:`minimum_detection`).
+
 User events: any callable ``f(point) -> float`` with optional attributes ``kind`` (str),
 ``terminal`` (bool) and ``direction`` (+1: only increasing crossings, −1: only
 decreasing, 0: both) is wrapped in a :class:`UserEvent`; its roots are located and
@@ -58,6 +66,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from abc import ABC, abstractmethod
+from dataclasses import dataclass
 
 from peelcont.continuation.pairs import slope_roots
 from peelcont.continuation.special_points import locate_minimum, locate_root
@@ -397,3 +406,81 @@ class UserEvent(Event):
 
     def __call__(self, point) -> float:
         return float(self.fn(point))
+
+
+#: Accepted points searched back for the previous turn of a detection's quantity.
+TURN_LOOKBACK = 400
+
+
+@dataclass(frozen=True)
+class Detection:
+    """A reaction extremum or a positive minimum of the lowest eigenvalue as detected on
+    the accepted points, before it is located: what a problem's ``ripple`` rule sees.
+
+    Attributes
+    ----------
+    kind : str
+        "reaction-max", "reaction-min" or "near-singular".
+    lam, value : float
+        λ and the quantity (the reaction, or the lowest eigenvalue) at the accepted
+        point of the turn: the more extreme end of the step, or the minimum's point.
+    neighbours : tuple of float
+        The quantity at the accepted points around it (the step's other end; or both
+        neighbours of a minimum).
+    previous_lam, previous_value : float
+        The previous turn of the same quantity on the accepted points (an extremum of
+        either kind, or a discrete minimum), nan if there is none within
+        :data:`TURN_LOOKBACK` points.
+    reaction_max : float
+        The largest reaction on the accepted points before the step (before the
+        minimum's point): −inf where there are none.
+    """
+
+    kind: str
+    lam: float
+    value: float
+    neighbours: tuple
+    previous_lam: float
+    previous_value: float
+    reaction_max: float
+
+
+def _previous_turn(lam, values, minimum: bool):
+    """(λ, value) of the last discrete turn of ``values`` before their last entry (a
+    local minimum if ``minimum``, else any extremum), or (nan, nan)."""
+    n = len(values)
+    lo = max(1, n - 1 - TURN_LOOKBACK)
+    for i in range(n - 2, lo - 1, -1):
+        left, mid, right = values[i - 1], values[i], values[i + 1]
+        turn = (mid < left and mid <= right) if minimum else \
+            (mid - left) * (right - mid) < 0
+        if turn:
+            return float(lam[i]), float(mid)
+    return math.nan, math.nan
+
+
+def _top(reaction) -> float:
+    """The largest of ``reaction`` but its last entry (−inf where there is none)."""
+    return float(max(reaction[:-1])) if len(reaction) > 1 else -math.inf
+
+
+def extremum_detection(kind: str, a, b, history) -> Detection:
+    """The :class:`Detection` of a reaction extremum of ``kind`` in the accepted step
+    a → b (a the last point of ``history``)."""
+    pick_b = (b.reaction > a.reaction) if kind == "reaction-max" else (b.reaction < a.reaction)
+    at, other = (b, a) if pick_b else (a, b)
+    prev = _previous_turn(history.lam, history.reaction, minimum=False)
+    return Detection(kind, float(at.lam), float(at.reaction), (float(other.reaction),),
+                     prev[0], prev[1], _top(history.reaction))
+
+
+def minimum_detection(p0, p1, p2, history) -> Detection:
+    """The :class:`Detection` of a near-singular minimum at the accepted p1 between p0
+    and p2 (p1 the last point of ``history``)."""
+    mu = [float(e[0]) if e.size else math.nan for e in
+          history.eigenvalues[-TURN_LOOKBACK - 2:]]
+    lam = history.lam[-len(mu):] if mu else []
+    prev = _previous_turn(lam, mu, minimum=True)
+    return Detection("near-singular", float(p1.lam), float(p1.eigenvalues[0]),
+                     (float(p0.eigenvalues[0]), float(p2.eigenvalues[0])), prev[0], prev[1],
+                     _top(history.reaction))

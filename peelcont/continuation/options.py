@@ -127,6 +127,14 @@ class ContinuationOptions(CoreOptions):
         Lowest eigenvalues of K_qq reported at every accepted point (0: none). Stability
         comes from the inertia of the factorization whatever this is; the near-singular
         points need at least 1, and 0 saves the banded eigensolver. Default 3.
+    locate_ripples : bool
+        Locate also the reaction extrema and near-singular minima that the problem's
+        ripple rule (``problem.ripple``, docs/protocol.md) classifies as ripples of its
+        discretization. Default False: those are counted (``Counters.ripple_extrema``,
+        ``ripple_minima``) and not located, which saves their location solves; the
+        peeling model's rule (:meth:`peelcont.model.problem.PeelingProblem.ripple`)
+        never classifies a maximum above every reaction before it, so the peak force
+        stays located.
     max_retries : int
         Rejections allowed for one step before the run fails.
     jump_factor : float
@@ -342,6 +350,8 @@ def _check_choices(opts: ContinuationOptions) -> None:
         opts._fail("predictor", f"must be one of {', '.join(PREDICTORS)}")
     if opts.factorization not in FACTORIZATIONS:
         opts._fail("factorization", f"must be one of {', '.join(FACTORIZATIONS)}")
+    if not isinstance(opts.locate_ripples, bool):
+        opts._fail("locate_ripples", "must be true or false")
     if opts.initial_direction not in (1, -1):
         opts._fail("initial_direction", "must be +1 or -1")
     if opts.checkpoint_every > 0 and not opts.checkpoint_path:

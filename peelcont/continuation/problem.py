@@ -213,6 +213,13 @@ class ContinuationProblem:
         """Default: none."""
         return []
 
+    def ripple(self, detection) -> bool:
+        """Whether a detected reaction extremum or near-singular minimum
+        (:class:`~peelcont.continuation.events.Detection`) is a ripple of the problem's
+        discretization, to be counted and not located. Optional (looked up only if
+        present); default: False, every one is located."""
+        return False
+
     def result(self, branch):
         """Default: the branch as the engine traced it."""
         return branch

@@ -38,7 +38,8 @@ from peelcont.continuation.checkpoint import CheckpointError, load_checkpoint, s
 from peelcont.continuation.counters import Counters
 from peelcont.continuation.events import (BranchPointEvent, Event, FoldEvent, LambdaBoundEvent,
                                           NearSingularEvent, ReactionExtremumEvent,
-                                          StabilityLossEvent, UserEvent)
+                                          StabilityLossEvent, UserEvent, extremum_detection,
+                                          minimum_detection)
 from peelcont.continuation.options import ContinuationOptions
 from peelcont.continuation.problem import validate_problem
 from peelcont.continuation.pseudo_arclength import PseudoArclength, extrapolated_eigenvectors
@@ -394,14 +395,26 @@ class Stepper:
                 end = sp.point
             if end_event.record:
                 specials.append(sp)
-        fired = []
+        fired, ripples = [], 0
         for ev in self._roots:
             if ev.once and ev.kind in self.state.spent:
                 continue
             if ev.crossed(cur, end):
+                if isinstance(ev, ReactionExtremumEvent) and self._ripple(
+                        extremum_detection(ev.classify(cur, end)[0], cur, end,
+                                           self.state.history)):
+                    ripples += 1
+                    continue
                 specials.append(ev.find(cur, end, ctx, specials))
                 fired.append(ev)
-        return _Found(specials, end, end_event, fired)
+        return _Found(specials, end, end_event, fired, ripples)
+
+    def _ripple(self, detection) -> bool:
+        """Whether the problem's ripple rule (``problem.ripple``, none by default)
+        classifies ``detection`` as a ripple of its discretization, to be counted and
+        not located (``options.locate_ripples`` locates every one)."""
+        rule = getattr(self.problem, "ripple", None)
+        return rule is not None and not self.options.locate_ripples and bool(rule(detection))
 
     def _minima(self, cur, end, ctx) -> list:
         """Minimum events (near-singular points) around ``cur``: over the step before it
@@ -414,6 +427,9 @@ class Stepper:
         out = []
         for ev in self._minima_events:
             if ev.detected(p0, cur, end, st.mu_max):
+                if self._ripple(minimum_detection(p0, cur, end, st.history)):
+                    ctx.counters.ripple_minima += 1
+                    continue
                 sp = ev.find_minimum(p0, cur, end, ctx)
                 found = [sp]
                 if sp.evidence is not None:
@@ -480,6 +496,7 @@ class Stepper:
             sp.index = index
             sp.work = w_cur + segment_work(cur, sp.point, sp.sigma, algo.metric, kind)
         self._pending_spent = []
+        local.ripple_extrema += found.ripples
         specials = found.specials + self._minima(
             cur, end, LocationContext(algo, local, self.options))
         found.fired.extend(self._pending_spent)
@@ -616,12 +633,14 @@ class _Trial:
 @dataclass
 class _Found:
     """The special points of a step, its end (shortened by a terminal root), the
-    terminal root's event that ended it (or None) and the root events that fired."""
+    terminal root's event that ended it (or None), the root events that fired and the
+    reaction extrema counted as ripples."""
 
     specials: list
     end: object
     end_event: object
     fired: list
+    ripples: int = 0
 
 
 @dataclass

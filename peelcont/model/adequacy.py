@@ -54,6 +54,18 @@ DEFAULT_TARGET_ERROR = 1e-3
 RIPPLE_AMPLITUDE = 1e-2
 #: Reaction extrema closer together in λ than this many element lengths are ripples.
 RIPPLE_SPACING = 3.0
+#: The ripple rule decided when an extremum or minimum is detected (:func:`is_ripple`):
+#: its previous turn lies within this many element lengths in λ. On the E/E0 = 0.1
+#: strip (300 elements) a maximum and the next minimum are 0.45–0.57 element lengths
+#: apart, successive maxima and successive eigenvalue minima 1.0 ± 0.05 (docs/mesh.md).
+RIPPLE_CYCLE = 1.5
+#: ... and its reaction differs from the previous turn's by at most this fraction of
+#: the reaction (measured there: 0.37–0.46 %).
+RIPPLE_STEP = 0.05
+#: A near-singular minimum is a ripple only while shallow: its eigenvalue at least this
+#: fraction of both neighbours', so that the parabola through the three stays above
+#: 7/8 of it and cannot hide a pair of folds.
+RIPPLE_DEPTH = 0.5
 
 
 def _potential(r: float, hamaker: float, r0: float) -> float:
@@ -183,6 +195,24 @@ def warn_if_inadequate(scene) -> MeshAdequacy:
     return result
 
 
+def is_ripple(detection, element_length: float) -> bool:
+    """The ripple rule of a detection (:class:`peelcont.continuation.events.Detection`):
+    a reaction extremum or near-singular minimum that repeats the previous turn of its
+    quantity about one element later (:data:`RIPPLE_CYCLE`) and barely differs from it
+    (:data:`RIPPLE_STEP`, or for a minimum :data:`RIPPLE_DEPTH`): the peel front crossing
+    the next element. A maximum that comes within one ripple of the largest reaction so
+    far may be the peak, and is never a ripple."""
+    d = detection
+    if not abs(d.lam - d.previous_lam) <= RIPPLE_CYCLE * element_length:
+        return False  # (also: no previous turn)
+    if d.kind == "near-singular":
+        return bool(d.value > 0 and all(d.value >= RIPPLE_DEPTH * v for v in d.neighbours))
+    jump = abs(d.value - d.previous_value)
+    if not jump <= RIPPLE_STEP * abs(d.value):
+        return False
+    return not (d.kind == "reaction-max" and d.value + jump >= d.reaction_max)
+
+
 @dataclass(frozen=True)
 class Ripples:
     """Reaction extrema along the stable, rising part of a branch.
@@ -199,12 +229,23 @@ class Ripples:
         At least 3 extrema, spaced less than ``RIPPLE_SPACING`` element lengths apart,
         of amplitude at least ``RIPPLE_AMPLITUDE`` of the peak reaction: the front
         hopping from node to node.
+    counted_extrema, counted_minima : int
+        Reaction extrema and near-singular minima that the run classified as ripples
+        when it detected them (:func:`is_ripple`) and counted without locating them
+        (``continuation.locate_ripples = false``).
+    max_amplitude : float
+        Largest |ΔP| between consecutive extrema that are at most ``RIPPLE_CYCLE``
+        element lengths apart: the ripples' peak-to-peak amplitude, in the reaction's
+        unit (nan where there are none).
     """
 
     extrema: int
     median_spacing: float
     amplitude: float
     mesh_ripples: bool
+    counted_extrema: int = 0
+    counted_minima: int = 0
+    max_amplitude: float = math.nan
 
     def message(self, element_length: float) -> str:
         return (f"mesh ripples: the reaction has {self.extrema} extrema before the "
@@ -223,29 +264,35 @@ def reaction_ripples(branch, element_length: float) -> Ripples:
     end), where λ still rises, and decide whether they are mesh ripples."""
     import numpy as np
 
+    counters = getattr(branch, "counters", None)
+    counted = (int(getattr(counters, "ripple_extrema", 0)),
+               int(getattr(counters, "ripple_minima", 0)))
     lam, P = np.asarray(branch.lam, float), np.asarray(branch.reaction, float)
     so = getattr(branch, "snap_off", None)
     end = so.index + 1 if so is not None else lam.size
     lam, P = lam[:end], P[:end]
     if lam.size < 3:  # (a branch that failed at its start has no points at all)
-        return Ripples(0, math.nan, math.nan, False)
+        return Ripples(0, math.nan, math.nan, False, *counted)
     rising = np.concatenate([[True], np.diff(lam) > 0])
     lam, P = lam[rising], P[rising]
     if lam.size < 3:
-        return Ripples(0, math.nan, math.nan, False)
+        return Ripples(0, math.nan, math.nan, False, *counted)
     d = np.diff(P)
     nz = np.flatnonzero(d != 0)
     turns = np.flatnonzero(np.sign(d[nz[1:]]) != np.sign(d[nz[:-1]]))
     idx = nz[turns + 1]  # the point where the reaction turns
     n = int(idx.size)
     if n < 2:
-        return Ripples(n, math.nan, math.nan, False)
-    spacing = float(np.median(np.diff(lam[idx])))
-    amplitude = float(np.median(np.abs(np.diff(P[idx]))))
+        return Ripples(n, math.nan, math.nan, False, *counted)
+    gaps, jumps = np.diff(lam[idx]), np.abs(np.diff(P[idx]))
+    spacing = float(np.median(gaps))
+    amplitude = float(np.median(jumps))
+    close = jumps[gaps <= RIPPLE_CYCLE * element_length]
     peak = float(np.max(np.abs(P)))
     return Ripples(n, spacing, amplitude,
                    bool(n >= 3 and spacing <= RIPPLE_SPACING * element_length
-                        and amplitude >= RIPPLE_AMPLITUDE * peak))
+                        and amplitude >= RIPPLE_AMPLITUDE * peak), *counted,
+                   float(np.max(close)) if close.size else math.nan)
 
 
 def run_report(branch, scene, log_warnings: bool = True) -> dict:

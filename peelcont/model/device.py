@@ -152,6 +152,11 @@ class SpringProblem(ContinuationProblem):
     def residual_floor(self):
         return self.base.residual_floor()
 
+    def ripple(self, detection):
+        """The strip's ripple rule, with λ the device's end (at most the strip's u plus
+        the spring's stretch, so the rule only errs towards locating)."""
+        return self.base.ripple(detection)
+
     def events(self):
         """The peeling model's events, on the strip's own state (q, w)."""
         if self._events is None:

@@ -15,6 +15,7 @@ import numpy as np
 from peelcont.continuation.events import StopCondition, UserEvent
 from peelcont.continuation.problem import ContinuationProblem, Linearization
 from peelcont.model import assembly
+from peelcont.model.adequacy import is_ripple
 from peelcont.model.branch import PeelingBranch
 from peelcont.model.boundary import make_control
 from peelcont.model.kernels import assembly_variant
@@ -220,6 +221,13 @@ class PeelingProblem(ContinuationProblem):
         w = np.ones(self.mesh.n_dofs)
         w[TH::3] = self.scene.rotation_length
         return w[self.free_dofs]
+
+    def ripple(self, detection) -> bool:
+        """The peeling model's ripple rule (the engine's ``problem.ripple`` hook): a
+        reaction extremum or near-singular minimum one element after the previous one,
+        the peel front crossing the next element (:func:`peelcont.model.adequacy.
+        is_ripple`); counted, not located, unless ``continuation.locate_ripples``."""
+        return is_ripple(detection, self.mesh.element_length)
 
     # --- initial state and end of the branch --------------------------------------------
 

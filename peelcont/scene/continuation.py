@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from peelcont.defaults import CONTINUATION_DEFAULTS as _DEFAULT
 from peelcont.defaults import SCENE_OPTION_NAMES
-from peelcont.scene.parameter import SceneValueError, choice, integer, real
+from peelcont.scene.parameter import SceneValueError, choice, flag, integer, real
 from peelcont.scene.section import Section
 
 MIN_TOLERANCE = 1e-15
@@ -101,6 +101,11 @@ class Continuation(Section):
         How many of the lowest eigenvalues of K_qq to report per point,
         ``0 <= eigenvalues <= 10``. Default 3. Stability comes from the inertia of the
         LDLᵀ whatever this is; 0 saves the eigensolver (no near-singular points then).
+    locate_ripples : bool
+        Locate every reaction extremum and near-singular minimum, also those the model
+        classifies as mesh ripples (one per element the peel front crosses, docs/mesh.md);
+        false: those are counted, and reported with their amplitude, not located.
+        Default false.
 
     Raises
     ------
@@ -141,6 +146,8 @@ class Continuation(Section):
                                 gt=0)
     eigenvalues: int = integer(_DEFAULT["n_eigenvalues"], "lowest eigenvalues reported per point",
                                ge=0, le=10)
+    locate_ripples: bool = flag(_DEFAULT["locate_ripples"],
+                                "locate mesh-ripple extrema and minima one by one")
 
     def option_values(self) -> dict:
         """The section's engine options as ``ContinuationOptions`` keyword arguments:

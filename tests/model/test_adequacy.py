@@ -95,3 +95,87 @@ def test_a_branch_without_points_has_no_ripples():
 
     r = adequacy.reaction_ripples(_Branch(np.empty(0), np.empty(0)), 0.5)
     assert r.extrema == 0 and not r.mesh_ripples
+
+
+def test_ripples_report_their_largest_peak_to_peak_and_the_counted_ones():
+    import numpy as np
+    from types import SimpleNamespace
+
+    lam = np.linspace(0.0, 20.0, 801)
+    le = 0.5
+    # ripples of growing amplitude: peak-to-peak 2 a(λ), largest at the end (λ = 20)
+    rippled = 1.0 + 0.01 * (1 + lam / 20) * np.sin(2 * np.pi * lam / le)
+    b = _Branch(lam, rippled)
+    b.counters = SimpleNamespace(ripple_extrema=7, ripple_minima=3)
+    r = adequacy.reaction_ripples(b, le)
+    assert (r.counted_extrema, r.counted_minima) == (7, 3)
+    # the last pair of extrema, a quarter period before λ = 20: 2 · 0.01 · (2 − 1/160)
+    assert math.isclose(r.max_amplitude, 0.04, rel_tol=0.01)
+    assert r.as_dict()["max_amplitude"] == r.max_amplitude
+    smooth = adequacy.reaction_ripples(_Branch(lam, 1.0 - (lam - 15.0) ** 2 / 400.0), le)
+    assert math.isnan(smooth.max_amplitude) and smooth.as_dict()["max_amplitude"] is None
+
+
+def _detection(kind, lam, value, previous_lam, previous_value, neighbours=(),
+               reaction_max=1.0):
+    from peelcont.continuation.events import Detection
+
+    return Detection(kind, lam, value, tuple(neighbours), previous_lam, previous_value,
+                     reaction_max)
+
+
+@pytest.mark.parametrize("kind,lam,value,prev_lam,prev_value,top,ripple", [
+    # a minimum of the reaction half an element after a maximum 0.4 % higher: a ripple
+    ("reaction-min", 10.33, 0.0304, 10.0, 0.0305, 0.0312, True),
+    # the same two elements apart: not (a cycle is about one element)
+    ("reaction-min", 11.1, 0.0304, 10.0, 0.0305, 0.0312, False),
+    # a jump of 10 % of the reaction: not small
+    ("reaction-min", 10.33, 0.0275, 10.0, 0.0305, 0.0312, False),
+    # no previous turn: the first extremum is located
+    ("reaction-max", 10.0, 0.0305, math.nan, math.nan, 0.0300, False),
+    # a maximum below the top by more than its own ripple: a ripple
+    ("reaction-max", 10.66, 0.0306, 10.33, 0.0304, 0.0312, True),
+    # a maximum that may be the peak (within one ripple of the top, or above it): not
+    ("reaction-max", 10.66, 0.0311, 10.33, 0.0309, 0.0312, False),
+    ("reaction-max", 10.66, 0.0313, 10.33, 0.0311, 0.0312, False),
+])
+def test_ripple_rule_of_reaction_extrema(kind, lam, value, prev_lam, prev_value, top, ripple):
+    d = _detection(kind, lam, value, prev_lam, prev_value, reaction_max=top)
+    assert adequacy.is_ripple(d, 0.6667) is ripple
+
+
+@pytest.mark.parametrize("value,neighbours,prev_lam,ripple", [
+    (8.1e-6, (8.6e-6, 8.5e-6), 9.33, True),    # shallow, one element after the last
+    (8.1e-6, (8.6e-6, 8.5e-6), 8.0, False),    # three elements after it
+    (3.0e-6, (8.6e-6, 8.5e-6), 9.33, False),   # deep: may hide a pair of folds
+    (-1e-9, (8.6e-6, 8.5e-6), 9.33, False),    # not positive
+])
+def test_ripple_rule_of_eigenvalue_minima(value, neighbours, prev_lam, ripple):
+    d = _detection("near-singular", 10.0, value, prev_lam, 8.2e-6, neighbours)
+    assert adequacy.is_ripple(d, 0.6667) is ripple
+
+
+def test_soft_strip_counts_its_ripples_and_keeps_its_peak():
+    """E/E0 = 0.1 on 300 elements to u = 50 nm (the peak at 47.25 nm and the ripples
+    before and after it): with the default the extrema and minima the peel front makes
+    element by element are counted, not located; the accepted points, the first maximum
+    and the peak force are those of the run that locates every one."""
+    from peelcont.api import trace_scene
+
+    common = ["material.E=0.2", "continuation.lambda_max=50.0"]
+    every = trace_scene("gecko", common + ["continuation.locate_ripples=true"]).branch
+    counted = trace_scene("gecko", common).branch
+    assert every.counters.ripple_extrema == every.counters.ripple_minima == 0
+    c = counted.counters
+    assert c.ripple_extrema >= 8 and c.ripple_minima >= 4
+    assert c.location_solves < every.counters.location_solves / 2
+    import numpy as np
+
+    np.testing.assert_array_equal(every.lam, counted.lam)
+    assert counted.peak_reaction == every.peak_reaction
+    assert counted.peak_lambda == every.peak_lambda
+    first = [b.special("reaction-max")[0] for b in (every, counted)]
+    assert (first[0].lam, first[0].reaction) == (first[1].lam, first[1].reaction)
+    n_every = len(every.special("reaction-max")) + len(every.special("reaction-min"))
+    n_counted = len(counted.special("reaction-max")) + len(counted.special("reaction-min"))
+    assert n_counted + c.ripple_extrema == n_every

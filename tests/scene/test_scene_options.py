@@ -67,5 +67,8 @@ def test_docstring_defaults_are_the_table(cls, rename):
     for name, value in CONTINUATION_DEFAULTS.items():
         assert name in documented, f"{cls.__name__}: no 'Default' stated for {name}"
         text = documented[name]
+        if isinstance(value, bool):  # "Default False" (the engine) or "false" (TOML)
+            assert text.lower() == str(value).lower(), f"{cls.__name__}.{name}: {text}"
+            continue
         assert (text == value if isinstance(value, str) else float(text) == value), \
             f"{cls.__name__}.{name}: documented {text}, default {value}"

@@ -26,7 +26,7 @@ DEFAULTS = {
                      "max_lambda_step": 0.25, "target_iterations": 4, "max_iterations": 15,
                      "tolerance": 1e-8, "max_steps": 100000, "lambda_max": 400.0, "lambda_min": 0.0,
                      "stop": "detached", "rotation_length": None, "lambda_weight": 1.0,
-                     "eigenvalues": 3},
+                     "eigenvalues": 3, "locate_ripples": False},
     "output": {"state_stride": 1, "checkpoint_every": 500, "plot": True},
 }
 
