@@ -189,7 +189,7 @@ def trace_scene(scene=None, overrides=None, *, out=None, progress=None, options=
                                  changed, identity)
             run_report(traced.branch, loaded)  # after it: a reaction rippling by elements
             from peelcont.model.identity import check_identity
-            check_identity(traced.branch)  # the two peeling works beyond 1e-8: a warning
+            check_identity(traced.branch, problem=problem)  # the two peeling works beyond 1e-8: a warning
             if out is not None:
                 from peelcont import interrupts
                 with interrupts.deferring():  # a signal now must not cut a file in half

@@ -29,6 +29,7 @@ class CoreOptions:
     target_iterations: int = 4
     max_iterations: int = 15
     tolerance: float = 1e-8
+    reaction_tolerance: float = 3e-6
     max_steps: int = 100000
     lambda_max: float = 400.0
     lambda_min: float = 0.0

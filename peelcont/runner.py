@@ -117,7 +117,7 @@ def summarize(branch, problem, *, wall_time=None, compile_time=0.0) -> dict:
     from peelcont.model.adequacy import run_report
     from peelcont.model.identity import identity_message
     out["mesh_adequacy"] = run_report(branch, problem.scene, log_warnings=False)
-    out["identity_warning"] = identity_message(branch)
+    out["identity_warning"] = identity_message(branch, problem=problem)
     return {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
             for k, v in out.items()}
 
@@ -427,7 +427,7 @@ def _report(args, traced, out, plot, t0) -> int:
         return 130
     if getattr(args, "strict", False):
         from peelcont.model.identity import identity_message
-        msg = identity_message(branch)
+        msg = identity_message(branch, problem=traced.problem)
         if msg is not None:  # --strict: the warning is an error (the files stay written)
             print(f"peelcont: error: {msg}", file=sys.stderr)
             return 1

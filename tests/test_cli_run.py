@@ -117,7 +117,7 @@ def test_resume_without_checkpoint_is_an_error(cwd, capsys):
 
 
 LOOSE = ["--set", "mesh.elements=120", "--set", 'continuation.stop="snap-off"',
-         "--set", "continuation.eigenvalues=0", "--set", "continuation.tolerance=1e-4",
+         "--set", "continuation.eigenvalues=0", "--set", "continuation.reaction_tolerance=1e-4",
          "--no-plot"]
 
 
@@ -126,8 +126,9 @@ def _identity(cwd):
 
 
 def test_energy_identity_beyond_1e8_is_a_warning_with_its_size(cwd, capsys, caplog):
-    """A loose Newton tolerance leaves the two peeling works ~1e-7 apart: the run warns
-    (logging; the CLI's handler puts it on stderr) with the difference, and still exits 0."""
+    """A coarse resolution of the reaction leaves the two peeling works ~1e-7 apart: the
+    run warns (logging; the CLI's handler puts it on stderr) with the difference and the
+    key that controls it, and still exits 0."""
     import logging
 
     with caplog.at_level(logging.WARNING, logger="peelcont.model.identity"):
@@ -138,6 +139,7 @@ def test_energy_identity_beyond_1e8_is_a_warning_with_its_size(cwd, capsys, capl
     assert rel > 1e-8
     assert "energy identity off by" in caplog.text and f"{rel:.2e}"[:3] in caplog.text
     assert summary["identity_warning"].startswith("energy identity off by")
+    assert "lower continuation.reaction_tolerance" in summary["identity_warning"]
 
 
 def test_strict_makes_the_identity_warning_an_error(cwd, capsys):

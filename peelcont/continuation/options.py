@@ -208,13 +208,15 @@ class ContinuationOptions(CoreOptions):
         trapezoid-rule error of ∫ P' dσ, of order h³ P‴). The arc-length norm measures
         the state, not the reaction: on a stiff strip the state turns slowly while P
         halves within 0.5 nm, and without this guard those steps are too long for the
-        work integral (the energy identity then fails at ~1e-5). The default 3e-5 keeps
-        the identity below 1e-6 from E = E0/10 to 1e6 E0. On most gecko branches it adds
-        a few per cent of points; on the soft strip (E0/10), whose reaction ripples by
-        ~0.4 % each time the peel front crosses an element, it sets the output density:
-        2625 of the 2947 steps to snap-off, Δu ≈ 0.05 nm in the peeling zone against the
-        0.25 nm cap. It also keeps each ripple resolved by enough points that every
-        reaction extremum is detected: at 3e-4 the E0/10 branch loses two of its 411.
+        work integral. It is what the energy identity of the peeling work needs (not the
+        Newton ``tolerance``: docs/theory.md §8, "What limits the energy identity"): its
+        quadrature error falls as about the 5/3 power of this tolerance. Default 3e-6,
+        which keeps the identity within 1e-8 on the gecko strips from E/E0 = 1/30 to 1e4
+        (``python studies/identity_scan.py``); above that stiffness the reaction's own
+        rounding error sets the identity's floor. On the soft strip (E0/10), whose
+        reaction ripples by ~0.4 % each time the peel front crosses an element, it sets
+        the output density; it also keeps each ripple resolved by enough points that
+        every reaction extremum is detected.
     initial_direction : int
         +1: start with dλ/ds > 0; −1: with dλ/ds < 0. (At an exact fold, where dλ/ds = 0,
         the sign instead makes the largest scaled component of the tangent positive.)
@@ -236,7 +238,6 @@ class ContinuationOptions(CoreOptions):
     minimum_tolerance: float = 1e-5
     near_singular_ratio: float | None = 0.1
     work_tolerance: float = 1e-6
-    reaction_tolerance: float = 3e-5
     initial_direction: int = 1
 
     def __post_init__(self):

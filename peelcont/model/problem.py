@@ -216,6 +216,14 @@ class PeelingProblem(ContinuationProblem):
         le = self.mesh.element_length
         return 8.0 * np.finfo(float).eps * max(self.stiffness[0], self.stiffness[2] / le**2)
 
+    def reaction_rounding(self, displacement: float) -> float:
+        """The rounding error of the reaction [N/m] of states displaced by about
+        ``displacement`` [nm], whatever the Newton tolerance: the strain of the pulled
+        end's element is a difference of nodal displacements, each known to ε·|u|, so
+        its axial force carries about ``ε EA |u| / ℓ`` (docs/theory.md §8)."""
+        le = self.mesh.element_length
+        return float(np.finfo(float).eps * abs(displacement) * self.stiffness[0] / le)
+
     def norm_weights(self) -> np.ndarray:
         """1 for displacements, ``rotation_length`` (default h) for rotations."""
         w = np.ones(self.mesh.n_dofs)

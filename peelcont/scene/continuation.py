@@ -73,6 +73,11 @@ class Continuation(Section):
         scale and on the last correction relative to the step, ``1e-15 <= tolerance <= 0.01``
         (above 1e-3 the run is warned).
         Default 1e-8.
+    reaction_tolerance : float
+        Resolution of the reaction curve between two points, relative to the largest
+        reaction, ``0 < reaction_tolerance < 1``: it sets the accuracy of the peeling
+        work's integral, and so of the energy identity (docs/theory.md §8).
+        Default 3e-6.
     max_steps : int
         Continuation steps after which the run stops, ``max_steps >= 1``.
         Default 100000.
@@ -133,6 +138,8 @@ class Continuation(Section):
     tolerance: float = real(_DEFAULT["tolerance"],
                             "Newton tolerance, relative residual and correction",
                             ge=MIN_TOLERANCE, le=MAX_TOLERANCE)
+    reaction_tolerance: float = real(_DEFAULT["reaction_tolerance"],
+                                     "resolution of the reaction, relative", gt=0, lt=1)
     max_steps: int = integer(_DEFAULT["max_steps"], "continuation steps at most", ge=1)
     lambda_max: float = real(_DEFAULT["lambda_max"],
                              "stop when lambda exceeds it, in the unit of lambda", gt=0)

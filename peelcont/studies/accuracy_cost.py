@@ -54,6 +54,7 @@ import sys
 import numpy as np
 
 from peelcont import api
+from peelcont.defaults import CONTINUATION_DEFAULTS
 from peelcont.scene import load_scene
 from peelcont.studies._common import figure, study_main, write_study
 
@@ -63,10 +64,10 @@ NAME = "accuracy-cost"
 QUANTITIES = ("peak_force", "snap_off_u", "peeling_work")
 
 #: The scene's settings (the knobs varied here), with the eigenvalue report off, and the
-#: engine's own defaults of the two tolerances a scene does not set.
+#: engine's own default of the location tolerance, which a scene does not set.
 BASE = {"elements": 300, "gauss_points": 4, "max_step": 50.0, "max_lambda_step": 0.25,
         "tolerance": 1e-8, "eigenvalues": 0, "location_tolerance": 1e-10,
-        "reaction_tolerance": 3e-5}
+        "reaction_tolerance": CONTINUATION_DEFAULTS["reaction_tolerance"]}
 #: Long steps: no Δu cap (λ_max = 400 nm) and arc-length steps up to 20 nm.
 LONG_STEPS = {"max_step": 20.0, "max_lambda_step": 400.0}
 QUICK_BASE = BASE | LONG_STEPS
