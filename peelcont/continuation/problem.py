@@ -213,6 +213,12 @@ class ContinuationProblem:
         """Default: none."""
         return []
 
+    def reaction_noise(self, point) -> float:
+        """The absolute rounding error of the reaction at a solved point, below which
+        the step control does not ask to resolve it. Optional (looked up only if
+        present); default: 0."""
+        return 0.0
+
     def ripple(self, detection) -> bool:
         """Whether a detected reaction extremum or near-singular minimum
         (:class:`~peelcont.continuation.events.Detection`) is a ripple of the problem's

@@ -71,6 +71,11 @@ def next_step(h: float, iterations: int, distance: float, angle: float, options)
 
 # --- measurements of a solved step and the rules they drive -------------------------------
 
+#: The reaction's resolution is not asked finer than this many times its rounding error
+#: at the step's two ends (:attr:`StepMeasure.reaction_noise`): the trapezoid error of a
+#: reaction that carries rounding is that rounding, whatever the step.
+NOISE_FACTOR = 2.0
+
 #: A step that needs refining (a special point it could not locate) is cut by
 #: :data:`REJECT_FACTOR` only while the cut step stays this many times ``min_step``.
 REFINE_MARGIN = 16.0
@@ -94,6 +99,11 @@ class StepMeasure:
         |λ_b − λ_a|.
     reaction_error : float
         :func:`reaction_resolution`.
+    reaction_noise : float
+        The rounding error of the reaction at both ends (the problem's
+        ``reaction_noise``, 0 where it states none), relative like ``reaction_error``:
+        the resolution asked of the step is never finer than :data:`NOISE_FACTOR` times
+        this.
     """
 
     distance: float
@@ -102,18 +112,27 @@ class StepMeasure:
     backward: float
     dlam: float
     reaction_error: float
+    reaction_noise: float = 0.0
+
+    def reaction_allowance(self, tolerance: float) -> float:
+        """The reaction error a step may have: ``tolerance``, widened by the rounding."""
+        return tolerance + NOISE_FACTOR * self.reaction_noise
 
 
-def measure(metric, a, b, h: float, predicted, reaction_scale: float) -> StepMeasure:
+def measure(metric, a, b, h: float, predicted, reaction_scale: float,
+            noise: float = 0.0) -> StepMeasure:
     """:class:`StepMeasure` of the step a → b of length h; ``predicted`` = (q, λ) of the
-    tangent predictor."""
+    tangent predictor; ``noise`` the reaction's absolute rounding error at a and b
+    together."""
     qp, lp = predicted
     cosine = metric.inner(a.tq, a.tl, b.tq, b.tl)
+    scale = max(abs(a.reaction), abs(b.reaction), reaction_scale)
     return StepMeasure(distance=metric.norm(b.q - qp, b.lam - lp), cosine=cosine,
                        angle=math.acos(min(1.0, max(-1.0, cosine))),
                        backward=backward_ratio(metric, a, b), dlam=abs(b.lam - a.lam),
                        reaction_error=reaction_resolution(metric, a, b, h, reaction_scale,
-                                                          cosine))
+                                                          cosine),
+                       reaction_noise=noise / scale if scale > 0 else 0.0)
 
 
 @dataclass(frozen=True)
@@ -139,7 +158,7 @@ def judge(m: StepMeasure, h: float, options) -> Rejection | None:
                          h * REJECT_FACTOR)
     if m.angle > options.max_angle:
         return Rejection(f"tangent turned by {m.angle:.3g} rad in one step", h * REJECT_FACTOR)
-    tol = options.reaction_tolerance
+    tol = m.reaction_allowance(options.reaction_tolerance)
     if m.reaction_error > tol:
         return Rejection(f"reaction unresolved: relative error {m.reaction_error:.3g} in one "
                          f"step", h * max(REJECT_FACTOR, 0.9 * (tol / m.reaction_error) ** (1 / 3)),
@@ -168,8 +187,8 @@ def step_after(h: float, iterations: int, m: StepMeasure, options) -> float:
     O(h³) estimate of the reaction's resolution allows for half the tolerance."""
     out = next_step(h, iterations, m.distance, m.angle, options)
     if m.reaction_error > 0:
-        out = min(out, h * max(0.5, (0.5 * options.reaction_tolerance / m.reaction_error)
-                               ** (1 / 3)))
+        out = min(out, h * max(0.5, (0.5 * m.reaction_allowance(options.reaction_tolerance)
+                                     / m.reaction_error) ** (1 / 3)))
     return out
 
 

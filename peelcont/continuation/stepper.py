@@ -326,7 +326,8 @@ class Stepper:
                                      history=st.recent, start=start)
         if point is None:
             return trial.reject(res.reason, cut(h))
-        m = measure(algo.metric, cur, point, h, algo.predict(cur, h), st.reaction_scale)
+        m = measure(algo.metric, cur, point, h, algo.predict(cur, h), st.reaction_scale,
+                    self._reaction_noise(cur) + self._reaction_noise(point))
         rejection = judge(m, h, self.algorithm.step_options)
         if rejection is not None:
             return trial.reject(rejection.reason, rejection.step,
@@ -408,6 +409,12 @@ class Stepper:
                 specials.append(ev.find(cur, end, ctx, specials))
                 fired.append(ev)
         return _Found(specials, end, end_event, fired, ripples)
+
+    def _reaction_noise(self, point) -> float:
+        """The problem's rounding error of the reaction at ``point``
+        (``problem.reaction_noise``, optional; 0 without it)."""
+        noise = getattr(self.problem, "reaction_noise", None)
+        return 0.0 if noise is None else float(noise(point))
 
     def _ripple(self, detection) -> bool:
         """Whether the problem's ripple rule (``problem.ripple``, none by default)

@@ -62,6 +62,9 @@ RIPPLE_CYCLE = 1.5
 #: ... and its reaction differs from the previous turn's by at most this fraction of
 #: the reaction (measured there: 0.37–0.46 %).
 RIPPLE_STEP = 0.05
+#: A reaction extremum whose reaction differs from the previous turn's by at most this
+#: many times the reaction's rounding error is rounding, not a turn of the branch.
+NOISE_TURN = 4.0
 #: A near-singular minimum is a ripple only while shallow: its eigenvalue at least this
 #: fraction of both neighbours', so that the parabola through the three stays above
 #: 7/8 of it and cannot hide a pair of folds.
@@ -195,22 +198,26 @@ def warn_if_inadequate(scene) -> MeshAdequacy:
     return result
 
 
-def is_ripple(detection, element_length: float) -> bool:
+def is_ripple(detection, element_length: float, noise: float = 0.0) -> bool:
     """The ripple rule of a detection (:class:`peelcont.continuation.events.Detection`):
     a reaction extremum or near-singular minimum that repeats the previous turn of its
     quantity about one element later (:data:`RIPPLE_CYCLE`) and barely differs from it
     (:data:`RIPPLE_STEP`, or for a minimum :data:`RIPPLE_DEPTH`): the peel front crossing
-    the next element. A maximum that comes within one ripple of the largest reaction so
-    far may be the peak, and is never a ripple."""
+    the next element. A reaction extremum that differs from the previous turn by no more
+    than :data:`NOISE_TURN` times ``noise`` (the reaction's rounding error there) is
+    rounding, at any spacing. A maximum that comes within one ripple of the largest
+    reaction so far may be the peak, and is never a ripple."""
     d = detection
-    if not abs(d.lam - d.previous_lam) <= RIPPLE_CYCLE * element_length:
-        return False  # (also: no previous turn)
     if d.kind == "near-singular":
-        return bool(d.value > 0 and all(d.value >= RIPPLE_DEPTH * v for v in d.neighbours))
+        return bool(abs(d.lam - d.previous_lam) <= RIPPLE_CYCLE * element_length
+                    and d.value > 0 and all(d.value >= RIPPLE_DEPTH * v for v in d.neighbours))
     jump = abs(d.value - d.previous_value)
-    if not jump <= RIPPLE_STEP * abs(d.value):
-        return False
-    return not (d.kind == "reaction-max" and d.value + jump >= d.reaction_max)
+    if d.kind == "reaction-max" and not d.value + jump < d.reaction_max:
+        return False  # (also: no previous turn)
+    if jump <= NOISE_TURN * noise:
+        return True
+    return bool(abs(d.lam - d.previous_lam) <= RIPPLE_CYCLE * element_length
+                and jump <= RIPPLE_STEP * abs(d.value))
 
 
 @dataclass(frozen=True)

@@ -235,7 +235,17 @@ class PeelingProblem(ContinuationProblem):
         reaction extremum or near-singular minimum one element after the previous one,
         the peel front crossing the next element (:func:`peelcont.model.adequacy.
         is_ripple`); counted, not located, unless ``continuation.locate_ripples``."""
-        return is_ripple(detection, self.mesh.element_length)
+        return is_ripple(detection, self.mesh.element_length,
+                         self.reaction_rounding(detection.lam)
+                         if self.control.name == "displacement" else 0.0)
+
+    def reaction_noise(self, point) -> float:
+        """The engine's ``problem.reaction_noise`` hook: :meth:`reaction_rounding` at the
+        point's end displacement (displacement control; 0 under the other controls,
+        whose reactions are not a stiff internal force)."""
+        if self.control.name != "displacement":
+            return 0.0
+        return self.reaction_rounding(point.lam)
 
     # --- initial state and end of the branch --------------------------------------------
 

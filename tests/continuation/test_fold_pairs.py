@@ -100,11 +100,13 @@ def test_the_interpolant_alone_finds_pairs_closer_than_a_step(mu):
 def test_the_eigenvalue_evidence_finds_a_pair_the_interpolant_misses():
     """μ = 1e-8 (δ = 1.2e-4 against steps of ~0.1): the interpolant's error exceeds the
     dip, but the near-singular search solves a state between the folds with one
-    negative eigenvalue; both folds are then located on the committed step."""
+    negative eigenvalue; both folds are then located on the committed step. (Steps as
+    long as a coarse reaction resolution allows, 3e-5: with a finer one they are short
+    enough for the interpolant to see the pair itself.)"""
     p = CloseFoldCubic(1e-8)
-    b0 = _run(p, n_eigenvalues=0)  # no eigenvalues: the interpolant alone
+    b0 = _run(p, n_eigenvalues=0, reaction_tolerance=3e-5)  # the interpolant alone
     assert b0.counters.fold_pairs == 0
-    b = _run(p)  # defaults: three eigenvalues
+    b = _run(p, reaction_tolerance=3e-5)  # three eigenvalues
     _check_folds(p, b)
 
 

@@ -51,7 +51,8 @@ def test_eigensolves_are_one_per_solved_step_and_reported_point():
 def test_branch_end_at_a_located_bound_has_its_eigenvalues():
     p = MultiFold(lambda_max=6.0)
     b = _run(p, n_eigenvalues=1)
-    assert b.stop_reason == "lambda_max" and b.lam[-1] == pytest.approx(6.0, abs=1e-12)
+    # the bound is located to location_tolerance (1e-10) in arc length, and |dλ/ds| <= 1
+    assert b.stop_reason == "lambda_max" and b.lam[-1] == pytest.approx(6.0, abs=1e-10)
     q_end = b.state(len(b) - 1)[0]
     assert b.lowest_eigenvalues[-1, 0] == pytest.approx(p.k + p.alpha * math.cos(q_end),
                                                         abs=1e-13)

@@ -53,7 +53,8 @@ def test_terminal_ends_branch_unless_stop_lambda_max():
     b = continuation(p, exact_options())
     assert b.stop_reason == "detached" and b.state(len(b) - 1)[0] > 5
     b2 = continuation(AdhesiveSpring(), exact_options(stop="lambda_max", lambda_max=8.0))
-    assert b2.stop_reason == "lambda_max" and b2.lam[-1] == pytest.approx(8.0, abs=1e-12)
+    # located to location_tolerance (1e-10 in arc length, |dλ/ds| <= 1)
+    assert b2.stop_reason == "lambda_max" and b2.lam[-1] == pytest.approx(8.0, abs=1e-10)
 
 
 def test_max_steps():
@@ -166,7 +167,8 @@ def test_user_events_are_located():
                      events=[half, stop_at_q])
     # λ = 0.5 is above the first fold (0.385): it is crossed once, after the second fold
     halves = b.special("lambda-half")
-    assert len(halves) == 1 and halves[0].lam == pytest.approx(0.5, abs=1e-12)
+    # located to location_tolerance (1e-10 in arc length, |dλ/ds| <= 1)
+    assert len(halves) == 1 and halves[0].lam == pytest.approx(0.5, abs=1e-10)
     assert b.stop_reason == "q=2.2" and b.states[-1][0] == pytest.approx(2.2, abs=1e-10)
 
 
