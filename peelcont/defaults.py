@@ -29,12 +29,14 @@ class CoreOptions:
     target_iterations: int = 4
     max_iterations: int = 15
     tolerance: float = 1e-8
+    reaction_tolerance: float = 3e-6
     max_steps: int = 100000
     lambda_max: float = 400.0
     lambda_min: float = 0.0
     stop: str = "detached"
     lambda_weight: float = 1.0
     n_eigenvalues: int = 3
+    locate_ripples: bool = False
 
 
 #: Option name → default, for every option a scene can state.

@@ -127,6 +127,14 @@ class ContinuationOptions(CoreOptions):
         Lowest eigenvalues of K_qq reported at every accepted point (0: none). Stability
         comes from the inertia of the factorization whatever this is; the near-singular
         points need at least 1, and 0 saves the banded eigensolver. Default 3.
+    locate_ripples : bool
+        Locate also the reaction extrema and near-singular minima that the problem's
+        ripple rule (``problem.ripple``, docs/protocol.md) classifies as ripples of its
+        discretization. Default False: those are counted (``Counters.ripple_extrema``,
+        ``ripple_minima``) and not located, which saves their location solves; the
+        peeling model's rule (:meth:`peelcont.model.problem.PeelingProblem.ripple`)
+        never classifies a maximum above every reaction before it, so the peak force
+        stays located.
     max_retries : int
         Rejections allowed for one step before the run fails.
     jump_factor : float
@@ -200,13 +208,15 @@ class ContinuationOptions(CoreOptions):
         trapezoid-rule error of ∫ P' dσ, of order h³ P‴). The arc-length norm measures
         the state, not the reaction: on a stiff strip the state turns slowly while P
         halves within 0.5 nm, and without this guard those steps are too long for the
-        work integral (the energy identity then fails at ~1e-5). The default 3e-5 keeps
-        the identity below 1e-6 from E = E0/10 to 1e6 E0. On most gecko branches it adds
-        a few per cent of points; on the soft strip (E0/10), whose reaction ripples by
-        ~0.4 % each time the peel front crosses an element, it sets the output density:
-        2625 of the 2947 steps to snap-off, Δu ≈ 0.05 nm in the peeling zone against the
-        0.25 nm cap. It also keeps each ripple resolved by enough points that every
-        reaction extremum is detected: at 3e-4 the E0/10 branch loses two of its 411.
+        work integral. It is what the energy identity of the peeling work needs (not the
+        Newton ``tolerance``: docs/theory.md §8, "What limits the energy identity"): its
+        quadrature error falls as about the 5/3 power of this tolerance. Default 3e-6,
+        which keeps the identity within 1e-8 on the gecko strips from E/E0 = 1/30 to 1e4
+        (``python studies/identity_scan.py``); above that stiffness the reaction's own
+        rounding error sets the identity's floor. On the soft strip (E0/10), whose
+        reaction ripples by ~0.4 % each time the peel front crosses an element, it sets
+        the output density; it also keeps each ripple resolved by enough points that
+        every reaction extremum is detected.
     initial_direction : int
         +1: start with dλ/ds > 0; −1: with dλ/ds < 0. (At an exact fold, where dλ/ds = 0,
         the sign instead makes the largest scaled component of the tangent positive.)
@@ -228,7 +238,6 @@ class ContinuationOptions(CoreOptions):
     minimum_tolerance: float = 1e-5
     near_singular_ratio: float | None = 0.1
     work_tolerance: float = 1e-6
-    reaction_tolerance: float = 3e-5
     initial_direction: int = 1
 
     def __post_init__(self):
@@ -342,6 +351,8 @@ def _check_choices(opts: ContinuationOptions) -> None:
         opts._fail("predictor", f"must be one of {', '.join(PREDICTORS)}")
     if opts.factorization not in FACTORIZATIONS:
         opts._fail("factorization", f"must be one of {', '.join(FACTORIZATIONS)}")
+    if not isinstance(opts.locate_ripples, bool):
+        opts._fail("locate_ripples", "must be true or false")
     if opts.initial_direction not in (1, -1):
         opts._fail("initial_direction", "must be +1 or -1")
     if opts.checkpoint_every > 0 and not opts.checkpoint_path:

@@ -15,6 +15,7 @@ import numpy as np
 from peelcont.continuation.events import StopCondition, UserEvent
 from peelcont.continuation.problem import ContinuationProblem, Linearization
 from peelcont.model import assembly
+from peelcont.model.adequacy import is_ripple
 from peelcont.model.branch import PeelingBranch
 from peelcont.model.boundary import make_control
 from peelcont.model.kernels import assembly_variant
@@ -216,11 +217,36 @@ class PeelingProblem(ContinuationProblem):
         le = self.mesh.element_length
         return 8.0 * np.finfo(float).eps * max(self.stiffness[0], self.stiffness[2] / le**2)
 
+    def reaction_rounding(self, displacement: float) -> float:
+        """The rounding error of the reaction [N/m] of states displaced by about
+        ``displacement`` [nm], whatever the Newton tolerance: the strain of the pulled
+        end's element is a difference of nodal displacements, each known to ε·|u|, so
+        its axial force carries about ``ε EA |u| / ℓ`` (docs/theory.md §8)."""
+        le = self.mesh.element_length
+        return float(np.finfo(float).eps * abs(displacement) * self.stiffness[0] / le)
+
     def norm_weights(self) -> np.ndarray:
         """1 for displacements, ``rotation_length`` (default h) for rotations."""
         w = np.ones(self.mesh.n_dofs)
         w[TH::3] = self.scene.rotation_length
         return w[self.free_dofs]
+
+    def ripple(self, detection) -> bool:
+        """The peeling model's ripple rule (the engine's ``problem.ripple`` hook): a
+        reaction extremum or near-singular minimum one element after the previous one,
+        the peel front crossing the next element (:func:`peelcont.model.adequacy.
+        is_ripple`); counted, not located, unless ``continuation.locate_ripples``."""
+        return is_ripple(detection, self.mesh.element_length,
+                         self.reaction_rounding(detection.lam)
+                         if self.control.name == "displacement" else 0.0)
+
+    def reaction_noise(self, point) -> float:
+        """The engine's ``problem.reaction_noise`` hook: :meth:`reaction_rounding` at the
+        point's end displacement (displacement control; 0 under the other controls,
+        whose reactions are not a stiff internal force)."""
+        if self.control.name != "displacement":
+            return 0.0
+        return self.reaction_rounding(point.lam)
 
     # --- initial state and end of the branch --------------------------------------------
 

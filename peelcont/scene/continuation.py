@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from peelcont.defaults import CONTINUATION_DEFAULTS as _DEFAULT
 from peelcont.defaults import SCENE_OPTION_NAMES
-from peelcont.scene.parameter import SceneValueError, choice, integer, real
+from peelcont.scene.parameter import SceneValueError, choice, flag, integer, real
 from peelcont.scene.section import Section
 
 MIN_TOLERANCE = 1e-15
@@ -73,6 +73,11 @@ class Continuation(Section):
         scale and on the last correction relative to the step, ``1e-15 <= tolerance <= 0.01``
         (above 1e-3 the run is warned).
         Default 1e-8.
+    reaction_tolerance : float
+        Resolution of the reaction curve between two points, relative to the largest
+        reaction, ``0 < reaction_tolerance < 1``: it sets the accuracy of the peeling
+        work's integral, and so of the energy identity (docs/theory.md §8).
+        Default 3e-6.
     max_steps : int
         Continuation steps after which the run stops, ``max_steps >= 1``.
         Default 100000.
@@ -101,6 +106,11 @@ class Continuation(Section):
         How many of the lowest eigenvalues of K_qq to report per point,
         ``0 <= eigenvalues <= 10``. Default 3. Stability comes from the inertia of the
         LDLᵀ whatever this is; 0 saves the eigensolver (no near-singular points then).
+    locate_ripples : bool
+        Locate every reaction extremum and near-singular minimum, also those the model
+        classifies as mesh ripples (one per element the peel front crosses, docs/mesh.md);
+        false: those are counted, and reported with their amplitude, not located.
+        Default false.
 
     Raises
     ------
@@ -128,6 +138,8 @@ class Continuation(Section):
     tolerance: float = real(_DEFAULT["tolerance"],
                             "Newton tolerance, relative residual and correction",
                             ge=MIN_TOLERANCE, le=MAX_TOLERANCE)
+    reaction_tolerance: float = real(_DEFAULT["reaction_tolerance"],
+                                     "resolution of the reaction, relative", gt=0, lt=1)
     max_steps: int = integer(_DEFAULT["max_steps"], "continuation steps at most", ge=1)
     lambda_max: float = real(_DEFAULT["lambda_max"],
                              "stop when lambda exceeds it, in the unit of lambda", gt=0)
@@ -141,6 +153,8 @@ class Continuation(Section):
                                 gt=0)
     eigenvalues: int = integer(_DEFAULT["n_eigenvalues"], "lowest eigenvalues reported per point",
                                ge=0, le=10)
+    locate_ripples: bool = flag(_DEFAULT["locate_ripples"],
+                                "locate mesh-ripple extrema and minima one by one")
 
     def option_values(self) -> dict:
         """The section's engine options as ``ContinuationOptions`` keyword arguments:
