@@ -16,11 +16,12 @@ shipped mesh cannot resolve the process zone at that stiffness
 different branch (E/E0 = 1/30 on 300 elements snaps off early), and the other knobs are
 varied from the shipped default with ``mesh.elements = "auto"`` instead.
 
-**Knobs** (:data:`AXES`; values equal to the base are not repeated):
+**Knobs** (:data:`AXES`, fewer values at E/E0 = 1/30 where every run costs the most:
+:data:`LEAN_AXES`; values equal to the base are not repeated):
 
 - ``mesh.elements``: the shipped count, ``"auto"`` (the rule's count for the scene's
-  ``mesh.target_error``), the rule's counts for 1e-2 and 1e-4 (:func:`mesh_values`),
-  and half and twice the ``"auto"`` count;
+  ``mesh.target_error``), the rule's counts for other targets and multiples of the
+  ``"auto"`` count (:data:`MESH`, :func:`mesh_values`);
 - ``adhesion.gauss_points``; the Δu cap ``continuation.max_lambda_step`` (λ_max = 400 nm:
   none); ``continuation.max_step`` without the Δu cap; the Newton
   ``continuation.tolerance``; ``adhesion.cutoff`` (docs/cutoff.md: fold curves refuse a
@@ -30,8 +31,9 @@ varied from the shipped default with ``mesh.elements = "auto"`` instead.
 **Combined settings.** Knobs whose errors add or cancel are not independent, so for each
 stiffness and target error ε the study also measures the cheapest mesh meeting ε
 combined with every other knob's fastest value that, alone, moved no result by more
-than ε/4 against the base (:func:`combined_setting`); a combination is recommended only
-on its own measured error.
+than ε/4 against the base and ran faster than it in the first round
+(:func:`combined_setting`); a combination is recommended only on its own measured
+error and its own times.
 
 **Reference.** Per stiffness, three doubling meshes ending at the rule's count for
 :data:`REFERENCE_TARGET` (rounded up to a multiple of 16, at most
@@ -39,8 +41,9 @@ on its own measured error.
 :data:`REFERENCE_TOLERANCE`, the other knobs as shipped. Where the successive
 differences shrink with an observed order log2(d1/d2) within :data:`ORDER_SLACK` of
 the formal order 2 (linear elements, midpoint rule), the reference is the Richardson
-extrapolation Q* = Q_f − d2/3 and its uncertainty δ = |d2|/3; otherwise Q_f itself with
-δ = |d2| (the last change, a bound for convergence of order at least one). A coarsest
+extrapolation Q* = Q_f + d2/3 (d2 = Q_f − Q_m, the change from the middle mesh to the
+finest) and its uncertainty δ = |d2|/3; otherwise Q_f itself with δ = |d2| (the last
+change, a bound for convergence of order at least one). A coarsest
 mesh with fewer than :data:`REFERENCE_ZONE_FACTOR` times the elements the process zone
 needs is outside the asymptotic range and is dropped (the reference is then the finest
 of the other two). The cap bounds the study's time. The error of a run is |Q − Q*|/|Q*|,
@@ -50,10 +53,13 @@ met by nothing, and said so.
 
 **Timing.** ``branch.wall_time`` (the continuation alone; building the problem and
 loading the compiled kernels precede its clock). Every setting is traced :data:`REPEATS`
-times, in rounds over all settings of all stiffnesses (A, B, C, …, A, B, C, …), so a
-change of the shared machine's load spreads over all of them; the median is the time,
-min–max its spread. Settings meeting ε whose time range overlaps the cheapest one's are
-listed as ties: timing noise cannot order them. A run that fails (or ends without a
+times: once for its results (a combined setting right after the first round), then in
+rounds over all settings of all stiffnesses (A, B, C, …, A, B, C, …), so a change of
+the shared machine's load spreads over all of them; the median is the time, min–max
+its spread (and the quartiles, in the files). Short settings (first run below
+:data:`SHORT_TIME`) are traced :data:`SHORT_REPEATS` times. Settings meeting ε whose
+median is at most the cheapest one's upper quartile are listed as ties: timing noise
+cannot order them. A run that fails (or ends without a
 snap-off point) has no error; it is timed once, listed and drawn apart as failed.
 
 Run: ``peelcont study accuracy-cost [--quick]`` or ``python studies/accuracy_cost.py
@@ -61,7 +67,7 @@ Run: ``peelcont study accuracy-cost [--quick]`` or ``python studies/accuracy_cos
 stiffness), ``accuracy-cost.json`` (references, recommendations, Pareto fronts),
 ``accuracy-cost-recommendation.csv``, ``accuracy-cost.md`` (the recommendation as a
 markdown table) and ``accuracy-cost.png`` (error against time per stiffness). Quick mode
-(the test suite's): E/E0 = 1 and 100, coarse reference meshes and a few knobs.
+(the test suite's, seconds): E/E0 = 100 only, coarse reference meshes, a few knobs.
 """
 
 from __future__ import annotations
@@ -151,9 +157,13 @@ REFERENCE_TOLERANCE = 1e-10
 ORDER = 2.0
 ORDER_SLACK = 0.5
 
-#: Timed runs of every setting (the median is reported).
+#: Timed runs of every setting (the median is reported), and of the settings whose first
+#: run took less than SHORT_TIME seconds (their relative noise is the largest).
 REPEATS = 3
+SHORT_REPEATS = 7
+SHORT_TIME = 1.0
 QUICK_REPEATS = 3
+QUICK_SHORT_REPEATS = 3
 
 #: A knob joins a combined setting when, alone, it moves no result by more than this
 #: fraction of the target error against the base.
@@ -324,6 +334,10 @@ class Measurement:
     def ok(self) -> bool:
         return self.result is not None and self.result["status"] == "finished"
 
+    @property
+    def short(self) -> bool:
+        return bool(self.times) and self.times[0] < SHORT_TIME
+
     def row(self) -> dict:
         mesh = check_mesh(self.scene)
         times = self.times
@@ -332,7 +346,9 @@ class Measurement:
                 "elements_per_zone": mesh.elements_per_zone, "mesh_adequate": mesh.adequate,
                 "rule_error_estimate": mesh.estimated_error, **self.result,
                 "wall_time": statistics.median(times), "wall_time_min": min(times),
-                "wall_time_max": max(times), "repeats": len(times),
+                "wall_time_max": max(times),
+                "wall_time_q1": float(np.percentile(times, 25)),
+                "wall_time_q3": float(np.percentile(times, 75)), "repeats": len(times),
                 "wall_times": list(times)}
 
 
@@ -359,12 +375,14 @@ def _progress(quick, text, start):
               flush=True)
 
 
-def timing_rounds(measurements, rounds: int, report=None) -> None:
-    """``rounds`` more traces of every successful measurement, interleaved: one round
-    over all of them, then the next. ``report(text)`` after each round."""
+def timing_rounds(measurements, repeats: int, short_repeats: int, report=None) -> None:
+    """Trace every successful measurement until it has ``repeats`` times
+    (``short_repeats`` if its first run was short), interleaved: one round over all of
+    them, then the next. ``report(text)`` after each round."""
+    rounds = max(repeats, short_repeats)
     for k in range(rounds):
         for m in measurements:
-            if m.ok:
+            if m.ok and len(m.times) < (short_repeats if m.short else repeats):
                 m.trace()
         if report is not None:
             report(f"timing round {k + 1}/{rounds} done")
@@ -435,15 +453,16 @@ def meets(run: dict, target: float) -> bool:
 def cheapest(runs: list[dict], target: float):
     """The cheapest run meeting ``target`` and the runs tied with it.
 
-    Ties: runs meeting the target whose min–max time range overlaps the cheapest's.
-    Returns ``(None, [])`` when nothing meets it.
+    Ties: runs meeting the target whose median time is at most the cheapest's upper
+    quartile (within its timing noise, one outlier left out). Returns ``(None, [])``
+    when nothing meets it.
     """
     ok = [r for r in runs if meets(r, target)]
     if not ok:
         return None, []
     best = min(ok, key=lambda r: (r["wall_time"], r["error"]))
     ties = sorted((r for r in ok if r is not best
-                   and r["wall_time_min"] <= best["wall_time_max"]),
+                   and r["wall_time"] <= best["wall_time_q3"]),
                   key=lambda r: r["wall_time"])
     return best, ties
 
@@ -545,6 +564,7 @@ def run(quick: bool = False) -> dict:
     shipped = shipped_default()
     ratios = QUICK_RATIOS if quick else RATIOS
     repeats = QUICK_REPEATS if quick else REPEATS
+    short_repeats = QUICK_SHORT_REPEATS if quick else SHORT_REPEATS
     plans = {ratio: _plan(ratio, shipped, quick) for ratio in ratios}
 
     ref_rows, references = {}, {}
@@ -576,7 +596,7 @@ def run(quick: bool = False) -> dict:
                 k = _key(ratio, setting)
                 if k not in measurements:
                     measurements[k] = Measurement(ratio, setting, shipped).trace()
-    timing_rounds(list(measurements.values()), repeats - 1,
+    timing_rounds(list(measurements.values()), repeats, short_repeats,
                   lambda text: _progress(quick, text, start))
 
     rows = _dedupe(_rows(measurements, plans, shipped, references))
@@ -590,7 +610,7 @@ def _summary(r):
         return None
     keys = ("label", *KNOBS, "elements_resolved", "error", "error_bound",
             *(f"error_{q}" for q in QUANTITIES), "wall_time", "wall_time_min",
-            "wall_time_max", "repeats", "points", "status")
+            "wall_time_max", "wall_time_q1", "wall_time_q3", "repeats", "points", "status")
     return {k: r[k] for k in keys}
 
 
@@ -619,10 +639,16 @@ def _line(rec):
     best = rec["setting"]
     if best is None:
         return "none meets it (or the reference cannot resolve it)"
-    ties = f"; ties: {', '.join(rec['ties'])}" if rec["ties"] else ""
+    ties = f"; ties: {_ties(rec['ties'])}" if rec["ties"] else ""
     return (f"{best['label']} [{best['elements_resolved']} elements]: error "
             f"{best['error']:.1e}, {best['wall_time']:.3g} s "
             f"({best['wall_time_min']:.3g}–{best['wall_time_max']:.3g}){ties}")
+
+
+def _ties(labels, shown: int = 3) -> str:
+    """Tie labels separated by " / ", the first ``shown`` of them and how many more."""
+    more = f" (+{len(labels) - shown} more)" if len(labels) > shown else ""
+    return " / ".join(labels[:shown]) + more
 
 
 def markdown(recs, rows) -> str:
@@ -641,7 +667,7 @@ def markdown(recs, rows) -> str:
             else:
                 cells = [b["label"], str(b["elements_resolved"]), f"{b['error']:.1e}",
                          f"{b['wall_time']:.3g} s ({b['wall_time_min']:.3g}–"
-                         f"{b['wall_time_max']:.3g})", ", ".join(rec["ties"]) or "—"]
+                         f"{b['wall_time_max']:.3g})", _ties(rec["ties"]) or "—"]
             lines.append(f"| {ratio} | {target} | " + " | ".join(cells) + f" | {ship} |")
     return "\n".join(lines) + "\n"
 
@@ -689,7 +715,8 @@ def _result(quick, ratios, repeats, plans, ref_rows, references, rows, shipped):
                "rule_error_estimate", "status", *QUANTITIES,
                *(f"error_{q}" for q in QUANTITIES), "error", "error_bound",
                "work_relative_difference", "points", "newton_iterations", "rejected_steps",
-               "wall_time", "wall_time_min", "wall_time_max", "repeats", "recommended_for")
+               "wall_time", "wall_time_min", "wall_time_max", "wall_time_q1", "wall_time_q3",
+               "repeats", "recommended_for")
     table = {c: [_csv_cell(r[c]) for r in rows] for c in columns}
     parameters = {"scene": SCENE, "E0": e0(), "ratios": list(ratios),
                   "shipped_default": shipped, "targets": list(TARGETS),
@@ -697,6 +724,8 @@ def _result(quick, ratios, repeats, plans, ref_rows, references, rows, shipped):
                            for r in ratios},
                   "mesh": {ratio_label(r): axes_for(r, quick)[1] for r in ratios},
                   "axis_context": AXIS_CONTEXT, "repeats": repeats,
+                  "short_repeats": QUICK_SHORT_REPEATS if quick else SHORT_REPEATS,
+                  "short_time": SHORT_TIME,
                   "reference_target": QUICK_REFERENCE_TARGET if quick else REFERENCE_TARGET,
                   "reference_tolerance": REFERENCE_TOLERANCE,
                   "combine_share": COMBINE_SHARE}
@@ -755,6 +784,8 @@ def plot(result):
 
 
 def _panel(ax, bad_ax, result, ratio):
+    from matplotlib.ticker import NullFormatter
+
     runs = [r for r in result["runs"] if r["E_ratio_label"] == ratio]
     info = result["stiffness"][ratio]
     ok = [r for r in runs if r["error"] is not None]
@@ -772,19 +803,26 @@ def _panel(ax, bad_ax, result, ratio):
     front.sort(key=lambda r: r["wall_time"])
     ax.step([r["wall_time"] for r in front], [r["error"] for r in front], "k-", lw=0.7,
             where="post")
-    for j, r in enumerate(front):
-        ax.annotate(r["label"], (r["wall_time"], r["error"]), fontsize=6,
-                    xytext=(4, 4 if j % 2 == 0 else -9), textcoords="offset points")
+    for j, r in enumerate(front, 1):
+        ax.annotate(str(j), (r["wall_time"], r["error"]), fontsize=7, weight="bold",
+                    xytext=(3, 3), textcoords="offset points")
+    if front:
+        ax.text(0.99, 0.98, "Pareto front (median time, error):\n" + "\n".join(
+            f"{j}  {r['label']}  ({r['wall_time']:.3g} s, {r['error']:.1e})"
+            for j, r in enumerate(front, 1)), transform=ax.transAxes, ha="right",
+            va="top", fontsize=6, family="monospace",
+            bbox={"facecolor": "white", "alpha": 0.85, "lw": 0.5})
     ship = next((r for r in ok if r["shipped"]), None)
-    if ship is not None and ship["label"] not in {r["label"] for r in front}:
+    if ship is not None:
         ax.annotate(SHIPPED, (ship["wall_time"], ship["error"]), fontsize=7,
-                    xytext=(5, -10), textcoords="offset points")
+                    xytext=(6, -12), textcoords="offset points")
     for target in TARGETS:
         ax.axhline(target, color="r", lw=0.6, ls="--")
     delta = max(v["uncertainty"] for v in info["reference"].values())
     ax.axhspan(1e-300, delta, color="0.85", zorder=0)
     ax.set_xscale("log")
     ax.set_yscale("log")
+    ax.xaxis.set_minor_formatter(NullFormatter())
     low = min([r["error"] for r in ok] + [delta])
     ax.set_ylim(max(low / 3, 1e-12), 2.0)
     ax.set(ylabel="largest relative error",
@@ -818,7 +856,7 @@ def write(result, out_dir=None):
             b = r["setting"] or {}
             rec["E_ratio"].append(ratio)
             rec["target"].append(r["target"])
-            rec["ties"].append("; ".join(r["ties"]))
+            rec["ties"].append(" / ".join(r["ties"]))
             rec["label"].append(b.get("label", "not resolved"))
             for c in ("elements_resolved", *KNOBS, "error", "error_bound", "wall_time",
                       "wall_time_min", "wall_time_max", "repeats"):

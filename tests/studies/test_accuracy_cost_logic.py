@@ -77,7 +77,8 @@ def test_errors_are_relative_and_a_failed_run_has_none():
 def row(label, error, time, spread=0.0, delta=0.0, **knobs):
     r = {"label": label, "error": error,
          "error_bound": None if error is None else error + delta,
-         "wall_time": time, "wall_time_min": time - spread, "wall_time_max": time + spread}
+         "wall_time": time, "wall_time_min": time - spread, "wall_time_max": time + spread,
+         "wall_time_q1": time - spread / 2, "wall_time_q3": time + spread / 2}
     return r | knobs
 
 
@@ -90,12 +91,15 @@ def test_pareto_front_keeps_the_undominated_runs_by_time():
 def test_cheapest_meets_the_target_with_the_reference_uncertainty():
     runs = [row("coarse", 9e-4, 1.0, delta=2e-4),   # 9e-4 measured, 1.1e-3 with δ
             row("fine", 5e-4, 2.0, spread=0.1, delta=2e-4),
-            row("tie", 1e-4, 2.2, spread=0.15, delta=2e-4),
+            row("tie", 1e-4, 2.04, spread=0.15, delta=2e-4),
+            row("overlap", 1e-4, 2.2, spread=0.15, delta=2e-4),
             row("slow", 1e-5, 3.0, spread=0.1, delta=2e-4),
             row("failed", None, 0.5)]
     best, ties = ac.cheapest(runs, 1e-3)
     assert best["label"] == "fine"
-    assert [t["label"] for t in ties] == ["tie"]  # 2.05 <= 2.1; slow's 2.9 > 2.1
+    # tie: its median 2.04 below the cheapest's upper quartile 2.05; overlap: only the
+    # ranges overlap
+    assert [t["label"] for t in ties] == ["tie"]
     assert ac.cheapest(runs, 1e-4) == (None, [])  # δ = 2e-4 cannot resolve 1e-4
 
 
@@ -194,6 +198,7 @@ def _synthetic_result():
         r = dict(shipped, E_ratio=1.0, E_ratio_label="1", axis=axis, label=label,
                  shipped=axis == "shipped", error=error, error_bound=error,
                  wall_time=time, wall_time_min=0.9 * time, wall_time_max=1.1 * time,
+                 wall_time_q1=0.95 * time, wall_time_q3=1.05 * time,
                  status=status)
         return r
 
@@ -214,7 +219,9 @@ def test_figure_draws_a_failed_run_in_its_own_row_never_at_an_error():
                                                                line.get_ydata())]
     assert all(not math.isclose(x, 0.7) for x, _ in drawn)
     texts = [t.get_text() for t in main.texts]
-    assert ac.SHIPPED in texts and "n=100" in texts  # both on the front, labelled
+    assert ac.SHIPPED in texts and {"1", "2"} <= set(texts)  # both on the front, numbered
+    key = next(t for t in texts if t.startswith("Pareto front"))
+    assert "1  n=100  (0.4 s, 3.0e-03)" in key and "2  shipped default" in key
     assert "cutoff 2 nm: failed" in [t.get_text() for t in failed.texts]
 
 
@@ -222,7 +229,8 @@ def test_markdown_table_has_a_row_per_target():
     shipped = ac.shipped_default()
     rows = [dict(shipped, E_ratio=1.0, E_ratio_label="1", shipped=True, base=True,
                  label=ac.SHIPPED, elements_resolved=300, error=2e-4, error_bound=3e-4,
-                 wall_time=1.0, wall_time_min=0.9, wall_time_max=1.2, repeats=3,
+                 wall_time=1.0, wall_time_min=0.9, wall_time_max=1.2, wall_time_q1=0.95,
+                 wall_time_q3=1.1, repeats=3,
                  points=10, status="finished", **{f"error_{q}": 1e-4 for q in Q})]
     recs = ac.recommendations(rows, [1.0])
     assert recs["1"]["1e-03"]["setting"]["label"] == ac.SHIPPED

@@ -26,6 +26,8 @@ from ..analytic.theory_values import THEORY_TABLE, assert_matches_theory
 from tests.studies.contract import assert_follows_contract
 
 FE = ("max-force", "kendall-angle", "pure-bending", "accuracy-cost")
+#: Files a study writes besides its csv, json and png.
+EXTRA_FILES = {"accuracy-cost": {"accuracy-cost.md", "accuracy-cost-recommendation.csv"}}
 
 THEORY = {key: (stated, factor, approximate)
           for key, stated, factor, approximate in THEORY_TABLE}
@@ -83,7 +85,7 @@ def test_study_follows_the_contract(name):
 @pytest.mark.parametrize("name", FE)
 def test_write_produces_csv_json_png(name, tmp_path):
     paths = studies_cli.load_study(name).write(quick(name), tmp_path)
-    expected = {f"{name}.csv", f"{name}.json", f"{name}.png"}
+    expected = {f"{name}.csv", f"{name}.json", f"{name}.png"} | EXTRA_FILES.get(name, set())
     assert {p.name for p in paths} == expected
     assert {p.name for p in tmp_path.iterdir()} == expected
     table = quick(name)["table"]
@@ -217,35 +219,32 @@ def test_pure_bending_prints_the_relative_difference(tmp_path, monkeypatch, caps
 
 # --- accuracy-cost ------------------------------------------------------------------
 
-def _mesh_runs():
+def _accuracy(ratio="100"):
     result = quick("accuracy-cost")
-    return sorted((r for r in result["runs"] if r["axis"] == "elements"),
-                  key=lambda r: r["elements"])
+    return result, [r for r in result["runs"] if r["E_ratio_label"] == ratio]
 
 
-def test_accuracy_cost_converges_monotonically_at_second_order():
-    """Doubling the mesh shrinks every result's change by about 2² = 4."""
-    runs = _mesh_runs()
-    assert [r["elements"] for r in runs] == sorted({r["elements"] for r in runs})
-    assert len(runs) >= 3 and all(b["elements"] == 2 * a["elements"]
+def test_accuracy_cost_reference_converges_at_second_order():
+    """Doubling the mesh shrinks every result's change by about 2² = 4 (linear elements,
+    midpoint rule: formal order 2), so the reference is Richardson's."""
+    result, _ = _accuracy()
+    info = result["stiffness"]["100"]
+    runs = info["reference_runs"]
+    assert len(runs) == 3 and all(b["elements"] == 2 * a["elements"]
                                   for a, b in zip(runs, runs[1:]))
     for q in ("peak_force", "snap_off_u", "peeling_work"):
-        values = [r[q] for r in runs]
-        steps = np.diff(values)
+        steps = np.diff([r[q] for r in runs])
         assert np.all(steps < 0), q  # each converges from above, monotonically
-        ratios = steps[:-1] / steps[1:]
-        assert np.all((2**1.5 < ratios) & (ratios < 2**2.5)), (q, ratios)
-        errors = [r[f"error_{q}"] for r in runs]
-        assert all(a > b for a, b in zip(errors, errors[1:])), q
-    key = quick("accuracy-cost")["key"]
-    assert set(key["reference_method"].values()) == {"richardson"}
-    for q, order in key["observed_order"].items():
-        assert 1.5 < order < 2.5, q
+        order = math.log2(steps[0] / steps[1])
+        assert 1.5 < order < 2.5, (q, order)
+        ref = info["reference"][q]
+        assert ref["method"] == "richardson"
+        assert ref["value"] == pytest.approx(runs[-1][q] + steps[1] / 3, rel=1e-14)
 
 
 def test_accuracy_cost_quadrature_converges_with_gauss_points():
-    runs = {r["gauss_points"]: r for r in quick("accuracy-cost")["runs"]
-            if r["axis"] == "gauss_points"}
+    _, mine = _accuracy()
+    runs = {r["gauss_points"]: r for r in mine if r["axis"] in ("gauss_points", "shipped")}
     assert sorted(runs) == [1, 2, 4, 8]
     for q in ("peak_force", "snap_off_u", "peeling_work"):
         gap = [abs(runs[g][q] - runs[8][q]) / abs(runs[8][q]) for g in (1, 2, 4)]
@@ -253,25 +252,42 @@ def test_accuracy_cost_quadrature_converges_with_gauss_points():
         assert gap[1] >= gap[2] and gap[2] < 1e-7, q
 
 
-def test_accuracy_cost_step_length_leaves_located_results_alone():
-    """Peak and snap-off are located special points, so the step length changes only the
-    cost; the work integral changes at the level of the energy identity."""
-    runs = [r for r in quick("accuracy-cost")["runs"] if r["axis"] == "max_step"]
-    assert len(runs) >= 2
-    a, b = runs[0], runs[-1]
-    assert a["points"] != b["points"]
+def test_accuracy_cost_step_cap_leaves_located_results_alone():
+    """Peak and snap-off are located special points, so the Δu cap changes only the cost;
+    the work integral changes at the level of the energy identity."""
+    _, mine = _accuracy()
+    a = next(r for r in mine if r["shipped"])
+    b = next(r for r in mine if r["axis"] == "max_lambda_step")
+    assert b["points"] < a["points"]
     assert b["peak_force"] == pytest.approx(a["peak_force"], rel=1e-7)
     assert b["snap_off_u"] == pytest.approx(a["snap_off_u"], rel=1e-7)
     assert b["peeling_work"] == pytest.approx(a["peeling_work"], rel=1e-6)
 
 
+def test_accuracy_cost_timings_are_medians_of_repeats():
+    result, mine = _accuracy()
+    for r in mine:
+        assert r["repeats"] == result["parameters"]["repeats"] >= 3, r["label"]
+        assert r["wall_time"] == pytest.approx(float(np.median(r["wall_times"])))
+        assert r["wall_time_min"] <= r["wall_time"] <= r["wall_time_max"]
+
+
 def test_accuracy_cost_energy_identity_and_recommendation():
-    result = quick("accuracy-cost")
-    for r in result["runs"]:
+    result, mine = _accuracy()
+    for r in mine:
         assert r["status"] == "finished", r["label"]
         assert r["work_relative_difference"] < 1e-6, r["label"]
-    key = result["key"]
-    best = key["cheapest_accurate"]
-    assert best is not None and best["error"] < key["accuracy"]
-    # the scene's mesh meets 0.1 % on every result
-    assert key["base"]["elements"] == 300 and key["base"]["error"] < key["accuracy"]
+    shipped = [r for r in mine if r["shipped"]]
+    assert len(shipped) == 1 and shipped[0]["label"] == "shipped default"
+    # the shipped mesh is fine at 100 E0: errors near 1e-4 at most (docs/mesh.md)
+    assert shipped[0]["error"] < 1e-3
+    rec = result["recommendation"]["100"]
+    for target in ("1e-02", "1e-03"):
+        best = rec[target]["setting"]
+        assert best is not None and best["error_bound"] <= float(target)
+        assert best["wall_time"] <= min(r["wall_time"] for r in mine
+                                        if r["error_bound"] <= float(target))
+    # an "auto" mesh for the shipped 1e-3 meets 1e-3 by the measurement too
+    auto = next(r for r in mine if r["axis"] == "elements" and r["elements"] == "auto")
+    assert auto["error"] < 1e-3 < next(
+        r for r in mine if r["axis"] == "elements" and r["elements"] != "auto")["error"]
