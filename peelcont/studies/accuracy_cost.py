@@ -810,7 +810,7 @@ def _panel(ax, bad_ax, result, ratio):
         ax.text(0.99, 0.98, "Pareto front (median time, error):\n" + "\n".join(
             f"{j}  {r['label']}  ({r['wall_time']:.3g} s, {r['error']:.1e})"
             for j, r in enumerate(front, 1)), transform=ax.transAxes, ha="right",
-            va="top", fontsize=6, family="monospace",
+            va="top", multialignment="left", fontsize=6, family="monospace",
             bbox={"facecolor": "white", "alpha": 0.85, "lw": 0.5})
     ship = next((r for r in ok if r["shipped"]), None)
     if ship is not None:
