@@ -32,9 +32,11 @@ def test_reported_eigenvalues_are_the_tangents_along_the_branch():
 
 
 def test_near_singular_points_report_the_tangents_lowest_eigenvalue():
-    # a soft strip on a coarse mesh: one eigenvalue dip per element the front crosses
+    # a soft strip on a coarse mesh: one eigenvalue dip per element the front crosses,
+    # each located (ripples are otherwise counted, docs/mesh.md)
     problem, branch = traced(("mesh.elements=60", "material.E=0.2",
                               "continuation.lambda_max=120.0",
+                              "continuation.locate_ripples=true",
                               'continuation.stop="lambda_max"'), eigenvalues=3)
     minima = [sp for sp in branch.special_points if sp.kind == "near-singular"]
     assert len(minima) >= 5
