@@ -172,16 +172,21 @@ def switch():
     """(S, S', S'') of the cutoff's switching function of ``sg`` on ``[on, off]``.
 
     The cutoff multiplies the line energy by ``S(r_M − h/2)``: ``S = 1`` below ``on``,
-    ``S = 0`` from ``off = d_c`` on, and in between the quintic smoothstep
-    ``1 − t³ (10 − 15 t + 6 t²)``, ``t = (sg − on) / (off − on)``, whose first and second
-    derivatives vanish at both ends. So ``S·W`` is a line energy whose value, gradient
-    (the force) and Hessian (the tangent) are continuous everywhere, and a quadrature
+    ``S = 0`` from ``off = d_c`` on, and in between the septic smoothstep
+    ``1 − t⁴ (35 − 84 t + 70 t² − 20 t³)``, ``t = (sg − on) / (off − on)``, whose first
+    three derivatives vanish at both ends. So ``S·W`` is a line energy whose value,
+    gradient (the force), Hessian (the tangent) and the Hessian's derivative are
+    continuous everywhere: the reaction along a branch has a continuous second
+    derivative, which the work quadrature's O(h⁴) error needs (with the quintic
+    smoothstep, C² only, every step in which a quadrature point crosses the band's ends
+    has a trapezoid-size error, and at a 2 nm cutoff the energy identity then follows
+    ``reaction_tolerance`` instead of beating it; docs/cutoff.md). A quadrature
     point whose section has ``r_M − h/2 ≥ d_c`` contributes exactly nothing and is
     skipped. ``r_M − h/2`` rather than the lower face's gap ``r_M − (h/2)|cos θ|``:
     it is linear in the DOFs (|cos θ| has a kink at vertical sections) and a lower
     bound of every fibre's height, so a skipped section is at least d_c away."""
     t = (sg - s_on) / (s_off - s_on)
-    S = 1 - t**3 * (10 - 15 * t + 6 * t**2)
+    S = 1 - t**4 * (35 - 84 * t + 70 * t**2 - 20 * t**3)
     S1 = sp.diff(S, sg)
     return [S, S1, sp.diff(S1, sg)]
 

@@ -1,5 +1,5 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/adhesion.py.
-# source sha256 symbolic/adhesion.py: 50618b1fe6fd3f2ef2a4306c1b7033393fe1e5e6279a609bb41afe0724a54b66
+# source sha256 symbolic/adhesion.py: c3a1e04fc5d8ceceabff8bd3936e39948cc7dabdc861e983b743b638e44276f7
 # source sha256 symbolic/lennard_jones.py: f5549634a78e193b5d587c4ef415011250a06f4419597a23196b357e2eb9c4ee
 # source sha256 symbolic/codegen.py: 35895f86e4f73eac856ae926bb9f191ee9b64142ea6c35e519b967099222cbec
 # Edit symbolic/adhesion.py and regenerate; `python -m symbolic --check` verifies.
@@ -18,18 +18,19 @@ def adhesion_switch(sg, on, off):
     x0 = -on + sg
     x1 = off - on
     xr0 = (1.0/(x1))
-    x2 = 15.0*xr0
-    x3 = (x0*x0)
-    x4 = (xr0*xr0)
-    x5 = -x0*x2 + 6.0*x3*x4 + 10.0
-    x6 = (x0*x0*x0)
-    x7 = (xr0*xr0*xr0)
-    x8 = x6*x7
-    x9 = -2.0*on + 2.0*sg
-    x10 = -x2 + 6.0*x4*x9
-    x11 = x3*x7
-    x12 = 3.0*x5
-    return (-x5*x8 + 1.0, -x10*x8 - x11*x12, -6.0*x10*x11 - x12*x7*x9 - 12.0*x6*(xr0*xr0*xr0*xr0*xr0))
+    x2 = 84.0*xr0
+    x3 = (xr0*xr0*xr0)
+    x4 = (x0*x0*x0)
+    x5 = (x0*x0)
+    x6 = (xr0*xr0)
+    x7 = -x0*x2 - 20.0*x3*x4 + 70.0*x5*x6 + 35.0
+    x8 = (xr0*xr0*xr0*xr0)
+    x9 = (x0*x0*x0*x0)*x8
+    x10 = 60.0*x3
+    x11 = -2.0*on + 2.0*sg
+    x12 = -x10*x5 + 70.0*x11*x6 - x2
+    x13 = x7*x8
+    return (-x7*x9 + 1.0, -x12*x9 - 4.0*x13*x4, -8.0*x12*x4*x8 - 12.0*x13*x5 - x9*(-x10*x11 + 140.0*x6))
 
 
 @njit(cache=True, error_model="numpy")

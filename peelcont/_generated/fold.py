@@ -1,7 +1,7 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/fold.py.
 # source sha256 symbolic/fold.py: 822623dc4c26c28114f4077e6a74e0afde0685764dadd00ccce53846c06c6c73
 # source sha256 symbolic/beam.py: 8b174f763443c257b968a52f922fd115ad7aa2e97aecf809c4338e4462de3629
-# source sha256 symbolic/adhesion.py: 50618b1fe6fd3f2ef2a4306c1b7033393fe1e5e6279a609bb41afe0724a54b66
+# source sha256 symbolic/adhesion.py: c3a1e04fc5d8ceceabff8bd3936e39948cc7dabdc861e983b743b638e44276f7
 # source sha256 symbolic/lennard_jones.py: f5549634a78e193b5d587c4ef415011250a06f4419597a23196b357e2eb9c4ee
 # source sha256 symbolic/codegen.py: 35895f86e4f73eac856ae926bb9f191ee9b64142ea6c35e519b967099222cbec
 # Edit symbolic/fold.py and regenerate; `python -m symbolic --check` verifies.

@@ -17,7 +17,7 @@ N1 = 1 − ξ, N2 = ξ) sees the axis height ``r_M = y0 + N1 u_y1 + N2 u_y2`` an
 ``(u_y1, θ1, u_y2, θ2)`` only: no horizontal force (frictionless, flat substrate).
 
 With a cutoff d_c the line energy is ``S(r_M − h/2) W`` with the smooth switch S of
-symbolic/adhesion.py: 1 below d_c/2, 0 from d_c on, C² in between, so energy, force
+symbolic/adhesion.py: 1 below d_c/2, 0 from d_c on, C³ in between, so energy, force
 and tangent stay continuous and the energy identity holds. Quadrature points with
 ``r_M − h/2 ≥ d_c`` contribute nothing and are skipped before any kernel is evaluated.
 Only points with ``r_M − h/2 > d_c/2`` are changed; every fibre of such a section is

@@ -41,7 +41,7 @@ class Adhesion(Section):
         (thick-film limit, accurate for h > 3.5 nm with r0 = 0.4 nm). Default true.
     cutoff : float or None
         Cutoff distance d_c in nm, ``cutoff > 0``: the line energy is switched
-        smoothly (C², energy-consistent) to zero between r_M − h/2 = d_c/2 and d_c,
+        smoothly (C³, energy-consistent) to zero between r_M − h/2 = d_c/2 and d_c,
         and quadrature points beyond d_c are skipped, for speed (docs/cutoff.md).
         None (key absent): no cutoff, every point is evaluated. Default None.
 

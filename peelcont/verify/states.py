@@ -81,7 +81,7 @@ class Exercised:
         Quadrature points beyond the cutoff.
     cutoff_margin : float
         Smallest distance of a quadrature point's ``r_M − h/2`` from the cutoff [nm]
-        (inf without one). The cutoff's switch is C² (symbolic/adhesion.py), so R and K
+        (inf without one). The cutoff's switch is C³ (symbolic/adhesion.py), so R and K
         are continuous there; the margin says how close a point is to being skipped.
     """
 

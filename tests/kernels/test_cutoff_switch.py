@@ -15,13 +15,13 @@ ON, OFF = 2.5, 5.0
 
 
 def smoothstep_down(x, a=ON, b=OFF):
-    """1 − (10t³ − 15t⁴ + 6t⁵), written out independently."""
+    """1 − (35t⁴ − 84t⁵ + 70t⁶ − 20t⁷), written out independently."""
     t = min(max((x - a) / (b - a), 0.0), 1.0)
-    return 1.0 - (10 * t**3 - 15 * t**4 + 6 * t**5)
+    return 1.0 - (35 * t**4 - 84 * t**5 + 70 * t**6 - 20 * t**7)
 
 
 @pytest.mark.parametrize("x", [2.6, 3.0, 3.75, 4.4, 4.99])
-def test_switch_is_the_quintic_smoothstep_with_its_derivatives(x):
+def test_switch_is_the_septic_smoothstep_with_its_derivatives(x):
     S, S1, S2 = gen.adhesion_switch(x, ON, OFF)
     assert S == pytest.approx(smoothstep_down(x), abs=1e-14)
     d = 1e-5
@@ -34,6 +34,19 @@ def test_switch_is_the_quintic_smoothstep_with_its_derivatives(x):
 def test_switch_value_and_two_derivatives_meet_one_and_zero_at_the_ends():
     assert gen.adhesion_switch(ON, ON, OFF) == pytest.approx((1.0, 0.0, 0.0), abs=1e-15)
     assert gen.adhesion_switch(OFF, ON, OFF) == pytest.approx((0.0, 0.0, 0.0), abs=1e-13)
+
+
+@pytest.mark.parametrize("end", [ON, OFF])
+def test_switch_third_derivative_vanishes_at_the_ends(end):
+    """S'' at a distance d inside either end of the band is O(d²) (S''' vanishes there
+    too), not O(d) as for a C² switch: the reaction along a branch keeps a continuous
+    second derivative where a quadrature point crosses an end (docs/cutoff.md)."""
+    width = OFF - ON
+    for d in (1e-3, 1e-4):
+        x = end + d if end == ON else end - d
+        s2 = gen.adhesion_switch(x, ON, OFF)[2]
+        # septic: |S''| = 420 (d/width)² / width² to leading order
+        assert abs(s2) * width**2 == pytest.approx(420 * (d / width) ** 2, rel=0.02)
 
 
 def _switched(stem, rM, th, h=10.0):
