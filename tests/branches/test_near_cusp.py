@@ -5,6 +5,11 @@ length, inside one step of the default settings (~0.2 there), and |Δλ| between
 1.8e-7 nm: the end signs of dλ/ds of that step agree. Without fold-pair detection the
 engine reported no fold there, and the snap-off at the fold of u ≈ 195 nm.
 
+The reaction resolution is the one the pair was found with
+(``continuation.reaction_tolerance = 3e-5``): the finer default resolves the reaction
+there with steps short enough that each fold gets a step of its own, and the pair
+detection would not be exercised.
+
 The reference is an independent trace of the same scene with the plain sign test alone
 (fold-pair detection off, no eigenvalues) and steps of a quarter of the folds'
 separation, where each fold has a step of its own.
@@ -21,7 +26,7 @@ from peelcont.continuation import continuation
 from peelcont.continuation.pairs import Examination
 from tests.branches.common import gecko
 
-SCENE = ("material.E=11329",)
+SCENE = ("material.E=11329", "continuation.reaction_tolerance=3e-5")
 
 
 def _trace(*overrides, eigenvalues=0, **changes):

@@ -2,7 +2,11 @@
 closed form, and a bound on the steps each takes (tests/problems/hard_cases.py).
 
 Default options except the λ bounds (where the branch ends is the problem's data, in
-its units) and, for the load-controlled problems, no Δλ cap test of its own: the
+its units) and the reaction resolution: the bounds on the steps measure how the step
+control passes folds, and the default ``reaction_tolerance`` is set for the peeling
+model's energy identity (docs/theory.md §8), which these problems do not ask for; it
+would add points (the count grows as the tolerance's −1/3 power) that say nothing
+about folds. The load-controlled problems have no Δλ cap test of their own: the
 defaults' ``max_lambda_step`` is relative to the λ scale and applies as it is.
 """
 
@@ -20,8 +24,12 @@ from tests.problems.von_mises import VonMisesSpring
 #: λ* to the Newton tolerance 1e-8 (a residual r of R = ... − λ shifts λ by r).
 X_TOL, LAM_TOL = 1e-9, 1e-8
 
+#: The reaction resolution the step bounds below are stated for (see the docstring).
+REACTION_TOLERANCE = 3e-5
+
 
 def _run(p, **changes):
+    changes.setdefault("reaction_tolerance", REACTION_TOLERANCE)
     return continuation(p, ContinuationOptions(lambda_max=p.lambda_max,
                                                lambda_min=-math.inf, **changes))
 
