@@ -23,7 +23,7 @@ scale is the size of the forces a natural displacement causes.
 
 The step: best of several, two at a time
 ----------------------------------------
-Each entry is differenced at the relative steps ``η_k`` (default 1e-2 … 1e-8, step
+Each entry is differenced at the relative steps ``η_k`` (default 1e-1 … 1e-8, step
 ``η_k a_j``). A central difference errs by truncation ``≈ η² a² |∂³|/6`` and by
 rounding ``≈ ε_R / (η a)``; no single step suits every entry (the Lennard-Jones law
 varies on ``gap/9`` at a compressed gap; rounding dominates small steps where R is a
@@ -50,7 +50,11 @@ an entry of R are than the column's scale), rounding at step η is ``κ ε / η`
 truncation of the Richardson estimate is ``O(η⁴ (a/ℓ_f)⁴)`` with ``ℓ_f`` the length on
 which the law varies (at the smallest gap checked, 0.6 r0, ``ℓ_f ≈ 0.6 r0 / 9``; with
 ``a = r0`` and η = 1e-3 this is ~1e-7 for the plain difference, ~1e-9 extrapolated).
-For κ up to 1e4 some pair in 1e-2 … 1e-8 is good to ~1e-8. The largest κ met is at
+For κ up to 1e4 some pair in 1e-2 … 1e-8 is good to ~1e-8. The step 1e-1 is there for
+the columns where κ is far larger: a node whose sections are almost all beyond a
+cutoff has an adhesion column many orders below the forces summed into its rows (the
+neighbouring element's, still inside the band), so every step small enough for the
+plain difference is rounding-limited; the Richardson pair from 1e-1 and 1e-2 is not. The largest κ met is at
 near-vertical sections of a stiff strip, where the closed-form adhesion divides
 differences of V by cos θ (docs/theory.md §5): the measured worst correct-tangent error
 there is 1.3e-7 (an E = 1e6·E0 strip of 30 elements standing on its end); over the 8
@@ -71,7 +75,7 @@ from dataclasses import dataclass
 import numpy as np
 
 #: Relative FD steps η (times each DOF's natural size), largest first.
-DEFAULT_STEPS = (1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8)
+DEFAULT_STEPS = (1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8)
 #: Largest accepted normalised error of an entry (argued in the module docstring).
 DEFAULT_TOLERANCE = 1e-6
 
