@@ -49,9 +49,12 @@ def references(tmp_path_factory):
 
 # SIGINT goes through the same handler as SIGTERM (peelcont.interrupts) and differs only
 # in its exit status, and Ctrl-C is replayed in-process in tests/test_cli_run.py: its
-# subprocess cases run with -m slow, to keep the default suite's time bounded
+# subprocess cases run with -m slow, to keep the default suite's time bounded. So do
+# half of the others: by default each scene gets one signal, the displacement-controlled
+# one SIGTERM (the handler's path) and the force-controlled one SIGKILL (no handler).
+DEFAULT = {("displacement", "SIGTERM"), ("force", "SIGKILL")}
 CASES = [pytest.param(scene, sig, seed, id=f"{scene}-{sig}-seed{seed}",
-                      marks=[pytest.mark.slow] if sig == "SIGINT" else [])
+                      marks=[] if (scene, sig) in DEFAULT else [pytest.mark.slow])
          for scene in SCENES for seed, sig in enumerate(("SIGINT", "SIGTERM", "SIGKILL"))]
 
 
