@@ -51,13 +51,16 @@ MAX_ATTEMPTS = 3
 
 #: Dask settings of the workers of a ``--scheduler local`` cluster. A Dask worker runs
 #: its point in a thread while its event loop wakes up for the statistical profiler
-#: (every 10 ms by default), the event-loop tick (20 ms) and the system monitor
-#: (0.5 s); each wake-up takes the interpreter lock from the point. With these the
+#: (every 10 ms by default), the event-loop tick (20 ms), the memory monitor (100 ms)
+#: and the system monitor (0.5 s); each wake-up takes the interpreter lock from the
+#: point. The memory monitor still pauses or restarts a worker that runs out of
+#: memory, only its polling is slower. With these the
 #: points compute as fast as in the process pool (``studies/benchmark_sweep.py``).
 #: docs/sweep.md gives the same settings for the workers of an existing cluster.
 QUIET_WORKER = {"distributed.worker.profile.enabled": False,
                 "distributed.admin.tick.interval": "1s",
-                "distributed.admin.system-monitor.interval": "5s"}
+                "distributed.admin.system-monitor.interval": "5s",
+                "distributed.worker.memory.monitor-interval": "1s"}
 
 DASK_MISSING = ('--scheduler needs dask.distributed, which is not installed: '
                 'pip install -e ".[dask]" (or pip install "dask[distributed]")')
