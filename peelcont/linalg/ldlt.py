@@ -391,6 +391,19 @@ def ldlt_solve_inplace(lt, b):
 
 
 @njit(cache=True, error_model="numpy")
+def _backward_vector(lt, z):
+    """z ← L⁻ᵀ z in place for one vector (the generic bordered solves' backward sweep)."""
+    n, kd1 = lt.shape
+    kd = kd1 - 1
+    for j in range(n - 1, -1, -1):
+        m = min(kd, n - 1 - j)
+        acc = z[j]
+        for i in range(1, m + 1):
+            acc -= lt[j, i] * z[j + i]
+        z[j] = acc
+
+
+@njit(cache=True, error_model="numpy")
 def _bordered_scalar_generic(lt, b, c, e, f, g):
     """:func:`ldlt_bordered_scalar` for any kd."""
     n, kd1 = lt.shape
@@ -425,12 +438,7 @@ def _bordered_scalar_generic(lt, b, c, e, f, g):
     y = r / S
     for j in range(n):
         z[j] = (z[j] - bh[j] * y) / lt[j, 0]
-    for j in range(n - 1, -1, -1):
-        m = min(kd, n - 1 - j)
-        acc = z[j]
-        for i in range(1, m + 1):
-            acc -= lt[j, i] * z[j + i]
-        z[j] = acc
+    _backward_vector(lt, z)
     sign = 1 if S > 0 else (-1 if S < 0 else 0)
     if neg % 2:
         sign = -sign
@@ -523,17 +531,11 @@ def _unit_corner_generic(lt, bh, y):
     """The backward half of :func:`_bordered_scalar_generic` for the right-hand side
     [0; 1], given its forward sweep of b (``bh``) and y = 1/S: the same arithmetic as
     the whole solve with f = 0, g = 1, whose forward sweep of f gives zeros."""
-    n, kd1 = lt.shape
-    kd = kd1 - 1
+    n = lt.shape[0]
     z = np.empty(n)
     for j in range(n):
         z[j] = (0.0 - bh[j] * y) / lt[j, 0]
-    for j in range(n - 1, -1, -1):
-        m = min(kd, n - 1 - j)
-        acc = z[j]
-        for i in range(1, m + 1):
-            acc -= lt[j, i] * z[j + i]
-        z[j] = acc
+    _backward_vector(lt, z)
     return z
 
 
