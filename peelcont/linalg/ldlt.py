@@ -447,6 +447,26 @@ def _bordered_scalar_generic(lt, b, c, e, f, g):
 
 
 @njit(cache=True, error_model="numpy")
+def _backward5_corrected(lt, z, bh, y):
+    """z ← L⁻ᵀ D⁻¹ (z − y bh) in place for kd = 5 (z the forward sweep of the right-hand
+    side): the backward half of :func:`_bordered_scalar5`, the five entries after a row
+    kept in registers."""
+    n = lt.shape[0]
+    for j in range(n - 1, max(n - 6, -1), -1):  # rows with fewer than five after them
+        acc = (z[j] - bh[j] * y) / lt[j, 0]
+        for i in range(n - 1 - j, 0, -1):
+            acc -= lt[j, i] * z[j + i]
+        z[j] = acc
+    if n > 5:
+        x1, x2, x3, x4, x5 = z[n - 5], z[n - 4], z[n - 3], z[n - 2], z[n - 1]
+        for j in range(n - 6, -1, -1):
+            acc = ((z[j] - bh[j] * y) / lt[j, 0] - lt[j, 5] * x5 - lt[j, 4] * x4
+                   - lt[j, 3] * x3 - lt[j, 2] * x2 - lt[j, 1] * x1)
+            z[j] = acc
+            x5, x4, x3, x2, x1 = x4, x3, x2, x1, acc
+
+
+@njit(cache=True, error_model="numpy")
 def _bordered_scalar5(lt, b, c, e, f, g):
     """:func:`ldlt_bordered_scalar` for kd = 5: both sweeps row by row (each entry of the
     result as a dot product with the five before it, held in registers), the Schur
@@ -507,18 +527,7 @@ def _bordered_scalar5(lt, b, c, e, f, g):
             c5, c4, c3, c2, c1 = c4, c3, c2, c1, yc
             f5, f4, f3, f2, f1 = f4, f3, f2, f1, yf
     y = r / S
-    for j in range(n - 1, max(n - 6, -1), -1):  # rows with fewer than five after them
-        acc = (z[j] - bh[j] * y) / lt[j, 0]
-        for i in range(n - 1 - j, 0, -1):
-            acc -= lt[j, i] * z[j + i]
-        z[j] = acc
-    if n > 5:
-        x1, x2, x3, x4, x5 = z[n - 5], z[n - 4], z[n - 3], z[n - 2], z[n - 1]
-        for j in range(n - 6, -1, -1):
-            acc = ((z[j] - bh[j] * y) / lt[j, 0] - lt[j, 5] * x5 - lt[j, 4] * x4
-                   - lt[j, 3] * x3 - lt[j, 2] * x2 - lt[j, 1] * x1)
-            z[j] = acc
-            x5, x4, x3, x2, x1 = x4, x3, x2, x1, acc
+    _backward5_corrected(lt, z, bh, y)
     sign = 1 if S > 0 else (-1 if S < 0 else 0)
     if neg % 2:
         sign = -sign
@@ -543,20 +552,8 @@ def _unit_corner_generic(lt, bh, y):
 def _unit_corner5(lt, bh, y):
     """:func:`_unit_corner_generic` for kd = 5: the backward sweep of
     :func:`_bordered_scalar5` with f = 0."""
-    n = lt.shape[0]
-    z = np.zeros(n)
-    for j in range(n - 1, max(n - 6, -1), -1):
-        acc = (0.0 - bh[j] * y) / lt[j, 0]
-        for i in range(n - 1 - j, 0, -1):
-            acc -= lt[j, i] * z[j + i]
-        z[j] = acc
-    if n > 5:
-        x1, x2, x3, x4, x5 = z[n - 5], z[n - 4], z[n - 3], z[n - 2], z[n - 1]
-        for j in range(n - 6, -1, -1):
-            acc = ((0.0 - bh[j] * y) / lt[j, 0] - lt[j, 5] * x5 - lt[j, 4] * x4
-                   - lt[j, 3] * x3 - lt[j, 2] * x2 - lt[j, 1] * x1)
-            z[j] = acc
-            x5, x4, x3, x2, x1 = x4, x3, x2, x1, acc
+    z = np.zeros(lt.shape[0])
+    _backward5_corrected(lt, z, bh, y)
     return z
 
 
