@@ -107,6 +107,7 @@ def run(quick: bool = False) -> dict:
                                   "peeling_work": p.peeling_work, "sheet": p.sheet}
                                  for p in curve.points],
                       "cusps": [{"material.E": c.parameter, "u": c.u,
+                                 "tolerance": c.tolerance,
                                  "peeling_work": c.point.peeling_work}
                                 for c in curve.cusps]},
             "table": table}

@@ -61,6 +61,11 @@ def test_fold_curve_study_quick(tmp_path):
     assert key["status"] == "finished"
     (cusp,) = key["cusps"]
     assert 1e3 < cusp["E_over_E0"] < 1e4 and cusp["status"] == "located"
+    # the curve's own cusp record, as `peelcont folds --json` gives it: the parameter
+    # under its scene key, u and the tolerance of u
+    (c,) = result["curve"]["cusps"]
+    assert c["material.E"] == cusp["E"] and c["u"] == cusp["u"]
+    assert 0 < c["tolerance"] == cusp["tolerance"] < 1e-3 * c["u"]
     assert len(key["agreement"]) == 2
     assert key["max_relative_difference_u"] < 1e-6
     assert key["max_relative_difference_W"] < 1e-6
