@@ -20,7 +20,7 @@ Costs (``cost``): the fold curve's wall time and linearizations, beside the sum 
 branches' (the curve's own trace of the E0 branch to its snap-off included).
 
 Quick mode: 100 elements, E/E0 from 1 to 1e4 with branches at 10 and 1e3, seconds.
-Full mode: about a minute, most of it the eight branches.
+Full mode: about ten seconds, half of it the eight branches.
 
 Run: ``peelcont study fold-curve [--quick]`` or ``python studies/fold_curve.py [--quick]
 [--out DIR]``; writes ``fold-curve.csv`` (one row per fold), ``.json`` and ``.png``.
