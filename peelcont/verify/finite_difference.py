@@ -60,6 +60,21 @@ differences of V by cos θ (docs/theory.md §5): the measured worst correct-tang
 there is 1.3e-7 (an E = 1e6·E0 strip of 30 elements standing on its end); over the 8
 kernel combinations, Gauss points 1 and 16, a 10 nm cutoff, E/E0 = 1/30 … 1e6 and the
 built-in scenes it is at most 1.8e-8 elsewhere (``python -m peelcont.verify.survey``).
+Columns below the rounding level
+--------------------------------
+A column's scale is taken no smaller than ``COLUMN_FLOOR`` = 1e-8 of the largest column
+scale of its part (total or adhesion): with the tolerance 1e-6, an entry is then checked
+to an absolute 1e-14 of the part's largest column at least, a few dozen ulps of its
+largest entries, below which no Newton step, inertia or eigenvalue can tell a tangent
+from another. Without the floor a column whose adhesion part almost vanishes would be
+checked against its own size, which differences of the assembled residual cannot
+resolve where a quadrature point lies very close to the far end of a cutoff's switch
+band: the switch vanishes there with four derivatives and varies on that distance, so
+that every step long enough to escape rounding has a truncation error of the column's
+size (docs/verify.md). A wrong formula still fails wherever its entry is more than
+``COLUMN_FLOOR`` of the largest column, which for every kernel includes its states
+inside the band.
+
 Why 1e-6 is strict enough: an entry wrong by 2e-6 of its column's scale fails, while a
 wrong formula errs by O(1) of an entry; entries below 1e-6 of their column do not
 change a Newton step measurably. The same tolerance serves the gradient (one
@@ -78,6 +93,9 @@ import numpy as np
 DEFAULT_STEPS = (1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8)
 #: Largest accepted normalised error of an entry (argued in the module docstring).
 DEFAULT_TOLERANCE = 1e-6
+#: A column's scale is at least this fraction of the largest column scale of its part
+#: (module docstring, "Columns below the rounding level").
+COLUMN_FLOOR = 1e-8
 
 
 @dataclass(frozen=True)
@@ -228,6 +246,7 @@ def column_by_column(evaluate, u0, base, a, eta, columns):
             s = float(np.max(np.abs(kcol)))
             if finite.any():
                 s = max(s, float(np.median(np.max(np.abs(dcol[finite]), axis=1))))
+            s = max(s, COLUMN_FLOOR * float(np.max(column_scales(band, a))))
             err, k = pair_error(dcol, kcol)
             err = _normalised(err, np.full(n, s))
             i = int(np.argmax(err))
@@ -290,6 +309,7 @@ def tangent_checks(evaluate, u0, base, a, eta, tolerance):
             ok = np.all(np.isfinite(fd), axis=1)
             if ok.any():
                 s = np.maximum(s, np.median(fd[ok], axis=0))
+            s = np.maximum(s, COLUMN_FLOOR * float(np.max(scales[p], initial=0.0)))
             err, k = pair_error(est, exact)
             err = _normalised(err, s[owner])
             i = int(np.argmax(err))

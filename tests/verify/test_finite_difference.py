@@ -128,3 +128,33 @@ def test_one_coinciding_step_does_not_pass_a_wrong_value():
     assert err[0] > 0.9e-4
     err, _ = pair_error(est, np.array([true]))
     assert err[0] < 1e-7
+
+
+def test_a_column_below_the_rounding_level_is_measured_against_the_floor(state):
+    """A DOF of tiny natural size gives a column of tiny scale (K̃_ij = a_i K_ij a_j),
+    whose differences are rounding-limited at its own size: it is measured against
+    COLUMN_FLOOR of the largest column instead (a correct tangent passes), and an entry
+    wrong by half of a column at 1e-6 of the largest still fails."""
+    from peelcont.verify.finite_difference import COLUMN_FLOOR
+
+    R, band, K = gradient_and_band(state)
+    a = np.ones(state.size)
+    j = 10
+    a[j] = 1e-13
+    def evaluate(v):
+        return {"total": gradient_and_band(v)[0]}
+    def energy_(v):
+        return {"total": energy(v)}
+    ok = full_checks(evaluate, energy_, state, {"total": (R, band)}, a)["total"]
+    assert ok.tangent.error < 1e-6
+    # the column's own scale is below what its differences resolve: without the floor
+    # its error would be far above the tolerance
+    s = column_scales(band, a)
+    assert s[j] < 1e-3 * COLUMN_FLOOR * s.max()
+
+    a[j] = 1e-6
+    bad = band.copy()
+    bad[1, j] += 0.5 * np.abs(K[:, j]).max()  # K[j + 1, j], a half of the column's largest
+    pc = full_checks(evaluate, energy_, state, {"total": (R, bad)}, a)["total"]
+    assert pc.tangent.error > 1e-3
+    assert {pc.tangent.row, pc.tangent.column} == {j, j + 1}
