@@ -94,6 +94,7 @@ def _limit_file_size(limit):
     return preexec
 
 
+@pytest.mark.slow  # the same failure in-process: tests/hardening/test_faults.py (ENOSPC)
 def test_a_full_disk_stops_with_one_line_and_keeps_the_last_checkpoint(references, tmp_path):
     # checkpoints grow with the branch (every state is kept): the 20-element run's pass
     # 100 kB after a hundred or so points, long before the end
