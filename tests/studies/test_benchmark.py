@@ -1,9 +1,10 @@
 """The benchmark of issue 6 at toy sizes: structure and sanity, never timings.
 
-Every part runs with :data:`TINY` (a few seconds in all) and the table is built from
-them. The cold start is the one part left out of the default run: it compiles every
-kernel (10–30 s), so its row is checked here with a warm start measured by the same
-subprocess, and the real cold start runs in the ``slow`` test of the whole quick mode.
+Every part runs with :data:`TINY` and the table is built from them; these checks run
+with ``-m slow`` (the parts take about 15 s), the default run keeps the script's shape.
+The cold start compiles every kernel (10–30 s), so its row is checked here with a warm
+start measured by the same subprocess, and the real cold start runs in the slow test of
+the whole quick mode.
 """
 
 from __future__ import annotations
@@ -50,6 +51,11 @@ EXPECTED = {
 DIFFERENCES = {"eigenvalues in the default branch (per point)"}
 
 
+#: The parts take about 15 s at toy sizes: the checks of the table run with -m slow,
+#: with the whole quick mode; the default run keeps the script's shape.
+SLOW = pytest.mark.slow
+
+
 @pytest.fixture(scope="module")
 def parts():
     bench.warm_up()
@@ -79,6 +85,7 @@ def test_script_has_the_study_shape_but_is_not_a_study():
         assert callable(getattr(bench, attribute))
 
 
+@SLOW
 def test_table_has_every_row(result):
     expected = dict(EXPECTED, **{"peak memory": ("numba's own floor",
                                                  "30 elements, to snap-off")})
@@ -89,6 +96,7 @@ def test_table_has_every_row(result):
     assert result["table"]["quantity"] == [r["quantity"] for r in result["rows"]]
 
 
+@SLOW
 def test_memory_reports_numba_s_own_floor_below_the_run(parts):
     """The floor row measures a process that runs numba at all; a run holds more."""
     for r in parts["memory"].values():
@@ -96,6 +104,7 @@ def test_memory_reports_numba_s_own_floor_below_the_run(parts):
         assert r["rss_import"] < r["rss_peak"]
 
 
+@SLOW
 def test_numbers_are_finite_and_positive(result):
     for row in result["rows"]:
         assert math.isfinite(row["value"]), row
@@ -103,6 +112,7 @@ def test_numbers_are_finite_and_positive(result):
             assert row["value"] > 0, row
 
 
+@SLOW
 def test_parts_are_consistent(parts):
     it = parts["iteration"]
     assert it["engine"] == pytest.approx(it["python"] + it["numerical"] + it["extraction"]
@@ -129,6 +139,7 @@ def test_parts_are_consistent(parts):
         assert parts["scaling"]["20"][kind] == pytest.approx(1.0)
 
 
+@SLOW
 def test_targets_carry_no_verdict_in_quick_mode(result):
     assert set(result["targets"]) == set(bench.TARGETS)
     for t in result["targets"].values():
@@ -137,6 +148,7 @@ def test_targets_carry_no_verdict_in_quick_mode(result):
         assert math.isfinite(t["value"]) and t["value"] > 0
 
 
+@SLOW
 def test_verdicts_of_full_mode(parts):
     verdict = bench.targets(parts, quick=False)
     for key, t in verdict.items():
@@ -145,6 +157,7 @@ def test_verdicts_of_full_mode(parts):
         assert t["status"] == ("met" if t["met"] else "not met")
 
 
+@SLOW
 def test_write_and_format(result, tmp_path):
     paths = bench.write(result, tmp_path)
     assert sorted(p.name for p in paths) == ["benchmark.csv", "benchmark.json",
