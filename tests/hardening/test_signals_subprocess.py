@@ -35,24 +35,34 @@ def _cli(args, cwd, **kw):
                           env=_env(), capture_output=True, text=True, timeout=300, **kw)
 
 
+class _References(dict):
+    """Uninterrupted runs of the scenes, each made when first asked for (they also warm
+    numba's cache): the default run needs only some of them."""
+
+    def __init__(self, where):
+        super().__init__()
+        self.where = where
+
+    def __missing__(self, name):
+        r = _cli(["run", *SCENES[name], "--out", name], self.where)
+        assert r.returncode == 0, r.stderr
+        self[name] = {s: (self.where / name / f"gecko.{s}").read_bytes()
+                      for s in ("csv", "npz")}
+        return self[name]
+
+
 @pytest.fixture(scope="module")
 def references(tmp_path_factory):
-    """Uninterrupted runs of both scenes (they also warm numba's cache)."""
-    where = tmp_path_factory.mktemp("reference")
-    out = {}
-    for name, args in SCENES.items():
-        r = _cli(["run", *args, "--out", name], where)
-        assert r.returncode == 0, r.stderr
-        out[name] = {s: (where / name / f"gecko.{s}").read_bytes() for s in ("csv", "npz")}
-    return out
+    return _References(tmp_path_factory.mktemp("reference"))
 
 
 # SIGINT goes through the same handler as SIGTERM (peelcont.interrupts) and differs only
 # in its exit status, and Ctrl-C is replayed in-process in tests/test_cli_run.py: its
 # subprocess cases run with -m slow, to keep the default suite's time bounded. So do
-# half of the others: by default each scene gets one signal, the displacement-controlled
-# one SIGTERM (the handler's path) and the force-controlled one SIGKILL (no handler).
-DEFAULT = {("displacement", "SIGTERM"), ("force", "SIGKILL")}
+# the others: by default one real signal, SIGTERM (the handler's path) to the
+# displacement-controlled run; SIGKILL (no handler) and the force control with -m slow,
+# where every pair runs.
+DEFAULT = {("displacement", "SIGTERM")}
 CASES = [pytest.param(scene, sig, seed, id=f"{scene}-{sig}-seed{seed}",
                       marks=[] if (scene, sig) in DEFAULT else [pytest.mark.slow])
          for scene in SCENES for seed, sig in enumerate(("SIGINT", "SIGTERM", "SIGKILL"))]

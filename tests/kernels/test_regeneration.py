@@ -55,8 +55,10 @@ def test_import_compiles_nothing():
     assert proc.stdout.strip() == "0"
 
 
-# one seed by default (the committed check above runs with the environment's); both with -m slow
-@pytest.mark.parametrize("seed", [pytest.param("0", marks=pytest.mark.slow), "12345"])
+# with -m slow: the committed check above already regenerates under the environment's
+# hash seed (random unless PYTHONHASHSEED is set) and compares byte for byte
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", ["0", "12345"])
 def test_generation_is_deterministic(tmp_path, seed):
     proc = subprocess.run([sys.executable, "-m", "symbolic", "--out", str(tmp_path)], cwd=REPO,
                           capture_output=True, text=True, timeout=300,
