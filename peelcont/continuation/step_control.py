@@ -94,7 +94,13 @@ class StepMeasure:
     angle : float
         Angle between the two unit tangents [rad].
     backward : float
-        :func:`backward_ratio`.
+        d_b / h_b of the *backward* predictor from b along −t_b to a (h_b = ⟨t_b, x_b −
+        x_a⟩_W, d_b the distance of a from that line; inf if a is not behind b). The
+        forward guard says b lies near a's tangent line; this one says a lies near b's.
+        On a resolved smooth arc both ratios are ≈ κh/2. A step that jumped across a
+        pair of folds onto a parallel part of the branch can pass the forward test and
+        the tangent-turn test (the tangents at both ends are nearly parallel) but not
+        this one.
     dlam : float
         |λ_b − λ_a|.
     reaction_error : float
@@ -119,20 +125,13 @@ class StepMeasure:
         return tolerance + NOISE_FACTOR * self.reaction_noise
 
 
-def measure(metric, a, b, h: float, predicted, reaction_scale: float,
-            noise: float = 0.0) -> StepMeasure:
-    """:class:`StepMeasure` of the step a → b of length h; ``predicted`` = (q, λ) of the
-    tangent predictor, or None for a's own, x_a + h t_a (then every W-sum of the
-    measures comes from one pass over the state, :meth:`ArcLengthMetric.step_sums`);
-    ``noise`` the reaction's absolute rounding error at a and b together."""
-    if predicted is None:
-        cosine, distance, hb, miss = metric.step_sums(a, b, h)
-        backward = miss / hb if hb > 0 else math.inf
-    else:
-        qp, lp = predicted
-        cosine = metric.inner(a.tq, a.tl, b.tq, b.tl)
-        distance = metric.norm(b.q - qp, b.lam - lp)
-        backward = backward_ratio(metric, a, b)
+def measure(metric, a, b, h: float, reaction_scale: float, noise: float = 0.0) -> StepMeasure:
+    """:class:`StepMeasure` of the step a → b of length h from a's tangent predictor
+    x_a + h t_a, every W-sum from one pass over the state
+    (:meth:`ArcLengthMetric.step_sums`); ``noise`` the reaction's absolute rounding
+    error at a and b together."""
+    cosine, distance, hb, miss = metric.step_sums(a, b, h)
+    backward = miss / hb if hb > 0 else math.inf
     scale = max(abs(a.reaction), abs(b.reaction), reaction_scale)
     # filled into the instance dict (once per step; the frozen dataclass's __init__ sets
     # each field through object.__setattr__)
@@ -201,23 +200,6 @@ def step_after(h: float, iterations: int, m: StepMeasure, options) -> float:
         out = min(out, h * max(0.5, (0.5 * m.reaction_allowance(options.reaction_tolerance)
                                      / m.reaction_error) ** (1 / 3)))
     return out
-
-
-def backward_ratio(metric, a, b) -> float:
-    """d_b / h_b of the *backward* predictor from b along −t_b to a.
-
-    The forward guard says b lies near a's tangent line; this one says a lies near b's
-    (and behind it: h_b > 0). On a resolved smooth arc both ratios are ≈ κh/2. A step that
-    jumped across a pair of folds onto a parallel part of the branch can pass the forward
-    test and the tangent-turn test (the tangents at both ends are nearly parallel) but
-    not this one. Returns inf if a is not behind b.
-    """
-    dq, dl = b.q - a.q, b.lam - a.lam
-    hb = metric.inner(b.tq, b.tl, dq, dl)
-    if not hb > 0:
-        return math.inf
-    rq, rl = dq - hb * b.tq, dl - hb * b.tl
-    return metric.norm(rq, rl) / hb
 
 
 def reaction_resolution(metric, a, b, h: float, scale: float = 0.0, c=None) -> float:

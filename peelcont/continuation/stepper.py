@@ -326,7 +326,7 @@ class Stepper:
                                      history=st.recent, start=start)
         if point is None:
             return trial.reject(res.reason, cut(h))
-        m = measure(algo.metric, cur, point, h, None, st.reaction_scale,  # from cur's tangent
+        m = measure(algo.metric, cur, point, h, st.reaction_scale,  # from cur's tangent
                     self._reaction_noise(cur) + self._reaction_noise(point))
         rejection = judge(m, h, self.algorithm.step_options)
         if rejection is not None:
