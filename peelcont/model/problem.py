@@ -237,16 +237,20 @@ class PeelingProblem(ContinuationProblem):
         the peel front crossing the next element (:func:`peelcont.model.adequacy.
         is_ripple`); counted, not located, unless ``continuation.locate_ripples``."""
         return is_ripple(detection, self.mesh.element_length,
-                         self.reaction_rounding(detection.lam)
-                         if self.control.name == "displacement" else 0.0)
+                         self._control_rounding(detection.lam))
 
     def reaction_noise(self, point) -> float:
-        """The engine's ``problem.reaction_noise`` hook: :meth:`reaction_rounding` at the
-        point's end displacement (displacement control; 0 under the other controls,
-        whose reactions are not a stiff internal force)."""
+        """The engine's ``problem.reaction_noise`` hook: :meth:`_control_rounding` at the
+        point's λ."""
+        return self._control_rounding(point.lam)
+
+    def _control_rounding(self, lam: float) -> float:
+        """:meth:`reaction_rounding` at the end displacement λ under displacement
+        control; 0 under the other controls, whose reactions are not a stiff internal
+        force."""
         if self.control.name != "displacement":
             return 0.0
-        return self.reaction_rounding(point.lam)
+        return self.reaction_rounding(lam)
 
     # --- initial state and end of the branch --------------------------------------------
 
