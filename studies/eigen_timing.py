@@ -13,13 +13,15 @@ Per matrix, with the engine's LDLᵀ of K already at hand:
 
 - *cold*: ``lowest_eigenvalues(ab, k)``, shift-invert Lanczos from a fixed start vector
   (the path the engine took before warm starts);
-- *warm*: ``lowest_eigenpairs(ab, k, lt=…, negative=…, guess=…)`` with the previous
-  matrix's eigenvectors as the guess.
+- *warm, fixed guards*: ``lowest_eigenpairs(ab, k, lt=…, negative=…, guess=…)`` with the
+  previous matrix's k eigenvectors as the guess, completed by two fixed guard vectors;
+- *warm, kept guard*: the same with the previous call's guard row as well
+  (``with_guards=True``, as the engine calls it): a block of k + 1 rows.
 
 Each call is timed ``REPEATS`` times (the same inputs: the same bits every time) and the
-table gives the median over all calls, the block-inverse-iteration steps of the warm
-calls and their mean number of shifted factorizations (row shifts, τ among them), and
-the largest difference between the two results relative to ‖K‖∞.
+table gives per warm variant the median over all calls, the block-inverse-iteration
+steps and their mean number of shifted factorizations (row shifts, τ among them), and
+the largest difference from the cold result relative to ‖K‖∞.
 
 Run: ``python studies/eigen_timing.py [--quick]``; prints the table.
 """
@@ -79,35 +81,47 @@ def _median_call(f, repeats: int) -> tuple[float, object]:
 
 
 def time_sequence(sequence, k: int = K_EIGEN, repeats: int = REPEATS) -> dict:
-    """Median µs per call, cold and warm, along one sequence (the first matrix, which
-    has no guess, is not timed), with the warm path's steps and the differences."""
-    cold_t, warm_t, steps, factors, diff = [], [], [], [], []
-    fallbacks = 0
+    """Median µs per call, cold and in both warm variants, along one sequence (the first
+    matrix, which has no guess, is not timed), with the warm paths' steps and their
+    differences from the cold result."""
+    cold_t = []
+    variants = {"fixed": False, "kept": True}
+    rec = {v: {"t": [], "steps": [], "factors": [], "diff": [], "fallbacks": 0}
+           for v in variants}
     ab0, fact0 = sequence[0]
-    _, guess = lowest_eigenpairs(ab0, k, lt=fact0.lt, negative=fact0.negative_count)
+    _, first = lowest_eigenpairs(ab0, k, lt=fact0.lt, negative=fact0.negative_count,
+                                 with_guards=True)
+    guesses = {"fixed": first[:k], "kept": first}
     for ab, fact in sequence[1:]:
         lt, neg = fact.lt, fact.negative_count
         t_cold, cold = _median_call(lambda: lowest_eigenvalues(ab, k), repeats)
-        t_warm, (values, vectors) = _median_call(
-            lambda: lowest_eigenpairs(ab, k, lt=lt, negative=neg, guess=guess), repeats)
-        norm = band_norm_inf(ab)
-        res = warm_eigenpairs(ab, k, guess, (lt, 0.0, neg), norm, TOLERANCE)
-        if res is None:
-            fallbacks += 1
-        else:
-            steps.append(res.iterations)
-            factors.append(len(res.shifts) - 1)  # the origin is the caller's
         cold_t.append(t_cold)
-        warm_t.append(t_warm)
-        diff.append(float(np.max(np.abs(values - cold)) / norm))
-        guess = vectors
-    return {"n": int(sequence[0][0].shape[1]), "calls": len(cold_t),
-            "cold_us": 1e6 * float(np.median(cold_t)),
-            "warm_us": 1e6 * float(np.median(warm_t)),
-            "steps_median": float(np.median(steps)) if steps else float("nan"),
-            "steps_max": int(max(steps)) if steps else 0,
-            "factorizations_mean": float(np.mean(factors)) if factors else float("nan"),
-            "fallbacks": fallbacks, "max_diff_rel": float(max(diff))}
+        norm = band_norm_inf(ab)
+        for v, kept in variants.items():
+            guess, r = guesses[v], rec[v]
+            t, (values, vectors) = _median_call(
+                lambda: lowest_eigenpairs(ab, k, lt=lt, negative=neg, guess=guess,
+                                          with_guards=kept), repeats)
+            res = warm_eigenpairs(ab, k, guess, (lt, 0.0, neg), norm, TOLERANCE)
+            if res is None:
+                r["fallbacks"] += 1
+            else:
+                r["steps"].append(res.iterations)
+                r["factors"].append(len(res.shifts) - 1)  # the origin is the caller's
+            r["t"].append(t)
+            r["diff"].append(float(np.max(np.abs(values - cold)) / norm))
+            guesses[v] = vectors
+    out = {"n": int(sequence[0][0].shape[1]), "calls": len(cold_t),
+           "cold_us": 1e6 * float(np.median(cold_t))}
+    for v, r in rec.items():
+        steps, factors = r["steps"], r["factors"]
+        out[v] = {"warm_us": 1e6 * float(np.median(r["t"])),
+                  "steps_median": float(np.median(steps)) if steps else float("nan"),
+                  "steps_mean": float(np.mean(steps)) if steps else float("nan"),
+                  "steps_max": int(max(steps)) if steps else 0,
+                  "factorizations_mean": float(np.mean(factors)) if factors else float("nan"),
+                  "fallbacks": r["fallbacks"], "max_diff_rel": float(max(r["diff"]))}
+    return out
 
 
 def run(quick: bool = False) -> dict:
@@ -125,13 +139,17 @@ def main(argv=None) -> int:
     res = run(args.quick)
     print(f"k = {K_EIGEN} lowest eigenpairs of the gecko tangent, {LIFT} nm apart; "
           "median µs per call")
-    print(f"{'n':>6s} {'calls':>6s} {'cold [µs]':>10s} {'warm [µs]':>10s} {'speed-up':>9s} "
-          f"{'steps':>6s} {'max':>4s} {'LDLᵀs':>6s} {'fallbacks':>9s} {'|Δλ|/‖K‖':>9s}")
+    print(f"{'n':>6s} {'calls':>6s} {'cold [µs]':>10s} {'warm':>12s} {'[µs]':>6s} "
+          f"{'speed-up':>9s} {'steps':>6s} {'mean':>5s} {'max':>4s} {'LDLᵀs':>6s} "
+          f"{'fallbacks':>9s} {'|Δλ|/‖K‖':>9s}")
     for r in res.values():
-        print(f"{r['n']:6d} {r['calls']:6d} {r['cold_us']:10.0f} {r['warm_us']:10.0f} "
-              f"{r['cold_us'] / r['warm_us']:9.1f} {r['steps_median']:6.1f} "
-              f"{r['steps_max']:4d} {r['factorizations_mean']:6.1f} {r['fallbacks']:9d} "
-              f"{r['max_diff_rel']:9.1e}")
+        for v, label in (("fixed", "fixed guards"), ("kept", "kept guard")):
+            w = r[v]
+            print(f"{r['n']:6d} {r['calls']:6d} {r['cold_us']:10.0f} {label:>12s} "
+                  f"{w['warm_us']:6.0f} {r['cold_us'] / w['warm_us']:9.1f} "
+                  f"{w['steps_median']:6.1f} {w['steps_mean']:5.2f} {w['steps_max']:4d} "
+                  f"{w['factorizations_mean']:6.2f} {w['fallbacks']:9d} "
+                  f"{w['max_diff_rel']:9.1e}")
     return 0
 
 

@@ -39,9 +39,11 @@ class Point:
         the tangent orientation of the branch: the branch-point test function.
     eigenvalues : (k,) ndarray
         Lowest eigenvalues of K_qq (k may be 0).
-    eigenvectors : (k, n) ndarray
-        Their eigenvectors as rows (empty if none were computed): the start of the
-        next point's eigensolver, which is why a checkpoint keeps them.
+    eigenvectors : (m, n) ndarray
+        Their eigenvectors as rows (empty if none were computed), m ≥ k: the first k
+        rows; any further rows are the eigensolver's guard vectors (approximations of
+        the next eigenvectors, not converged). All are the start of the next point's
+        eigensolver, which is why a checkpoint keeps them.
     newton_iterations : int
         Corrections Newton needed to reach this point.
     step : float

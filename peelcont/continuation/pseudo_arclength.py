@@ -540,7 +540,8 @@ class PseudoArclength:
         """The ``n_eigenvalues`` lowest eigenpairs of K (banded ``ab``) with the LDLᵀ
         ``fact`` of it, warm-started from ``guess`` (rows: the previous point's vectors,
         or their extrapolation with those as ``second_guess``) where its shape fits;
-        empty arrays for ``n_eigenvalues = 0``."""
+        empty arrays for ``n_eigenvalues = 0``. The vectors carry the eigensolver's
+        guard rows after the k eigenvectors (:attr:`Point.eigenvectors`)."""
         if n_eigenvalues <= 0:
             return np.empty(0), np.empty((0, 0))
         counters.eigen_solves += 1
@@ -553,7 +554,7 @@ class PseudoArclength:
         eig, vecs = lowest_eigenpairs(ab, n_eigenvalues, lt=fact.lt if ldlt else None,
                                       negative=fact.negative_count if ldlt else None,
                                       guess=usable(guess), second_guess=usable(second_guess),
-                                      counts=counts)
+                                      counts=counts, with_guards=True)
         tally = counters.__dict__
         for method in METHODS:
             tally["eigen_" + method] += getattr(counts, method)

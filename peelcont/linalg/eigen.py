@@ -230,7 +230,7 @@ def _iterative(ab, k) -> bool:
 
 
 def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=None,
-                      second_guess=None, counts=None):
+                      second_guess=None, counts=None, with_guards=False):
     """The ``k`` lowest eigenvalues of K and orthonormal eigenvectors.
 
     Parameters
@@ -262,6 +262,12 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
     counts : EigenCounts, optional
         Receives which method gave the result (see
         :class:`peelcont.linalg.eigensolver.EigenCounts`).
+    with_guards : bool, optional
+        Append to ``vectors``, after the k eigenvectors, the guard rows of the block
+        inverse iteration when it gave the result (:attr:`SubspaceResult.guards`: Ritz
+        vectors above the k-th, not converged). Passed back as the next call's
+        ``guess``, they start its guard rows closer than fixed vectors do, which saves
+        steps (:mod:`peelcont.linalg.subspace`).
 
     Returns
     -------
@@ -272,6 +278,8 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
         basis of its invariant subspace) — or, where the iterative paths fail on a
         matrix larger than ``LAPACK_VECTORS_MAX_SIZE``, an empty (0, n) array: LAPACK
         would build an n × n matrix for them (a guess with no rows is a cold start).
+        With ``with_guards``, (k + g, n), g ≤ ``GUARD_VECTORS``: the guard rows
+        follow.
 
     Notes
     -----
@@ -315,7 +323,9 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
                 continue
         warm = warm_eigenpairs(ab, k, start, origin, norm, TOLERANCE)
         if warm is not None and _certified(ab, warm, norm):
-            return _counted(counts, method, warm.iterations, warm.values, warm.vectors,
+            vectors = (np.concatenate((warm.vectors, warm.guards)) if with_guards
+                       else warm.vectors)
+            return _counted(counts, method, warm.iterations, warm.values, vectors,
                             rejected)
         rejected += 1
     cold = _cold(ab, k, origin, lt is not None, norm)

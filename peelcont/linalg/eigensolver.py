@@ -101,10 +101,12 @@ class EigenSolver:
         self.counts = EigenCounts()
         self.last_method: str | None = None
 
-    def __call__(self, ab, k, *, lt=None, negative=None, guess=None, second_guess=None):
+    def __call__(self, ab, k, *, lt=None, negative=None, guess=None, second_guess=None,
+                 with_guards=False):
         before = self.counts.to_dict()
         out = lowest_eigenpairs(ab, k, lt=lt, negative=negative, guess=guess,
-                                second_guess=second_guess, counts=self.counts)
+                                second_guess=second_guess, counts=self.counts,
+                                with_guards=with_guards)
         after = self.counts.to_dict()
         self.last_method = next((m for m in METHODS if after[m] != before[m]), None)
         return out

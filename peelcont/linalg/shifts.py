@@ -32,8 +32,16 @@ ROW_SHIFT_FRACTION = 0.02
 #: a shift of its own, θ_i + ROW_SHIFT_FRACTION (θ_{i+1} − θ_i): one factorization, about
 #: half a step's solves. Along the gecko branch 0.03 needs a quarter fewer of
 #: these factorizations than 0.01 for a few more steps (at 0.05 the extra steps eat the
-#: savings).
+#: savings). This is the threshold for a block whose guards are fixed vectors.
 ROW_SHIFT_RATE = 0.03
+#: The threshold of ``ROW_SHIFT_RATE`` for a block whose guards the guess carried (kept
+#: from the previous call, :mod:`peelcont.linalg.subspace`). The largest Ritz value is
+#: then a guard's near λ_k, well below the first eigenvalue outside the block that sets
+#: the actual rate, so the measured rate overstates it: along the gecko branch pairs
+#: below the k-th then need no shift of their own for the same steps, and with this
+#: threshold τ's factorization is mostly the only one. (With fixed guards the largest
+#: Ritz value lies far up the spectrum, and the measured rate is the one to act on.)
+KEPT_GUARD_SHIFT_RATE = 0.3
 #: Trial factorizations of K − σI while looking for a low shift below the spectrum.
 LOW_SHIFT_TRIALS = 6
 #: The low shift is used when the lowest Ritz value is negative and farther from zero

@@ -11,9 +11,19 @@ approximations at once:
 Each step costs one banded LDLᵀ solve per block vector, O(n kd), and a few dense
 operations on the block, O(n p²). The component of a Ritz vector along an eigenvector
 v_j outside the block shrinks by |λ − σ| / |λ_j − σ| per step, so the block carries
-``GUARD_VECTORS`` vectors beyond the k wanted ones, the first rows of the guess
-completed by :func:`~peelcont.linalg.start_vectors.fixed_vectors`: the wanted pairs then converge at about
-|λ_{k−1} − σ| / |λ_{k+2} − σ| per step instead of |λ_{k−1} − σ| / |λ_k − σ|.
+guard vectors beyond the k wanted ones: with g guards the wanted pairs converge at about
+|λ_{k−1} − σ| / |λ_{k−1+g+1} − σ| per step instead of |λ_{k−1} − σ| / |λ_k − σ|. Rows of
+the guess beyond the k-th are guards (up to ``GUARD_VECTORS``): the previous call's
+guard Ritz vectors (:attr:`SubspaceResult.guards`, which the engine keeps with each
+point's eigenvectors). A guess of k rows or fewer is completed by ``GUARD_VECTORS``
+guards from :func:`~peelcont.linalg.start_vectors.fixed_vectors`. A guard that starts
+as the previous point's approximation of the (k+1)-th eigenvector holds that direction
+in the block from the first step, where a fixed vector must first be turned into it:
+along the gecko branch, from the engine's extrapolated guesses, one kept guard converges
+the pairs in about as many steps as two fixed ones, with a block of k + 1 rows instead
+of k + 2 (``studies/benchmark_point_cost.py`` times the branch;
+``studies/eigen_timing.py`` compares both variants call by call on tangents without
+extrapolation). ``KEPT_GUARDS`` is how many the engine keeps.
 
 The factorizations used — the *origin* (the LDLᵀ of K itself, or of K + 1e-10 ‖K‖∞ I,
 which the engine already has at every point: its inverse favours the eigenvalues nearest
@@ -76,8 +86,9 @@ import numpy as np
 from peelcont.linalg.orthonormal import CHOLESKY_QR_LIMIT, _cholesky_qr, orthonormalize_rows
 from peelcont.linalg.rayleigh_ritz import _products, _update
 from peelcont.linalg.shifted_ldlt import factor_growth
-from peelcont.linalg.shifts import (EXACT_GROWTH, LOW_SHIFT_RATIO, ROW_SHIFT_FRACTION,
-                                    ROW_SHIFT_RATE, _add_row_shifts, _low_shift)
+from peelcont.linalg.shifts import (EXACT_GROWTH, KEPT_GUARD_SHIFT_RATE, LOW_SHIFT_RATIO,
+                                    ROW_SHIFT_FRACTION, ROW_SHIFT_RATE, _add_row_shifts,
+                                    _low_shift)
 from peelcont.linalg.small_eigen import _reduce
 from peelcont.linalg.start_vectors import _fixed_vectors
 
@@ -85,8 +96,12 @@ from peelcont.linalg.start_vectors import _fixed_vectors
 #: narrower band is padded with zero diagonals, a wider one is left to the caller's
 #: other methods (:func:`warm_eigenpairs` returns None).
 BAND = 5
-#: Block vectors beyond the k wanted ones (see the module docstring).
+#: Block vectors beyond the k wanted ones, at most (see the module docstring): fixed
+#: vectors complete a guess of k rows or fewer with this many.
 GUARD_VECTORS = 2
+#: Guard rows worth keeping for the next call (``lowest_eigenpairs(with_guards=True)``):
+#: one kept guard does the work of two fixed ones (module docstring).
+KEPT_GUARDS = 1
 #: Steps of block inverse iteration before giving up. A warm start from the previous
 #: point of the gecko branch needs 2–4; much more means the guess was poor, and the cold
 #: path is then about as cheap.
@@ -102,6 +117,14 @@ RESIDUAL_FLOOR = 1e-5
 
 # --- the iteration ------------------------------------------------------------------------
 
+def block_guards(rows, k):
+    """Guard rows of the block for a guess of ``rows`` rows and k wanted pairs: the
+    guess's rows beyond the k-th, up to ``GUARD_VECTORS``; ``GUARD_VECTORS`` (fixed
+    vectors) for a guess of k rows or fewer."""
+    extra = rows - k
+    return extra if 1 <= extra <= GUARD_VECTORS else GUARD_VECTORS
+
+
 def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
                             shift_fraction):
     """The k lowest Ritz pairs of K refined from ``guess``; see :func:`warm_eigenpairs`
@@ -114,8 +137,11 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
     the shifts used.
     """
     n = ab.shape[1]
-    p = k + GUARD_VECTORS
+    p = k + block_guards(guess.shape[0], k)
     m = min(guess.shape[0], p)
+    # the guess's own guards (kept from the previous call) or fixed ones: see
+    # KEPT_GUARD_SHIFT_RATE
+    shift_rate = KEPT_GUARD_SHIFT_RATE if m > k else ROW_SHIFT_RATE
     V = np.empty((p, n))
     V[:m] = guess[:m]
     if m < p:
@@ -212,7 +238,7 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
             locked = 0
         if not row_shifts:  # (a rank-deficient first step must not skip them)
             nshift = _add_row_shifts(ab, norm, theta, k, lts, sigmas, exact, nshift,
-                                     shift_fraction, ROW_SHIFT_RATE, tau_out)
+                                     shift_fraction, shift_rate, tau_out)
             row_shifts = True
     return result(1, max_iter)
 
@@ -233,6 +259,10 @@ class SubspaceResult(NamedTuple):
     next_value : float
         The Ritz value after the k-th (a guard's): an upper bound of λ_k, K's (k+1)-th
         lowest eigenvalue (Cauchy interlacing).
+    guards : (g, n) ndarray
+        The block's first ``KEPT_GUARDS`` guard rows: Ritz vectors above the k-th, not
+        converged, the start of the next call's guard rows (append them to its
+        guess).
     iterations : int
         Steps of block inverse iteration.
     shifts : tuple of float
@@ -252,6 +282,7 @@ class SubspaceResult(NamedTuple):
     tau: float
     tau_count: int
     tau_growth: float
+    guards: np.ndarray
 
 
 def warm_eigenpairs(ab, k, guess, origin, norm, tol, max_iter=MAX_ITERATIONS):
@@ -264,9 +295,9 @@ def warm_eigenpairs(ab, k, guess, origin, norm, tol, max_iter=MAX_ITERATIONS):
     k : int
         Number of wanted pairs, 1 ≤ k, k + GUARD_VECTORS ≤ n.
     guess : (m, n) ndarray
-        Approximate eigenvectors as rows, m ≥ 1 (typically the previous point's). The
-        block is its first ``k + GUARD_VECTORS`` rows, completed by
-        :func:`fixed_vectors`.
+        Approximate eigenvectors as rows, m ≥ 1 (typically the previous point's, with
+        their guard rows). The block is its first k + g rows, g from
+        :func:`block_guards`, completed by :func:`fixed_vectors`.
     origin : tuple (lt, sigma, negative) or None
         An LDLᵀ factor of K − σI with σ at (or just below) zero and its negative pivot
         count, if there is one; ``negative == 0`` certifies σ below the spectrum.
@@ -303,4 +334,4 @@ def warm_eigenpairs(ab, k, guess, origin, norm, tol, max_iter=MAX_ITERATIONS):
         order = np.argsort(values, kind="stable")
         values, vectors, residuals = values[order], vectors[order], residuals[order]
     return SubspaceResult(values, vectors, residuals, float(theta[k]), int(iterations),
-                          shifts, tau, tau_count, tau_growth)
+                          shifts, tau, tau_count, tau_growth, V[k:k + KEPT_GUARDS])

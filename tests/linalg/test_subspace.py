@@ -88,7 +88,10 @@ def test_eigen_timing_study_quick():
 
     (res,) = eigen_timing.run(quick=True).values()
     assert res["n"] == 901 and res["calls"] == eigen_timing.STEPS_QUICK - 1
-    assert res["fallbacks"] == 0 and 1 <= res["steps_max"] <= 6
-    assert res["max_diff_rel"] <= 1e-15
-    assert res["cold_us"] > 0 and res["warm_us"] > 0
+    assert res["cold_us"] > 0
+    for variant in ("fixed", "kept"):  # fixed guard vectors, and the previous call's
+        r = res[variant]
+        assert r["fallbacks"] == 0 and 1 <= r["steps_max"] <= 6
+        assert r["max_diff_rel"] <= 1e-15
+        assert r["warm_us"] > 0
 
