@@ -21,6 +21,8 @@ from __future__ import annotations
 
 import math
 
+from numba import njit
+
 from peelcont.linalg.shifted_ldlt import _GROWTH, _eliminate5, shifted_ldlt
 
 #: Row shifts σ_i = θ_i + ROW_SHIFT_FRACTION (θ_{i+1} − θ_i) after the first step: near θ_i
@@ -75,21 +77,22 @@ def _low_shift(ab, norm, theta0, gap, lt):
     return math.nan
 
 
+@njit(cache=True, error_model="numpy")
 def _add_row_shifts(ab, norm, theta, k, lts, sigmas, exact, nshift, shift_fraction,
-                    shift_rate, tau_out, guards_bound=True):
+                    shift_rate, tau_out, guards_bound):
     """Factor K − σ_i I just above the wanted Ritz values θ_i that the existing shifts
     serve slowly (always for i = k − 1: that σ is τ), unless θ_{i+1} − θ_i is at the
     rounding level, into the slots from ``nshift`` on. τ, its negative count (−1 if not
-    factored or broken down) and its growth go into ``tau_out``; returns the new number
-    of shifts.
+    factored or broken down) and its growth go into ``tau_out`` (three floats); returns
+    the new number of shifts.
 
     ``guards_bound=False``: the guards' Ritz values are those of the block itself, not
     yet inverted (fixed vectors, possibly far up the spectrum), so the gap above the
     k-th pair is taken no wider than the one below it: σ_{k−1} then stays near θ_{k−1}
     and below λ_k, where it serves that pair and can certify it.
     """
-    theta = theta.tolist()
     tiny = 1e3 * _EPS * norm
+    last = theta[theta.size - 1]
     for i in range(k):
         gap = theta[i + 1] - theta[i]
         if not guards_bound and i == k - 1 and k >= 2 and theta[i] - theta[i - 1] > tiny:
@@ -97,11 +100,11 @@ def _add_row_shifts(ab, norm, theta, k, lts, sigmas, exact, nshift, shift_fracti
         if not gap > tiny:
             continue
         t = theta[i]
-        near = float(sigmas[0])
-        for s in sigmas[1:nshift].tolist():
-            if abs(t - s) < abs(t - near):
-                near = s
-        rate = abs(t - near) / max(abs(theta[-1] - near), tiny)
+        near = sigmas[0]
+        for j in range(1, nshift):
+            if abs(t - sigmas[j]) < abs(t - near):
+                near = sigmas[j]
+        rate = abs(t - near) / max(abs(last - near), tiny)
         if i < k - 1 and rate <= shift_rate:
             continue
         s = t + shift_fraction * gap
@@ -109,7 +112,7 @@ def _add_row_shifts(ab, norm, theta, k, lts, sigmas, exact, nshift, shift_fracti
         neg, growth = _eliminate5(ab, s, _GROWTH * scale, lts[nshift])
         growth = max(growth / scale, 1.0)
         if i == k - 1:
-            tau_out[:] = s, neg, growth
+            tau_out[0], tau_out[1], tau_out[2] = s, neg, growth
         if neg >= 0:
             sigmas[nshift], exact[nshift] = s, growth <= EXACT_GROWTH
             nshift += 1

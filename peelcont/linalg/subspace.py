@@ -60,15 +60,22 @@ returned vectors. After ``MAX_ITERATIONS`` steps the iteration gives up (the cal
 falls back to Lanczos, then LAPACK).
 
 Kernels and compile cost. The warm path runs on half-bandwidth 5, the strip's (a
-narrower band is padded with zero diagonals, a wider one left to the other methods):
-per step, one numba call for the solves, the products and the Gram matrices
-(:func:`~peelcont.linalg.rayleigh_ritz._products`, with the two-row sweeps of :func:`~peelcont.linalg.block_solve._sweeps`), one for the p × p
-problem (:func:`~peelcont.linalg.small_eigen._reduce`, Jacobi rotations) and one for the Ritz vectors, their
-residuals and the test, repeated on explicit products when it passes (:func:`~peelcont.linalg.rayleigh_ritz._update`);
-the control (locking, row shifts, repairs) is Python on a few scalars. Numba's
-compile time grows faster than a function's size and a jitted function recompiles every jitted function it calls, inlined, so the kernels are
-of moderate size, each called from one place; the sweeps and the product also serve the
-Lanczos path, and no kernel is compiled for other half-bandwidths unless one is met.
+narrower band is padded with zero diagonals, a wider one left to the other methods).
+A step is the solves, the products and the Gram matrices
+(:func:`~peelcont.linalg.rayleigh_ritz._products`, with the two-row sweeps of
+:func:`~peelcont.linalg.block_solve._sweeps`), the p × p problem
+(:func:`~peelcont.linalg.small_eigen._reduce`, Jacobi rotations) and the Ritz vectors,
+their residuals and the test, repeated on explicit products when it passes
+(:func:`~peelcont.linalg.rayleigh_ritz._update`). The steps, their control (locking, the
+row shifts of :func:`~peelcont.linalg.shifts._add_row_shifts`) and the repair of a
+block that collapses before any row shift run in one numba call (:func:`_iterate`): a
+warm start takes about two steps, and the Python between a dozen kernel calls cost as
+much as a step's solves. Python sets up the block (an indefinite K's orthonormalization
+and low shift) and re-orthonormalizes a block that collapses later (LAPACK), both rare.
+Numba's compile time grows faster than a function's size, and a jitted function
+compiles the jitted functions it calls into itself, so the kernels stay of moderate
+size; the sweeps and the product also serve the Lanczos path, and no kernel is
+compiled for other half-bandwidths unless one is met.
 
 Everything is deterministic (fixed vectors, a fixed order of operations — the
 reductions are reassociated to vectorize, in an order fixed by the length —, BLAS and
@@ -82,6 +89,7 @@ import math
 from typing import NamedTuple
 
 import numpy as np
+from numba import njit
 
 from peelcont.linalg.orthonormal import CHOLESKY_QR_LIMIT, _cholesky_qr, orthonormalize_rows
 from peelcont.linalg.rayleigh_ritz import _products, _update
@@ -162,22 +170,12 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
     first = lts[0]
     sigmas = np.zeros(k + 2)
     exact = np.zeros(k + 2, dtype=np.bool_)
-    tau_out = [math.nan, -1, math.inf]  # τ, its count and growth (_add_row_shifts)
+    tau_out = np.array([math.nan, -1.0, math.inf])  # τ, its count and growth
     nshift = 0
 
     def result(status, it):
         return (status, theta, V, residual, it, float(tau_out[0]), int(tau_out[1]),
                 float(tau_out[2]), tuple(sigmas[:nshift].tolist()))
-
-    def rayleigh_ritz(locked, step0):  # V, θ, KV ← a step's Ritz pairs and their tests
-        # (m, all, confirmed) of _update; None if X is numerically rank deficient (then X
-        # is in XW, V and θ are unchanged); step 0 tests nothing (tol < 0)
-        _products(ab, first, lts, sigmas, nshift, exact, V, theta, KV, XW, M, H, op, locked,
-                  step0, scratch)
-        if not _reduce(M, H, theta, C):
-            return None
-        return _update(XW, C, k, V, KV, theta, residual, scratch, sigmas, low_slot,
-                       -1.0 if step0 else tol, floor, ab, KY)
 
     # slot 0: the origin (or the low shift without one), the scale of the test; then the
     # low shift next to the origin; then the shifts of single rows, τ among them
@@ -192,7 +190,10 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
         if (not _cholesky_qr(V, CHOLESKY_QR_LIMIT) > 0.0
                 and orthonormalize_rows(V, p - m) < 0):
             return result(3, 0)
-        if rayleigh_ritz(0, True) is None:  # the Rayleigh–Ritz of the guess
+        # the Rayleigh–Ritz of the guess
+        if not _rayleigh_ritz(ab, first, lts, sigmas, nshift, exact, V, theta, KV, XW, M,
+                              H, C, op, 0, True, scratch, k, residual, low_slot, tol,
+                              floor, KY)[0]:
             return result(3, 0)
         need_low = negative < 0 or (
             theta[0] < 0.0 and abs(theta[0]) > LOW_SHIFT_RATIO * abs(theta[k - 1]))
@@ -211,36 +212,85 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
                 low_slot = 1
             sigmas[nshift], exact[nshift] = s, True
             nshift += 1
-    locked = 0
-    row_shifts = False  # added after the first step that gives Ritz pairs
-    for it in range(1, max_iter + 1):
-        test = rayleigh_ritz(locked, False)
-        if test is None and not row_shifts and rayleigh_ritz(0, True) is not None:
+    it, locked, row_shifts = 1, 0, False
+    while True:
+        code, it, nshift, locked, row_shifts = _iterate(
+            ab, norm, first, lts, sigmas, exact, nshift, V, theta, KV, XW, M, H, C, op,
+            scratch, KY, residual, k, tol, floor, low_slot, shift_fraction, shift_rate,
+            tau_out, max_iter, it, locked, row_shifts)
+        if code != _REORTHONORMALIZE:
+            return result(code, it)
+        # X numerically rank deficient (now in V): re-orthonormalize and go on
+        if orthonormalize_rows(V, p) < 0:
+            return result(3, it)
+        it += 1
+
+
+#: :func:`_iterate`'s request to re-orthonormalize the block (LAPACK, from Python).
+_REORTHONORMALIZE = 4
+
+
+@njit(cache=True, error_model="numpy")
+def _rayleigh_ritz(ab, first, lts, sigmas, nshift, exact, V, theta, KV, XW, M, H, C, op,
+                   locked, step0, scratch, k, residual, low, tol, floor, KY):
+    """V, θ, KV ← one step's Ritz pairs and their tests: (ok, m, all, confirmed), m, all
+    and confirmed those of :func:`~peelcont.linalg.rayleigh_ritz._update`; ok False if X
+    is numerically rank deficient (then X is in XW, V and θ are unchanged). ``step0``:
+    the Rayleigh–Ritz of V itself, which tests nothing."""
+    _products(ab, first, lts, sigmas, nshift, exact, V, theta, KV, XW, M, H, op, locked,
+              step0, scratch)
+    if not _reduce(M, H, theta, C):
+        return False, 0, False, False
+    lead, passed, confirmed = _update(XW, C, k, V, KV, theta, residual, scratch, sigmas,
+                                      low, -1.0 if step0 else tol, floor, ab, KY)
+    return True, lead, passed, confirmed
+
+
+@njit(cache=True, error_model="numpy")
+def _iterate(ab, norm, first, lts, sigmas, exact, nshift, V, theta, KV, XW, M, H, C, op,
+             scratch, KY, residual, k, tol, floor, low, shift_fraction, shift_rate, tau_out,
+             max_iter, it, locked, row_shifts):
+    """The steps ``it`` … ``max_iter`` of :func:`block_inverse_iteration` on its arrays, in
+    one call: (code, step, nshift, locked, row_shifts), code 0 converged, 1 not
+    converged, or ``_REORTHONORMALIZE`` (X numerically rank deficient after row shifts:
+    X is in V, to be re-orthonormalized before the next step; the other values resume
+    the iteration there)."""
+    p = V.shape[0]
+    n = V.shape[1]
+    while it <= max_iter:
+        ok, lead, passed, confirmed = _rayleigh_ritz(
+            ab, first, lts, sigmas, nshift, exact, V, theta, KV, XW, M, H, C, op, locked,
+            False, scratch, k, residual, low, tol, floor, KY)
+        if not ok and not row_shifts and _rayleigh_ritz(
+                ab, first, lts, sigmas, nshift, exact, V, theta, KV, XW, M, H, C, op, 0,
+                True, scratch, k, residual, low, tol, floor, KY)[0]:
             # X numerically rank deficient before any row shift: the rows collapse onto
             # an eigenvalue far nearer the origin than the others (a near-null mode).
             # The Ritz pairs of the block itself place a shift at every wanted pair.
             nshift = _add_row_shifts(ab, norm, theta, k, lts, sigmas, exact, nshift,
-                                     shift_fraction, 0.0, tau_out, guards_bound=False)
+                                     shift_fraction, 0.0, tau_out, False)
             row_shifts = True
             locked = 0
+            it += 1
             continue
-        if test is None:  # X numerically rank deficient: re-orthonormalize and go on
-            V[:] = XW[:p]
-            locked = 0
-            if orthonormalize_rows(V, p) < 0:
-                return result(3, it)
-            continue
-        lead, passed, confirmed = test
+        if not ok:
+            for r in range(p):
+                v = V[r]
+                x = XW[r]
+                for q in range(n):
+                    v[q] = x[q]
+            return _REORTHONORMALIZE, it, nshift, 0, row_shifts
         locked = min(lead, k - 1)  # the k-th pair iterates on, with the guards
         if passed:  # and the test again, on explicit products with K
             if confirmed:
-                return result(0, it)
+                return 0, it, nshift, locked, row_shifts
             locked = 0
         if not row_shifts:  # (a rank-deficient first step must not skip them)
             nshift = _add_row_shifts(ab, norm, theta, k, lts, sigmas, exact, nshift,
-                                     shift_fraction, shift_rate, tau_out)
+                                     shift_fraction, shift_rate, tau_out, True)
             row_shifts = True
-    return result(1, max_iter)
+        it += 1
+    return 1, max_iter, nshift, locked, row_shifts
 
 
 # --- the driver -------------------------------------------------------------------------
