@@ -96,7 +96,7 @@ class ArcLengthMetric:
         return float(_weighted_dot(self.w2, aq, bq) + self.wl2 * al * bl)
 
     def norm(self, q, lam) -> float:
-        return float(np.sqrt(self.inner(q, lam, q, lam)))
+        return math.sqrt(self.inner(q, lam, q, lam))
 
     def constraint(self, c, d, q0, lam0, q, lam, h) -> float:
         """⟨t0, x − x0⟩_W − h with (c, d) = :meth:`border` of t0: the residual of the
@@ -114,12 +114,12 @@ class ArcLengthMetric:
                                     float(dl), self.wl2)
         dlp = b.lam - (a.lam + h * a.tl)
         cosine = float(cq + self.wl2 * a.tl * b.tl)
-        distance = float(np.sqrt(float(dq + self.wl2 * dlp * dlp)))
+        distance = math.sqrt(float(dq + self.wl2 * dlp * dlp))
         hb = float(hb)
         if not hb > 0:
             return cosine, distance, hb, math.nan
         rl = dl - hb * b.tl
-        return cosine, distance, hb, float(np.sqrt(float(rq + self.wl2 * rl * rl)))
+        return cosine, distance, hb, math.sqrt(float(rq + self.wl2 * rl * rl))
 
     def border(self, tq, tl):
         """Gradient of ⟨t, x⟩_W: the row (W² t_q, w_λ² t_λ) of the bordered system."""

@@ -515,8 +515,8 @@ class PseudoArclength:
         if not sol.finite or (strict and sol.singular):
             return None
         tq, tl = self.metric.normalize(sol.x, float(sol.y[0]))
-        sign = 1 if orient is None else orient(tq, tl)
-        tq, tl = sign * tq, sign * tl
+        if orient is not None and orient(tq, tl) < 0:
+            tq, tl = -tq, -tl
         # det M = α ⟨border, τ⟩ with α the orientation-relative determinant of [K R_λ]:
         # sign(α) is the branch-point test function, independent of the border used.
         along = float(np.dot(border_q, tq) + border_l * tl)

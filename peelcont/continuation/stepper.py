@@ -115,6 +115,7 @@ class Stepper:
         self.options = options if options is not None else ContinuationOptions()
         self.algorithm = PseudoArclength(problem, self.options)
         self._given_events = list(events)
+        self._noise_memo = (None, 0.0)  # (point, its reaction noise): see _reaction_noise
         self._build_events()
         self.state = _state if _state is not None else self._start()
 
@@ -412,9 +413,15 @@ class Stepper:
 
     def _reaction_noise(self, point) -> float:
         """The problem's rounding error of the reaction at ``point``
-        (``problem.reaction_noise``, optional; 0 without it)."""
+        (``problem.reaction_noise``, optional; 0 without it). A step asks for it at both
+        ends, and its end is the next step's start: the last answer is kept."""
+        memo = self._noise_memo
+        if memo[0] is point:
+            return memo[1]
         noise = getattr(self.problem, "reaction_noise", None)
-        return 0.0 if noise is None else float(noise(point))
+        value = 0.0 if noise is None else float(noise(point))
+        self._noise_memo = (point, value)
+        return value
 
     def _ripple(self, detection) -> bool:
         """Whether the problem's ripple rule (``problem.ripple``, none by default)

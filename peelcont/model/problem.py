@@ -24,6 +24,7 @@ from peelcont.model.mesh import BANDWIDTH, TH, UX, UY, Mesh
 #: A strip is detached when its adhesion energy has fallen below this fraction of the
 #: initial one (and the reaction is small, see :meth:`PeelingProblem.terminal`).
 DETACHED_FRACTION = 1e-4
+_EPS = float(np.finfo(float).eps)
 
 
 class PeelingProblem(ContinuationProblem):
@@ -215,7 +216,7 @@ class PeelingProblem(ContinuationProblem):
         differences of O(1) numbers), which a tolerance must not ask to beat:
         ``8 ε max(EA, EI/ℓ²)``."""
         le = self.mesh.element_length
-        return 8.0 * np.finfo(float).eps * max(self.stiffness[0], self.stiffness[2] / le**2)
+        return 8.0 * _EPS * max(self.stiffness[0], self.stiffness[2] / le**2)
 
     def reaction_rounding(self, displacement: float) -> float:
         """The rounding error of the reaction [N/m] of states displaced by about
@@ -223,7 +224,7 @@ class PeelingProblem(ContinuationProblem):
         end's element is a difference of nodal displacements, each known to ε·|u|, so
         its axial force carries about ``ε EA |u| / ℓ`` (docs/theory.md §8)."""
         le = self.mesh.element_length
-        return float(np.finfo(float).eps * abs(displacement) * self.stiffness[0] / le)
+        return _EPS * abs(float(displacement)) * float(self.stiffness[0]) / le
 
     def norm_weights(self) -> np.ndarray:
         """1 for displacements, ``rotation_length`` (default h) for rotations."""
