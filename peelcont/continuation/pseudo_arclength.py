@@ -42,7 +42,6 @@ from peelcont.continuation.scales import problem_scales
 from peelcont.linalg import factor_symmetric_banded, solve_bordered
 from peelcont.linalg.bordered import factor_solve_bordered, solve_unit_corner
 from peelcont.linalg.eigen import lowest_eigenpairs
-from peelcont.linalg.eigensolver import METHODS, EigenCounts
 
 logger = logging.getLogger(__name__)
 
@@ -211,6 +210,20 @@ def _extrapolate_rows(v0, v1, v2, m, s1, s2, h, overlap, out):
         for i in range(n):
             out[r, i] = w0 * v0[r, i] + a1 * v1[r, i] + a2 * v2[r, i]
     return m
+
+
+class _EigenTally:
+    """The ``counts`` of :func:`~peelcont.linalg.eigen.lowest_eigenpairs` (the interface
+    of :meth:`peelcont.linalg.eigensolver.EigenCounts.record`) that counts the method of
+    each call straight into the run's :class:`Counters` (``eigen_<method>``)."""
+
+    __slots__ = ("counters",)
+
+    def __init__(self, counters: Counters):
+        self.counters = counters
+
+    def record(self, method: str, iterations: int = 0, rejected: int = 0) -> None:
+        self.counters.__dict__["eigen_" + method] += 1
 
 
 def extrapolated_eigenvectors(recent, h: float):
@@ -550,14 +563,10 @@ class PseudoArclength:
             return g if (g is not None and g.ndim == 2 and g.shape[0] > 0
                          and g.shape[1] == self.n) else None
 
-        counts = EigenCounts()
         eig, vecs = lowest_eigenpairs(ab, n_eigenvalues, lt=fact.lt if ldlt else None,
                                       negative=fact.negative_count if ldlt else None,
                                       guess=usable(guess), second_guess=usable(second_guess),
-                                      counts=counts, with_guards=True)
-        tally = counters.__dict__
-        for method in METHODS:
-            tally["eigen_" + method] += getattr(counts, method)
+                                      counts=_EigenTally(counters), with_guards=True)
         return np.asarray(eig, dtype=float), np.asarray(vecs, dtype=float)
 
     def add_eigenpairs(self, point: Point, res: CorrectorResult, n_eigenvalues: int,

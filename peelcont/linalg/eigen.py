@@ -323,8 +323,7 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
                 continue
         warm = warm_eigenpairs(ab, k, start, origin, norm, TOLERANCE)
         if warm is not None and _certified(ab, warm, norm):
-            vectors = (np.concatenate((warm.vectors, warm.guards)) if with_guards
-                       else warm.vectors)
+            vectors = warm.rows if with_guards else warm.vectors
             return _counted(counts, method, warm.iterations, warm.values, vectors,
                             rejected)
         rejected += 1

@@ -150,27 +150,22 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
     # the guess's own guards (kept from the previous call) or fixed ones: see
     # KEPT_GUARD_SHIFT_RATE
     shift_rate = KEPT_GUARD_SHIFT_RATE if m > k else ROW_SHIFT_RATE
-    V = np.empty((p, n))
-    V[:m] = guess[:m]
-    if m < p:
-        V[m:] = _fixed_vectors(n, 0, p - m)
-    theta = np.zeros(p)
-    residual = np.empty(p)  # (the k first set by each step)
-    KV = np.empty((k, n))
-    XW = np.empty((2 * p, n))
-    M, H = np.empty((p, p)), np.empty((p, p))
-    C = np.zeros((p, p + 1))
-    scratch = np.zeros(n)
-    op = np.zeros(p, dtype=np.int64)
-    KY = np.empty((k, n))
+    fixed = _fixed_vectors(n, 0, p - m) if m < p else _NO_ROWS
+    negative = -1 if origin is None else int(origin[2])
+    if negative == 0:
+        # the usual case (K positive definite, its factor at hand): one numba call
+        status, it, nshift, theta, V, residual, sigmas, tau_out = _definite_iteration(
+            ab, norm, origin[0], float(origin[1]), guess, fixed, k, p, tol, floor,
+            max_iter, shift_fraction, shift_rate)
+        if status != _REORTHONORMALIZE:
+            return (status, theta, V, residual, it, float(tau_out[0]), int(tau_out[1]),
+                    float(tau_out[2]), tuple(sigmas[:nshift].tolist()))
+    (V, theta, residual, KV, XW, M, H, C, scratch, op, KY, lts, sigmas, exact,
+     tau_out) = _workspace(n, p, k, guess, fixed)
     # the factorizations of K − σI in use: slot o has the shift sigmas[o], the factor
     # ``first`` (o = 0: the origin's, or the low shift's without one) or lts[o] and
     # exact[o]: whether K x = v + σ x may stand in for K x (growth at most EXACT_GROWTH)
-    lts = np.empty((k + 2, n, BAND + 1))
     first = lts[0]
-    sigmas = np.zeros(k + 2)
-    exact = np.zeros(k + 2, dtype=np.bool_)
-    tau_out = np.array([math.nan, -1.0, math.inf])  # τ, its count and growth
     nshift = 0
 
     def result(status, it):
@@ -180,10 +175,8 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
     # slot 0: the origin (or the low shift without one), the scale of the test; then the
     # low shift next to the origin; then the shifts of single rows, τ among them
     low_slot = -1
-    negative = -1 if origin is None else int(origin[2])
     if negative == 0:
-        # inverse iteration needs only a basis: a rank-deficient V gives a rank-deficient
-        # X = (K − σI)⁻¹ V, which the Rayleigh–Ritz step detects and repairs
+        # (a block that collapsed in _definite_iteration: again, with the repair)
         first = origin[0]
         sigmas[0], exact[0], nshift = origin[1], True, 1
     else:
@@ -228,6 +221,60 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
 
 #: :func:`_iterate`'s request to re-orthonormalize the block (LAPACK, from Python).
 _REORTHONORMALIZE = 4
+_NO_ROWS = np.zeros((0, 1))
+_NO_ROWS.flags.writeable = False  # typed as the read-only fixed vectors are
+
+
+@njit(cache=True, error_model="numpy")
+def _workspace(n, p, k, guess, fixed):
+    """The arrays of a block iteration of p rows for k pairs, V the first rows of
+    ``guess`` and then the rows of ``fixed``: (V, θ, residual, KV, XW, M, H, C, scratch,
+    op, KY, lts, sigmas, exact, tau_out). ``lts`` has a factor slot per shift (slot 0
+    for the low shift without an origin), ``tau_out`` is (τ, its count, its growth)."""
+    V = np.empty((p, n))
+    m = min(guess.shape[0], p)
+    for r in range(p):
+        src = guess[r] if r < m else fixed[r - m]
+        v = V[r]
+        for q in range(n):
+            v[q] = src[q]
+    theta = np.zeros(p)
+    residual = np.empty(p)  # (the k first set by each step)
+    KV = np.empty((k, n))
+    XW = np.empty((2 * p, n))
+    M = np.empty((p, p))
+    H = np.empty((p, p))
+    C = np.zeros((p, p + 1))
+    scratch = np.zeros(n)
+    op = np.zeros(p, dtype=np.int64)
+    KY = np.empty((k, n))
+    lts = np.empty((k + 2, n, BAND + 1))
+    sigmas = np.zeros(k + 2)
+    exact = np.zeros(k + 2, dtype=np.bool_)
+    tau_out = np.empty(3)
+    tau_out[0], tau_out[1], tau_out[2] = np.nan, -1.0, np.inf
+    return V, theta, residual, KV, XW, M, H, C, scratch, op, KY, lts, sigmas, exact, tau_out
+
+
+@njit(cache=True, error_model="numpy")
+def _definite_iteration(ab, norm, lt, sigma, guess, fixed, k, p, tol, floor, max_iter,
+                        shift_fraction, shift_rate):
+    """:func:`block_inverse_iteration` with K − σI positive definite and factored (``lt``:
+    the origin), in one call: (status, steps, nshift, θ, V, residual, sigmas, tau_out),
+    status as there or ``_REORTHONORMALIZE`` (the block collapsed after row shifts: the
+    caller starts again on the path that repairs it). Inverse iteration needs only a
+    basis: a rank-deficient V gives a rank-deficient X = (K − σI)⁻¹ V, which the
+    Rayleigh–Ritz step detects and repairs."""
+    n = ab.shape[1]
+    (V, theta, residual, KV, XW, M, H, C, scratch, op, KY, lts, sigmas, exact,
+     tau_out) = _workspace(n, p, k, guess, fixed)
+    sigmas[0] = sigma
+    exact[0] = True
+    status, it, nshift, _, _ = _iterate(
+        ab, norm, lt, lts, sigmas, exact, 1, V, theta, KV, XW, M, H, C, op, scratch, KY,
+        residual, k, tol, floor, -1, shift_fraction, shift_rate, tau_out, max_iter, 1, 0,
+        False)
+    return status, it, nshift, theta, V, residual, sigmas, tau_out
 
 
 @njit(cache=True, error_model="numpy")
@@ -321,6 +368,9 @@ class SubspaceResult(NamedTuple):
     tau, tau_count, tau_growth : float, int, float
         τ, the number of eigenvalues of K below it (−1 if not counted) and the element
         growth of that count (see :func:`shifted_ldlt`).
+        rows : (k + g, n) ndarray
+        ``vectors`` followed by ``guards`` (a view of the block when its Ritz values
+        came in order, else a copy).
     """
 
     values: np.ndarray
@@ -333,6 +383,7 @@ class SubspaceResult(NamedTuple):
     tau_count: int
     tau_growth: float
     guards: np.ndarray
+    rows: np.ndarray
 
 
 def warm_eigenpairs(ab, k, guess, origin, norm, tol, max_iter=MAX_ITERATIONS):
@@ -379,9 +430,11 @@ def warm_eigenpairs(ab, k, guess, origin, norm, tol, max_iter=MAX_ITERATIONS):
     if status != 0:
         return None
     values, vectors, residuals = theta[:k], V[:k], residual[:k]
+    guards, rows = V[k:k + KEPT_GUARDS], V[:k + KEPT_GUARDS]
     th = values.tolist()
     if th != sorted(th):  # the Rayleigh quotients of the Ritz vectors, out of order
         order = np.argsort(values, kind="stable")
         values, vectors, residuals = values[order], vectors[order], residuals[order]
+        rows = np.concatenate((vectors, guards))
     return SubspaceResult(values, vectors, residuals, float(theta[k]), int(iterations),
-                          shifts, tau, tau_count, tau_growth, V[k:k + KEPT_GUARDS])
+                          shifts, tau, tau_count, tau_growth, guards, rows)
