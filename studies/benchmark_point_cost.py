@@ -22,6 +22,13 @@ outside the kernels and the factorization: the predictor, the tangent's extra bo
 solve, the guards, the event tests, the eigenvalue refresh, the bookkeeping and the
 Python in between.
 
+*In-run ratio*: the same ratio from one trace alone, for a host whose speed drifts
+between the trace and the separately timed calls. Inside the trace every
+``problem.linearize`` and every ``factor_solve_bordered`` of the engine is timed (wall
+clock), and the ratio is the continuation's wall time over their sum: numerator and
+denominator come from the same seconds. The two timers per call add their own cost to
+the numerator only.
+
 *Effect switches*: the same numbers for ``adhesion.section_rotation = false``,
 ``adhesion.upper_face = false``, ``adhesion.gauss_points = 1``, ``adhesion.cos_factor =
 false``, ``adhesion.moment = false`` and ``beam.shear = false``, each with its saving
@@ -42,6 +49,7 @@ table, writes ``benchmark_point_cost.json`` and ``benchmark_point_cost.csv`` to
 from __future__ import annotations
 
 import logging
+import math
 import statistics
 import sys
 import time
@@ -112,9 +120,12 @@ def _median(values) -> float:
     return float(statistics.median(values))
 
 
-def _trace(overrides, n_eigenvalues):
+def _trace(overrides, n_eigenvalues, timed=False):
     """Problem and branch of the gecko scene with ``overrides`` to snap-off, warm; the
-    continuation's CPU time [s] is ``branch.cpu_time``."""
+    continuation's CPU time [s] is ``branch.cpu_time``. ``timed``: every
+    ``problem.linearize`` and ``factor_solve_bordered`` of the run is timed, their sum of
+    wall times in ``branch.kernel_time`` (see the module docstring)."""
+    import peelcont.continuation.pseudo_arclength as engine
     from peelcont.continuation import continuation
     from peelcont.model import PeelingProblem
     from peelcont.runner import options_from_scene
@@ -124,9 +135,32 @@ def _trace(overrides, n_eigenvalues):
     options = options_from_scene(scene).with_changes(n_eigenvalues=n_eigenvalues)
     problem = PeelingProblem(scene)
     problem.initial_state()
-    t0 = time.process_time()
-    branch = continuation(problem, options)
-    branch.cpu_time = time.process_time() - t0
+    spent = [0.0]
+    solve = engine.factor_solve_bordered
+    if timed:
+        linearize, clock = problem.linearize, time.perf_counter
+
+        def timed_linearize(q, lam):
+            t = clock()
+            out = linearize(q, lam)
+            spent[0] += clock() - t
+            return out
+
+        def timed_solve(*args, **kwargs):
+            t = clock()
+            out = solve(*args, **kwargs)
+            spent[0] += clock() - t
+            return out
+
+        problem.linearize = timed_linearize  # the instance's, for this run only
+        engine.factor_solve_bordered = timed_solve
+    try:
+        t0 = time.process_time()
+        branch = continuation(problem, options)
+        branch.cpu_time = time.process_time() - t0
+    finally:
+        engine.factor_solve_bordered = solve
+    branch.kernel_time = spent[0] if timed else math.nan
     return problem, branch
 
 
@@ -169,9 +203,10 @@ class Configuration:
         return (time.process_time() - t0) / calls
 
     def branch(self, n_eigenvalues: int) -> dict:
-        _, b = _trace(self.overrides, n_eigenvalues)
+        _, b = _trace(self.overrides, n_eigenvalues, timed=True)
         c = b.counters
         return {"wall_time": b.wall_time, "cpu_time": b.cpu_time, "points": len(b),
+                "kernel_time": b.kernel_time,
                 "linearizations": c.linearizations, "newton_iterations": c.newton_iterations,
                 "eigen_solves": c.eigen_solves, "status": b.status,
                 "snap_off_u": None if b.snap_off is None else float(b.snap_off.lam)}
@@ -214,6 +249,8 @@ def summarize(rounds: dict) -> dict:
             row[k] = {"per_point": _median(per_point),
                       "kernels_per_point": _median(kernels),
                       "ratio": _median(np.divide(per_point, kernels)),
+                      "in_run_ratio": _median(b["wall_time"] / b["kernel_time"]
+                                              for b in runs),
                       "saving": _median(1.0 - np.divide(per_point, base_pp)),
                       "linearizations_per_point": lin_pp,
                       "newton_per_point": last["newton_iterations"] / last["points"],
@@ -259,6 +296,11 @@ def table_rows(summary: dict, s: Settings, quick: bool) -> list:
             _row(sec, f"point / its linearizations, {k} eigenvalues", r["ratio"], "×",
                  "median of the rounds' ratios", f"≤ {bound:g} ×",
                  "quick" if quick else ("met" if met else "not met")),
+            _row(sec, f"in-run point / its linearizations, {k} eigenvalues",
+                 r["in_run_ratio"], "×",
+                 "median over the rounds of one trace's wall time over its own timed "
+                 "linearizations", f"≤ {bound:g} ×",
+                 "quick" if quick else ("met" if r["in_run_ratio"] <= bound else "not met")),
         ]
     rows.append(_row(sec, "eigenvalue refresh per point (3 lowest)", us * d["eigen_per_point"],
                      "µs", "(time with 3 eigenvalues − time with none) / points"))

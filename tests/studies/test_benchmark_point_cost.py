@@ -11,6 +11,7 @@ from studies import benchmark_point_cost as pc
 
 def _branch(cpu, points, linearizations):
     return {"wall_time": 2 * cpu, "cpu_time": cpu, "points": points,
+            "kernel_time": 2e-3 * linearizations,  # 1 ms of CPU each, at the wall's rate
             "linearizations": linearizations, "newton_iterations": points,
             "eigen_solves": points, "status": "finished", "snap_off_u": 150.0}
 
@@ -27,6 +28,8 @@ def test_ratio_and_savings_from_the_rounds():
     d = out["default"]
     assert d["0"]["ratio"] == pytest.approx(1.5)
     assert d["3"]["ratio"] == pytest.approx(2.5)
+    assert d["0"]["in_run_ratio"] == pytest.approx(1.5)  # the same from one trace
+    assert d["3"]["in_run_ratio"] == pytest.approx(2.5)
     assert d["0"]["kernels_per_point"] == pytest.approx(2e-3)
     assert d["eigen_per_point"] == pytest.approx(2e-3)
     s = out["gauss_points = 1"]
@@ -37,5 +40,8 @@ def test_ratio_and_savings_from_the_rounds():
     ratios = [r for r in rows if r["quantity"].startswith("point / its linearizations")]
     assert [r["status"] for r in ratios] == ["quick", "quick"]
     assert {r["target"] for r in ratios} == {"≤ 1.5 ×", "≤ 2 ×"}
+    in_run = [r for r in rows if r["quantity"].startswith("in-run point")]
+    assert [r["value"] for r in in_run] == pytest.approx([1.5, 2.5])
+    assert [r["status"] for r in in_run] == ["quick", "quick"]
     assert any(r["quantity"] == "gauss_points = 1" and "saving +10.0 % per point" in r["note"]
                for r in rows)
