@@ -1,17 +1,18 @@
 """Orthonormalization of a block of rows: Cholesky QR, with Gram–Schmidt as the fallback.
 
 A well-conditioned block (the usual warm start: the previous point's eigenvectors) takes
-one or two Cholesky QR passes, a few BLAS calls; one pass loses orthogonality as ε κ² for
-a block of condition κ, so an ill-conditioned block goes row by row (modified
-Gram–Schmidt, twice), and a row with (numerically) nothing left orthogonal to the
-previous ones is replaced by a fixed vector (:mod:`peelcont.linalg.start_vectors`).
+one or two Cholesky QR passes; one pass loses orthogonality as ε κ² for a block of
+condition κ, so an ill-conditioned block goes row by row (modified Gram–Schmidt, twice),
+and a row with (numerically) nothing left orthogonal to the previous ones is replaced by
+a fixed vector (:mod:`peelcont.linalg.start_vectors`).
 """
 
 from __future__ import annotations
 
 import math
 
-from scipy.linalg.lapack import dpotrf, dtrtri
+import numpy as np
+from numba import njit
 
 from peelcont.linalg.start_vectors import fixed_vectors
 
@@ -41,24 +42,54 @@ def orthonormalize_rows(V, first_fixed):
     return _gram_schmidt(V, first_fixed)
 
 
+@njit(cache=True, error_model="numpy")
 def _cholesky_qr(V, limit):
     """V ← L⁻¹ V with L Lᵀ = V Vᵀ if every pivot L_jj exceeds ``limit`` times the norm
     of row j: returns the smallest such ratio, or 0 (V unchanged). One pass loses
-    orthogonality as ε κ(V)², hence the limit."""
-    G = V @ V.copy().T  # a general product: BLAS's syrk is slower at this shape
-    if not math.isfinite(float(G.sum())):
+    orthogonality as ε κ(V)², hence the limit. (A block has a few rows: plain loops, no
+    BLAS call to pay for.)"""
+    p, n = V.shape
+    G = np.empty((p, p))
+    total = 0.0
+    for i in range(p):
+        vi = V[i]
+        for j in range(i + 1):
+            vj = V[j]
+            s = 0.0
+            for q in range(n):
+                s += vi[q] * vj[q]
+            G[i, j] = s
+            G[j, i] = s
+            total += s
+    if not abs(total) < np.inf:
         return 0.0
-    L, info = dpotrf(G, lower=1)
-    if info != 0:
-        return 0.0
-    worst = min(l / math.sqrt(g) for l, g in zip(L.diagonal().tolist(),
-                                                 G.diagonal().tolist()))
+    L = np.zeros((p, p))
+    worst = np.inf
+    for j in range(p):
+        d = G[j, j]
+        for r in range(j):
+            d -= L[j, r] * L[j, r]
+        if not d > 0.0:
+            return 0.0
+        L[j, j] = math.sqrt(d)
+        for i in range(j + 1, p):
+            s = G[i, j]
+            for r in range(j):
+                s -= L[i, r] * L[j, r]
+            L[i, j] = s / L[j, j]
+        worst = min(worst, L[j, j] / math.sqrt(G[j, j]))
     if not worst > limit:
         return 0.0
-    Linv, info = dtrtri(L, lower=1)
-    if info != 0:
-        return 0.0
-    V[:] = Linv @ V
+    for i in range(p):  # L Y = V by forward substitution, row i from the new rows < i
+        vi = V[i]
+        for r in range(i):
+            lir = L[i, r]
+            vr = V[r]
+            for q in range(n):
+                vi[q] -= lir * vr[q]
+        inv = 1.0 / L[i, i]
+        for q in range(n):
+            vi[q] *= inv
     return worst
 
 

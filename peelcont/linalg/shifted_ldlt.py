@@ -169,10 +169,19 @@ def shifted_ldlt(ab, sigma, norm, lt):
     return int(neg), max(growth / scale, 1.0)
 
 
+@njit(cache=True, error_model="numpy")
 def factor_growth(lt, scale):
     """The element growth max w² / |d| = l² |d| of the LDLᵀ factor ``lt``, relative to
     ``scale`` (at least 1), as :func:`shifted_ldlt` measures it."""
     if not scale > 0.0:
         return np.inf
-    g = float(np.max(lt[:, 1:] * lt[:, 1:] * np.abs(lt[:, :1]), initial=0.0))
+    g = 0.0
+    for j in range(lt.shape[0]):
+        d = abs(lt[j, 0])
+        for i in range(1, lt.shape[1]):
+            w = lt[j, i] * lt[j, i] * d
+            if w > g:
+                g = w
+            elif w != w:  # a NaN factor
+                return np.nan
     return max(g / scale, 1.0)

@@ -23,7 +23,7 @@ import math
 
 from numba import njit
 
-from peelcont.linalg.shifted_ldlt import _GROWTH, _eliminate5, shifted_ldlt
+from peelcont.linalg.shifted_ldlt import _GROWTH, _eliminate5
 
 #: Row shifts σ_i = θ_i + ROW_SHIFT_FRACTION (θ_{i+1} − θ_i) after the first step: near θ_i
 #: for fast convergence, well below θ_{i+1}; for i = k − 1 (τ) below θ_k, an upper bound
@@ -57,6 +57,7 @@ EXACT_GROWTH = 100.0
 _EPS = 2.220446049250313e-16
 
 
+@njit(cache=True, error_model="numpy")
 def _low_shift(ab, norm, theta0, gap, lt):
     """σ < λ_min(K) with the LDLᵀ of K − σI (into ``lt``) certifying it; NaN if not found.
 
@@ -65,12 +66,15 @@ def _low_shift(ab, norm, theta0, gap, lt):
     then converges at about 1e-3 per step — and moves 10× farther down after each
     failure. (A Ritz value from a guess within an angle δ of the eigenvector is within
     about δ² of it, far closer than its residual suggests: that weighs the guess's error
-    in the stiff modes with their eigenvalues.)
+    in the stiff modes with their eigenvalues.) K has half-bandwidth 5, n > 10.
     """
     delta = 1e-3 * gap
     for _ in range(LOW_SHIFT_TRIALS):
         sigma = theta0 - delta
-        neg, _ = shifted_ldlt(ab, sigma, norm, lt)
+        scale = norm + abs(sigma)  # (shifted_ldlt's elimination, kd = 5)
+        if not scale > 0.0:
+            scale = 1.0
+        neg, _ = _eliminate5(ab, sigma, _GROWTH * scale, lt)
         if neg == 0:
             return sigma
         delta *= 10.0

@@ -70,8 +70,12 @@ their residuals and the test, repeated on explicit products when it passes
 row shifts of :func:`~peelcont.linalg.shifts._add_row_shifts`) and the repair of a
 block that collapses before any row shift run in one numba call (:func:`_iterate`): a
 warm start takes about two steps, and the Python between a dozen kernel calls cost as
-much as a step's solves. Python sets up the block (an indefinite K's orthonormalization
-and low shift) and re-orthonormalizes a block that collapses later (LAPACK), both rare.
+much as a step's solves. With K's factor at hand the setup joins them in that call —
+the block's allocation, for an indefinite K also its Cholesky QR, the Rayleigh–Ritz of
+the guess and the low shift (:func:`_definite_iteration`, :func:`_indefinite_iteration`).
+Python keeps the repairs of a block that does not orthonormalize by Cholesky QR or
+collapses later (Gram–Schmidt with fixed vectors, LAPACK), and the start without an
+origin, all rare.
 Numba's compile time grows faster than a function's size, and a jitted function
 compiles the jitted functions it calls into itself, so the kernels stay of moderate
 size; the sweeps and the product also serve the Lanczos path, and no kernel is
@@ -152,9 +156,10 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
     shift_rate = KEPT_GUARD_SHIFT_RATE if m > k else ROW_SHIFT_RATE
     fixed = _fixed_vectors(n, 0, p - m) if m < p else _NO_ROWS
     negative = -1 if origin is None else int(origin[2])
-    if negative == 0:
-        # the usual case (K positive definite, its factor at hand): one numba call
-        status, it, nshift, theta, V, residual, sigmas, tau_out = _definite_iteration(
+    if negative >= 0:
+        # the usual cases (K's factor at hand, definite or not): one numba call
+        iteration = _definite_iteration if negative == 0 else _indefinite_iteration
+        status, it, nshift, theta, V, residual, sigmas, tau_out = iteration(
             ab, norm, origin[0], float(origin[1]), guess, fixed, k, p, tol, floor,
             max_iter, shift_fraction, shift_rate)
         if status != _REORTHONORMALIZE:
@@ -179,7 +184,7 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
         # (a block that collapsed in _definite_iteration: again, with the repair)
         first = origin[0]
         sigmas[0], exact[0], nshift = origin[1], True, 1
-    else:
+    else:  # (without an origin, or again after _indefinite_iteration, with the repairs)
         if (not _cholesky_qr(V, CHOLESKY_QR_LIMIT) > 0.0
                 and orthonormalize_rows(V, p - m) < 0):
             return result(3, 0)
@@ -219,7 +224,8 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
         it += 1
 
 
-#: :func:`_iterate`'s request to re-orthonormalize the block (LAPACK, from Python).
+#: :func:`_iterate`'s request to re-orthonormalize the block (in Python, where the
+#: repairs of a rank-deficient block are).
 _REORTHONORMALIZE = 4
 _NO_ROWS = np.zeros((0, 1))
 _NO_ROWS.flags.writeable = False  # typed as the read-only fixed vectors are
@@ -274,6 +280,40 @@ def _definite_iteration(ab, norm, lt, sigma, guess, fixed, k, p, tol, floor, max
         ab, norm, lt, lts, sigmas, exact, 1, V, theta, KV, XW, M, H, C, op, scratch, KY,
         residual, k, tol, floor, -1, shift_fraction, shift_rate, tau_out, max_iter, 1, 0,
         False)
+    return status, it, nshift, theta, V, residual, sigmas, tau_out
+
+
+@njit(cache=True, error_model="numpy")
+def _indefinite_iteration(ab, norm, lt, sigma, guess, fixed, k, p, tol, floor, max_iter,
+                          shift_fraction, shift_rate):
+    """:func:`block_inverse_iteration` with K − σI indefinite and factored (``lt``: the
+    origin), in one call, returning as :func:`_definite_iteration` does;
+    ``_REORTHONORMALIZE`` also where the block does not orthonormalize by Cholesky QR
+    (the caller starts again on the path that repairs it). The Rayleigh–Ritz pairs of
+    the guess decide whether a low shift below the spectrum joins the origin."""
+    n = ab.shape[1]
+    (V, theta, residual, KV, XW, M, H, C, scratch, op, KY, lts, sigmas, exact,
+     tau_out) = _workspace(n, p, k, guess, fixed)
+    if not _cholesky_qr(V, CHOLESKY_QR_LIMIT) > 0.0:
+        return _REORTHONORMALIZE, 0, 0, theta, V, residual, sigmas, tau_out
+    if not _rayleigh_ritz(ab, lts[0], lts, sigmas, 0, exact, V, theta, KV, XW, M, H, C,
+                          op, 0, True, scratch, k, residual, -1, tol, floor, KY)[0]:
+        return 3, 0, 0, theta, V, residual, sigmas, tau_out
+    sigmas[0] = sigma
+    exact[0] = factor_growth(lt, norm + abs(sigma)) <= EXACT_GROWTH
+    nshift = 1
+    low_slot = -1
+    if theta[0] < 0.0 and abs(theta[0]) > LOW_SHIFT_RATIO * abs(theta[k - 1]):
+        s = _low_shift(ab, norm, theta[0], max(theta[1] - theta[0], floor), lts[1])
+        if not math.isfinite(s):
+            return 2, 0, 1, theta, V, residual, sigmas, tau_out
+        low_slot = 1
+        sigmas[1], exact[1] = s, True
+        nshift = 2
+    status, it, nshift, _, _ = _iterate(
+        ab, norm, lt, lts, sigmas, exact, nshift, V, theta, KV, XW, M, H, C, op, scratch,
+        KY, residual, k, tol, floor, low_slot, shift_fraction, shift_rate, tau_out,
+        max_iter, 1, 0, False)
     return status, it, nshift, theta, V, residual, sigmas, tau_out
 
 
