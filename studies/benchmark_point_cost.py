@@ -36,6 +36,14 @@ against the default (1 − t / t_default) per point and per linearization, and i
 and Newton iterations per point (a switch changes the branch, and with it the number of
 points to snap-off).
 
+*Shear stiffness*: where the shear-rigid beam's extra linearizations come from. The
+shear-flexible element with its shear stiffness raised to GA_s = c · EA (through
+``material.nu``, which sets only the shear modulus: k_s G h = c EA), c =
+:data:`SHEAR_STIFFNESS`, beside the default and the shear-rigid element itself (the
+same element with the penalty GA_pen = 100 EA, docs/theory.md §4; at c = 100 the two
+agree): per case the linearizations and Newton corrections per point, and how many
+points the predictor alone reached (no correction). Counts, not times: one trace each.
+
 Every configuration is measured once per round, rounds repeated ``repeats`` times with
 the order of the configurations rotated from round to round (interleaved, so that the
 load of a shared machine falls on all alike); each number is the median over the
@@ -84,6 +92,10 @@ SWITCHES = {
     "moment = false": ("adhesion.moment=false",),
     "beam.shear = false": ("beam.shear=false",),
 }
+
+#: The shear stiffness GA_s / EA of the shear-flexible element in the shear-stiffness
+#: section (the gecko strip's own is about 0.35; the shear-rigid penalty is 100).
+SHEAR_STIFFNESS = (1.0, 10.0, 100.0)
 
 
 @dataclass(frozen=True)
@@ -232,6 +244,28 @@ def measure(s: Settings) -> dict:
     return rounds
 
 
+def shear_stiffness(s: Settings) -> dict:
+    """Counts of the gecko branch to snap-off with GA_s = c · EA (shear-flexible element,
+    c in :data:`SHEAR_STIFFNESS`) and with the shear-rigid element: label → counts."""
+    from peelcont.scene import load_scene
+
+    scene = load_scene(SCENE, [])
+    k_s = scene.material.shear_factor
+    cases = {f"default, GA_s = {scene.GA_s / scene.EA:.2g} EA": ()}
+    cases.update({f"GA_s = {c:g} EA": (f"material.nu={k_s / (2.0 * c) - 1.0!r}",)
+                  for c in SHEAR_STIFFNESS})
+    cases["shear-rigid element"] = ("beam.shear=false",)
+    out = {}
+    for label, overrides in cases.items():
+        _, b = _trace(overrides + (SNAP_OFF, f"mesh.elements={s.elements}"), 0)
+        c = b.counters
+        out[label] = {"points": len(b), "linearizations": c.linearizations,
+                      "newton_iterations": c.newton_iterations,
+                      "predictor_only": int(np.count_nonzero(b.newton_iterations == 0)),
+                      "snap_off_u": None if b.snap_off is None else float(b.snap_off.lam)}
+    return out
+
+
 def summarize(rounds: dict) -> dict:
     """Medians per configuration and the savings against the default."""
     out = {}
@@ -319,6 +353,19 @@ def table_rows(summary: dict, s: Settings, quick: bool) -> list:
     return rows
 
 
+def shear_rows(counts: dict, s: Settings) -> list:
+    """Table rows of :func:`shear_stiffness`."""
+    sec = f"shear stiffness, 0 eigenvalues, {s.elements} elements"
+    rows = []
+    for label, c in counts.items():
+        u = "—" if c["snap_off_u"] is None else f"{c['snap_off_u']:.3f} nm"
+        rows.append(_row(sec, label, c["linearizations"] / c["points"], "lin",
+                         f"linearizations per point; {c['newton_iterations'] / c['points']:.3f}"
+                         f" Newton corrections per point, {c['predictor_only']} of "
+                         f"{c['points']} points from the predictor alone; snap-off at {u}"))
+    return rows
+
+
 def format_table(rows, quick) -> str:
     width = max(len(r["quantity"]) for r in rows)
     lines = [f"peelcont point cost{' (quick)' if quick else ''}"]
@@ -342,10 +389,11 @@ def run(quick: bool = False) -> dict:
     info = machine()
     rounds = measure(s)
     summary = summarize(rounds)
-    rows = table_rows(summary, s, quick)
+    shear = shear_stiffness(s)
+    rows = table_rows(summary, s, quick) + shear_rows(shear, s)
     columns = ("section", "quantity", "value", "unit", "target", "status", "note")
     return {"name": NAME, "quick": quick, "settings": asdict(s), "machine": info,
-            "summary": summary, "rows": rows,
+            "summary": summary, "shear_stiffness": shear, "rows": rows,
             "table": {c: [r[c] for r in rows] for c in columns}}
 
 

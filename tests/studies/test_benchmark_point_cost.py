@@ -45,3 +45,16 @@ def test_ratio_and_savings_from_the_rounds():
     assert [r["status"] for r in in_run] == ["quick", "quick"]
     assert any(r["quantity"] == "gauss_points = 1" and "saving +10.0 % per point" in r["note"]
                for r in rows)
+
+
+def test_shear_rows_per_point():
+    counts = {"GA_s = 1 EA": {"points": 100, "linearizations": 200, "newton_iterations": 95,
+                              "predictor_only": 5, "snap_off_u": 148.9},
+              "shear-rigid element": {"points": 50, "linearizations": 103,
+                                      "newton_iterations": 50, "predictor_only": 0,
+                                      "snap_off_u": None}}
+    rows = pc.shear_rows(counts, pc.QUICK)
+    assert [r["quantity"] for r in rows] == ["GA_s = 1 EA", "shear-rigid element"]
+    assert [r["value"] for r in rows] == pytest.approx([2.0, 2.06])
+    assert "0.950 Newton corrections per point, 5 of 100 points" in rows[0]["note"]
+    assert "snap-off at —" in rows[1]["note"]
