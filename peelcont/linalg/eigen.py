@@ -249,8 +249,9 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
         Its negative pivot count (counted from ``lt`` if omitted; must agree with it).
     guess : (m, n) ndarray, optional
         Approximate eigenvectors as rows (m ≥ k for a good start), typically the
-        ``vectors`` this function returned at the previous point. Its first k + 2 rows,
-        completed by fixed vectors (see :mod:`peelcont.linalg.subspace`), start a block
+        ``vectors`` this function returned at the previous point. Its first k rows and the
+        guard rows after them (up to ``GUARD_VECTORS``; a guess of k rows or fewer gets
+        that many fixed vectors, see :mod:`peelcont.linalg.subspace`) start a block
         inverse iteration (for a half-bandwidth up to 5, the strip's); without a guess
         (or an empty one), or if that fails, shift-invert Lanczos runs from a fixed
         start vector, and LAPACK after it.

@@ -1,6 +1,6 @@
 """The small dense eigenproblem of Rayleigh–Ritz: the p × p pencil H c = θ M c.
 
-The block iteration reduces K on the span of its p = k + 2 rows X to H = X K Xᵀ and
+The block iteration reduces K on the span of its p ≤ k + 2 rows X to H = X K Xᵀ and
 M = X Xᵀ. The pencil is reduced as LAPACK's ``dsygv`` reduces it, after scaling to a
 unit diagonal of M, and diagonalized by cyclic Jacobi rotations, in one numba call
 (:func:`_reduce`).
