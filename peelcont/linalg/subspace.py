@@ -188,28 +188,14 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
         if (not _cholesky_qr(V, CHOLESKY_QR_LIMIT) > 0.0
                 and orthonormalize_rows(V, p - m) < 0):
             return result(3, 0)
-        # the Rayleigh–Ritz of the guess
-        if not _rayleigh_ritz(ab, first, lts, sigmas, nshift, exact, V, theta, KV, XW, M,
-                              H, C, op, 0, True, scratch, k, residual, low_slot, tol,
-                              floor, KY)[0]:
-            return result(3, 0)
-        need_low = negative < 0 or (
-            theta[0] < 0.0 and abs(theta[0]) > LOW_SHIFT_RATIO * abs(theta[k - 1]))
+        lt, sigma = (origin[0], float(origin[1])) if negative > 0 else (lts[0], 0.0)
+        status, nshift, low_slot = _indefinite_start(
+            ab, norm, lt, sigma, negative, lts, sigmas, exact, V, theta, KV, XW, M, H, C,
+            op, scratch, k, residual, tol, floor, KY)
+        if status != 0:
+            return result(status, 0)
         if negative > 0:
             first = origin[0]
-            sigma = float(origin[1])
-            sigmas[0] = sigma
-            exact[0] = factor_growth(first, norm + abs(sigma)) <= EXACT_GROWTH
-            nshift = 1
-        if need_low:
-            s = _low_shift(ab, norm, theta[0], max(theta[1] - theta[0], floor),
-                           lts[nshift])
-            if not math.isfinite(s):
-                return result(2, 0)
-            if nshift:
-                low_slot = 1
-            sigmas[nshift], exact[nshift] = s, True
-            nshift += 1
     it, locked, row_shifts = 1, 0, False
     while True:
         code, it, nshift, locked, row_shifts = _iterate(
@@ -296,25 +282,47 @@ def _indefinite_iteration(ab, norm, lt, sigma, guess, fixed, k, p, tol, floor, m
      tau_out) = _workspace(n, p, k, guess, fixed)
     if not _cholesky_qr(V, CHOLESKY_QR_LIMIT) > 0.0:
         return _REORTHONORMALIZE, 0, 0, theta, V, residual, sigmas, tau_out
-    if not _rayleigh_ritz(ab, lts[0], lts, sigmas, 0, exact, V, theta, KV, XW, M, H, C,
-                          op, 0, True, scratch, k, residual, -1, tol, floor, KY)[0]:
-        return 3, 0, 0, theta, V, residual, sigmas, tau_out
-    sigmas[0] = sigma
-    exact[0] = factor_growth(lt, norm + abs(sigma)) <= EXACT_GROWTH
-    nshift = 1
-    low_slot = -1
-    if theta[0] < 0.0 and abs(theta[0]) > LOW_SHIFT_RATIO * abs(theta[k - 1]):
-        s = _low_shift(ab, norm, theta[0], max(theta[1] - theta[0], floor), lts[1])
-        if not math.isfinite(s):
-            return 2, 0, 1, theta, V, residual, sigmas, tau_out
-        low_slot = 1
-        sigmas[1], exact[1] = s, True
-        nshift = 2
+    status, nshift, low_slot = _indefinite_start(
+        ab, norm, lt, sigma, 1, lts, sigmas, exact, V, theta, KV, XW, M, H, C, op, scratch,
+        k, residual, tol, floor, KY)
+    if status != 0:
+        return status, 0, nshift, theta, V, residual, sigmas, tau_out
     status, it, nshift, _, _ = _iterate(
         ab, norm, lt, lts, sigmas, exact, nshift, V, theta, KV, XW, M, H, C, op, scratch,
         KY, residual, k, tol, floor, low_slot, shift_fraction, shift_rate, tau_out,
         max_iter, 1, 0, False)
     return status, it, nshift, theta, V, residual, sigmas, tau_out
+
+
+@njit(cache=True, error_model="numpy")
+def _indefinite_start(ab, norm, lt, sigma, negative, lts, sigmas, exact, V, theta, KV, XW,
+                      M, H, C, op, scratch, k, residual, tol, floor, KY):
+    """The shifts of a block V (orthonormal) for an indefinite K: the Rayleigh–Ritz of V
+    itself, then slot 0 the origin (``lt``, σ; ``negative > 0``, its negative count) and,
+    where the lowest Ritz value is negative and farther from zero than the k-th (or
+    without an origin, ``negative < 0``), a low shift below the spectrum after it.
+    Returns (status, nshift, low slot): status 0, or 2 (no low shift found) or 3 (the
+    block is numerically rank deficient)."""
+    if not _rayleigh_ritz(ab, lts[0], lts, sigmas, 0, exact, V, theta, KV, XW, M, H, C,
+                          op, 0, True, scratch, k, residual, -1, tol, floor, KY)[0]:
+        return 3, 0, -1
+    need_low = negative < 0 or (
+        theta[0] < 0.0 and abs(theta[0]) > LOW_SHIFT_RATIO * abs(theta[k - 1]))
+    nshift = 0
+    if negative > 0:
+        sigmas[0] = sigma
+        exact[0] = factor_growth(lt, norm + abs(sigma)) <= EXACT_GROWTH
+        nshift = 1
+    low_slot = -1
+    if need_low:
+        s = _low_shift(ab, norm, theta[0], max(theta[1] - theta[0], floor), lts[nshift])
+        if not math.isfinite(s):
+            return 2, nshift, -1
+        if nshift:
+            low_slot = 1
+        sigmas[nshift], exact[nshift] = s, True
+        nshift += 1
+    return 0, nshift, low_slot
 
 
 @njit(cache=True, error_model="numpy")
@@ -408,7 +416,7 @@ class SubspaceResult(NamedTuple):
     tau, tau_count, tau_growth : float, int, float
         τ, the number of eigenvalues of K below it (−1 if not counted) and the element
         growth of that count (see :func:`shifted_ldlt`).
-        rows : (k + g, n) ndarray
+    rows : (k + g, n) ndarray
         ``vectors`` followed by ``guards`` (a view of the block when its Ritz values
         came in order, else a copy).
     """
