@@ -150,22 +150,18 @@ def _trace(overrides, n_eigenvalues, timed=False):
     spent = [0.0]
     solve = engine.factor_solve_bordered
     if timed:
-        linearize, clock = problem.linearize, time.perf_counter
+        clock = time.perf_counter
 
-        def timed_linearize(q, lam):
-            t = clock()
-            out = linearize(q, lam)
-            spent[0] += clock() - t
-            return out
+        def timing(f):  # f, its wall time added to spent[0]
+            def timed_call(*args, **kwargs):
+                t = clock()
+                out = f(*args, **kwargs)
+                spent[0] += clock() - t
+                return out
+            return timed_call
 
-        def timed_solve(*args, **kwargs):
-            t = clock()
-            out = solve(*args, **kwargs)
-            spent[0] += clock() - t
-            return out
-
-        problem.linearize = timed_linearize  # the instance's, for this run only
-        engine.factor_solve_bordered = timed_solve
+        problem.linearize = timing(problem.linearize)  # the instance's, for this run only
+        engine.factor_solve_bordered = timing(solve)
     try:
         t0 = time.process_time()
         branch = continuation(problem, options)
