@@ -86,16 +86,20 @@ def _trace(source, k: int, steps: int):
     scene = load_scene(source, [f"continuation.max_steps={steps}"])
     options = options_from_scene(scene).with_changes(n_eigenvalues=k)
     solver = EigenSolver()
-    saved = pseudo_arclength.lowest_eigenpairs
+    saved = pseudo_arclength.lowest_eigenpairs, pseudo_arclength.factored_lowest_eigenpairs
 
     def counted(ab, k, counts=None, **kw):  # the solver keeps the counts of every call
         return solver(ab, k, **kw)
 
+    def counted_factored(fact, k, counts=None, **kw):  # (the engine's call with K's LDLᵀ)
+        return solver(fact.ab, k, lt=fact.lt, negative=fact.negative_count, **kw)
+
     pseudo_arclength.lowest_eigenpairs = counted
+    pseudo_arclength.factored_lowest_eigenpairs = counted_factored
     try:
         branch = continuation(PeelingProblem(scene), options)
     finally:
-        pseudo_arclength.lowest_eigenpairs = saved
+        pseudo_arclength.lowest_eigenpairs, pseudo_arclength.factored_lowest_eigenpairs = saved
     return branch, solver
 
 

@@ -41,7 +41,7 @@ from peelcont.continuation.problem import reaction_rate
 from peelcont.continuation.scales import problem_scales
 from peelcont.linalg import factor_symmetric_banded, solve_bordered
 from peelcont.linalg.bordered import factor_solve_bordered, solve_unit_corner
-from peelcont.linalg.eigen import lowest_eigenpairs
+from peelcont.linalg.eigen import factored_lowest_eigenpairs, lowest_eigenpairs
 
 logger = logging.getLogger(__name__)
 
@@ -558,16 +558,28 @@ class PseudoArclength:
         if n_eigenvalues <= 0:
             return np.empty(0), np.empty((0, 0))
         counters.eigen_solves += 1
+        guess, second_guess = self._usable(guess), self._usable(second_guess)
         ldlt = fact.method == "ldlt"
-        def usable(g):
-            return g if (g is not None and g.ndim == 2 and g.shape[0] > 0
-                         and g.shape[1] == self.n) else None
-
-        eig, vecs = lowest_eigenpairs(ab, n_eigenvalues, lt=fact.lt if ldlt else None,
-                                      negative=fact.negative_count if ldlt else None,
-                                      guess=usable(guess), second_guess=usable(second_guess),
-                                      counts=_EigenTally(counters), with_guards=True)
+        if ldlt and fact.ab is ab:  # (the factor of this very K: nothing to check)
+            eig, vecs = factored_lowest_eigenpairs(fact, n_eigenvalues, guess=guess,
+                                                   second_guess=second_guess,
+                                                   counts=_EigenTally(counters),
+                                                   with_guards=True)
+        else:
+            eig, vecs = lowest_eigenpairs(ab, n_eigenvalues, lt=fact.lt if ldlt else None,
+                                          negative=fact.negative_count if ldlt else None,
+                                          guess=guess, second_guess=second_guess,
+                                          counts=_EigenTally(counters), with_guards=True)
         return np.asarray(eig, dtype=float), np.asarray(vecs, dtype=float)
+
+    def _usable(self, g):
+        """``g`` as a warm start of the eigensolver: rows of this problem's size, float64
+        and C-contiguous (the previous points' eigenvectors and their extrapolation
+        are), else None."""
+        if (type(g) is np.ndarray and g.ndim == 2 and g.shape[0] > 0
+                and g.shape[1] == self.n):
+            return np.ascontiguousarray(g, dtype=float)
+        return None
 
     def add_eigenpairs(self, point: Point, res: CorrectorResult, n_eigenvalues: int,
                        guess, counters: Counters, second_guess=None) -> Point:

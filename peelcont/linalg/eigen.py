@@ -308,6 +308,37 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
     """
     retry = second_guess is not None and second_guess is not guess
     ab, k, lt, negative, guess, norm = _check_inputs(ab, k, lt, negative, guess)
+    return _lowest(ab, k, lt, negative, guess, second_guess if retry else None, norm,
+                   counts, with_guards)
+
+
+def factored_lowest_eigenpairs(fact, k: int, *, guess=None, second_guess=None, counts=None,
+                               with_guards=False):
+    """:func:`lowest_eigenpairs` of the matrix an
+    :class:`~peelcont.linalg.factorization.LDLTFactorization` factored, with its factor,
+    negative count and ‖K‖∞ as they are (the same results, bit for bit): the engine's
+    call at every point, whose inputs are its own.
+
+    Unlike :func:`lowest_eigenpairs` it checks nothing of what the factorization already
+    vouches for (the shapes of K and its factor, the count, the norm) and does not scan
+    the guesses for non-finite entries: they must be (m, n) float64 arrays, C-contiguous,
+    or None (a guess with no rows is none). A non-finite guess makes no wrong result:
+    its block fails the Rayleigh–Ritz step, and the next start is tried.
+    """
+    ab = fact.ab
+    k = min(int(k), ab.shape[1])
+    if guess is not None and guess.shape[0] == 0:
+        guess = None
+    if second_guess is guess or (second_guess is not None and second_guess.shape[0] == 0):
+        second_guess = None
+    return _lowest(ab, k, fact.lt, fact.negative_count, guess, second_guess, fact.norm,
+                   counts, with_guards, checked=True)
+
+
+def _lowest(ab, k, lt, negative, guess, second_guess, norm, counts, with_guards,
+            checked=False):
+    """:func:`lowest_eigenpairs` of checked inputs; ``second_guess`` is tried (checked
+    only then, unless ``checked``) where ``guess`` gives no certified result."""
     n = ab.shape[1]
     if k <= 0:
         return np.empty(0), np.empty((0, n))
@@ -315,10 +346,10 @@ def lowest_eigenpairs(ab: np.ndarray, k: int, *, lt=None, negative=None, guess=N
         return _counted(counts, "dense", 0, *_lapack(ab, k, vectors=True))
     origin = _origin(ab, lt, negative, norm)
     rejected = 0
-    for method, start in (("warm", guess), ("second_guess", second_guess if retry else None)):
+    for method, start in (("warm", guess), ("second_guess", second_guess)):
         if start is None:
             continue
-        if start is second_guess:  # checked only when it is needed
+        if start is second_guess and not checked:  # checked only when it is needed
             start = _check_inputs(ab, k, None, None, start)[4]
             if start is None:
                 continue
