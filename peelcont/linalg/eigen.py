@@ -322,8 +322,9 @@ def factored_lowest_eigenpairs(fact, k: int, *, guess=None, second_guess=None, c
     Unlike :func:`lowest_eigenpairs` it checks nothing of what the factorization already
     vouches for (the shapes of K and its factor, the count, the norm) and does not scan
     the guesses for non-finite entries: they must be (m, n) float64 arrays, C-contiguous,
-    or None (a guess with no rows is none). A non-finite guess makes no wrong result:
-    its block fails the Rayleigh–Ritz step, and the next start is tried.
+    or None (a guess with no rows is none). A non-finite guess gives no wrong result:
+    the iteration repairs a block that does not orthonormalize or gives it up for the
+    next start, and only certified pairs are returned.
     """
     ab = fact.ab
     k = min(int(k), ab.shape[1])
