@@ -23,7 +23,14 @@ import numpy as np
 from numba import njit
 
 
-@njit(cache=True)
+#: The sums of the metric's kernels are reassociated (and may contract to fused
+#: multiply-adds): the compiler then vectorizes them, where a sum in strict order waits
+#: for each addition before the next. The order is fixed by the length of the vectors
+#: (and the machine's vector width), so the same inputs give the same bits.
+_SUMS = {"reassoc", "contract"}
+
+
+@njit(cache=True, fastmath=_SUMS)
 def _weighted_dot(w2, a, b):
     """Σ w2_i a_i b_i without temporaries (the metric is evaluated several times per
     Newton iteration; numpy's version allocates a temporary and pays its dispatch at
@@ -34,7 +41,7 @@ def _weighted_dot(w2, a, b):
     return s
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=_SUMS)
 def _border_dot(c, q, q0):
     """Σ c_i (q_i − q0_i) without the temporary q − q0 (the constraint of a step)."""
     s = 0.0
@@ -43,10 +50,10 @@ def _border_dot(c, q, q0):
     return s
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=_SUMS)
 def _step_sums(w2, aq, atq, bq, btq, h, btl, dl, wl2):
     """The W-sums of a step a → b of length h (see :meth:`ArcLengthMetric.step_sums`),
-    each with the arithmetic of :func:`_weighted_dot` on the temporaries it replaces:
+    each the sum :func:`_weighted_dot` makes of the temporaries it replaces:
     ⟨t_a, t_b⟩, ‖x_b − (x_a + h t_a)‖² and, with h_b = ⟨t_b, x_b − x_a⟩_W (``dl`` =
     λ_b − λ_a, ``btl``, ``wl2`` for its λ part), ‖(x_b − x_a) − h_b t_b‖², q parts only."""
     cosine = 0.0
@@ -100,15 +107,15 @@ class ArcLengthMetric:
 
     def constraint(self, c, d, q0, lam0, q, lam, h) -> float:
         """⟨t0, x − x0⟩_W − h with (c, d) = :meth:`border` of t0: the residual of the
-        step's constraint (the same arithmetic as :meth:`inner`, without temporaries)."""
+        step's constraint (the sum :meth:`inner` makes, without temporaries)."""
         return float(_border_dot(c, q, q0) + d * (lam - lam0)) - h
 
     def step_sums(self, a, b, h: float):
         """(⟨t_a, t_b⟩_W, ‖x_b − x_p‖_W, h_b, ‖r_b‖_W) of the step a → b of length h, in
         one pass: x_p = x_a + h t_a is the tangent predictor, h_b = ⟨t_b, x_b − x_a⟩_W
         and r_b = (x_b − x_a) − h_b t_b the backward predictor's miss (nan unless
-        h_b > 0). The same numbers, bit for bit, as :meth:`inner` and :meth:`norm` of
-        the temporaries."""
+        h_b > 0). The same numbers as :meth:`inner` and :meth:`norm` of the
+        temporaries, to the rounding of their reassociated sums."""
         dl = b.lam - a.lam
         cq, dq, hb, rq = _step_sums(self.w2, a.q, a.tq, b.q, b.tq, float(h), float(b.tl),
                                     float(dl), self.wl2)

@@ -90,7 +90,7 @@ def _hermite_basis(s, m, x, wv, wt, dwv, dwt):
         dwt[j] = lj * lj + dx * 2.0 * lj * dlj
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath={"reassoc", "contract"})
 def _hermite_predict(w2, wl2, h, m, q0, l0, t0, u0, q1, l1, t1, u1, q2, l2, t2, u2, out):
     """Kernel of :meth:`PseudoArclength.predict_hermite`: the m ∈ {2, 3} points
     (q_j, λ_j) with unit tangents (t_j, u_j), newest first, give the prediction where
@@ -178,7 +178,7 @@ def _hermite_sigma(s, m, h, a, b, wv, wt, dwv, dwt):
 EIGENVECTOR_OVERLAP = 0.9
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath={"reassoc", "contract"})
 def _extrapolate_rows(v0, v1, v2, m, s1, s2, h, overlap, out):
     """Kernel of :func:`extrapolated_eigenvectors`: rows of v0 (newest), v1, v2 at arc
     lengths 0, s1, s2 (m of them used) → ``out`` at h; returns how many were used."""
