@@ -67,9 +67,10 @@ eigen_widened, eigen_fallback : int
     eigen_fallback: int = 0
 
     def add(self, other: "Counters") -> None:
-        mine, theirs = self.__dict__, other.__dict__
-        for name in _FIELDS:
-            mine[name] += theirs[name]
+        mine = self.__dict__
+        for name, value in other.__dict__.items():  # (a step's counts are mostly zeros)
+            if value:
+                mine[name] += value
 
     def copy(self) -> "Counters":
         new = Counters.__new__(Counters)
@@ -83,5 +84,3 @@ eigen_widened, eigen_fallback : int
     def from_dict(cls, d: dict) -> "Counters":
         return cls(**{k: int(v) for k, v in d.items()})
 
-
-_FIELDS = tuple(f.name for f in dataclasses.fields(Counters))

@@ -126,7 +126,7 @@ class Linearization:
         """The reaction's rate along (dq, dλ) from its gradient (nan without one)."""
         if self.reaction_gradient is None or not math.isfinite(self.reaction):
             return math.nan
-        return float(self.reaction_gradient @ dq + self.reaction_dlam * dlam)
+        return float(self.reaction_gradient.dot(dq) + self.reaction_dlam * dlam)
 
 
 @runtime_checkable

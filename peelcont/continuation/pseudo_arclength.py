@@ -532,7 +532,7 @@ class PseudoArclength:
             tq, tl = -tq, -tl
         # det M = α ⟨border, τ⟩ with α the orientation-relative determinant of [K R_λ]:
         # sign(α) is the branch-point test function, independent of the border used.
-        along = float(np.dot(border_q, tq) + border_l * tl)
+        along = float(border_q.dot(tq) + border_l * tl)
         det_sign = int(sol.det_sign * (1 if along > 0 else -1))
         eig, vecs = self.eigenpairs(lin.tangent, fact, n_eigenvalues, guess, counters)
         energies = {} if lin.energies is None else dict(lin.energies)

@@ -139,6 +139,10 @@ class History:
 def _append_named(columns: dict, new: dict, i: int) -> None:
     """Append the named values ``new`` of point ``i`` to ``columns`` (name -> list), nan
     where a name is missing on either side."""
+    if new.keys() == columns.keys():  # (every point has the same names: one pass)
+        for k, v in new.items():
+            columns[k].append(v)
+        return
     for k, v in new.items():
         if k not in columns:
             columns[k] = [math.nan] * i

@@ -330,7 +330,8 @@ class PeelingProblem(ContinuationProblem):
     def _detached(self, point) -> bool:
         """The ``detached`` condition of a solved point, from its stored energies and
         reaction (see :meth:`events`)."""
-        self.initial_state()
+        if self._initial is None:  # (initial_state() would copy q at every point)
+            self.initial_state()
         scale = abs(self._pi_c0)
         pi_c = point.energies["adhesion"]
         if self.control.kind != "kinematic":
