@@ -255,8 +255,10 @@ def extrapolated_eigenvectors(recent, h: float):
             m, v2, s2 = 3, recent[-3].eigenvectors, s1 - recent[-2].step
     if m == 1:
         return v0
-    v0, v1, v2 = (np.ascontiguousarray(v, dtype=float) for v in (v0, v1, v2))
-    out = np.empty_like(v0)
+    v0 = np.ascontiguousarray(v0, dtype=float)
+    v1 = np.ascontiguousarray(v1, dtype=float)
+    v2 = np.ascontiguousarray(v2, dtype=float)
+    out = np.empty(v0.shape)
     if _extrapolate_rows(v0, v1, v2, m, s1, s2, float(h), EIGENVECTOR_OVERLAP, out) == 1:
         return recent[-1].eigenvectors
     return out

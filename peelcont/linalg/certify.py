@@ -41,8 +41,7 @@ def certify_lowest(ab, values, residuals, next_value, norm, tau=np.nan, tau_coun
     """
     k = values.size
     kd = ab.shape[0] - 1
-    residuals = np.asarray(residuals, dtype=float)
-    rho = math.sqrt(math.fsum((residuals * residuals).tolist()))
+    rho = math.sqrt(math.fsum([r * r for r in np.asarray(residuals, dtype=float).tolist()]))
     lo = float(values[-1]) + rho
     if not math.isfinite(lo):
         return False
@@ -50,8 +49,8 @@ def certify_lowest(ab, values, residuals, next_value, norm, tau=np.nan, tau_coun
     def margin(t, growth):  # backward error of a count at t
         return (kd + 1) ** 2 * _EPS * growth * (norm + abs(t))
 
-    if tau_count == k and tau - lo > margin(tau, tau_growth):
-        return True
+    if tau_count == k and tau - lo > (kd + 1) ** 2 * _EPS * tau_growth * (norm + abs(tau)):
+        return True  # (the count the iteration made: margin(tau, tau_growth), inline)
     hi = float(next_value)
     if not hi > lo:
         return False
