@@ -74,7 +74,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_scene_args(p, optional=False)
 
     p = sub.add_parser("check", help="validate a scene without running it")
-    _add_scene_args(p, optional=False)
+    _add_scene_args(p)
 
     p = sub.add_parser("analytic", help="analytic reference values of docs/theory.md §6")
     _add_scene_args(p)

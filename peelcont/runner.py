@@ -101,6 +101,7 @@ def summarize(branch, problem, *, wall_time=None, compile_time=0.0) -> dict:
         "peeling_work": branch.peeling_work,
         "peeling_work_energy": branch.peeling_work_energy,
         "work_agreement": branch.work_agreement,
+        "work_relative_difference": branch.work_relative_difference,
         "points": n,
         "newton_iterations": branch.counters.newton_iterations,
         "rejected_steps": branch.counters.rejected_steps,
@@ -167,8 +168,16 @@ def format_summary(s: dict, problem) -> str:
     if s["peeling_work"] is None and s["peeling_work_energy"] is None:
         lines.append("peeling work: not computed (it needs a snap-off point)")
     else:
-        agree = ("agree" if s["work_agreement"] else
-                 "DISAGREE (work_agreement: false; refine max_lambda_step or the mesh)")
+        from peelcont.model.identity import IDENTITY_TOLERANCE
+
+        rel = s.get("work_relative_difference")
+        if not s["work_agreement"]:
+            agree = "DISAGREE (work_agreement: false; refine max_lambda_step or the mesh)"
+        elif s.get("identity_warning"):  # within work_tolerance, not within the identity's
+            agree = (f"off by {rel:.2e} relative, above the identity's "
+                     f"{IDENTITY_TOLERANCE:g} (see the warning)")
+        else:
+            agree = "agree"
         lines.append(f"peeling work: {num(s['peeling_work'], '.7g')} nJ/m (integral), "
                      f"{num(s['peeling_work_energy'], '.7g')} nJ/m (energy identity): {agree}")
     if s[f"last_fold_{lam_q}"] is not None:
@@ -425,10 +434,12 @@ def _report(args, traced, out, plot, t0) -> int:
         return SIGNAL_EXIT.get(traced.stop_signal, 130)
     if branch.status == "interrupted":
         return 130
-    if getattr(args, "strict", False):
-        from peelcont.model.identity import identity_message
-        msg = identity_message(branch, problem=traced.problem)
-        if msg is not None:  # --strict: the warning is an error (the files stay written)
-            print(f"peelcont: error: {msg}", file=sys.stderr)
-            return 1
+    if getattr(args, "strict", False) and summary["identity_warning"] is not None:
+        from peelcont.model.identity import IDENTITY_TOLERANCE
+
+        # --strict: the warning (already on stderr) is an error; the files stay written
+        print(f"peelcont: error: --strict: the energy identity is off by "
+              f"{summary['work_relative_difference']:.2e} relative (> "
+              f"{IDENTITY_TOLERANCE:g})", file=sys.stderr)
+        return 1
     return 0 if branch.status == "finished" else 1

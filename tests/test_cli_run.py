@@ -144,9 +144,16 @@ def test_energy_identity_beyond_1e8_is_a_warning_with_its_size(cwd, capsys, capl
 
 def test_strict_makes_the_identity_warning_an_error(cwd, capsys):
     assert main(["run", "gecko", *LOOSE, "--strict", "--out", "res"]) == 1
-    err = capsys.readouterr().err
-    assert err.count("peelcont: error: energy identity off by") == 1
+    captured = capsys.readouterr()
+    err = captured.err
+    # one line saying why --strict fails, not the warning (logged before) again
+    assert err.count("energy identity off by") <= 1
+    errors = [line for line in err.splitlines() if line.startswith("peelcont: error:")]
+    assert len(errors) == 1 and "--strict: the energy identity is off by" in errors[0]
     assert (cwd / "res" / "gecko.npz").exists()  # the results stay written
+    # stdout does not call the two works in agreement
+    work = next(line for line in captured.out.splitlines() if line.startswith("peeling work"))
+    assert "agree" not in work.replace("DISAGREE", "") and "off by" in work
 
 
 def test_strict_passes_a_run_whose_identity_holds(cwd, capsys):

@@ -142,3 +142,9 @@ def test_real_process_bad_override(tmp_path):
     assert result.stderr.splitlines() == [
         "peelcont: error: --set material.nu=0.7: must satisfy -1 < nu < 0.5"]
     assert list(tmp_path.iterdir()) == []
+
+
+def test_check_defaults_to_the_built_in_scene(capsys):
+    """``peelcont check`` without a scene checks gecko, as ``run`` and ``verify`` run it."""
+    assert main(["check"]) == 0
+    assert "gecko" in capsys.readouterr().out
