@@ -58,6 +58,8 @@ STATUSES = ("running", "finished", "failed", "interrupted")
 #: A step whose special point could not be located is retried shorter this many times
 #: before the point is accepted as only "bracketed".
 MAX_REFINEMENTS = 4
+#: How a bracketed fold of a possible (unresolved) fold pair's detail begins.
+AMBIGUOUS_PAIR = "possible fold pair"
 
 
 @dataclass(frozen=True)
@@ -343,17 +345,12 @@ class Stepper:
             local.fold_pairs += 1
             return trial.reject(f"fold pair inside the step: dlambda/ds changes sign at "
                                 f"sigma = {pair.sigma:.6g} of {h:.6g}", pair.sigma, point)
-        if pair is not None and pair.verdict == "ambiguous" and refine:
+        if (pair is not None and pair.verdict == "ambiguous" and refine
+                and not self._ambiguity_persists()):
             trial.refinements += 1
             return trial.reject("refining: the interpolated dlambda/ds dips below zero "
                                 "inside the step", cut(h), inside)
         found = self._special_points(cur, point, ctx)
-        if pair is not None and pair.verdict == "ambiguous":
-            why = (f"possible fold pair: the interpolated dlambda/ds dips below zero inside "
-                   f"the step of {h:.3g} after {MAX_REFINEMENTS} refinements, and the "
-                   f"{pair.samples} branch states solved there keep its sign")
-            logger.warning("%s (lambda %.10g to %.10g)", why, cur.lam, point.lam)
-            found.specials.append(_bracketed("fold", cur, point, why))
         unresolved = [sp for sp in found.specials if not sp.located]
         if unresolved and refine:
             # a special point that cannot be located in this step (two crossings, a jump
@@ -361,7 +358,30 @@ class Stepper:
             trial.refinements += 1
             return trial.reject(f"refining: {unresolved[0].kind} {unresolved[0].detail}",
                                 cut(h), inside)
+        if pair is not None and pair.verdict == "ambiguous":
+            persists = self._ambiguity_persists()
+            why = (f"{AMBIGUOUS_PAIR}: the interpolated dlambda/ds dips below zero inside "
+                   f"the step of {h:.3g} after {trial.refinements} refinements"
+                   f"{' (as in the step before)' if persists else ''}, and the "
+                   f"{pair.samples} branch states solved there keep its sign")
+            logger.log(logging.DEBUG if persists else logging.WARNING,
+                       "%s (lambda %.10g to %.10g)", why, cur.lam, point.lam)
+            found.specials.append(_bracketed("fold", cur, point, why))
         return _Solved(point, h, m, found)
+
+    def _ambiguity_persists(self) -> bool:
+        """Whether the step that ended at the current point was accepted as a possible
+        fold pair after its refinements (a bracketed fold, :data:`AMBIGUOUS_PAIR`). The
+        next step is then not refined for the same doubt again: where the doubt comes
+        from the tangents (dλ/ds at the ends inconsistent with the λ they reach, as on
+        the stiffest strips, whose dλ/ds is at the rounding level of the tangent solve)
+        refining cannot resolve it, and refining every step would shrink the steps to
+        nothing before the branch gets anywhere."""
+        sps = self.state.special_points
+        last = sps[-1] if sps else None
+        return (last is not None and last.kind == "fold" and last.status == "bracketed"
+                and last.index == self.state.n_points - 2
+                and last.detail.startswith(AMBIGUOUS_PAIR))
 
     def _fold_pair(self, cur, point, ctx):
         """:func:`~peelcont.continuation.pairs.examine` of the step (None when folds are

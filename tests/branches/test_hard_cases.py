@@ -171,3 +171,19 @@ def test_stiff_whole_branch_ends_standing_on_its_free_end():
     assert abs((x[-1] - x[0]) - 0.5 * problem.h) <= 1e-6
     assert np.all(np.abs(th - math.pi / 2) < 0.1)
     assert branch.work_agreement
+
+
+@pytest.mark.slow
+def test_stiffest_strip_on_the_finest_mesh_reaches_snap_off():
+    """E = 1e8 E0 on 3000 elements, the stiff end of docs/theory.md §9: near the snap-off
+    dλ/ds is at the rounding level of the tangent solve, so every step there looks like
+    a possible fold pair. The branch still reaches the snap-off (reported bracketed
+    where it cannot be located) in a bounded number of steps, with each doubtful step
+    reported, instead of crawling on at micrometre steps (it ran to max_steps)."""
+    problem, branch = traced(SNAP + (f"material.E={E0 * 1e8}", "mesh.elements=3000"))
+    assert branch.status == "finished" and branch.stop_reason == "snap-off"
+    assert no_nan(branch)
+    assert len(branch) < 3000 and branch.counters.rejected_steps < 200
+    folds = branch.special("fold")
+    assert folds and len(folds) < 50
+    assert all(sp.status == "located" or sp.detail for sp in folds)

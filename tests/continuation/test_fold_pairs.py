@@ -134,6 +134,40 @@ def test_an_ambiguous_dip_is_refined_then_reported_bracketed_with_a_warning(
     assert calls[1] == pytest.approx(0.5 * calls[0])
 
 
+def test_an_ambiguity_that_persists_is_refined_once_then_reported_step_by_step(
+        monkeypatch, caplog):
+    """Where every step from some point on stays ambiguous (on the stiffest strips the
+    tangents' dλ/ds is at the rounding level of the tangent solve and does not fit the
+    λ the steps reach), only the first such step is refined: the following ones are
+    accepted at the length the step control gives them, each with its bracketed fold,
+    and the warning is given once. Refining every one again cut each step by 16 while
+    the step control only doubled it: the branch crawled and never got anywhere."""
+    calls = []
+
+    def ambiguous_from_zero_on(a, b, ctx):
+        if a.q[0] < 0 < b.q[0] or calls:
+            calls.append(b.step)
+            return Examination("ambiguous", sigma=0.5 * b.step, samples=3)
+        return Examination("none")
+
+    monkeypatch.setattr(stepper_module, "examine", ambiguous_from_zero_on)
+    p = CloseFoldCubic(-1.0)  # no folds at all: every bracketed fold comes from the stub
+    with caplog.at_level(logging.WARNING, logger="peelcont.continuation.stepper"):
+        b = _run(p, max_steps=400)
+    assert b.status == "finished" and b.stop_reason == "lambda_max"
+    folds = [sp for sp in b.special_points if sp.kind == "fold"]
+    assert len(folds) >= 3 and all(sp.status == "bracketed" for sp in folds)
+    assert "(as in the step before)" in folds[-1].detail
+    # steps examined: each accepted one, and the refinements of the first only
+    assert len(calls) == len(folds) + stepper_module.MAX_REFINEMENTS
+    warned = [r for r in caplog.records if "possible fold pair" in r.getMessage()]
+    assert len(warned) == 1
+    # after the first report the steps grow back instead of shrinking
+    first = min(sp.index for sp in folds)
+    steps = np.diff(b.arc_length)[first + 1:]
+    assert steps.size >= 2 and steps[-1] > 2 * steps[0]
+
+
 def test_a_near_singular_minimum_left_bracketed_is_reported_with_a_warning(caplog):
     """A minimizer stopped before its bound (one iteration allowed) cannot rule out a
     pair inside its bracket: the minimum is reported bracketed, with a warning."""
