@@ -17,6 +17,12 @@ import numpy as np
 
 from peelcont.errors import PeelcontError
 
+#: Steps at most of the branch ``verify`` traces for its states. The built-in scenes
+#: reach their snap-off in a few thousand (the soft strip on its adequate mesh in about
+#: 6500); a wrong tangent, the very thing verify looks for, can make the corrector crawl
+#: towards the scene's ``max_steps``, a million states kept for the ten checked.
+TRACE_MAX_STEPS = 20000
+
 
 class BranchInputError(PeelcontError):
     """A saved branch cannot be read or does not belong to the scene."""
@@ -157,7 +163,8 @@ class ModelAdapter:
 
     def trace_branch(self):
         """Trace the scene's branch with today's runner, up to snap-off (or whatever ends
-        the scene's run first), without eigenvalues (they do not change the states).
+        the scene's run first, at most :data:`TRACE_MAX_STEPS` steps), without
+        eigenvalues (they do not change the states).
 
         Returns ``(lam, states, status)``: λ and q of every kept state, and the run's
         status line.
@@ -168,7 +175,9 @@ class ModelAdapter:
 
         c = self.scene.continuation
         scene = dataclasses.replace(
-            self.scene, continuation=dataclasses.replace(c, stop="snap-off", eigenvalues=0))
+            self.scene, continuation=dataclasses.replace(
+                c, stop="snap-off", eigenvalues=0, max_steps=min(c.max_steps,
+                                                                 TRACE_MAX_STEPS)))
         branch, _, _ = run_scene(scene, None, plot=False)
         idx = np.asarray(branch.state_indices, dtype=int)
         return (np.asarray(branch.lam, dtype=float)[idx], np.asarray(branch.states, dtype=float),

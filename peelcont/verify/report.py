@@ -178,8 +178,13 @@ class VerifyReport:
 
     def _shortfall(self) -> str:
         n = self.branch_states
-        return "" if n >= self.points else \
-            f"; only {n} of {self.points} branch states (branch {self.branch})"
+        if n < self.points:
+            return f"; only {n} of {self.points} branch states (branch {self.branch})"
+        if self.branch.startswith("traced:") and (
+                "(max_steps)" in self.branch or not self.branch.startswith("traced: finished")):
+            # the states are of a trace that stopped short (a wrong tangent can do that)
+            return f"; branch {self.branch}"
+        return ""
 
     @property
     def passed(self) -> bool:

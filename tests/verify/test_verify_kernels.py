@@ -103,3 +103,36 @@ def test_a_short_branch_is_said_in_the_verdict():
     assert 0 < report.branch_states < 10
     assert f"only {report.branch_states} of 10 branch states" in report.verdict()
     assert report.summary()["branch_states_asked"] == 10
+
+
+def test_a_trace_that_stopped_short_is_named_in_the_verdict():
+    """A traced branch that ended by max_steps (or failed) is named in the one-line
+    verdict, which the text output prints, not only in the JSON's ``branch``."""
+    from peelcont.verify.report import VerifyReport
+
+    def report(branch):
+        return VerifyReport("gecko", 10, 8, (1e-6,), 1e-6, branch, [], 0)
+
+    assert "max_steps" in report("traced: finished (max_steps)")._shortfall()
+    assert "failed" in report("traced: failed (no convergence)")._shortfall()
+    assert report("traced: finished (snap-off)")._shortfall() == ""
+    assert report("saved: /tmp/x")._shortfall() == ""
+
+
+def test_the_trace_is_bounded(monkeypatch):
+    """verify traces at most TRACE_MAX_STEPS steps whatever the scene's max_steps."""
+    import peelcont.runner as runner
+    from peelcont.scene import load_scene
+    from peelcont.verify.adapter import TRACE_MAX_STEPS, ModelAdapter
+
+    seen = {}
+
+    def fake_run_scene(scene, out, plot=False):
+        seen.update(max_steps=scene.continuation.max_steps, stop=scene.continuation.stop)
+        raise RuntimeError("stop here")
+
+    monkeypatch.setattr(runner, "run_scene", fake_run_scene)
+    adapter = ModelAdapter(load_scene("gecko", ["continuation.max_steps=1000000"]))
+    with pytest.raises(RuntimeError, match="stop here"):
+        adapter.trace_branch()
+    assert seen == {"max_steps": TRACE_MAX_STEPS, "stop": "snap-off"}
