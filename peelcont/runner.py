@@ -186,6 +186,13 @@ def format_summary(s: dict, problem) -> str:
     if s["adhesion_left_at_end"] is not None:
         lines.append(f"branch ends at {at('final')[0]} ({s['stop_reason'] or s['status']}), adhesion "
                      f"energy left: {100 * s['adhesion_left_at_end']:.3g}% of the initial")
+    mesh = s.get("mesh_adequacy") or {}
+    est, target = mesh.get("estimated_error"), mesh.get("target_error")
+    if est is not None and target is not None and est > target and mesh.get("adequate"):
+        # (an inadequate mesh has had its warning before the run)
+        lines.append(f"mesh: {mesh['elements']} elements, for which the mesh rule "
+                     f"estimates W to {est:.1e} (target {target:g}; mesh.elements = "
+                     f"\"auto\" gives {mesh['elements_for_target']}, docs/mesh.md)")
     compile_text = (f", {s['compile_time']:.1f} s compiling the kernels"
                     if s.get("compile_time") else "")
     lines.append(f"{s['points']} points, {s['newton_iterations']} Newton iterations, "

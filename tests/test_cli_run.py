@@ -160,3 +160,18 @@ def test_strict_passes_a_run_whose_identity_holds(cwd, capsys):
     assert main(["run", "gecko", "--set", 'continuation.stop="snap-off"', "--set",
                  "continuation.eigenvalues=0", "--no-plot", "--strict", "--out", "res"]) == 0
     assert "energy identity" not in capsys.readouterr().err
+
+
+def test_summary_names_a_mesh_the_rule_finds_too_coarse_for_its_target(cwd, capsys):
+    """A stiff strip past the cusp on 100 elements: adequate for the process zone, but
+    the rule estimates W to 2e-2 (docs/mesh.md measured 2.2e-2), far from the target
+    1e-3: the summary says so and names the mesh "auto" would pick. The default gecko
+    run (3.8e-4 estimated) has no such line."""
+    assert main(["run", "gecko", "--set", "material.E=2e4", "--set", "mesh.elements=100",
+                 "--set", 'continuation.stop="snap-off"', "--set",
+                 "continuation.eigenvalues=0", "--no-plot", "--out", "stiff"]) == 0
+    lines = [x for x in capsys.readouterr().out.splitlines() if x.startswith("mesh:")]
+    assert len(lines) == 1 and "2.0e-02" in lines[0] and "gives 448" in lines[0]
+    assert main(["run", "gecko", "--set", 'continuation.stop="snap-off"', "--set",
+                 "continuation.eigenvalues=0", "--no-plot", "--out", "default"]) == 0
+    assert not [x for x in capsys.readouterr().out.splitlines() if x.startswith("mesh:")]

@@ -20,8 +20,8 @@ Lengths (docs/theory.md §3, §5; measured rule in docs/mesh.md):
 * ``l_b = (EI r0² / Δγ)^(1/4)``: the bending length of the cohesive zone, which sets the
   smooth, second-order discretisation error of W once the zone is resolved:
   ``|ΔW/W| ≈ K (ℓ / l_b)²`` with ``K = ERROR_CONSTANT``, the largest value measured
-  between E/E0 = 1/30 and 100; where ``l_b > L_c`` (rigid regime) also
-  ``RIGID_ERROR_CONSTANT (ℓ / h)²``. Not measured between E/E0 = 100 and 1e6.
+  between E/E0 = 1/30 and 100; where ``l_b > RIGID_ONSET · L_c`` (rigid regime) also
+  ``RIGID_ERROR_CONSTANT (ℓ / h)²``. Measured from E/E0 = 1/30 to 1e6 (docs/mesh.md).
 
 A mesh is *adequate* when ``l_pz / ℓ >= MIN_ELEMENTS_PER_ZONE``. This module imports
 only the standard library (numpy lazily, for the ripple test), so a scene can resolve
@@ -44,10 +44,16 @@ MIN_ELEMENTS_PER_ZONE = 6.0
 #: K of the smooth error |ΔW/W| ≈ K (ℓ / l_b)², the largest of the fits at
 #: E/E0 = 1/30, 1 and 100 (docs/mesh.md).
 ERROR_CONSTANT = 0.025
-#: The rigid regime (l_b > L_c, e.g. E/E0 = 1e6): the strip snaps off standing nearly
+#: The rigid regime (l_b > RIGID_ONSET · L_c): the strip snaps off standing nearly
 #: vertical, where the zone is set by the rotated section, not by elasticity; there
-#: |ΔW/W| ≈ RIGID_ERROR_CONSTANT (ℓ / h)², measured at E/E0 = 1e6 (docs/mesh.md).
+#: |ΔW/W| ≈ RIGID_ERROR_CONSTANT (ℓ / h)², measured at E/E0 = 1e4, 1e5 and 1e6 (0.54–0.59
+#: on 100 and 200 elements, less on finer meshes; docs/mesh.md).
 RIGID_ERROR_CONSTANT = 0.5
+#: Where the rigid regime begins, as l_b / L_c. The gecko strip enters it at the cusp of
+#: its snap-off fold (E/E0 ≈ 5665, docs/folds.md; l_b / L_c = 0.31 there): at 1e3
+#: (0.20) the error of W is elastic, 1e-3 (ℓ / h)², at 1e4 (0.36) already rigid. The
+#: onset is put below the cusp so that strips near it get the rigid, larger estimate.
+RIGID_ONSET = 0.25
 #: Default accuracy target of ``mesh.elements = "auto"``: relative error of W.
 DEFAULT_TARGET_ERROR = 1e-3
 #: Ripples smaller than this fraction of the peak reaction are not reported.
@@ -160,7 +166,7 @@ def elements_for(scene, target_error: float | None = None) -> int:
         target_error = scene.mesh.target_error
     l_pz, l_b = _lengths(scene)
     le = min(l_pz / MIN_ELEMENTS_PER_ZONE, l_b * math.sqrt(target_error / ERROR_CONSTANT))
-    if l_b > scene.geometry.adhesive_length:
+    if _rigid(scene, l_b):
         le = min(le, scene.geometry.height * math.sqrt(target_error / RIGID_ERROR_CONSTANT))
     n = max(2, math.ceil(scene.geometry.length / le - 1e-9))
     return _on_node(n, scene.geometry.length, scene.geometry.adhesive_length)
@@ -183,9 +189,14 @@ def check_mesh(scene) -> MeshAdequacy:
 def _error(scene, le, l_b):
     """The rule's estimate of |ΔW/W| on elements of length ``le``."""
     err = ERROR_CONSTANT * (le / l_b) ** 2
-    if l_b > scene.geometry.adhesive_length:
+    if _rigid(scene, l_b):
         err = max(err, RIGID_ERROR_CONSTANT * (le / scene.geometry.height) ** 2)
     return err
+
+
+def _rigid(scene, l_b) -> bool:
+    """Whether the scene's strip is in the rigid regime (:data:`RIGID_ONSET`)."""
+    return l_b > RIGID_ONSET * scene.geometry.adhesive_length
 
 
 def warn_if_inadequate(scene) -> MeshAdequacy:

@@ -179,3 +179,22 @@ def test_soft_strip_counts_its_ripples_and_keeps_its_peak():
     n_every = len(every.special("reaction-max")) + len(every.special("reaction-min"))
     n_counted = len(counted.special("reaction-max")) + len(counted.special("reaction-min"))
     assert n_counted + c.ripple_extrema == n_every
+
+
+@pytest.mark.parametrize("E_over_E0,n,measured", [
+    (1e3, 100, 5.6e-5),   # elastic: K (ℓ / l_b)² with K = 0.013 there
+    (1e4, 100, 2.2e-2),   # rigid from the cusp on (docs/mesh.md): 0.5 (ℓ / h)²
+    (1e5, 200, 5.9e-3),
+    (1e6, 100, 2.3e-2),
+])
+def test_the_estimated_error_follows_the_measured_one_across_the_cusp(E_over_E0, n,
+                                                                      measured):
+    """The rule's estimate of |ΔW/W| against the errors docs/mesh.md measured (against
+    3000 elements): within a factor 3, and never below a third of it, on both sides of
+    the cusp where the strip turns rigid; "auto" then meets 1e-3 there too (448
+    elements from 1e4 E0 on; 36 at 1e3 E0, measured 3.6e-4)."""
+    scene = load_scene("gecko", [f"material.E={2.0 * E_over_E0}", f"mesh.elements={n}"])
+    est = adequacy.check_mesh(scene).estimated_error
+    assert measured / 3 <= est <= 3 * measured
+    auto = adequacy.elements_for(scene, 1e-3)
+    assert auto >= 400 if E_over_E0 >= 1e4 else auto < 100
