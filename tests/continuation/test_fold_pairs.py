@@ -110,22 +110,29 @@ def test_the_eigenvalue_evidence_finds_a_pair_the_interpolant_misses():
     _check_folds(p, b)
 
 
-def test_an_ambiguous_dip_is_refined_then_reported_bracketed_with_a_warning(
-        monkeypatch, caplog):
-    """A step whose examination stays ambiguous is cut (up to the refinements), then
-    accepted with a bracketed fold and a warning: never silently dropped."""
+def _ambiguous_from_zero_on(monkeypatch, caplog, max_steps):
+    """The branch of x³ + x − λ (no folds at all) with every step examined ambiguous from
+    the one that crosses x = 0 on: (branch, lengths of the examined steps). Every
+    bracketed fold comes from the stub."""
     calls = []
 
-    def ambiguous_once_near_zero(a, b, ctx):
+    def examine(a, b, ctx):
         if a.q[0] < 0 < b.q[0] or calls:
             calls.append(b.step)
             return Examination("ambiguous", sigma=0.5 * b.step, samples=3)
         return Examination("none")
 
-    monkeypatch.setattr(stepper_module, "examine", ambiguous_once_near_zero)
-    p = CloseFoldCubic(-1.0)  # no folds at all: every bracketed fold comes from the stub
+    monkeypatch.setattr(stepper_module, "examine", examine)
     with caplog.at_level(logging.WARNING, logger="peelcont.continuation.stepper"):
-        b = _run(p, max_steps=60)
+        b = _run(CloseFoldCubic(-1.0), max_steps=max_steps)
+    return b, calls
+
+
+def test_an_ambiguous_dip_is_refined_then_reported_bracketed_with_a_warning(
+        monkeypatch, caplog):
+    """A step whose examination stays ambiguous is cut (up to the refinements), then
+    accepted with a bracketed fold and a warning: never silently dropped."""
+    b, calls = _ambiguous_from_zero_on(monkeypatch, caplog, max_steps=60)
     bracketed = [sp for sp in b.special_points if sp.kind == "fold"]
     assert bracketed and all(sp.status == "bracketed" for sp in bracketed)
     assert "possible fold pair" in bracketed[0].detail
@@ -142,18 +149,7 @@ def test_an_ambiguity_that_persists_is_refined_once_then_reported_step_by_step(
     accepted at the length the step control gives them, each with its bracketed fold,
     and the warning is given once. Refining every one again cut each step by 16 while
     the step control only doubled it: the branch crawled and never got anywhere."""
-    calls = []
-
-    def ambiguous_from_zero_on(a, b, ctx):
-        if a.q[0] < 0 < b.q[0] or calls:
-            calls.append(b.step)
-            return Examination("ambiguous", sigma=0.5 * b.step, samples=3)
-        return Examination("none")
-
-    monkeypatch.setattr(stepper_module, "examine", ambiguous_from_zero_on)
-    p = CloseFoldCubic(-1.0)  # no folds at all: every bracketed fold comes from the stub
-    with caplog.at_level(logging.WARNING, logger="peelcont.continuation.stepper"):
-        b = _run(p, max_steps=400)
+    b, calls = _ambiguous_from_zero_on(monkeypatch, caplog, max_steps=400)
     assert b.status == "finished" and b.stop_reason == "lambda_max"
     folds = [sp for sp in b.special_points if sp.kind == "fold"]
     assert len(folds) >= 3 and all(sp.status == "bracketed" for sp in folds)
