@@ -45,22 +45,18 @@ def certify_lowest(ab, values, residuals, next_value, norm, tau=np.nan, tau_coun
     lo = float(values[-1]) + rho
     if not math.isfinite(lo):
         return False
-
-    def margin(t, growth):  # backward error of a count at t
-        return (kd + 1) ** 2 * _EPS * growth * (norm + abs(t))
-
-    if tau_count == k and tau - lo > (kd + 1) ** 2 * _EPS * tau_growth * (norm + abs(tau)):
-        return True  # (the count the iteration made: margin(tau, tau_growth), inline)
+    if tau_count == k and tau - lo > _margin(kd, norm, tau, tau_growth):
+        return True
     hi = float(next_value)
     if not hi > lo:
         return False
     tau = lo + 0.5 * (hi - lo)
     empty = np.zeros((0, kd + 1))
-    d_min = margin(lo, 1.0)  # at or below it no count can certify
+    d_min = _margin(kd, norm, lo, 1.0)  # at or below it no count can certify
     for _ in range(CERTIFY_TRIALS):
         count, growth = shifted_ldlt(ab, tau, norm, empty)
         if count == k:
-            return tau - lo > margin(tau, growth)
+            return tau - lo > _margin(kd, norm, tau, growth)
         if 0 <= count < k:  # fewer eigenvalues below τ than Ritz values: no lower τ helps
             return False
         d = tau - lo  # more than k (or a breakdown): lower
@@ -68,3 +64,8 @@ def certify_lowest(ab, values, residuals, next_value, norm, tau=np.nan, tau_coun
             return False
         tau = lo + math.sqrt(d_min * d)
     return False
+
+
+def _margin(kd: int, norm: float, t: float, growth: float) -> float:
+    """The backward error of a count at t: how far above θ_{k−1} + ρ a τ must lie."""
+    return (kd + 1) ** 2 * _EPS * growth * (norm + abs(t))
