@@ -45,6 +45,9 @@ class History:
     _chunk: np.ndarray | None = field(default=None, repr=False, compare=False)
     _used: int = field(default=0, repr=False, compare=False)
     _where: dict = field(default_factory=dict, repr=False, compare=False)  # i -> chunk, row
+    #: how many of the stored states (all of them, or the usual case fails) are, in
+    #: ascending index, consecutive rows of one chunk (see :meth:`take_states`)
+    _in_order: int = field(default=0, repr=False, compare=False)
 
     SCALARS = ("lam", "reaction", "arc_length", "tangent_lambda", "reaction_rate", "step",
                "work")
@@ -84,6 +87,12 @@ class History:
             self._used = 0
         row = c[self._used]
         row[:] = q
+        stored = len(self.states)
+        if stored == self._in_order and (stored == 0 or (
+                i > self._last and self._where[self._first] == (id(c), self._used - stored))):
+            if stored == 0:
+                self._first = i
+            self._in_order, self._last = stored + 1, i
         self.states[i] = row
         self._where[i] = (id(c), self._used)
         self._used += 1
@@ -100,12 +109,13 @@ class History:
         """
         idx = np.array(sorted(self.states), dtype=np.int64)
         first = self._where.get(int(idx[0])) if idx.size else None
-        if first is not None and all(self._where.get(int(i)) == (first[0], first[1] + j)
-                                     for j, i in enumerate(idx.tolist())):
+        if first is not None and (self._in_order == idx.size or all(
+                self._where.get(int(i)) == (first[0], first[1] + j)
+                for j, i in enumerate(idx.tolist()))):
             out = self.states[int(idx[0])].base[first[1]:first[1] + idx.size]
         else:
             out = np.empty((idx.size, n))
-            self._chunk, self._used = None, 0  # new states go to a new chunk
+            self._chunk, self._used, self._in_order = None, 0, 0  # new states: a new chunk
             for j, i in enumerate(idx.tolist()):
                 out[j] = self.states[i]
                 self.states[i] = out[j]
@@ -126,9 +136,16 @@ class History:
         for i in [i for i in self.states if i >= n]:
             del self.states[i]
             self._where.pop(i, None)
+            self._in_order = 0
 
     def eigenvalue_matrix(self) -> np.ndarray:
         """(n_points, k) lowest eigenvalues, nan-padded where fewer were computed."""
+        try:  # the usual case: the same number at every point
+            out = np.array(self.eigenvalues, dtype=float)
+        except ValueError:  # (ragged)
+            out = None
+        if out is not None and out.ndim == 2:
+            return out
         k = max((e.size for e in self.eigenvalues), default=0)
         out = np.full((len(self.eigenvalues), k), np.nan)
         for i, e in enumerate(self.eigenvalues):
