@@ -73,6 +73,23 @@ def _step_sums(w2, aq, atq, bq, btq, h, btl, dl, wl2):
     return cosine, distance, hb, across
 
 
+@njit(cache=True, fastmath=_SUMS)
+def _unit_along(w2, wl2, x, y, bq, bl, out):
+    """out = x / ‖(x, y)‖_W; returns (y / ‖(x, y)‖_W, Σ bq_i out_i + bl y / ‖(x, y)‖_W):
+    the unit tangent and its product with a border row, in two passes."""
+    s = 0.0
+    for i in range(x.size):
+        s += w2[i] * x[i] * x[i]
+    nrm = np.sqrt(s + wl2 * y * y)
+    along = 0.0
+    for i in range(x.size):
+        v = x[i] / nrm
+        out[i] = v
+        along += bq[i] * v
+    yn = y / nrm
+    return yn, along + bl * yn
+
+
 @njit(cache=True)
 def max_abs_or_nan(x):
     """max |x_i|, or nan if an entry is not finite (0 for an empty x)."""
@@ -127,6 +144,13 @@ class ArcLengthMetric:
             return cosine, distance, hb, math.nan
         rl = dl - hb * b.tl
         return cosine, distance, hb, math.sqrt(float(rq + self.wl2 * rl * rl))
+
+    def unit_along(self, x, y, bq, bl):
+        """:meth:`normalize` (x, y) to (t_q, t_λ), with ⟨(bq, bl), t⟩ (Euclidean: a border
+        row is a gradient): (t_q, t_λ, along)."""
+        out = np.empty_like(x)
+        tl, along = _unit_along(self.w2, self.wl2, x, float(y), bq, float(bl), out)
+        return out, float(tl), float(along)
 
     def border(self, tq, tl):
         """Gradient of ⟨t, x⟩_W: the row (W² t_q, w_λ² t_λ) of the bordered system."""

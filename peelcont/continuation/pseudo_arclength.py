@@ -99,6 +99,7 @@ def _hermite_predict(w2, wl2, h, m, q0, l0, t0, u0, q1, l1, t1, u1, q2, l2, t2, 
     points) means no prediction. One pass for the moments, one for the result."""
     n = q0.size
     # moments: chords and turns between neighbours, ⟨t₀, x_j − x₀⟩ and ⟨t₀, t_j⟩
+    k00 = wl2 * u0 * u0
     c01 = wl2 * (l1 - l0) ** 2
     k01 = wl2 * u0 * u1
     a1 = wl2 * u0 * (l1 - l0)
@@ -109,6 +110,7 @@ def _hermite_predict(w2, wl2, h, m, q0, l0, t0, u0, q1, l1, t1, u1, q2, l2, t2, 
     for i in range(n):
         w = w2[i]
         d1 = q1[i] - q0[i]
+        k00 += w * t0[i] * t0[i]
         c01 += w * d1 * d1
         k01 += w * t0[i] * t1[i]
         a1 += w * t0[i] * d1
@@ -129,14 +131,12 @@ def _hermite_predict(w2, wl2, h, m, q0, l0, t0, u0, q1, l1, t1, u1, q2, l2, t2, 
     v1, s0, s1 = wv[1], wt[0], wt[1]
     v2, s2 = (wv[2], wt[2]) if m > 2 else (0.0, 0.0)
     lam = l0 + v1 * (l1 - l0) + v2 * (l2 - l0) + s0 * u0 + s1 * u1 + s2 * u2
-    g = wl2 * u0 * (lam - l0) - h
+    # the constraint's residual at x(σ), from the moments (x − x₀ is their combination);
+    # the prediction is moved along t₀ onto the constraint
+    g = v1 * a1 + v2 * a2 + s0 * k00 + s1 * k01 + s2 * b2 - h
     for i in range(n):
-        x = (q0[i] + v1 * (q1[i] - q0[i]) + v2 * (q2[i] - q0[i])
-             + s0 * t0[i] + s1 * t1[i] + s2 * t2[i])
-        out[i] = x
-        g += w2[i] * t0[i] * (x - q0[i])
-    for i in range(n):  # onto the constraint to rounding
-        out[i] -= g * t0[i]
+        out[i] = (q0[i] + v1 * (q1[i] - q0[i]) + v2 * (q2[i] - q0[i])
+                  + (s0 - g) * t0[i] + s1 * t1[i] + s2 * t2[i])
     return m, lam - g * u0
 
 
@@ -529,12 +529,11 @@ class PseudoArclength:
             return None
         if not sol.finite or (strict and sol.singular):
             return None
-        tq, tl = self.metric.normalize(sol.x, float(sol.y[0]))
-        if orient is not None and orient(tq, tl) < 0:
-            tq, tl = -tq, -tl
         # det M = α ⟨border, τ⟩ with α the orientation-relative determinant of [K R_λ]:
         # sign(α) is the branch-point test function, independent of the border used.
-        along = float(border_q.dot(tq) + border_l * tl)
+        tq, tl, along = self.metric.unit_along(sol.x, sol.y[0], border_q, border_l)
+        if orient is not None and orient(tq, tl) < 0:
+            tq, tl, along = -tq, -tl, -along
         det_sign = int(sol.det_sign * (1 if along > 0 else -1))
         eig, vecs = self.eigenpairs(lin.tangent, fact, n_eigenvalues, guess, counters)
         energies = {} if lin.energies is None else dict(lin.energies)
