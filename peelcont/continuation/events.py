@@ -72,6 +72,15 @@ from peelcont.continuation.pairs import slope_roots
 from peelcont.continuation.special_points import locate_minimum, locate_root
 
 
+#: Resolution of d(reaction)/ds (per unit arc length) relative to the reaction: a
+#: reaction extremum is located to the σ-width over which its rate changes by this much
+#: of the reaction, where that is wider than ``location_tolerance`` (a flat extremum;
+#: inside that width the reaction is the same to rounding, and the rate follows the
+#: rounding of the tangent solve rather than its root). Relative, so that units do not
+#: matter.
+RATE_RESOLUTION = 1e-12
+
+
 def _sign(v: float) -> int:
     return (v > 0) - (v < 0)
 
@@ -142,6 +151,12 @@ class Event(ABC):
         """|ψ| below this at both ends is rounding, not a sign change."""
         return 0.0
 
+    def resolution(self, a, b) -> float:
+        """Changes of ψ below this on the step a → b are not resolved: its root is located
+        to ``location_tolerance`` or to the σ-width over which ψ changes by this,
+        whichever is wider (0: to ``location_tolerance``)."""
+        return 0.0
+
     def crossed(self, a, b) -> bool:
         """True if ψ changes sign strictly between the accepted points a and b."""
         fa, fb = self(a), self(b)
@@ -192,6 +207,10 @@ class ReactionExtremumEvent(Event):
     def noise(self, a, b) -> float:
         # a reaction that is constant up to rounding (e.g. zero on a detached strip)
         return 1e-12 * (1.0 + abs(a.reaction) + abs(b.reaction))
+
+    def resolution(self, a, b) -> float:
+        """:data:`RATE_RESOLUTION` of the reaction at the step's ends."""
+        return RATE_RESOLUTION * (abs(a.reaction) + abs(b.reaction))
 
     def classify(self, a, b):
         return ("reaction-max", "") if a.reaction_rate > 0 else ("reaction-min", "")

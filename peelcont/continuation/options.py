@@ -178,7 +178,10 @@ class ContinuationOptions(CoreOptions):
         Which of :data:`LOCATE_KINDS` are detected and located.
     location_tolerance : float
         Special points are located to this arc-length precision (bracket width); their
-        ``precision`` field reports what was reached.
+        ``precision`` field reports what was reached. A reaction extremum whose rate is
+        flat is located to the wider width over which d(reaction)/ds changes by
+        :data:`~peelcont.continuation.events.RATE_RESOLUTION` of the reaction (inside
+        it the rate is rounding and the reaction the same to rounding).
     max_location_iterations : int
         Root-finder iterations before a special point is reported as only "bracketed".
     minimum_tolerance : float

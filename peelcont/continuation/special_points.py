@@ -384,7 +384,8 @@ def _root(event, a, b, f, memo, ctx, lo=0.0, hi=None, estimate=True):
             hi = guess
     converged, iters, root = True, 0, lo
     if lo != hi:
-        root, iters, converged = brent_root(f, lo, hi, f(lo), f(hi), tol,
+        root, iters, converged = brent_root(f, lo, hi, f(lo), f(hi),
+                                            max(tol, resolution(event, a, b, memo, s_lo, s_hi)),
                                             ctx.options.max_location_iterations)
     f(root)
     lo, hi = _bracket(memo, f0, s_lo, s_hi)
@@ -395,6 +396,19 @@ def _root(event, a, b, f, memo, ctx, lo=0.0, hi=None, estimate=True):
         # a sign change without a small value: the re-solved branch jumps there
         return root, iters, "bracketed", "test function jumps across the final bracket"
     return root, iters, "located", ""
+
+
+def resolution(event, a, b, memo, lo, hi) -> float:
+    """The width in σ over which ψ changes by its resolution (``event.resolution``) on
+    the step a → b, at ψ's mean slope between the evaluated ends σ = lo, hi of the
+    bracket: 2 resolution (hi − lo) / |ψ(hi) − ψ(lo)|; 0 for an event without one. A
+    root finder that narrowed the bracket below it would follow ψ's rounding, not its
+    root."""
+    level = float(event.resolution(a, b))
+    change = abs(memo[hi][0] - memo[lo][0])
+    if not level > 0.0 or not change > 0.0:
+        return 0.0
+    return 2.0 * level * (hi - lo) / change
 
 
 def _bracketed(kind, a, b, why, detail=""):
