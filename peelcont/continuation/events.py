@@ -159,7 +159,10 @@ class Event(ABC):
 
     def crossed(self, a, b) -> bool:
         """True if ψ changes sign strictly between the accepted points a and b."""
-        fa, fb = self(a), self(b)
+        return self._crossed_values(a, b, self(a), self(b))
+
+    def _crossed_values(self, a, b, fa, fb) -> bool:
+        """:meth:`crossed` from ψ(a) = fa and ψ(b) = fb."""
         if not (math.isfinite(fa) and math.isfinite(fb)):
             return False
         if _sign(fa) * _sign(fb) >= 0:
@@ -425,6 +428,15 @@ class UserEvent(Event):
 
     def __call__(self, point) -> float:
         return float(self.fn(point))
+
+    def crossed(self, a, b) -> bool:
+        """:meth:`Event.crossed`, calling the user's function once per accepted point:
+        a step starts where the step before ended, whose value at its end is kept."""
+        last = self.__dict__.get("_last")
+        fa = last[1] if last is not None and last[0] is a else self(a)
+        fb = self(b)
+        self._last = (b, fb)
+        return self._crossed_values(a, b, fa, fb)
 
 
 #: Accepted points searched back for the previous turn of a detection's quantity.

@@ -78,17 +78,19 @@ def slope_roots(s0: float, v0: float, d0: float, s1: float, v1: float, d1: float
     return inside, extremum
 
 
-def lambda_rate(metric, a, p) -> float:
+def lambda_rate(metric, a, p, c=None) -> float:
     """dλ/dσ at the solved point p, σ the pseudo-arclength along a's tangent (nan if p's
-    tangent does not point forward along a's)."""
-    c = 1.0 if p is a else metric.inner(a.tq, a.tl, p.tq, p.tl)
+    tangent does not point forward along a's); ``c`` = ⟨t_a, t_p⟩_W if known."""
+    if c is None:
+        c = 1.0 if p is a else metric.inner(a.tq, a.tl, p.tq, p.tl)
     return p.tl / c if c > 0 else math.nan
 
 
-def dip(metric, a, s0, p0, s1, p1):
+def dip(metric, a, s0, p0, s1, p1, c1=None):
     """(σ₁, σ₂): the two zeros of the interpolated dλ/dσ between the solved points p0
-    (at σ = s0 from a) and p1 (at s1) whose end rates have the same sign, or None."""
-    d0, d1 = lambda_rate(metric, a, p0), lambda_rate(metric, a, p1)
+    (at σ = s0 from a) and p1 (at s1, ``c1`` = ⟨t_a, t_p1⟩_W if known) whose end rates
+    have the same sign, or None."""
+    d0, d1 = lambda_rate(metric, a, p0), lambda_rate(metric, a, p1, c1)
     if not (math.isfinite(d0) and math.isfinite(d1)) or d0 * d1 <= 0.0:
         return None
     roots, extremum = slope_roots(s0, p0.lam, d0, s1, p1.lam, d1)
@@ -122,17 +124,17 @@ class Examination:
     samples: int = 0
 
 
-def examine(a, b, ctx) -> Examination:
-    """Examine the step a → b (b solved from a with step b.step) for a fold pair: solve
-    the branch at the interpolated dλ/dσ's deepest point, compare signs, and repeat on
-    the half that still dips (see the module docstring). Solves nothing if the ends'
-    interpolant has no dip."""
+def examine(a, b, ctx, cosine=None) -> Examination:
+    """Examine the step a → b (b solved from a with step b.step; ``cosine`` = ⟨t_a, t_b⟩_W
+    if known) for a fold pair: solve the branch at the interpolated dλ/dσ's deepest
+    point, compare signs, and repeat on the half that still dips (see the module
+    docstring). Solves nothing if the ends' interpolant has no dip."""
     metric = ctx.algorithm.metric
     h = b.step
     known = [(0.0, a), (h, b)]
     sign = math.copysign(1.0, a.tl)
     samples = 0
-    suspect = dip(metric, a, 0.0, a, h, b)
+    suspect = dip(metric, a, 0.0, a, h, b, cosine)
     while suspect is not None:
         if samples >= MAX_SAMPLES:
             return Examination("ambiguous", 0.5 * (suspect[0] + suspect[1]), None, samples)

@@ -338,7 +338,7 @@ class Stepper:
         point = self._with_eigenpairs(point, res, h, local)
         ctx = LocationContext(algo, local, self.options)
         refine = can_refine(h, self.options) and trial.refinements < MAX_REFINEMENTS
-        pair = self._fold_pair(cur, point, ctx)
+        pair = self._fold_pair(cur, point, ctx, m.cosine)
         if pair is not None and pair.verdict == "pair":
             # two folds inside the step: retry up to the state between them, so that
             # each fold gets a step with a sign change of its own (pairs.py)
@@ -367,7 +367,7 @@ class Stepper:
             logger.log(logging.DEBUG if persists else logging.WARNING,
                        "%s (lambda %.10g to %.10g)", why, cur.lam, point.lam)
             found.specials.append(_bracketed("fold", cur, point, why))
-        return _Solved(point, h, m, found)
+        return _Solved(point, h, m, found, ctx)
 
     def _ambiguity_persists(self) -> bool:
         """Whether the step that ended at the current point was accepted as a possible
@@ -383,13 +383,14 @@ class Stepper:
                 and last.index == self.state.n_points - 2
                 and last.detail.startswith(AMBIGUOUS_PAIR))
 
-    def _fold_pair(self, cur, point, ctx):
+    def _fold_pair(self, cur, point, ctx, cosine):
         """:func:`~peelcont.continuation.pairs.examine` of the step (None when folds are
-        not located or a re-solve inside the step failed: then ambiguous)."""
+        not located or a re-solve inside the step failed: then ambiguous); ``cosine`` =
+        ⟨t_cur, t_point⟩_W."""
         if self._fold_event is None:
             return None
         try:
-            return examine(cur, point, ctx)
+            return examine(cur, point, ctx, cosine)
         except LocationFailed as exc:
             logger.debug("re-solving inside a suspected fold pair failed: %s", exc)
             return Examination("ambiguous")
@@ -531,8 +532,7 @@ class Stepper:
             sp.work = w_cur + segment_work(cur, sp.point, sp.sigma, algo.metric, kind)
         self._pending_spent = []
         local.ripple_extrema += found.ripples
-        specials = found.specials + self._minima(
-            cur, end, LocationContext(algo, local, self.options))
+        specials = found.specials + self._minima(cur, end, solved.context)
         found.fired.extend(self._pending_spent)
         for sp in specials:
             sp.point = None  # done with it: a branch may have hundreds of special points
@@ -679,12 +679,14 @@ class _Found:
 
 @dataclass
 class _Solved:
-    """An accepted step: the solved end, its length, measures and special points."""
+    """An accepted step: the solved end, its length, measures and special points, and
+    the location context of the step (its re-solves from ``cur``)."""
 
     point: object
     h: float
     measure: object
     found: _Found
+    context: object = None
 
 
 def _merged(points: list, new: list) -> list:

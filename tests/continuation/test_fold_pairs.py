@@ -116,7 +116,7 @@ def _ambiguous_from_zero_on(monkeypatch, caplog, max_steps):
     bracketed fold comes from the stub."""
     calls = []
 
-    def examine(a, b, ctx):
+    def examine(a, b, ctx, cosine=None):
         if a.q[0] < 0 < b.q[0] or calls:
             calls.append(b.step)
             return Examination("ambiguous", sigma=0.5 * b.step, samples=3)
