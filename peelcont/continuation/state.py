@@ -9,6 +9,7 @@ it gives a run that continues bit for bit like an uninterrupted one.
 from __future__ import annotations
 
 import math
+import mmap
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -17,11 +18,31 @@ from peelcont.continuation.counters import Counters
 
 #: Accepted points kept with their full data (the near-singular test needs three).
 RECENT = 3
-#: Bytes of one chunk of stored states (see :meth:`History.take_states`): above glibc's
-#: largest threshold for mapping a block of its own (32 MiB), so that a chunk is always
-#: mapped, counts in the resident memory only as far as its rows are written, and is
-#: returned to the system when freed.
+#: Bytes of one chunk of stored states (see :meth:`History.take_states`): mapped on its
+#: own (:func:`_state_chunk`), so that it counts in the resident memory only as far as
+#: its rows are written, and is returned to the system when freed.
 STATE_CHUNK_BYTES = 64 * 2**20
+#: Size of the pages a chunk asks the kernel for where it can (Linux's transparent huge
+#: pages): a state is written to memory never touched before, and backing it with small
+#: pages costs one page fault per 4 KiB, more than copying the state itself.
+HUGE_PAGE = 2 * 2**20
+
+
+def _state_chunk(rows: int, n: int) -> np.ndarray:
+    """An uninitialized (rows, n) float array of its own anonymous mapping, advised to
+    use huge pages (:data:`HUGE_PAGE`) where the system offers them; np.empty elsewhere.
+    Its base is the mapping, freed with the last view of it."""
+    advise = getattr(mmap, "MADV_HUGEPAGE", None)
+    if advise is None:
+        return np.empty((rows, n))
+    try:
+        mapping = mmap.mmap(-1, 8 * rows * n + HUGE_PAGE,
+                            flags=mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS)
+        mapping.madvise(advise)
+    except (OSError, ValueError):
+        return np.empty((rows, n))
+    start = np.frombuffer(mapping, dtype=np.uint8, count=1).ctypes.data
+    return np.ndarray((rows, n), dtype=float, buffer=mapping, offset=-start % HUGE_PAGE)
 
 
 @dataclass
@@ -83,7 +104,7 @@ class History:
         c = self._chunk
         if c is None or self._used == c.shape[0] or c.shape[1] != q.size:
             rows = max(1, STATE_CHUNK_BYTES // max(1, 8 * q.size))
-            c = self._chunk = np.empty((rows, q.size))
+            c = self._chunk = _state_chunk(rows, q.size)
             self._used = 0
         row = c[self._used]
         row[:] = q

@@ -58,3 +58,24 @@ def test_states_loaded_from_elsewhere_and_strided_ones():
     assert np.array_equal(states[:, 0], idx.astype(float))
     empty = History().take_states(4)
     assert empty[0].size == 0 and empty[1].shape == (0, 4)
+
+
+def test_states_stored_out_of_order_come_back_in_index_order():
+    h = History()
+    for i in (5, 3, 8):  # consecutive rows of one chunk, but not in the order of i
+        h.keep_state(i, np.full(4, float(i)))
+    idx, states = h.take_states(4)
+    assert idx.tolist() == [3, 5, 8]
+    assert np.array_equal(states[:, 0], [3.0, 5.0, 8.0])
+
+
+def test_a_chunk_is_its_own_mapping_and_holds_what_is_written():
+    from peelcont.continuation.state import HUGE_PAGE, _state_chunk
+
+    c = _state_chunk(10, 6)
+    assert c.shape == (10, 6) and c.dtype == float and c.flags.c_contiguous
+    assert c[4].base is c  # (take_states slices the chunk through a row's base)
+    if not isinstance(c.base, np.ndarray):  # a mapping of its own: huge-page aligned
+        assert c.ctypes.data % HUGE_PAGE == 0
+    c[:] = np.arange(60.0).reshape(10, 6)
+    assert c[9, 5] == 59.0
