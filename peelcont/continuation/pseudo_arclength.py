@@ -511,7 +511,8 @@ class PseudoArclength:
         callable on the unit tangent returning ±1) overrides the sign, for the first
         point. ``fact``, the corrector's factorization of K at this state, saves factoring
         it again; ``solved``, the corrector's last bordered solution with that factor and
-        this very border (``border_q`` the same array), saves its forward sweep
+        this very border (``border_q`` the same array), saves its forward sweeps, or at
+        a deflated pivot what the deflated solve learned of the matrix
         (:func:`~peelcont.linalg.bordered.solve_unit_corner`, the same tangent bit for
         bit). Returns None if the tangent solve is not finite (or, with ``strict``, if
         the bordered matrix is singular to working precision).
@@ -525,6 +526,8 @@ class PseudoArclength:
                 if sol is None:
                     sol = self.bordered(fact, lin.dR_dlam, border_q, border_l, self._zeros,
                                         1.0, counters)
+                elif sol.deflated:
+                    counters.fallback_solves += 1
         except FloatingPointError:
             return None
         if not sol.finite or (strict and sol.singular):

@@ -114,6 +114,10 @@ class BorderedSolution:
     #: fused solve (:func:`factor_solve_bordered`), with which :func:`solve_unit_corner`
     #: solves the same matrix for [0; 1]; None from any other path
     forward: tuple | None = field(default=None, repr=False, compare=False)
+    #: The :class:`Deflation` of a deflated solve (what it learned of M, independent of
+    #: the right-hand side), with which :func:`solve_unit_corner` solves the same matrix
+    #: for [0; 1]; None from any other path
+    deflation: "Deflation | None" = field(default=None, repr=False, compare=False)
 
     @classmethod
     def scalar(cls, x, y: float, det_sign: int, rcond: float, known_finite: bool,
@@ -125,7 +129,7 @@ class BorderedSolution:
         out = object.__new__(cls)
         out.__dict__.update(x=x, y=np.array([y]), det_sign=int(det_sign), rcond=float(rcond),
                             deflated=0, method="deflated", known_finite=bool(known_finite),
-                            forward=forward)
+                            forward=forward, deflation=None)
         return out
 
     @property
@@ -169,22 +173,42 @@ def _plain_vector(a) -> bool:
 
 def _small_solve(S, rhs, scale):
     """Solve the small dense system; sign of its det and a relative rcond."""
+    sign, rc = _small_factor(S, scale)
+    return _small_apply(S, rhs, sign), sign, rc
+
+
+def _small_factor(S, scale):
+    """(sign of det S, relative rcond) of the small dense system: (0, 0.0) where it is
+    not finite or LAPACK finds it singular."""
     m = S.shape[0]
     if not np.all(np.isfinite(S)):
-        return np.full(m, np.nan), 0, 0.0
+        return 0, 0.0
     if m == 1:
         s = S[0, 0]
-        det_sign = int(np.sign(s))
-        rc = abs(s) / scale if scale > 0 else (1.0 if s != 0 else 0.0)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            return rhs / s, det_sign, rc
+        return int(np.sign(s)), (abs(s) / scale if scale > 0 else (1.0 if s != 0 else 0.0))
     try:
         lu_sign, logdet = np.linalg.slogdet(S)
-        sol = np.linalg.solve(S, rhs)
         rc = 1.0 / np.linalg.cond(S, 1)
     except np.linalg.LinAlgError:
-        return np.full(m, np.nan), 0, 0.0
-    return sol, int(lu_sign) if np.isfinite(logdet) else 0, float(rc)
+        return 0, 0.0
+    return (int(lu_sign) if np.isfinite(logdet) else 0), float(rc)
+
+
+def _small_apply(S, rhs, sign):
+    """S⁻¹ rhs for the small system of :func:`_small_factor` (nan where it is not finite
+    or singular to LAPACK)."""
+    m = S.shape[0]
+    if m == 1:
+        if not np.isfinite(S[0, 0]):
+            return np.full(m, np.nan)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return rhs / S[0, 0]
+    if sign == 0 and not np.all(np.isfinite(S)):
+        return np.full(m, np.nan)
+    try:
+        return np.linalg.solve(S, rhs)
+    except np.linalg.LinAlgError:
+        return np.full(m, np.nan)
 
 
 def _elimination(fact, B, C, E, F, G, p):
@@ -206,7 +230,35 @@ def _deflated_ldlt(fact, B, C, E, F, G, p, threshold):
                                                   float(E[0, 0]), F, float(G[0]))
         return BorderedSolution(x, np.array([y]), int(det_sign), float(rc), 0, "deflated")
     H = fact.forward(np.column_stack([B, C, F]))
-    Bh, Ch, Fh = H[:, :p], H[:, p:2 * p], H[:, 2 * p]
+    dfl = _deflation(fact, B, C, E, H[:, :p], H[:, p:2 * p], p, threshold)
+    return _deflated_solve(fact, dfl, H[:, 2 * p], G)
+
+
+@dataclass(frozen=True)
+class Deflation:
+    """What the deflated solve of M = [[K, B], [Cᵀ, E]] (an LDLᵀ of K) learns of M alone:
+    the forward sweeps B̂ = L⁻¹B, Ĉ = L⁻¹C, the pivots kept in the small system and that
+    system with its determinant's sign and condition. Another right-hand side of the same
+    M then costs its own sweeps only (:func:`_deflated_solve`)."""
+
+    B: np.ndarray
+    C: np.ndarray
+    E: np.ndarray
+    p: int
+    Bh: np.ndarray
+    Ch: np.ndarray
+    small: np.ndarray
+    keep: np.ndarray | None
+    dk: np.ndarray
+    Bk: np.ndarray
+    Ck: np.ndarray
+    system: np.ndarray  # the small system (the Schur complement S if nothing is kept)
+    sign: int  # of det of the small system
+    rcond: float
+    n_negative: int  # negative eliminated pivots
+
+
+def _deflation(fact, B, C, E, Bh, Ch, p, threshold) -> Deflation:
     d = fact.pivots
     ad = np.abs(d)
     dmax = ad.max() if ad.size else 0.0
@@ -215,16 +267,16 @@ def _deflated_ldlt(fact, B, C, E, F, G, p, threshold):
         small = np.union1d(small, fact.zero_pivots)
     if small.size > MAX_DEFLATED:
         small = small[np.argsort(ad[small], kind="stable")[:MAX_DEFLATED]]
+    keep = None
     if small.size:
         keep = np.ones(d.size, dtype=bool)
         keep[small] = False
-        dk, Bk, Ck, Fk = d[keep], Bh[keep], Ch[keep], Fh[keep]
+        dk, Bk, Ck = d[keep], Bh[keep], Ch[keep]
     else:
-        dk, Bk, Ck, Fk = d, Bh, Ch, Fh
+        dk, Bk, Ck = d, Bh, Ch
     Bs = Bk / dk[:, None]
     CtB = Ck.T @ Bs
     S = E - CtB
-    r = G - Ck.T @ (Fk / dk)
     m = small.size
     if m:
         Red = np.zeros((m + p, m + p))
@@ -232,23 +284,35 @@ def _deflated_ldlt(fact, B, C, E, F, G, p, threshold):
         Red[:m, m:] = Bh[small]
         Red[m:, :m] = Ch[small].T
         Red[m:, m:] = S
-        rhs = np.concatenate([Fh[small], r])
-        sol, red_sign, rc = _small_solve(Red, rhs, 1.0)
+        system, scale = Red, 1.0
+    else:
+        system, scale = S, float(np.abs(E).sum() + np.abs(CtB).sum())
+    sign, rc = _small_factor(system, scale)
+    return Deflation(B, C, E, p, Bh, Ch, small, keep, dk, Bk, Ck, system, sign, rc,
+                     int(np.count_nonzero(dk < 0.0)))
+
+
+def _deflated_solve(fact, dfl: Deflation, Fh, G) -> BorderedSolution:
+    """The deflated solve of M [x; y] = [F; G] from its :class:`Deflation` and the
+    forward sweep Fh = L⁻¹F."""
+    m = dfl.small.size
+    Fk = Fh[dfl.keep] if m else Fh
+    r = G - dfl.Ck.T @ (Fk / dfl.dk)
+    if m:
+        sol = _small_apply(dfl.system, np.concatenate([Fh[dfl.small], r]), dfl.sign)
         zs, y = sol[:m], sol[m:]
     else:
-        scale = float(np.abs(E).sum() + np.abs(CtB).sum())
-        y, red_sign, rc = _small_solve(S, r, scale)
-    z = np.empty(d.size)
+        y = _small_apply(dfl.system, r, dfl.sign)
+    z = np.empty(fact.pivots.size)
     if m:
-        z[keep] = (Fk - Bk @ y) / dk
-        z[small] = zs
+        z[dfl.keep] = (Fk - dfl.Bk @ y) / dfl.dk
+        z[dfl.small] = zs
     else:
-        z[:] = (Fh - Bh @ y) / d
+        z[:] = (Fh - dfl.Bh @ y) / dfl.dk
     x = fact.backward(z.reshape(-1, 1))[:, 0]
-    n_neg = int(np.count_nonzero(dk < 0.0))
-    det_sign = (-1 if n_neg % 2 else 1) * red_sign
-    return BorderedSolution(x, np.asarray(y, dtype=float), int(det_sign), float(rc), int(m),
-                            "deflated")
+    det_sign = (-1 if dfl.n_negative % 2 else 1) * dfl.sign
+    return BorderedSolution(x, np.asarray(y, dtype=float), int(det_sign), float(dfl.rcond),
+                            int(m), "deflated", deflation=dfl)
 
 
 def _bed(fact, B, C, E, F, G, p):
@@ -312,13 +376,24 @@ def solve_bordered(fact, B, C, E, F, G, *, method: str = "deflated",
             if fact.method != "ldlt":
                 return _bed(fact, B, C, E, F, G, p)
             sol = _deflated_ldlt(fact, B, C, E, F, G, p, deflation_threshold)
-            if fact.pivot_ratio < REFINE_BELOW and not sol.singular:
-                rx = F - banded_matvec(fact.ab, sol.x) - B @ sol.y
-                ry = G - C.T @ sol.x - E @ sol.y
-                corr = _deflated_ldlt(fact, B, C, E, rx, ry, p, deflation_threshold)
-                sol = replace(sol, x=sol.x + corr.x, y=sol.y + corr.y)
-            return sol
+            return _refined(fact, sol, B, C, E, F, G, p, deflation_threshold)
     raise ValueError(f"unknown bordered method {method!r}")
+
+
+def _refined(fact, sol, B, C, E, F, G, p, threshold):
+    """``sol`` of the deflated solve of M [x; y] = [F; G], followed by one step of
+    iterative refinement where K's pivot ratio is below :data:`REFINE_BELOW` (the
+    correction with the solve's own :class:`Deflation` where it has one: the same
+    arithmetic as a new deflated solve, without its sweeps of B and C)."""
+    if not (fact.pivot_ratio < REFINE_BELOW and not sol.singular):
+        return sol
+    rx = F - banded_matvec(fact.ab, sol.x) - B @ sol.y
+    ry = G - C.T @ sol.x - E @ sol.y
+    if sol.deflation is not None:
+        corr = _deflated_solve(fact, sol.deflation, fact.forward(rx.reshape(-1, 1))[:, 0], ry)
+    else:
+        corr = _deflated_ldlt(fact, B, C, E, rx, ry, p, threshold)
+    return replace(sol, x=sol.x + corr.x, y=sol.y + corr.y)
 
 
 def factor_solve_bordered(ab, b, c, e: float, f, g: float, *, method: str = "deflated",
@@ -360,9 +435,17 @@ def solve_unit_corner(fact, sol: BorderedSolution) -> BorderedSolution | None:
 
     Bit for bit what :func:`solve_bordered` (fact, b, c, e, 0, 1) gives with the b, c, e
     of ``sol``, wherever that takes its fused path (an LDLᵀ with nothing regularized and
-    ``pivot_ratio >= REFINE_BELOW``); None elsewhere, and where ``sol`` kept no forward
-    sweep: then solve in full.
+    ``pivot_ratio >= REFINE_BELOW``) or its deflated one (pivots kept in the small
+    system: then from ``sol.deflation``, with its refinement); None elsewhere: then
+    solve in full.
     """
+    dfl = sol.deflation
+    if dfl is not None and dfl.p == 1 and fact.method == "ldlt":
+        # the deflated path's solve for [0; 1] (the forward sweep of 0 is 0) and its
+        # refinement, from what the first solve learned of M
+        F, G = np.zeros(fact.pivots.size), np.ones(1)
+        first = _deflated_solve(fact, dfl, F, G)
+        return _refined(fact, first, dfl.B, dfl.C, dfl.E, F, G, dfl.p, DEFLATION_THRESHOLD)
     if (sol.forward is None or fact.method != "ldlt" or fact.regularized
             or not fact.pivot_ratio >= REFINE_BELOW):
         return None

@@ -98,3 +98,62 @@ def test_wider_border():
         sol = solve_bordered(fact, B, C, E, f, g, method=method)
         np.testing.assert_allclose(np.r_[sol.x, sol.y], exact, rtol=0, atol=1e-11)
         assert sol.det_sign == np.sign(np.linalg.det(M))
+
+
+@pytest.mark.parametrize("mu", [0.0, 1e-15, 1e-12])
+def test_unit_corner_from_a_deflated_solve_is_the_full_solve(mu):
+    """Next to and at a fold the corrector's solve is deflated; the tangent's solve of the
+    same matrix for [0; 1] from its Deflation (solve_unit_corner) is the separate full
+    solve bit for bit (refinement included), and the dense solve to its conditioning."""
+    from peelcont.linalg.bordered import solve_unit_corner
+
+    n = 60
+    A = free_free_laplacian(n) + mu * np.eye(n)
+    fact = factor_symmetric_banded(banded(A, 1))
+    b, c, d, f, g, M, _ = _system(A, 7)
+    sol = solve_bordered(fact, b, c, d, f, g)
+    u = solve_unit_corner(fact, sol)
+    ref = solve_bordered(fact, b, c, d, np.zeros(n), 1.0)
+    assert ref.deflated == 1 and sol.deflation is not None
+    assert u is not None and u.deflated == ref.deflated
+    assert np.array_equal(u.x, ref.x) and np.array_equal(u.y, ref.y)
+    assert (u.det_sign, u.rcond) == (ref.det_sign, ref.rcond)
+    exact = np.linalg.solve(M, np.r_[np.zeros(n), 1.0])
+    assert _relerr(u, exact) < 1e-15 * np.linalg.cond(M) * 10
+    assert u.det_sign == np.sign(np.linalg.det(M))
+
+
+def test_a_small_pivot_above_the_deflation_threshold_is_solved_in_full():
+    """Between the deflation threshold and REFINE_BELOW the solve is fused and refined,
+    and keeps nothing to reuse: the tangent is solved in full (None)."""
+    from peelcont.linalg.bordered import solve_unit_corner
+
+    n = 60
+    A = free_free_laplacian(n) + 1e-6 * np.eye(n)
+    fact = factor_symmetric_banded(banded(A, 1))
+    b, c, d, f, g, _, _ = _system(A, 7)
+    sol = solve_bordered(fact, b, c, d, f, g)
+    assert sol.deflated == 0 and sol.deflation is None
+    assert solve_unit_corner(fact, sol) is None
+
+
+def test_a_deflated_solve_for_another_right_hand_side_reuses_its_sweeps():
+    """The refinement of a deflated solve corrects with the solve's own Deflation: the
+    same numbers as the full solve of the residual (tested through a second solve of
+    the same matrix with another right-hand side)."""
+    from peelcont.linalg.bordered import _deflated_ldlt, _deflated_solve
+
+    n = 40
+    A = free_free_laplacian(n)
+    fact = factor_symmetric_banded(banded(A, 1))
+    b, c, d, f, g, _, _ = _system(A, 3)
+    B, C, E = b[:, None], c[:, None], np.array([[d]])
+    first = _deflated_ldlt(fact, B, C, E, f, np.array([g]), 1, 1e-8)
+    assert first.deflation is not None
+    f2 = np.random.default_rng(9).standard_normal(n)
+    again = _deflated_solve(fact, first.deflation, fact.forward(f2.reshape(-1, 1))[:, 0],
+                            np.array([-0.3]))
+    full = _deflated_ldlt(fact, B, C, E, f2, np.array([-0.3]), 1, 1e-8)
+    assert np.array_equal(again.x, full.x) and np.array_equal(again.y, full.y)
+    assert (again.det_sign, again.rcond, again.deflated) == (full.det_sign, full.rcond,
+                                                             full.deflated)
