@@ -74,20 +74,29 @@ def _step_sums(w2, aq, atq, bq, btq, h, btl, dl, wl2):
 
 
 @njit(cache=True, fastmath=_SUMS)
-def _unit_along(w2, wl2, x, y, bq, bl, out):
-    """out = x / ‖(x, y)‖_W; returns (y / ‖(x, y)‖_W, Σ bq_i out_i + bl y / ‖(x, y)‖_W):
-    the unit tangent and its product with a border row, in two passes."""
+def _unit_along(w2, wl2, x, y, bq, bl, g, out):
+    """out = x / ‖(x, y)‖_W; returns (y / ‖(x, y)‖_W, Σ bq_i out_i + bl y / ‖(x, y)‖_W,
+    Σ g_i out_i (0 for an empty g)): the unit tangent and its products with a border
+    row and a gradient, in two passes."""
     s = 0.0
     for i in range(x.size):
         s += w2[i] * x[i] * x[i]
     nrm = np.sqrt(s + wl2 * y * y)
     along = 0.0
-    for i in range(x.size):
-        v = x[i] / nrm
-        out[i] = v
-        along += bq[i] * v
+    rate = 0.0
+    if g.size:
+        for i in range(x.size):
+            v = x[i] / nrm
+            out[i] = v
+            along += bq[i] * v
+            rate += g[i] * v
+    else:
+        for i in range(x.size):
+            v = x[i] / nrm
+            out[i] = v
+            along += bq[i] * v
     yn = y / nrm
-    return yn, along + bl * yn
+    return yn, along + bl * yn, rate
 
 
 @njit(cache=True)
@@ -102,6 +111,9 @@ def max_abs_or_nan(x):
         if v > m:
             m = v
     return m
+
+
+_NONE = np.empty(0)
 
 
 class ArcLengthMetric:
@@ -120,7 +132,7 @@ class ArcLengthMetric:
         return float(_weighted_dot(self.w2, aq, bq) + self.wl2 * al * bl)
 
     def norm(self, q, lam) -> float:
-        return math.sqrt(self.inner(q, lam, q, lam))
+        return math.sqrt(float(_weighted_dot(self.w2, q, q) + self.wl2 * lam * lam))
 
     def constraint(self, c, d, q0, lam0, q, lam, h) -> float:
         """⟨t0, x − x0⟩_W − h with (c, d) = :meth:`border` of t0: the residual of the
@@ -145,12 +157,14 @@ class ArcLengthMetric:
         rl = dl - hb * b.tl
         return cosine, distance, hb, math.sqrt(float(rq + self.wl2 * rl * rl))
 
-    def unit_along(self, x, y, bq, bl):
-        """:meth:`normalize` (x, y) to (t_q, t_λ), with ⟨(bq, bl), t⟩ (Euclidean: a border
-        row is a gradient): (t_q, t_λ, along)."""
+    def unit_along(self, x, y, bq, bl, g=None):
+        """:meth:`normalize` (x, y) to (t_q, t_λ), with ⟨(bq, bl), t⟩ and ⟨g, t_q⟩
+        (Euclidean: a border row and ``g`` are gradients; 0 without g):
+        (t_q, t_λ, along, ⟨g, t_q⟩)."""
         out = np.empty_like(x)
-        tl, along = _unit_along(self.w2, self.wl2, x, float(y), bq, float(bl), out)
-        return out, float(tl), float(along)
+        tl, along, rate = _unit_along(self.w2, self.wl2, x, float(y), bq, float(bl),
+                                      _NONE if g is None else g, out)
+        return out, float(tl), float(along), float(rate)
 
     def border(self, tq, tl):
         """Gradient of ⟨t, x⟩_W: the row (W² t_q, w_λ² t_λ) of the bordered system."""

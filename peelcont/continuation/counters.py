@@ -66,6 +66,12 @@ eigen_widened, eigen_fallback : int
     eigen_widened: int = 0
     eigen_fallback: int = 0
 
+    @classmethod
+    def zero(cls) -> "Counters":
+        """All counts 0 (a step's own counters: the generated ``__init__`` sets each of
+        the fields one by one)."""
+        return _ZERO.copy()
+
     def add(self, other: "Counters") -> None:
         mine = self.__dict__
         for name, value in other.__dict__.items():  # (a step's counts are mostly zeros)
@@ -84,3 +90,5 @@ eigen_widened, eigen_fallback : int
     def from_dict(cls, d: dict) -> "Counters":
         return cls(**{k: int(v) for k, v in d.items()})
 
+
+_ZERO = Counters()

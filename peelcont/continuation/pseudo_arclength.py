@@ -445,8 +445,10 @@ class PseudoArclength:
         rtol = self.residual_tolerance
         itol = opts.tolerance * max(h_ref, opts.min_step)
         dx = math.inf
+        linearize = self.problem.linearize
         for it in range(opts.max_iterations + 1):
-            lin = self.linearize(q, lam, counters)
+            counters.linearizations += 1  # (self.linearize, inline: twice per point)
+            lin = linearize(q, lam)
             step = self._correction(base, h, border, q, lam, lin, it, counters)
             if isinstance(step, str):
                 return CorrectorResult(False, iterations=it, reason=step)
@@ -534,18 +536,25 @@ class PseudoArclength:
             return None
         # det M = α ⟨border, τ⟩ with α the orientation-relative determinant of [K R_λ]:
         # sign(α) is the branch-point test function, independent of the border used.
-        tq, tl, along = self.metric.unit_along(sol.x, sol.y[0], border_q, border_l)
+        # the reaction's rate from its gradient in the same pass where it has one (the
+        # sum Linearization.reaction_rate makes, reassociated), else reaction_rate()
+        grad = lin.reaction_gradient
+        fused = (type(grad) is np.ndarray and grad.dtype == np.float64
+                 and grad.shape == sol.x.shape and math.isfinite(lin.reaction))
+        tq, tl, along, rate = self.metric.unit_along(sol.x, sol.y[0], border_q, border_l,
+                                                     grad if fused else None)
         if orient is not None and orient(tq, tl) < 0:
-            tq, tl, along = -tq, -tl, -along
+            tq, tl, along, rate = -tq, -tl, -along, -rate
         det_sign = int(sol.det_sign * (1 if along > 0 else -1))
+        rate = (rate + float(lin.reaction_dlam) * tl if fused else
+                reaction_rate(self.problem, lin, q, lam, tq, tl, self.scales.length,
+                              self.scales.lam))
         eig, vecs = self.eigenpairs(lin.tangent, fact, n_eigenvalues, guess, counters)
         energies = {} if lin.energies is None else dict(lin.energies)
         if energies and "total" not in energies:
             raise KeyError("a Linearization's energies must contain 'total'")
         return Point(q=np.array(q, dtype=float), lam=float(lam), tq=tq, tl=float(tl),
-                     reaction=float(lin.reaction),
-                     reaction_rate=reaction_rate(self.problem, lin, q, lam, tq, tl,
-                                                   self.scales.length, self.scales.lam),
+                     reaction=float(lin.reaction), reaction_rate=rate,
                      energies=energies, values={} if lin.values is None else dict(lin.values),
                      inertia=int(fact.negative_count), det_sign=det_sign,
                      eigenvalues=eig, eigenvectors=vecs, newton_iterations=int(iterations),

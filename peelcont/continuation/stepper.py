@@ -295,7 +295,7 @@ class Stepper:
         out (:meth:`_fail`)."""
         st, opts = self.state, self.options
         cur = st.current
-        local = Counters()
+        local = Counters.zero()
         trial = _Trial(h=st.next_step)
         for attempt in range(opts.max_retries + 1):
             if attempt:
@@ -581,7 +581,10 @@ class Stepper:
         st = self.state
         event = found.end_event
         if event is None:
-            event = next((ev for ev in self._conditions if ev(end) > 0), None)
+            for ev in self._conditions:
+                if ev(end) > 0:
+                    event = ev
+                    break
         if event is None:
             event = next((ev for ev in found.fired if ev.terminal), None)
         if event is not None:
