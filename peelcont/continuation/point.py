@@ -76,6 +76,21 @@ class Point:
     deflated: int = 0
     values: dict = field(default_factory=dict)
 
+    @classmethod
+    def solved(cls, *, q, lam, tq, tl, reaction, reaction_rate, energies, inertia, det_sign,
+               eigenvalues, eigenvectors, newton_iterations, step, arc_length,
+               factorization, deflated, values) -> "Point":
+        """A point with every field given, filled into the instance dict (the engine makes
+        one per solved state; the generated ``__init__`` costs twice as much)."""
+        p = cls.__new__(cls)
+        p.__dict__.update(q=q, lam=lam, tq=tq, tl=tl, reaction=reaction,
+                          reaction_rate=reaction_rate, energies=energies, inertia=inertia,
+                          det_sign=det_sign, eigenvalues=eigenvalues,
+                          eigenvectors=eigenvectors, newton_iterations=newton_iterations,
+                          step=step, arc_length=arc_length, factorization=factorization,
+                          deflated=deflated, values=values)
+        return p
+
     @property
     def stable(self) -> bool:
         """Stable iff K_qq is positive definite: no negative eigenvalue (theory §8)."""

@@ -553,13 +553,14 @@ class PseudoArclength:
         energies = {} if lin.energies is None else dict(lin.energies)
         if energies and "total" not in energies:
             raise KeyError("a Linearization's energies must contain 'total'")
-        return Point(q=np.array(q, dtype=float), lam=float(lam), tq=tq, tl=float(tl),
-                     reaction=float(lin.reaction), reaction_rate=rate,
-                     energies=energies, values={} if lin.values is None else dict(lin.values),
-                     inertia=int(fact.negative_count), det_sign=det_sign,
-                     eigenvalues=eig, eigenvectors=vecs, newton_iterations=int(iterations),
-                     step=float(step), arc_length=float(arc_length),
-                     factorization=fact.method, deflated=int(sol.deflated))
+        return Point.solved(
+            q=np.array(q, dtype=float), lam=float(lam), tq=tq, tl=float(tl),
+            reaction=float(lin.reaction), reaction_rate=rate, energies=energies,
+            values={} if lin.values is None else dict(lin.values),
+            inertia=int(fact.negative_count), det_sign=det_sign, eigenvalues=eig,
+            eigenvectors=vecs, newton_iterations=int(iterations), step=float(step),
+            arc_length=float(arc_length), factorization=fact.method,
+            deflated=int(sol.deflated))
 
     def eigenpairs(self, ab, fact, n_eigenvalues: int, guess, counters: Counters,
                    second_guess=None):

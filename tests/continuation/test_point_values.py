@@ -8,6 +8,7 @@ import numpy as np
 
 from peelcont.continuation import Branch, ContinuationOptions, continuation
 from peelcont.continuation.fields import POINT_FIELDS, descriptions
+from peelcont.continuation.point import Point
 from tests.continuation.test_checkpoint import assert_identical
 from tests.problems.multi_fold import MultiFold
 
@@ -59,3 +60,12 @@ def test_values_survive_a_checkpoint(tmp_path):
                            ContinuationOptions(lambda_max=6.0, state_stride=1, **opts),
                            resume=ck)
     assert_identical(reference, resumed)
+
+
+def test_a_solved_point_has_every_field_the_dataclass_has():
+    """Point.solved (the engine's constructor) takes each field of Point, by name, and
+    gives the point Point(...) gives: a field added to Point and not to solved fails."""
+    values = {f.name: object() for f in dataclasses.fields(Point)}
+    a, b = Point.solved(**values), Point(**values)
+    assert a.__dict__.keys() == b.__dict__.keys()
+    assert all(a.__dict__[k] is b.__dict__[k] for k in a.__dict__)
