@@ -35,18 +35,27 @@ _DH = np.array([6 * _T**2 - 6 * _T, 3 * _T**2 - 4 * _T + 1,
 #: The same tables as Python floats, node by node: scalar arithmetic on three nodes is
 #: several times faster than numpy's on arrays of three (this runs once per step).
 _NODES = tuple(zip(_W.tolist(), *(row.tolist() for row in _H), *(row.tolist() for row in _DH)))
+# (weight, H0..H3, H0′..H3′ at each node, for hermite_work)
+_W0, _A0, _B0, _C0, _D0, _E0, _F0, _G0, _H0 = _NODES[0]
+_W1, _A1, _B1, _C1, _D1, _E1, _F1, _G1, _H1 = _NODES[1]
+_W2, _A2, _B2, _C2, _D2, _E2, _F2, _G2, _H2 = _NODES[2]
 
 
 def hermite_work(f0, df0, f1, df1, g0, dg0, g1, dg1, h) -> float:
-    """∫ f dg over one step of length h from end values and σ-derivatives."""
+    """∫ f dg over one step of length h from end values and σ-derivatives: at each Gauss
+    node w (f · dg/dσ) with f = H0 f0 + H1 h f0′ + H2 f1 + H3 h f1′ and dg/dσ = (H0′ g0 +
+    H2′ g1)/h + H1′ g0′ + H3′ g1′ (:data:`_NODES`, written out: this runs once per
+    step)."""
     if h == 0.0:
         return 0.0
     a, b = h * df0, h * df1
     total = 0.0
-    for w, h0, h1, h2, h3, d0, d1, d2, d3 in _NODES:
-        f = h0 * f0 + h1 * a + h2 * f1 + h3 * b
-        dg = (d0 * g0 + d2 * g1) / h + d1 * dg0 + d3 * dg1
-        total += w * (f * dg)
+    total += _W0 * ((_A0 * f0 + _B0 * a + _C0 * f1 + _D0 * b)
+                    * ((_E0 * g0 + _G0 * g1) / h + _F0 * dg0 + _H0 * dg1))
+    total += _W1 * ((_A1 * f0 + _B1 * a + _C1 * f1 + _D1 * b)
+                    * ((_E1 * g0 + _G1 * g1) / h + _F1 * dg0 + _H1 * dg1))
+    total += _W2 * ((_A2 * f0 + _B2 * a + _C2 * f1 + _D2 * b)
+                    * ((_E2 * g0 + _G2 * g1) / h + _F2 * dg0 + _H2 * dg1))
     return float(h * total)
 
 
