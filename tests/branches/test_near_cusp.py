@@ -57,7 +57,8 @@ def test_both_close_folds_and_the_snap_off_are_found(branch):
 def test_the_snap_off_fold_agrees_with_a_trace_that_resolves_the_pair(branch, monkeypatch):
     folds = [f for f in branch.special("fold") if f.lam < 10]
     separation = folds[1].arc_length - folds[0].arc_length
-    monkeypatch.setattr(stepper_module, "examine", lambda a, b, ctx: Examination("none"))
+    monkeypatch.setattr(stepper_module, "examine",
+                        lambda a, b, ctx, cosine=None: Examination("none"))
     ref = _trace('continuation.stop="snap-off"', max_step=separation / 4)
     assert ref.counters.fold_pairs == 0
     assert ref.snap_off is not None and ref.snap_off.status == "located"
