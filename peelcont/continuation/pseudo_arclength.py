@@ -447,7 +447,7 @@ class PseudoArclength:
         dx = math.inf
         linearize = self.problem.linearize
         for it in range(opts.max_iterations + 1):
-            counters.linearizations += 1  # (self.linearize, inline: twice per point)
+            counters.linearizations += 1  # (self.linearize, inline in the hot loop)
             lin = linearize(q, lam)
             step = self._correction(base, h, border, q, lam, lin, it, counters)
             if isinstance(step, str):

@@ -66,9 +66,12 @@ class History:
     _chunk: np.ndarray | None = field(default=None, repr=False, compare=False)
     _used: int = field(default=0, repr=False, compare=False)
     _where: dict = field(default_factory=dict, repr=False, compare=False)  # i -> chunk, row
-    #: how many of the stored states (all of them, or the usual case fails) are, in
-    #: ascending index, consecutive rows of one chunk (see :meth:`take_states`)
+    #: the stored states known to be, in ascending index, the consecutive rows of one
+    #: chunk from the first one's (index ``_first``) on: how many, and the last index
+    #: (:meth:`take_states` hands them over without a check when that is all of them)
     _in_order: int = field(default=0, repr=False, compare=False)
+    _first: int = field(default=-1, repr=False, compare=False)
+    _last: int = field(default=-1, repr=False, compare=False)
 
     SCALARS = ("lam", "reaction", "arc_length", "tangent_lambda", "reaction_rate", "step",
                "work")

@@ -689,7 +689,7 @@ class _Solved:
     h: float
     measure: object
     found: _Found
-    context: object = None
+    context: object
 
 
 def _merged(points: list, new: list) -> list:

@@ -195,20 +195,18 @@ def _small_factor(S, scale):
 
 
 def _small_apply(S, rhs, sign):
-    """S⁻¹ rhs for the small system of :func:`_small_factor` (nan where it is not finite
-    or singular to LAPACK)."""
+    """S⁻¹ rhs for the small system of :func:`_small_factor` with the ``sign`` it found:
+    nan where S is not finite, or (larger than 1 × 1) where the sign is 0 (singular to
+    LAPACK)."""
     m = S.shape[0]
     if m == 1:
         if not np.isfinite(S[0, 0]):
             return np.full(m, np.nan)
         with np.errstate(divide="ignore", invalid="ignore"):
             return rhs / S[0, 0]
-    if sign == 0 and not np.all(np.isfinite(S)):
+    if sign == 0:
         return np.full(m, np.nan)
-    try:
-        return np.linalg.solve(S, rhs)
-    except np.linalg.LinAlgError:
-        return np.full(m, np.nan)
+    return np.linalg.solve(S, rhs)
 
 
 def _elimination(fact, B, C, E, F, G, p):
