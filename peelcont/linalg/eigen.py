@@ -40,7 +40,9 @@ from peelcont.linalg.block_product import _matvec5, matvec_rows
 from peelcont.linalg.certify import certify_lowest
 from peelcont.linalg.lanczos import TOLERANCE, certified_shift, lanczos_eigenpairs, ritz_start
 from peelcont.linalg.ldlt import ldlt_factor_banded
-from peelcont.linalg.subspace import GUARD_VECTORS, warm_eigenpairs
+from peelcont.linalg.subspace import (BAND, GUARD_VECTORS, MAX_ITERATIONS, RESIDUAL_FLOOR,
+                                      ROW_SHIFT_FRACTION, block_inverse_iteration, ritz_rows,
+                                      warm_eigenpairs)
 
 #: Below this size LAPACK is as fast and Lanczos has too little room.
 LANCZOS_MIN_SIZE = 60
@@ -332,21 +334,59 @@ def factored_lowest_eigenpairs(fact, k: int, *, guess=None, second_guess=None, c
         guess = None
     if second_guess is guess or (second_guess is not None and second_guess.shape[0] == 0):
         second_guess = None
+    rejected = 0
+    if guess is not None and _direct(fact, k):
+        warm = _warm_direct(fact, k, guess)
+        if warm is not None:
+            values, vectors, rows, iterations = warm
+            return _counted(counts, "warm", iterations, values,
+                            rows if with_guards else vectors)
+        rejected, guess = 1, None  # (tried: on with the second guess, as _lowest would)
     return _lowest(ab, k, fact.lt, fact.negative_count, guess, second_guess, fact.norm,
-                   counts, with_guards, checked=True)
+                   counts, with_guards, checked=True, rejected=rejected)
+
+
+def _direct(fact, k) -> bool:
+    """Whether the warm start of ``fact``'s matrix can go straight to the block iteration
+    (:func:`_warm_direct`): an iterative size, the iteration's own half-bandwidth, and the
+    factor and matrix as the iteration takes them (C-contiguous float64)."""
+    ab, lt = fact.ab, fact.lt
+    return (_iterative(ab, k) and ab.shape[0] == BAND + 1 and ab.shape[1] > 2 * BAND
+            and ab.dtype == np.float64 and ab.flags.c_contiguous
+            and lt.dtype == np.float64 and lt.flags.c_contiguous)
+
+
+def _warm_direct(fact, k, guess):
+    """The warm start of :func:`_lowest` from ``guess`` with the factor of K as the
+    origin, without the layers between: (values, vectors, rows, iterations) of the
+    certified pairs, or None where the iteration does not converge or its pairs are not
+    certified. The same calls on the same inputs as :func:`warm_eigenpairs` and
+    :func:`~peelcont.linalg.certify.certify_lowest` make there: the same bits."""
+    ab, norm = fact.ab, float(fact.norm)
+    (status, theta, V, residual, iterations, tau, tau_count, tau_growth,
+     _) = block_inverse_iteration(ab, norm, (fact.lt, 0.0, int(fact.negative_count)), guess,
+                                  int(k), float(TOLERANCE), RESIDUAL_FLOOR * norm,
+                                  MAX_ITERATIONS, ROW_SHIFT_FRACTION)
+    if status != 0:
+        return None
+    values, vectors, residuals, _, rows = ritz_rows(theta, V, residual, k)
+    if not certify_lowest(ab, values, residuals, float(theta[k]), norm, tau, tau_count,
+                          tau_growth):
+        return None
+    return values, vectors, rows, int(iterations)
 
 
 def _lowest(ab, k, lt, negative, guess, second_guess, norm, counts, with_guards,
-            checked=False):
+            checked=False, rejected=0):
     """:func:`lowest_eigenpairs` of checked inputs; ``second_guess`` is tried (checked
-    only then, unless ``checked``) where ``guess`` gives no certified result."""
+    only then, unless ``checked``) where ``guess`` gives no certified result;
+    ``rejected`` starts guesses already tried and rejected."""
     n = ab.shape[1]
     if k <= 0:
         return np.empty(0), np.empty((0, n))
     if not _iterative(ab, k):
         return _counted(counts, "dense", 0, *_lapack(ab, k, vectors=True))
     origin = _origin(ab, lt, negative, norm)
-    rejected = 0
     for method, start in (("warm", guess), ("second_guess", second_guess)):
         if start is None:
             continue

@@ -477,6 +477,15 @@ def warm_eigenpairs(ab, k, guess, origin, norm, tol, max_iter=MAX_ITERATIONS):
                                        ROW_SHIFT_FRACTION)
     if status != 0:
         return None
+    values, vectors, residuals, guards, rows = ritz_rows(theta, V, residual, k)
+    return SubspaceResult(values, vectors, residuals, float(theta[k]), int(iterations),
+                          shifts, tau, tau_count, tau_growth, guards, rows)
+
+
+def ritz_rows(theta, V, residual, k):
+    """(values, vectors, residuals, guards, rows) of a converged block iteration's
+    Ritz values ``theta``, block ``V`` and residuals, as :class:`SubspaceResult` has
+    them: the k wanted pairs in ascending order, the kept guard rows after them."""
     values, vectors, residuals = theta[:k], V[:k], residual[:k]
     guards, rows = V[k:k + KEPT_GUARDS], V[:k + KEPT_GUARDS]
     th = values.tolist()
@@ -484,5 +493,4 @@ def warm_eigenpairs(ab, k, guess, origin, norm, tol, max_iter=MAX_ITERATIONS):
         order = np.argsort(values, kind="stable")
         values, vectors, residuals = values[order], vectors[order], residuals[order]
         rows = np.concatenate((vectors, guards))
-    return SubspaceResult(values, vectors, residuals, float(theta[k]), int(iterations),
-                          shifts, tau, tau_count, tau_growth, guards, rows)
+    return values, vectors, residuals, guards, rows
