@@ -165,7 +165,7 @@ class Event(ABC):
         """:meth:`crossed` from ψ(a) = fa and ψ(b) = fb."""
         if not (math.isfinite(fa) and math.isfinite(fb)):
             return False
-        if _sign(fa) * _sign(fb) >= 0:
+        if not (fa < 0.0 < fb or fb < 0.0 < fa):  # (no strict sign change)
             return False
         if max(abs(fa), abs(fb)) <= self.noise(a, b):
             return False
@@ -192,6 +192,9 @@ class FoldEvent(Event):
     def __call__(self, point) -> float:
         return point.tl
 
+    def crossed(self, a, b) -> bool:
+        return self._crossed_values(a, b, a.tl, b.tl)  # (ψ without its calls)
+
     def noise(self, a, b) -> float:
         return 1e-14
 
@@ -206,6 +209,9 @@ class ReactionExtremumEvent(Event):
 
     def __call__(self, point) -> float:
         return point.reaction_rate
+
+    def crossed(self, a, b) -> bool:
+        return self._crossed_values(a, b, a.reaction_rate, b.reaction_rate)
 
     def noise(self, a, b) -> float:
         # a reaction that is constant up to rounding (e.g. zero on a detached strip)

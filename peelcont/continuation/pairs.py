@@ -90,7 +90,8 @@ def dip(metric, a, s0, p0, s1, p1, c1=None):
     """(σ₁, σ₂): the two zeros of the interpolated dλ/dσ between the solved points p0
     (at σ = s0 from a) and p1 (at s1, ``c1`` = ⟨t_a, t_p1⟩_W if known) whose end rates
     have the same sign, or None."""
-    d0, d1 = lambda_rate(metric, a, p0), lambda_rate(metric, a, p1, c1)
+    d0 = p0.tl if p0 is a else lambda_rate(metric, a, p0)  # (⟨t_a, t_a⟩ = 1)
+    d1 = lambda_rate(metric, a, p1, c1)
     if not (math.isfinite(d0) and math.isfinite(d1)) or d0 * d1 <= 0.0:
         return None
     roots, extremum = slope_roots(s0, p0.lam, d0, s1, p1.lam, d1)
