@@ -78,6 +78,17 @@ eigen_widened, eigen_fallback : int
             if value:
                 mine[name] += value
 
+    def plus(self, other: "Counters") -> "Counters":
+        """A new Counters with the sums, this one unchanged (a commit replaces the run's
+        counters, so that an interrupted commit leaves the old ones as they were)."""
+        sums = dict(self.__dict__)
+        for name, value in other.__dict__.items():
+            if value:
+                sums[name] += value
+        new = Counters.__new__(Counters)
+        new.__dict__.update(sums)
+        return new
+
     def copy(self) -> "Counters":
         new = Counters.__new__(Counters)
         new.__dict__.update(self.__dict__)

@@ -236,6 +236,8 @@ class Stepper:
 
     @property
     def counters(self) -> Counters:
+        """The run's counters so far (each accepted step replaces them: read them again
+        after stepping on)."""
         return self.state.counters
 
     @property
@@ -552,22 +554,24 @@ class Stepper:
         commit is undone before it propagates, so the state is never half-committed
         (cheaper than swapping the SIGINT handler at every point)."""
         st, opts = self.state, self.options
-        i_new = st.n_points
-        keep = keep_state or (i_new % opts.state_stride == 0)
-        n_before = len(st.history)
+        n_before = len(st.history)  # (the new point's index)
+        keep = keep_state or (n_before % opts.state_stride == 0)
+        # (the counters and lists are replaced, never changed in place: the saved ones
+        # are the state before the commit)
         saved = (st.special_points, st.recent, st.mu_max, st.next_step, st.reaction_scale,
-                 st.counters.copy(), st.spent)
+                 st.counters, st.spent)
         try:
             st.history.append(end, work_end, keep_state=keep)
             st.special_points = _merged(st.special_points, specials)
             st.recent = (st.recent + [end])[-RECENT:]
-            if end.stable and end.eigenvalues.size:
+            if end.eigenvalues.size and end.stable:
                 st.mu_max = max(st.mu_max, float(end.eigenvalues[0]))
             st.next_step = next_h
             if math.isfinite(end.reaction):
                 st.reaction_scale = max(st.reaction_scale, abs(float(end.reaction)))
-            st.counters.add(local)
-            st.spent = st.spent + [ev.kind for ev in fired if ev.once]
+            st.counters = st.counters.plus(local)
+            if fired:
+                st.spent = st.spent + [ev.kind for ev in fired if ev.once]
         except KeyboardInterrupt:
             st.history.truncate(n_before)
             (st.special_points, st.recent, st.mu_max, st.next_step, st.reaction_scale,
