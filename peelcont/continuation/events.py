@@ -415,7 +415,7 @@ class LambdaBoundEvent(Event):
         return point.lam - self.bound
 
     def crossed(self, a, b) -> bool:
-        fa, fb = self(a), self(b)
+        fa, fb = a.lam - self.bound, b.lam - self.bound  # (ψ without its calls)
         return (fa < 0 <= fb) if self.direction > 0 else (fa > 0 >= fb)
 
 

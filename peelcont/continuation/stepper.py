@@ -534,7 +534,8 @@ class Stepper:
             sp.work = w_cur + segment_work(cur, sp.point, sp.sigma, algo.metric, kind)
         self._pending_spent = []
         local.ripple_extrema += found.ripples
-        specials = found.specials + self._minima(cur, end, solved.context)
+        specials = (found.specials + self._minima(cur, end, solved.context)
+                    if self._minima_events else found.specials)
         found.fired.extend(self._pending_spent)
         for sp in specials:
             sp.point = None  # done with it: a branch may have hundreds of special points

@@ -311,8 +311,10 @@ class PeelingProblem(ContinuationProblem):
             self._end_offset = (length, self._dof_source(self.mesh.dof(-1, UX)),
                                 self._dof_source(UX))
         length, right, left = self._end_offset
-        return float(length + self._dof_value(point, right) - self._dof_value(point, left)
-                     - 0.5 * self.h)
+        q, lam = point.q, point.lam  # each u_x from q, λ or a prescribed 0 (_dof_source)
+        x_right = q[right] if right >= 0 else (lam if right == -1 else 0.0)
+        x_left = q[left] if left >= 0 else (lam if left == -1 else 0.0)
+        return float(length + x_right - x_left - 0.5 * self.h)
 
     def _dof_source(self, dof: int) -> int:
         """Where a nodal DOF's value comes from: its index in q (>= 0), λ (−1) or a
@@ -320,12 +322,6 @@ class PeelingProblem(ContinuationProblem):
         if dof == self.control.driven:
             return -1
         return int(self.free_of[dof]) if self.free_of[dof] >= 0 else -2
-
-    @staticmethod
-    def _dof_value(point, source: int) -> float:
-        if source >= 0:
-            return float(point.q[source])
-        return float(point.lam) if source == -1 else 0.0
 
     def _detached(self, point) -> bool:
         """The ``detached`` condition of a solved point, from its stored energies and
