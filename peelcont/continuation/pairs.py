@@ -125,6 +125,10 @@ class Examination:
     samples: int = 0
 
 
+#: The examination of the usual step, whose interpolant has no dip (read, never changed).
+_NO_DIP = Examination("none")
+
+
 def examine(a, b, ctx, cosine=None) -> Examination:
     """Examine the step a → b (b solved from a with step b.step; ``cosine`` = ⟨t_a, t_b⟩_W
     if known) for a fold pair: solve the branch at the interpolated dλ/dσ's deepest
@@ -151,4 +155,4 @@ def examine(a, b, ctx, cosine=None) -> Examination:
             suspect = dip(metric, a, s0, p0, s1, p1)
             if suspect is not None:
                 break
-    return Examination("none", samples=samples)
+    return _NO_DIP if samples == 0 else Examination("none", samples=samples)

@@ -337,7 +337,8 @@ class Stepper:
         if rejection is not None:
             return trial.reject(rejection.reason, rejection.step,
                                 point if rejection.on_branch else inside)
-        point = self._with_eigenpairs(point, res, h, local)
+        if self.options.n_eigenvalues > 0:
+            point = self._with_eigenpairs(point, res, h, local)
         ctx = LocationContext(algo, local, self.options)
         refine = can_refine(h, self.options) and trial.refinements < MAX_REFINEMENTS
         pair = self._fold_pair(cur, point, ctx, m.cosine)
