@@ -340,7 +340,6 @@ class Stepper:
         if self.options.n_eigenvalues > 0:
             point = self._with_eigenpairs(point, res, h, local)
         ctx = LocationContext(algo, local, self.options)
-        refine = can_refine(h, self.options) and trial.refinements < MAX_REFINEMENTS
         pair = self._fold_pair(cur, point, ctx, m.cosine)
         if pair is not None and pair.verdict == "pair":
             # two folds inside the step: retry up to the state between them, so that
@@ -348,14 +347,14 @@ class Stepper:
             local.fold_pairs += 1
             return trial.reject(f"fold pair inside the step: dlambda/ds changes sign at "
                                 f"sigma = {pair.sigma:.6g} of {h:.6g}", pair.sigma, point)
-        if (pair is not None and pair.verdict == "ambiguous" and refine
+        if (pair is not None and pair.verdict == "ambiguous" and self._may_refine(h, trial)
                 and not self._ambiguity_persists()):
             trial.refinements += 1
             return trial.reject("refining: the interpolated dlambda/ds dips below zero "
                                 "inside the step", cut(h), inside)
         found = self._special_points(cur, point, ctx)
-        unresolved = [sp for sp in found.specials if not sp.located]
-        if unresolved and refine:
+        unresolved = [sp for sp in found.specials if not sp.located] if found.specials else ()
+        if unresolved and self._may_refine(h, trial):
             # a special point that cannot be located in this step (two crossings, a jump
             # of the test function: an unresolved fold) → resolve it better
             trial.refinements += 1
@@ -371,6 +370,10 @@ class Stepper:
                        "%s (lambda %.10g to %.10g)", why, cur.lam, point.lam)
             found.specials.append(_bracketed("fold", cur, point, why))
         return _Solved(point, h, m, found, ctx)
+
+    def _may_refine(self, h: float, trial: "_Trial") -> bool:
+        """Whether the step h may still be cut to resolve what it holds better."""
+        return can_refine(h, self.options) and trial.refinements < MAX_REFINEMENTS
 
     def _ambiguity_persists(self) -> bool:
         """Whether the step that ended at the current point was accepted as a possible
@@ -404,7 +407,7 @@ class Stepper:
         n = self.options.n_eigenvalues
         if n <= 0:
             return point
-        cur = self.state.current
+        cur = self.state.recent[-1]
         return self.algorithm.add_eigenpairs(
             point, res, n, extrapolated_eigenvectors(self.state.recent, h), local,
             second_guess=cur.eigenvectors if cur.eigenvectors.size else None)
@@ -591,7 +594,7 @@ class Stepper:
                 if ev(end) > 0:
                     event = ev
                     break
-        if event is None:
+        if event is None and found.fired:
             event = next((ev for ev in found.fired if ev.terminal), None)
         if event is not None:
             done, message = event.stop_reason, event.message()
