@@ -118,6 +118,9 @@ class Stepper:
         self.algorithm = PseudoArclength(problem, self.options)
         self._given_events = list(events)
         self._noise_memo = (None, 0.0)  # (point, its reaction noise): see _reaction_noise
+        #: whether the run writes checkpoints (:meth:`_checkpoint`)
+        self._checkpointing = bool(self.options.checkpoint_path) and \
+            self.options.checkpoint_every > 0
         self._build_events()
         self.state = _state if _state is not None else self._start()
 
@@ -601,7 +604,8 @@ class Stepper:
         elif st.counters.steps >= self.options.max_steps:
             done, message = "max_steps", "the maximum number of steps is reached"
         else:
-            self._checkpoint()
+            if self._checkpointing:
+                self._checkpoint()
             return
         st.status, st.stop_reason, st.message = "finished", done, message
         st.history.keep_state(st.n_points - 1, end.q)
@@ -610,7 +614,7 @@ class Stepper:
 
     def _checkpoint(self, force: bool = False):
         opts = self.options
-        if not opts.checkpoint_path or opts.checkpoint_every <= 0:
+        if not self._checkpointing:
             return
         if force or self.state.counters.steps % opts.checkpoint_every == 0:
             save_checkpoint(opts.checkpoint_path, self.state, opts, self.problem)
