@@ -193,7 +193,8 @@ class FoldEvent(Event):
         return point.tl
 
     def crossed(self, a, b) -> bool:
-        return self._crossed_values(a, b, a.tl, b.tl)  # (ψ without its calls)
+        fa, fb = a.tl, b.tl  # (ψ without its calls; most steps: no sign change)
+        return (fa < 0.0 < fb or fb < 0.0 < fa) and self._crossed_values(a, b, fa, fb)
 
     def noise(self, a, b) -> float:
         return 1e-14
@@ -211,7 +212,8 @@ class ReactionExtremumEvent(Event):
         return point.reaction_rate
 
     def crossed(self, a, b) -> bool:
-        return self._crossed_values(a, b, a.reaction_rate, b.reaction_rate)
+        fa, fb = a.reaction_rate, b.reaction_rate
+        return (fa < 0.0 < fb or fb < 0.0 < fa) and self._crossed_values(a, b, fa, fb)
 
     def noise(self, a, b) -> float:
         # a reaction that is constant up to rounding (e.g. zero on a detached strip)

@@ -278,14 +278,15 @@ class Stepper:
         RuntimeError
             If the stepper is not running.
         """
-        if self.status != "running":
-            raise RuntimeError(f"step() on a stepper with status {self.status!r}")
+        st = self.state  # (its fields, not the properties: this runs at every point)
+        if st.status != "running":
+            raise RuntimeError(f"step() on a stepper with status {st.status!r}")
         t0 = time.perf_counter()
         try:
             self._step_impl()
         finally:
-            self.state.wall_time += time.perf_counter() - t0
-        return self.point
+            st.wall_time += time.perf_counter() - t0
+        return st.recent[-1] if st.recent else None
 
     def _fail(self, local: Counters, message: str):
         st = self.state
@@ -750,7 +751,7 @@ def continuation(problem, options: ContinuationOptions | None = None, *, progres
     try:
         stepper = (Stepper.resume(problem, resume, options, events=events) if resume
                    else Stepper(problem, options, events=events))
-        while stepper.status == "running":
+        while stepper.state.status == "running":
             stepper.step()
             if progress is not None:
                 progress(stepper.progress())
