@@ -40,9 +40,7 @@ from peelcont.linalg.block_product import _matvec5, matvec_rows
 from peelcont.linalg.certify import certify_lowest
 from peelcont.linalg.lanczos import TOLERANCE, certified_shift, lanczos_eigenpairs, ritz_start
 from peelcont.linalg.ldlt import ldlt_factor_banded
-from peelcont.linalg.subspace import (BAND, GUARD_VECTORS, MAX_ITERATIONS, RESIDUAL_FLOOR,
-                                      ROW_SHIFT_FRACTION, block_inverse_iteration, ritz_rows,
-                                      warm_eigenpairs)
+from peelcont.linalg.subspace import BAND, GUARD_VECTORS, warm_eigenpairs, warm_prepared
 
 #: Below this size LAPACK is as fast and Lanczos has too little room.
 LANCZOS_MIN_SIZE = 60
@@ -358,22 +356,15 @@ def _direct(fact, k) -> bool:
 
 def _warm_direct(fact, k, guess):
     """The warm start of :func:`_lowest` from ``guess`` with the factor of K as the
-    origin, without the layers between: (values, vectors, rows, iterations) of the
-    certified pairs, or None where the iteration does not converge or its pairs are not
-    certified. The same calls on the same inputs as :func:`warm_eigenpairs` and
-    :func:`~peelcont.linalg.certify.certify_lowest` make there: the same bits."""
-    ab, norm = fact.ab, float(fact.norm)
-    (status, theta, V, residual, iterations, tau, tau_count, tau_growth,
-     _) = block_inverse_iteration(ab, norm, (fact.lt, 0.0, int(fact.negative_count)), guess,
-                                  int(k), float(TOLERANCE), RESIDUAL_FLOOR * norm,
-                                  MAX_ITERATIONS, ROW_SHIFT_FRACTION)
-    if status != 0:
+    origin, without its input conversions (:func:`_direct` says they are not needed):
+    (values, vectors, rows, iterations) of the certified pairs, or None where the
+    iteration does not converge or its pairs are not certified. The same iteration and
+    certificate on the same inputs as there: the same bits."""
+    origin = (fact.lt, 0.0, int(fact.negative_count))
+    warm = warm_prepared(fact.ab, k, guess, origin, fact.norm, TOLERANCE)
+    if warm is None or not _certified(fact.ab, warm, fact.norm):
         return None
-    values, vectors, residuals, _, rows = ritz_rows(theta, V, residual, k)
-    if not certify_lowest(ab, values, residuals, float(theta[k]), norm, tau, tau_count,
-                          tau_growth):
-        return None
-    return values, vectors, rows, int(iterations)
+    return warm.values, warm.vectors, warm.rows, warm.iterations
 
 
 def _lowest(ab, k, lt, negative, guess, second_guess, norm, counts, with_guards,

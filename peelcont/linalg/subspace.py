@@ -471,21 +471,20 @@ def warm_eigenpairs(ab, k, guess, origin, norm, tol, max_iter=MAX_ITERATIONS):
             lt = np.zeros((n, BAND + 1))
             lt[:, :kd1] = origin[0]
             origin = (lt,) + origin[1:]
+    return warm_prepared(ab, k, guess, origin, norm, tol, max_iter)
+
+
+def warm_prepared(ab, k, guess, origin, norm, tol, max_iter=MAX_ITERATIONS):
+    """:func:`warm_eigenpairs` of inputs as the iteration takes them: ``ab`` of
+    half-bandwidth :data:`BAND` and n > 2 BAND, ``guess`` and the origin's factor
+    C-contiguous float64 (a caller whose inputs are its own, the engine's factorization,
+    skips the conversions)."""
     (status, theta, V, residual, iterations, tau, tau_count, tau_growth,
      shifts) = block_inverse_iteration(ab, float(norm), origin, guess, int(k), float(tol),
                                        RESIDUAL_FLOOR * float(norm), int(max_iter),
                                        ROW_SHIFT_FRACTION)
     if status != 0:
         return None
-    values, vectors, residuals, guards, rows = ritz_rows(theta, V, residual, k)
-    return SubspaceResult(values, vectors, residuals, float(theta[k]), int(iterations),
-                          shifts, tau, tau_count, tau_growth, guards, rows)
-
-
-def ritz_rows(theta, V, residual, k):
-    """(values, vectors, residuals, guards, rows) of a converged block iteration's
-    Ritz values ``theta``, block ``V`` and residuals, as :class:`SubspaceResult` has
-    them: the k wanted pairs in ascending order, the kept guard rows after them."""
     values, vectors, residuals = theta[:k], V[:k], residual[:k]
     guards, rows = V[k:k + KEPT_GUARDS], V[:k + KEPT_GUARDS]
     th = values.tolist()
@@ -493,4 +492,5 @@ def ritz_rows(theta, V, residual, k):
         order = np.argsort(values, kind="stable")
         values, vectors, residuals = values[order], vectors[order], residuals[order]
         rows = np.concatenate((vectors, guards))
-    return values, vectors, residuals, guards, rows
+    return SubspaceResult(values, vectors, residuals, float(theta[k]), int(iterations),
+                          shifts, tau, tau_count, tau_growth, guards, rows)
