@@ -73,16 +73,14 @@ eigen_widened, eigen_fallback : int
         return _ZERO.copy()
 
     def add(self, other: "Counters") -> None:
-        mine = self.__dict__
-        for name, value in other.__dict__.items():  # (a step's counts are mostly zeros)
-            if value:
-                mine[name] += value
+        """Add ``other``'s counts to these (:meth:`plus`, in place)."""
+        self.__dict__.update(self.plus(other).__dict__)
 
     def plus(self, other: "Counters") -> "Counters":
         """A new Counters with the sums, this one unchanged (a commit replaces the run's
         counters, so that an interrupted commit leaves the old ones as they were)."""
         sums = dict(self.__dict__)
-        for name, value in other.__dict__.items():
+        for name, value in other.__dict__.items():  # (a step's counts are mostly zeros)
             if value:
                 sums[name] += value
         new = Counters.__new__(Counters)
