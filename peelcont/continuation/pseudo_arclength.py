@@ -34,7 +34,8 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from peelcont.continuation.arclength import ArcLengthMetric, max_abs_or_nan
+from peelcont.continuation.arclength import (ArcLengthMetric, _border_dot, _weighted_dot,
+                                             max_abs_or_nan)
 from peelcont.continuation.counters import Counters
 from peelcont.continuation.point import Point
 from peelcont.continuation.problem import reaction_rate
@@ -441,27 +442,48 @@ class PseudoArclength:
         opts = self.options
         if q is None:
             q, lam = self.predict(base, h)
-        border = self.metric.border(base.tq, base.tl)
+        metric = self.metric
+        border = c, d = metric.border(base.tq, base.tl)
+        w2, wl2, q0, lam0 = metric.w2, metric.wl2, base.q, base.lam
         rtol = self.residual_tolerance
         itol = opts.tolerance * max(h_ref, opts.min_step)
+        floor = ROUNDING_FLOOR * _EPS
         dx = math.inf
         linearize = self.problem.linearize
+        factor_bordered = self.factor_bordered
+        # (every Newton iteration of the run passes here: the metric's constraint and
+        # norm are its kernels called directly, the same sums as metric.constraint and
+        # metric.norm, and the correction is not a method of its own)
         for it in range(opts.max_iterations + 1):
-            counters.linearizations += 1  # (self.linearize, inline in the hot loop)
+            counters.linearizations += 1  # (self.linearize, inline)
             lin = linearize(q, lam)
-            step = self._correction(base, h, border, q, lam, lin, it, counters)
-            if isinstance(step, str):
-                return CorrectorResult(False, iterations=it, reason=step)
-            fact, sol, rnorm = step
+            if not lin.admissible:
+                return CorrectorResult(False, iterations=it, reason=(
+                    "predictor outside the problem's domain" if it == 0
+                    else "Newton iterate outside the problem's domain"))
+            rnorm = lin.residual_norm
+            if rnorm is None:
+                rnorm = float(max_abs_or_nan(lin.residual))
+            if not math.isfinite(rnorm):
+                return CorrectorResult(False, iterations=it, reason="non-finite residual")
+            g = float(_border_dot(c, q, q0) + d * (lam - lam0)) - h
+            try:
+                fact, sol = factor_bordered(lin.tangent, lin.dR_dlam, c, d, -lin.residual,
+                                            -g, counters)
+            except FloatingPointError:
+                return CorrectorResult(False, iterations=it, reason="non-finite tangent")
+            if not sol.finite:
+                return CorrectorResult(False, iterations=it,
+                                       reason="singular bordered matrix")
             dq, dl = sol.x, float(sol.y[0])
-            dx_prev, dx = dx, self.metric.norm(dq, dl)
+            dx_prev, dx = dx, math.sqrt(float(_weighted_dot(w2, dq, dq) + wl2 * dl * dl))
             # The Newton correction from this iterate estimates its error (the next
             # iterate's error is O(dx²)): the iterate is accepted when its residual and
             # its own correction are both within tolerance, so that state, residual,
             # factorization and tangent all belong to one point and the step costs no
             # linearization beyond the one that certifies it.
             if (rnorm <= rtol and dx <= itol) or (
-                    it >= 2 and dx <= ROUNDING_FLOOR * _EPS * max(1.0, self.metric.norm(q, lam))):
+                    it >= 2 and dx <= floor * max(1.0, metric.norm(q, lam))):
                 if not rnorm <= rtol:
                     logger.debug("corrector stopped at rounding level: |R| = %.3g", rnorm)
                 return CorrectorResult(True, q, lam, lin, it, fact=fact, border=border,
@@ -475,29 +497,6 @@ class PseudoArclength:
             lam = lam + dl
         return CorrectorResult(False, iterations=opts.max_iterations,
                                reason=f"no convergence in {opts.max_iterations} iterations")
-
-    def _correction(self, base, h, border, q, lam, lin, it, counters):
-        """The Newton correction of iterate ``it`` at (q, λ) with its linearization:
-        (factorization, bordered solution (δq, δλ), max|R|), or the reason why there is
-        none."""
-        if not lin.admissible:
-            return ("predictor outside the problem's domain" if it == 0
-                    else "Newton iterate outside the problem's domain")
-        rnorm = lin.residual_norm
-        if rnorm is None:
-            rnorm = float(max_abs_or_nan(lin.residual))
-        if not math.isfinite(rnorm):
-            return "non-finite residual"
-        c, d = border
-        g = self.metric.constraint(c, d, base.q, base.lam, q, lam, h)
-        try:
-            fact, sol = self.factor_bordered(lin.tangent, lin.dR_dlam, c, d, -lin.residual,
-                                             -g, counters)
-        except FloatingPointError:
-            return "non-finite tangent"
-        if not sol.finite:
-            return "singular bordered matrix"
-        return fact, sol, rnorm
 
     # --- solved points ----------------------------------------------------------------
 
