@@ -265,6 +265,11 @@ def extrapolated_eigenvectors(recent, h: float):
     return out
 
 
+#: The eigenpairs of a point solved without them (shared: empty and read-only).
+_NO_VALUES = np.empty(0)
+_NO_VECTORS = np.empty((0, 0))
+_NO_VALUES.flags.writeable = _NO_VECTORS.flags.writeable = False
+
 #: An increment this many ulps of ‖x‖ counts as converged whatever the residual says:
 #: Newton cannot improve a state below rounding, and insisting would only reject steps.
 ROUNDING_FLOOR = 100.0
@@ -548,7 +553,8 @@ class PseudoArclength:
         rate = (rate + float(lin.reaction_dlam) * tl if fused else
                 reaction_rate(self.problem, lin, q, lam, tq, tl, self.scales.length,
                               self.scales.lam))
-        eig, vecs = self.eigenpairs(lin.tangent, fact, n_eigenvalues, guess, counters)
+        eig, vecs = (self.eigenpairs(lin.tangent, fact, n_eigenvalues, guess, counters)
+                     if n_eigenvalues > 0 else (_NO_VALUES, _NO_VECTORS))
         energies = {} if lin.energies is None else dict(lin.energies)
         if energies and "total" not in energies:
             raise KeyError("a Linearization's energies must contain 'total'")
@@ -569,7 +575,7 @@ class PseudoArclength:
         empty arrays for ``n_eigenvalues = 0``. The vectors carry the eigensolver's
         guard rows after the k eigenvectors (:attr:`Point.eigenvectors`)."""
         if n_eigenvalues <= 0:
-            return np.empty(0), np.empty((0, 0))
+            return _NO_VALUES, _NO_VECTORS
         counters.eigen_solves += 1
         guess, second_guess = self._usable(guess), self._usable(second_guess)
         ldlt = fact.method == "ldlt"

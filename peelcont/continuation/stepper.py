@@ -155,6 +155,14 @@ class Stepper:
         self.events = events
         self._ends = [e for e in events if e.locate == "root" and e.terminal and e.ends_at_root]
         self._roots = [e for e in events if e.locate == "root" and e not in self._ends]
+        # the λ bounds among the ends as one window: a step with both ends strictly inside
+        # it crosses none of them, and only the other ends are asked (_special_points)
+        lambda_ends = [e for e in self._ends if isinstance(e, LambdaBoundEvent)]
+        self._lambda_window = (max((e.bound for e in lambda_ends if e.direction < 0),
+                                   default=-math.inf),
+                               min((e.bound for e in lambda_ends if e.direction > 0),
+                                   default=math.inf))
+        self._inner_ends = [e for e in self._ends if e not in lambda_ends]
         self._minima_events = [e for e in events if e.locate == "minimum"]
         self._conditions = [e for e in events if e.locate == "point"]
         self._fold_event = next((e for e in builtin if isinstance(e, FoldEvent)), None)
@@ -421,7 +429,12 @@ class Stepper:
         roots (the earliest ends the branch inside the step), then the other root events
         on the (possibly shortened) step."""
         specials, end, end_event = [], new, None
-        ends = [(ev, ev.find(cur, new, ctx, ())) for ev in self._ends if ev.crossed(cur, new)]
+        lo, hi = self._lambda_window
+        ends = []
+        for ev in (self._inner_ends if lo < cur.lam < hi and lo < new.lam < hi
+                   else self._ends):
+            if ev.crossed(cur, new):
+                ends.append((ev, ev.find(cur, new, ctx, ())))
         if ends:
             end_event, sp = min(ends, key=lambda e: e[1].sigma)
             if sp.sigma > 0:
@@ -571,7 +584,8 @@ class Stepper:
                  st.counters, st.spent)
         try:
             st.history.append(end, work_end, keep_state=keep)
-            st.special_points = _merged(st.special_points, specials)
+            if specials:
+                st.special_points = _merged(st.special_points, specials)
             st.recent = (st.recent + [end])[-RECENT:]
             if end.eigenvalues.size and end.stable:
                 st.mu_max = max(st.mu_max, float(end.eigenvalues[0]))

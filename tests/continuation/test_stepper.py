@@ -227,3 +227,15 @@ def test_invalid_initial_state_gives_failed_branch():
         q0 = np.array([2.0])
     b = continuation(Outside(), exact_options())
     assert b.status == "failed" and "domain" in b.message and len(b) == 0
+
+
+@pytest.mark.parametrize("direction, bound, reason", [(1, 3.0, "lambda_max"),
+                                                       (-1, -2.0, "lambda_min")])
+def test_each_lambda_bound_ends_the_branch_with_both_set(direction, bound, reason):
+    # both bounds finite: the step inside the window asks neither, the step that
+    # crosses one ends exactly on it
+    b = continuation(MultiFold(), exact_options(lambda_max=3.0, lambda_min=-2.0,
+                                                initial_direction=direction))
+    assert b.stop_reason == reason
+    assert b.lam[-1] == pytest.approx(bound, abs=1e-12)
+    assert np.all((b.lam[:-1] > -2.0) & (b.lam[:-1] < 3.0))
