@@ -87,6 +87,12 @@ eigen_widened, eigen_fallback : int
         new.__dict__.update(sums)
         return new
 
+    def record(self, method: str, iterations: int = 0, rejected: int = 0) -> None:
+        """The eigensolver's ``counts`` (the interface of
+        :meth:`peelcont.linalg.eigensolver.EigenCounts.record`): a call that used
+        ``method``, counted in ``eigen_<method>``."""
+        self.__dict__["eigen_" + method] += 1
+
     def copy(self) -> "Counters":
         new = Counters.__new__(Counters)
         new.__dict__.update(self.__dict__)

@@ -357,11 +357,14 @@ class NearSingularEvent(Event):
 
     def detected(self, p0, p1, p2, mu_max: float) -> bool:
         """True if the accepted p0, p1, p2 (stable, with eigenvalues) bracket a minimum."""
-        if not (p0.stable and p1.stable and p2.stable):
+        # (asked at every point of a run with eigenvalues: Point.stable, inertia 0, and
+        # the three values read without property calls or a generator)
+        if not (p0.inertia == 0 and p1.inertia == 0 and p2.inertia == 0):
             return False
-        if not (p0.eigenvalues.size and p1.eigenvalues.size and p2.eigenvalues.size):
+        e0, e1, e2 = p0.eigenvalues, p1.eigenvalues, p2.eigenvalues
+        if not (e0.size and e1.size and e2.size):
             return False
-        m0, m1, m2 = (float(p.eigenvalues[0]) for p in (p0, p1, p2))
+        m0, m1, m2 = float(e0[0]), float(e1[0]), float(e2[0])
         if not (m1 < m0 and m1 <= m2 and m1 > 0):
             return False
         return self.ratio is None or m1 <= self.ratio * max(mu_max, m0, m2)

@@ -213,20 +213,6 @@ def _extrapolate_rows(v0, v1, v2, m, s1, s2, h, overlap, out):
     return m
 
 
-class _EigenTally:
-    """The ``counts`` of :func:`~peelcont.linalg.eigen.lowest_eigenpairs` (the interface
-    of :meth:`peelcont.linalg.eigensolver.EigenCounts.record`) that counts the method of
-    each call straight into the run's :class:`Counters` (``eigen_<method>``)."""
-
-    __slots__ = ("counters",)
-
-    def __init__(self, counters: Counters):
-        self.counters = counters
-
-    def record(self, method: str, iterations: int = 0, rejected: int = 0) -> None:
-        self.counters.__dict__["eigen_" + method] += 1
-
-
 def extrapolated_eigenvectors(recent, h: float):
     """Start of the eigensolver a step ``h`` past ``recent[-1]``: the eigenvectors of the
     last (up to three) points, signs aligned, extrapolated in arc length by the Lagrange
@@ -577,37 +563,30 @@ class PseudoArclength:
         if n_eigenvalues <= 0:
             return _NO_VALUES, _NO_VECTORS
         counters.eigen_solves += 1
-        guess, second_guess = self._usable(guess), self._usable(second_guess)
+        guess, second_guess = self._usable(guess, second_guess)
         ldlt = fact.method == "ldlt"
         if ldlt and fact.ab is ab:  # (the factor of this very K: nothing to check)
             eig, vecs = factored_lowest_eigenpairs(fact, n_eigenvalues, guess=guess,
                                                    second_guess=second_guess,
-                                                   counts=_EigenTally(counters),
+                                                   counts=counters,
                                                    with_guards=True)
         else:
             eig, vecs = lowest_eigenpairs(ab, n_eigenvalues, lt=fact.lt if ldlt else None,
                                           negative=fact.negative_count if ldlt else None,
                                           guess=guess, second_guess=second_guess,
-                                          counts=_EigenTally(counters), with_guards=True)
+                                          counts=counters, with_guards=True)
         return np.asarray(eig, dtype=float), np.asarray(vecs, dtype=float)
 
-    def _usable(self, g):
-        """``g`` as a warm start of the eigensolver: rows of this problem's size, float64
-        and C-contiguous (the previous points' eigenvectors and their extrapolation
-        are), else None."""
-        if (type(g) is np.ndarray and g.ndim == 2 and g.shape[0] > 0
-                and g.shape[1] == self.n):
-            return np.ascontiguousarray(g, dtype=float)
-        return None
-
-    def add_eigenpairs(self, point: Point, res: CorrectorResult, n_eigenvalues: int,
-                       guess, counters: Counters, second_guess=None) -> Point:
-        """``point`` (solved by :meth:`solve_step` without eigenvalues) with its lowest
-        eigenpairs, from the corrector's factorization kept in ``res``: the stepper asks
-        only once a step has passed its guards, so a rejected step costs no eigensolve."""
-        point.eigenvalues, point.eigenvectors = self.eigenpairs(
-            res.ab, res.fact, n_eigenvalues, guess, counters, second_guess=second_guess)
-        return point
+    def _usable(self, guess, second_guess):
+        """Each guess as a warm start of the eigensolver: rows of this problem's size,
+        float64 and C-contiguous (the previous points' eigenvectors and their
+        extrapolation are), else None."""
+        out = []
+        for g in (guess, second_guess):
+            out.append(np.ascontiguousarray(g, dtype=float) if (
+                type(g) is np.ndarray and g.ndim == 2 and g.shape[0] > 0
+                and g.shape[1] == self.n) else None)
+        return out[0], out[1]
 
     def interpolate(self, a: Point, b: Point, sigma: float, lower=None, upper=None):
         """Start for re-solving the branch at pseudo-arclength σ ∈ (0, h) inside a solved

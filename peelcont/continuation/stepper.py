@@ -419,10 +419,13 @@ class Stepper:
         n = self.options.n_eigenvalues
         if n <= 0:
             return point
+        # from the corrector's factorization kept in ``res``: asked only once a step has
+        # passed its guards, so a rejected step costs no eigensolve
         cur = self.state.recent[-1]
-        return self.algorithm.add_eigenpairs(
-            point, res, n, extrapolated_eigenvectors(self.state.recent, h), local,
+        point.eigenvalues, point.eigenvectors = self.algorithm.eigenpairs(
+            res.ab, res.fact, n, extrapolated_eigenvectors(self.state.recent, h), local,
             second_guess=cur.eigenvectors if cur.eigenvectors.size else None)
+        return point
 
     def _special_points(self, cur, new, ctx) -> "_Found":
         """Detect and locate the special points of the step cur → new: first the terminal
@@ -481,7 +484,7 @@ class Stepper:
         if len(st.recent) < 2:
             return []
         p0 = st.recent[-2]
-        index = st.n_points - 1  # of cur
+        index = len(st.history) - 1  # of cur (st.n_points − 1)
         out = []
         for ev in self._minima_events:
             if ev.detected(p0, cur, end, st.mu_max):
@@ -587,7 +590,7 @@ class Stepper:
             if specials:
                 st.special_points = _merged(st.special_points, specials)
             st.recent = (st.recent + [end])[-RECENT:]
-            if end.eigenvalues.size and end.stable:
+            if end.eigenvalues.size and end.inertia == 0:  # (end.stable)
                 st.mu_max = max(st.mu_max, float(end.eigenvalues[0]))
             st.next_step = next_h
             if math.isfinite(end.reaction):

@@ -11,6 +11,7 @@ LDLᵀ of K − τI with τ above θ_{k−1} + ρ counts the eigenvalues below �
 from __future__ import annotations
 
 import math
+import operator
 
 import numpy as np
 
@@ -41,7 +42,8 @@ def certify_lowest(ab, values, residuals, next_value, norm, tau=np.nan, tau_coun
     """
     k = values.size
     kd = ab.shape[0] - 1
-    rho = math.sqrt(math.fsum([r * r for r in np.asarray(residuals, dtype=float).tolist()]))
+    r = np.asarray(residuals, dtype=float).tolist()
+    rho = math.sqrt(math.fsum(map(operator.mul, r, r)))  # (Σ r², no Python loop)
     lo = float(values[-1]) + rho
     if not math.isfinite(lo):
         return False

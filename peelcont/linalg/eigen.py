@@ -337,8 +337,9 @@ def factored_lowest_eigenpairs(fact, k: int, *, guess=None, second_guess=None, c
         warm = _warm_direct(fact, k, guess)
         if warm is not None:
             values, vectors, rows, iterations = warm
-            return _counted(counts, "warm", iterations, values,
-                            rows if with_guards else vectors)
+            if counts is not None:  # (_counted, written out)
+                counts.record("warm", iterations, 0)
+            return values, rows if with_guards else vectors
         rejected, guess = 1, None  # (tried: on with the second guess, as _lowest would)
     return _lowest(ab, k, fact.lt, fact.negative_count, guess, second_guess, fact.norm,
                    counts, with_guards, checked=True, rejected=rejected)
@@ -349,7 +350,9 @@ def _direct(fact, k) -> bool:
     (:func:`_warm_direct`): an iterative size, the iteration's own half-bandwidth, and the
     factor and matrix as the iteration takes them (C-contiguous float64)."""
     ab, lt = fact.ab, fact.lt
-    return (_iterative(ab, k) and ab.shape[0] == BAND + 1 and ab.shape[1] > 2 * BAND
+    rows, n = ab.shape  # (_iterative's test written out: this is asked at every point)
+    return (n >= LANCZOS_MIN_SIZE and 0 < k <= LANCZOS_MAX_COUNT and rows > 1
+            and rows == BAND + 1 and n > 2 * BAND
             and ab.dtype == np.float64 and ab.flags.c_contiguous
             and lt.dtype == np.float64 and lt.flags.c_contiguous)
 
@@ -362,7 +365,9 @@ def _warm_direct(fact, k, guess):
     certificate on the same inputs as there: the same bits."""
     origin = (fact.lt, 0.0, int(fact.negative_count))
     warm = warm_prepared(fact.ab, k, guess, origin, fact.norm, TOLERANCE)
-    if warm is None or not _certified(fact.ab, warm, fact.norm):
+    if warm is None or not certify_lowest(fact.ab, warm.values, warm.residuals,
+                                          warm.next_value, fact.norm, warm.tau,
+                                          warm.tau_count, warm.tau_growth):
         return None
     return warm.values, warm.vectors, warm.rows, warm.iterations
 

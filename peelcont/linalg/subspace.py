@@ -129,14 +129,6 @@ RESIDUAL_FLOOR = 1e-5
 
 # --- the iteration ------------------------------------------------------------------------
 
-def block_guards(rows, k):
-    """Guard rows of the block for a guess of ``rows`` rows and k wanted pairs: the
-    guess's rows beyond the k-th, up to ``GUARD_VECTORS``; ``GUARD_VECTORS`` (fixed
-    vectors) for a guess of k rows or fewer."""
-    extra = rows - k
-    return extra if 1 <= extra <= GUARD_VECTORS else GUARD_VECTORS
-
-
 def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
                             shift_fraction):
     """The k lowest Ritz pairs of K refined from ``guess``; see :func:`warm_eigenpairs`
@@ -149,7 +141,10 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
     the shifts used.
     """
     n = ab.shape[1]
-    p = k + block_guards(guess.shape[0], k)
+    # the guard rows: the guess's rows beyond the k-th, up to GUARD_VECTORS; as many
+    # fixed vectors for a guess of k rows or fewer
+    extra = guess.shape[0] - k
+    p = k + (extra if 1 <= extra <= GUARD_VECTORS else GUARD_VECTORS)
     m = min(guess.shape[0], p)
     # the guess's own guards (kept from the previous call) or fixed ones: see
     # KEPT_GUARD_SHIFT_RATE
@@ -445,8 +440,8 @@ def warm_eigenpairs(ab, k, guess, origin, norm, tol, max_iter=MAX_ITERATIONS):
         Number of wanted pairs, 1 ≤ k, k + GUARD_VECTORS ≤ n.
     guess : (m, n) ndarray
         Approximate eigenvectors as rows, m ≥ 1 (typically the previous point's, with
-        their guard rows). The block is its first k + g rows, g from
-        :func:`block_guards`, completed by :func:`fixed_vectors`.
+        their guard rows). The block is its first k + g rows (g: the guess's rows
+        beyond the k-th, up to ``GUARD_VECTORS``), completed by :func:`fixed_vectors`.
     origin : tuple (lt, sigma, negative) or None
         An LDLᵀ factor of K − σI with σ at (or just below) zero and its negative pivot
         count, if there is one; ``negative == 0`` certifies σ below the spectrum.
