@@ -40,7 +40,8 @@ from peelcont.linalg.block_product import _matvec5, matvec_rows
 from peelcont.linalg.certify import certify_lowest
 from peelcont.linalg.lanczos import TOLERANCE, certified_shift, lanczos_eigenpairs, ritz_start
 from peelcont.linalg.ldlt import ldlt_factor_banded
-from peelcont.linalg.subspace import BAND, GUARD_VECTORS, warm_eigenpairs, warm_prepared
+from peelcont.linalg.subspace import (BAND, GENERAL, GUARD_VECTORS, definite_warm,
+                                      warm_eigenpairs, warm_prepared)
 
 #: Below this size LAPACK is as fast and Lanczos has too little room.
 LANCZOS_MIN_SIZE = 60
@@ -363,6 +364,17 @@ def _warm_direct(fact, k, guess):
     (values, vectors, rows, iterations) of the certified pairs, or None where the
     iteration does not converge or its pairs are not certified. The same iteration and
     certificate on the same inputs as there: the same bits."""
+    if fact.negative_count == 0:  # (a stable point: the iteration without its driver)
+        warm = definite_warm(fact.ab, float(fact.norm), fact.lt, guess, k, TOLERANCE)
+        if warm is None:
+            return None
+        if warm is not GENERAL:
+            (values, vectors, rows, iterations, residuals, next_value, tau, tau_count,
+             tau_growth) = warm
+            if not certify_lowest(fact.ab, values, residuals, next_value, fact.norm, tau,
+                                  tau_count, tau_growth):
+                return None
+            return values, vectors, rows, iterations
     origin = (fact.lt, 0.0, int(fact.negative_count))
     warm = warm_prepared(fact.ab, k, guess, origin, fact.norm, TOLERANCE)
     if warm is None or not certify_lowest(fact.ab, warm.values, warm.residuals,

@@ -141,15 +141,7 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
     the shifts used.
     """
     n = ab.shape[1]
-    # the guard rows: the guess's rows beyond the k-th, up to GUARD_VECTORS; as many
-    # fixed vectors for a guess of k rows or fewer
-    extra = guess.shape[0] - k
-    p = k + (extra if 1 <= extra <= GUARD_VECTORS else GUARD_VECTORS)
-    m = min(guess.shape[0], p)
-    # the guess's own guards (kept from the previous call) or fixed ones: see
-    # KEPT_GUARD_SHIFT_RATE
-    shift_rate = KEPT_GUARD_SHIFT_RATE if m > k else ROW_SHIFT_RATE
-    fixed = _fixed_vectors(n, 0, p - m) if m < p else _NO_ROWS
+    p, fixed, shift_rate = _block_start(guess, k, n)
     negative = -1 if origin is None else int(origin[2])
     if negative >= 0:
         # the usual cases (K's factor at hand, definite or not): one numba call
@@ -203,6 +195,49 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
         if orthonormalize_rows(V, p) < 0:
             return result(3, it)
         it += 1
+
+
+def _block_start(guess, k, n):
+    """(p, fixed, shift rate) of a block iteration from ``guess`` for k pairs: the block
+    has p = k + g rows, the guess's first ones and then ``fixed`` vectors (g: the guess's
+    rows beyond the k-th, up to ``GUARD_VECTORS``, or that many fixed vectors for a guess
+    of k rows or fewer), and the rows' shift rate says whether the guards are the
+    guess's own, kept from the previous call (see ``KEPT_GUARD_SHIFT_RATE``)."""
+    rows = guess.shape[0]
+    extra = rows - k
+    p = k + (extra if 1 <= extra <= GUARD_VECTORS else GUARD_VECTORS)
+    m = min(rows, p)
+    shift_rate = KEPT_GUARD_SHIFT_RATE if m > k else ROW_SHIFT_RATE
+    fixed = _fixed_vectors(n, 0, p - m) if m < p else _NO_ROWS
+    return p, fixed, shift_rate
+
+
+#: :func:`definite_warm`'s answer where :func:`warm_prepared` must decide.
+GENERAL = object()
+
+
+def definite_warm(ab, norm: float, lt, guess, k: int, tol: float):
+    """:func:`warm_prepared` with the LDLᵀ factor ``lt`` of K itself as the origin (σ = 0,
+    K positive definite), as the engine asks at every stable point: the same iteration
+    on the same inputs (the same bits), handed back as the engine keeps it, without a
+    :class:`SubspaceResult`.
+
+    Returns (values, vectors, rows, iterations, residuals, next_value, tau, tau_count,
+    tau_growth) as there; None where it does not converge (where :func:`warm_prepared`
+    returns None); :data:`GENERAL` where :func:`warm_prepared` must decide (a block that
+    collapsed and needs its repair, Ritz values out of order).
+    """
+    p, fixed, shift_rate = _block_start(guess, k, ab.shape[1])
+    status, it, nshift, theta, V, residual, sigmas, tau_out = _definite_iteration(
+        ab, norm, lt, 0.0, guess, fixed, k, p, tol, RESIDUAL_FLOOR * norm, MAX_ITERATIONS,
+        ROW_SHIFT_FRACTION, shift_rate)
+    if status != 0:
+        return GENERAL if status == _REORTHONORMALIZE else None
+    th = theta[:k].tolist()
+    if th != sorted(th):
+        return GENERAL
+    return (theta[:k], V[:k], V[:k + KEPT_GUARDS], int(it), residual[:k], float(theta[k]),
+            float(tau_out[0]), int(tau_out[1]), float(tau_out[2]))
 
 
 #: :func:`_iterate`'s request to re-orthonormalize the block (in Python, where the

@@ -70,3 +70,36 @@ def test_an_empty_guess_is_a_cold_start():
     v1, _ = factored_lowest_eigenpairs(fact, 3, guess=guess[:0], counts=c1)
     v2, _ = lowest_eigenpairs(ab, 3, lt=fact.lt, negative=fact.negative_count, counts=c2)
     assert np.array_equal(v1, v2) and c1.to_dict() == c2.to_dict()
+
+
+@pytest.mark.parametrize("rows", [[0, 0, 1, 2], [0, 0, 0]])
+def test_a_collapsing_block_takes_the_repairing_path_with_the_same_bits(rows):
+    """A guess with a repeated row collapses the block: the stable point's direct
+    iteration (definite_warm) hands it to the general driver, which repairs it, and the
+    result is still lowest_eigenpairs' bit for bit."""
+    from peelcont.linalg.eigen import TOLERANCE
+    from peelcont.linalg.subspace import GENERAL, definite_warm
+
+    ab, fact, guess = _case()
+    g = np.ascontiguousarray(guess[rows])
+    assert definite_warm(fact.ab, float(fact.norm), fact.lt, g, 3, TOLERANCE) is GENERAL
+    c1, c2 = EigenCounts(), EigenCounts()
+    v1, w1 = lowest_eigenpairs(ab, 3, lt=fact.lt, negative=fact.negative_count, guess=g,
+                               counts=c1, with_guards=True)
+    v2, w2 = factored_lowest_eigenpairs(fact, 3, guess=g, counts=c2, with_guards=True)
+    assert np.array_equal(v1, v2) and np.array_equal(w1, w2)
+    assert c1.to_dict() == c2.to_dict()
+
+
+def test_the_stable_direct_iteration_is_the_driver_s():
+    """definite_warm gives warm_prepared's arrays, iterations and count bit for bit."""
+    from peelcont.linalg.eigen import TOLERANCE
+    from peelcont.linalg.subspace import definite_warm, warm_prepared
+
+    ab, fact, guess = _case()
+    direct = definite_warm(fact.ab, float(fact.norm), fact.lt, guess, 3, TOLERANCE)
+    full = warm_prepared(fact.ab, 3, guess, (fact.lt, 0.0, 0), fact.norm, TOLERANCE)
+    expected = (full.values, full.vectors, full.rows, full.iterations, full.residuals,
+                full.next_value, full.tau, full.tau_count, full.tau_growth)
+    for a, b in zip(direct, expected):
+        assert np.array_equal(a, b)
