@@ -401,7 +401,12 @@ class PseudoArclength:
         points where the history is short or turns by more than a right angle, and
         :meth:`predict` with none.
         """
-        older = [p for p in reversed(history) if p is not base][:HERMITE_POINTS - 1]
+        older = []  # the points before base, newest first (a loop: this runs every step)
+        for p in reversed(history):
+            if p is not base:
+                older.append(p)
+                if len(older) == HERMITE_POINTS - 1:
+                    break
         if not older:
             return self.predict(base, h)
         p1 = older[0]

@@ -448,5 +448,5 @@ def solve_unit_corner(fact, sol: BorderedSolution) -> BorderedSolution | None:
             or not fact.pivot_ratio >= REFINE_BELOW):
         return None
     bh, S = sol.forward
-    x, y = ldlt_unit_corner(fact.lt, bh, S)
-    return BorderedSolution.scalar(x, y, sol.det_sign, sol.rcond, _all_finite(x, y))
+    x, y, finite = ldlt_unit_corner(fact.lt, bh, S)
+    return BorderedSolution.scalar(x, y, sol.det_sign, sol.rcond, finite)

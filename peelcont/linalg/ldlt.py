@@ -545,7 +545,7 @@ def _unit_corner_generic(lt, bh, y):
     for j in range(n):
         z[j] = (0.0 - bh[j] * y) / lt[j, 0]
     _backward_vector(lt, z)
-    return z
+    return z, _all_finite(z, y)
 
 
 @njit(cache=True, error_model="numpy")
@@ -554,19 +554,22 @@ def _unit_corner5(lt, bh, y):
     :func:`_bordered_scalar5` with f = 0."""
     z = np.zeros(lt.shape[0])
     _backward5_corrected(lt, z, bh, y)
-    return z
+    return z, _all_finite(z, y)
 
 
 def ldlt_unit_corner(lt, bh, S):
-    """x, y of [[K, b], [cᵀ, e]] [x; y] = [0; 1] from a solve of the same bordered
+    """x, y of [[K, b], [cᵀ, e]] [x; y] = [0; 1], and whether both are finite (checked in
+    the sweep's call), from a solve of the same bordered
     matrix by :func:`ldlt_bordered_scalar_kept` (its forward sweep ``bh`` of b and its
     Schur complement ``S``): only the backward sweep is left, y = 1/S. Bit for bit what
     :func:`ldlt_bordered_scalar` gives for f = 0, g = 1 (its forward sweep of f = 0 is
     zeros, the rest the same arithmetic); det_sign and rcond are the first solve's."""
     y = 1.0 / S
     if lt.shape[1] == 6:
-        return _unit_corner5(lt, bh, y), y
-    return _unit_corner_generic(lt, bh, y), y
+        x, finite = _unit_corner5(lt, bh, y)
+    else:
+        x, finite = _unit_corner_generic(lt, bh, y)
+    return x, y, finite
 
 
 def ldlt_bordered_scalar_kept(lt, b, c, e, f, g):
