@@ -70,7 +70,9 @@ eigen_widened, eigen_fallback : int
     def zero(cls) -> "Counters":
         """All counts 0 (a step's own counters: the generated ``__init__`` sets each of
         the fields one by one)."""
-        return _ZERO.copy()
+        new = Counters.__new__(Counters)  # (copy(), written out: a step's first call)
+        new.__dict__.update(_ZERO.__dict__)
+        return new
 
     def add(self, other: "Counters") -> None:
         """Add ``other``'s counts to these (:meth:`plus`, in place)."""

@@ -74,7 +74,11 @@ def slope_roots(s0: float, v0: float, d0: float, s1: float, v1: float, d1: float
         if disc >= 0.0:
             q = -0.5 * (B + math.copysign(math.sqrt(disc), B))
             roots = [q / A] + ([C / q] if q != 0.0 else [])
-    inside = sorted(s0 + H * t for t in roots if 0.0 < t < 1.0)
+    inside = []  # (a loop and an in-place sort: this runs at every step)
+    for t in roots:
+        if 0.0 < t < 1.0:
+            inside.append(s0 + H * t)
+    inside.sort()
     return inside, extremum
 
 

@@ -118,6 +118,7 @@ class Stepper:
         self.algorithm = PseudoArclength(problem, self.options)
         self._given_events = list(events)
         self._noise_memo = (None, 0.0)  # (point, its reaction noise): see _reaction_noise
+        self._noise_hook = getattr(problem, "reaction_noise", None)
         #: whether the run writes checkpoints (:meth:`_checkpoint`)
         self._checkpointing = bool(self.options.checkpoint_path) and \
             self.options.checkpoint_every > 0
@@ -344,7 +345,7 @@ class Stepper:
         if point is None:
             return trial.reject(res.reason, cut(h))
         m = measure(algo.metric, cur, point, h, st.reaction_scale,  # from cur's tangent
-                    self._reaction_noise(cur) + self._reaction_noise(point))
+                    self._reaction_noise(cur, point))
         rejection = judge(m, h, self.algorithm.step_options)
         if rejection is not None:
             return trial.reject(rejection.reason, rejection.step,
@@ -458,17 +459,18 @@ class Stepper:
                 fired.append(ev)
         return _Found(specials, end, end_event, fired, ripples)
 
-    def _reaction_noise(self, point) -> float:
-        """The problem's rounding error of the reaction at ``point``
-        (``problem.reaction_noise``, optional; 0 without it). A step asks for it at both
-        ends, and its end is the next step's start: the last answer is kept."""
+    def _reaction_noise(self, a, b) -> float:
+        """The problem's rounding error of the reaction at the step's ends a and b
+        together (``problem.reaction_noise``, optional; 0 without it). A step's end is
+        the next step's start: the last end's is kept."""
+        noise = self._noise_hook
+        if noise is None:
+            return 0.0
         memo = self._noise_memo
-        if memo[0] is point:
-            return memo[1]
-        noise = getattr(self.problem, "reaction_noise", None)
-        value = 0.0 if noise is None else float(noise(point))
-        self._noise_memo = (point, value)
-        return value
+        at_a = memo[1] if memo[0] is a else float(noise(a))
+        at_b = float(noise(b))
+        self._noise_memo = (b, at_b)
+        return at_a + at_b
 
     def _ripple(self, detection) -> bool:
         """Whether the problem's ripple rule (``problem.ripple``, none by default)

@@ -242,8 +242,11 @@ class PeelingProblem(ContinuationProblem):
 
     def reaction_noise(self, point) -> float:
         """The engine's ``problem.reaction_noise`` hook: :meth:`_control_rounding` at the
-        point's λ."""
-        return self._control_rounding(point.lam)
+        point's λ (its arithmetic written out: the engine asks at every step)."""
+        if self.control.name != "displacement":
+            return 0.0
+        return (_EPS * abs(float(point.lam)) * float(self.stiffness[0])
+                / self.mesh.element_length)
 
     def _control_rounding(self, lam: float) -> float:
         """:meth:`reaction_rounding` at the end displacement λ under displacement

@@ -77,3 +77,13 @@ def test_the_warning_names_its_size_and_cause():
     # a Newton tolerance looser than the default comes first
     msg = identity_message(_branch(8e-8, tolerance=1e-4), problem=_problem(1e-12))
     assert "tighten continuation.tolerance (0.0001" in msg
+
+
+@pytest.mark.parametrize("lam", [0.0, 3.7, -12.5, 195.0])
+def test_the_engine_s_noise_hook_is_the_rounding_at_the_end_displacement(lam):
+    """reaction_noise (asked at every step) is reaction_rounding at the point's λ under
+    displacement control, bit for bit."""
+    problem = PeelingProblem(load_scene("gecko", []))
+    assert problem.control.name == "displacement"
+    point = SimpleNamespace(lam=lam)
+    assert problem.reaction_noise(point) == problem.reaction_rounding(lam)
