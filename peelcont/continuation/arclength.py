@@ -12,7 +12,9 @@ is not a length at all.
 
 The pseudo-arclength constraint of a step of length h from (q0, λ0) with unit tangent
 t0 = (t_q, t_λ) is ``⟨t0, x − x0⟩_W = h``; its gradient, the border row of the bordered
-system, is ``(W² t_q, w_λ² t_λ)``.
+system, is ``(W² t_q, w_λ² t_λ)`` (:meth:`ArcLengthMetric.border`), and with it (c, d) the
+constraint's residual is ``Σ c_i (q_i − q0_i) + d (λ − λ0) − h`` (:func:`border_dot`, the
+corrector's sum at every Newton iteration).
 """
 
 from __future__ import annotations
@@ -31,7 +33,7 @@ _SUMS = {"reassoc", "contract"}
 
 
 @njit(cache=True, fastmath=_SUMS)
-def _weighted_dot(w2, a, b):
+def weighted_dot(w2, a, b):
     """Σ w2_i a_i b_i without temporaries (the metric is evaluated several times per
     Newton iteration; numpy's version allocates a temporary and pays its dispatch at
     every call)."""
@@ -42,7 +44,7 @@ def _weighted_dot(w2, a, b):
 
 
 @njit(cache=True, fastmath=_SUMS)
-def _border_dot(c, q, q0):
+def border_dot(c, q, q0):
     """Σ c_i (q_i − q0_i) without the temporary q − q0 (the constraint of a step)."""
     s = 0.0
     for i in range(q.size):
@@ -53,7 +55,7 @@ def _border_dot(c, q, q0):
 @njit(cache=True, fastmath=_SUMS)
 def _step_sums(w2, aq, atq, bq, btq, h, btl, dl, wl2):
     """The W-sums of a step a → b of length h (see :meth:`ArcLengthMetric.step_sums`),
-    each the sum :func:`_weighted_dot` makes of the temporaries it replaces:
+    each the sum :func:`weighted_dot` makes of the temporaries it replaces:
     ⟨t_a, t_b⟩, ‖x_b − (x_a + h t_a)‖² and, with h_b = ⟨t_b, x_b − x_a⟩_W (``dl`` =
     λ_b − λ_a, ``btl``, ``wl2`` for its λ part), ‖(x_b − x_a) − h_b t_b‖², q parts only."""
     cosine = 0.0
@@ -129,15 +131,10 @@ class ArcLengthMetric:
         self.wl2 = self.lambda_weight ** 2
 
     def inner(self, aq, al, bq, bl) -> float:
-        return float(_weighted_dot(self.w2, aq, bq) + self.wl2 * al * bl)
+        return float(weighted_dot(self.w2, aq, bq) + self.wl2 * al * bl)
 
     def norm(self, q, lam) -> float:
-        return math.sqrt(float(_weighted_dot(self.w2, q, q) + self.wl2 * lam * lam))
-
-    def constraint(self, c, d, q0, lam0, q, lam, h) -> float:
-        """⟨t0, x − x0⟩_W − h with (c, d) = :meth:`border` of t0: the residual of the
-        step's constraint (the sum :meth:`inner` makes, without temporaries)."""
-        return float(_border_dot(c, q, q0) + d * (lam - lam0)) - h
+        return math.sqrt(float(weighted_dot(self.w2, q, q) + self.wl2 * lam * lam))
 
     def step_sums(self, a, b, h: float):
         """(⟨t_a, t_b⟩_W, ‖x_b − x_p‖_W, h_b, ‖r_b‖_W) of the step a → b of length h, in

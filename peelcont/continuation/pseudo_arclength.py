@@ -34,8 +34,8 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from peelcont.continuation.arclength import (ArcLengthMetric, _border_dot, _weighted_dot,
-                                             max_abs_or_nan)
+from peelcont.continuation.arclength import (ArcLengthMetric, border_dot, max_abs_or_nan,
+                                             weighted_dot)
 from peelcont.continuation.counters import Counters
 from peelcont.continuation.point import Point
 from peelcont.continuation.problem import reaction_rate
@@ -447,9 +447,9 @@ class PseudoArclength:
         dx = math.inf
         linearize = self.problem.linearize
         factor_bordered = self.factor_bordered
-        # (every Newton iteration of the run passes here: the metric's constraint and
-        # norm are its kernels called directly, the same sums as metric.constraint and
-        # metric.norm, and the correction is not a method of its own)
+        # (every Newton iteration of the run passes here: the step's constraint and the
+        # correction's norm are the metric's kernels called directly, the norm the same
+        # sum as metric.norm, and the correction is not a method of its own)
         for it in range(opts.max_iterations + 1):
             counters.linearizations += 1  # (self.linearize, inline)
             lin = linearize(q, lam)
@@ -462,7 +462,7 @@ class PseudoArclength:
                 rnorm = float(max_abs_or_nan(lin.residual))
             if not math.isfinite(rnorm):
                 return CorrectorResult(False, iterations=it, reason="non-finite residual")
-            g = float(_border_dot(c, q, q0) + d * (lam - lam0)) - h
+            g = float(border_dot(c, q, q0) + d * (lam - lam0)) - h
             try:
                 fact, sol = factor_bordered(lin.tangent, lin.dR_dlam, c, d, -lin.residual,
                                             -g, counters)
@@ -472,7 +472,7 @@ class PseudoArclength:
                 return CorrectorResult(False, iterations=it,
                                        reason="singular bordered matrix")
             dq, dl = sol.x, float(sol.y[0])
-            dx_prev, dx = dx, math.sqrt(float(_weighted_dot(w2, dq, dq) + wl2 * dl * dl))
+            dx_prev, dx = dx, math.sqrt(float(weighted_dot(w2, dq, dq) + wl2 * dl * dl))
             # The Newton correction from this iterate estimates its error (the next
             # iterate's error is O(dx²)): the iterate is accepted when its residual and
             # its own correction are both within tolerance, so that state, residual,
