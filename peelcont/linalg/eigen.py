@@ -351,9 +351,7 @@ def _direct(fact, k) -> bool:
     (:func:`_warm_direct`): an iterative size, the iteration's own half-bandwidth, and the
     factor and matrix as the iteration takes them (C-contiguous float64)."""
     ab, lt = fact.ab, fact.lt
-    rows, n = ab.shape  # (_iterative's test written out: this is asked at every point)
-    return (n >= LANCZOS_MIN_SIZE and 0 < k <= LANCZOS_MAX_COUNT and rows > 1
-            and rows == BAND + 1 and n > 2 * BAND
+    return (_iterative(ab, k) and ab.shape[0] == BAND + 1 and ab.shape[1] > 2 * BAND
             and ab.dtype == np.float64 and ab.flags.c_contiguous
             and lt.dtype == np.float64 and lt.flags.c_contiguous)
 
@@ -377,9 +375,7 @@ def _warm_direct(fact, k, guess):
             return values, vectors, rows, iterations
     origin = (fact.lt, 0.0, int(fact.negative_count))
     warm = warm_prepared(fact.ab, k, guess, origin, fact.norm, TOLERANCE)
-    if warm is None or not certify_lowest(fact.ab, warm.values, warm.residuals,
-                                          warm.next_value, fact.norm, warm.tau,
-                                          warm.tau_count, warm.tau_growth):
+    if warm is None or not _certified(fact.ab, warm, fact.norm):
         return None
     return warm.values, warm.vectors, warm.rows, warm.iterations
 
