@@ -166,8 +166,9 @@ class ModelAdapter:
         the scene's run first, at most :data:`TRACE_MAX_STEPS` steps), without
         eigenvalues (they do not change the states).
 
-        Returns ``(lam, states, status)``: λ and q of every kept state, and the run's
-        status line.
+        Returns ``(lam, states, status, complete)``: λ and q of every kept state, the
+        run's status line, and whether the run ended where the scene's run would (it
+        finished, and not by the step bound).
         """
         import dataclasses
 
@@ -180,8 +181,9 @@ class ModelAdapter:
                                                                  TRACE_MAX_STEPS)))
         branch, _, _ = run_scene(scene, None, plot=False)
         idx = np.asarray(branch.state_indices, dtype=int)
+        complete = branch.status == "finished" and branch.stop_reason != "max_steps"
         return (np.asarray(branch.lam, dtype=float)[idx], np.asarray(branch.states, dtype=float),
-                f"{branch.status} ({branch.stop_reason or branch.message})")
+                f"{branch.status} ({branch.stop_reason or branch.message})", complete)
 
     def load_branch(self, directory, stem: str):
         """(lam, states, status) of the branch ``stem`` saved by ``peelcont run`` in

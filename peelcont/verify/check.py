@@ -106,7 +106,7 @@ def verify_scene(scene, *, points=None, branch=None, options=None, on_start=None
     view = adapter.view
     stem = branch_stem(branch, scene.name) if branch is not None else None
 
-    source = "none"
+    source, short = "none", False
     if stem is not None:
         lam, qs, _ = adapter.load_branch(branch, stem)
         source = f"saved: {os.fspath(branch)}"
@@ -119,8 +119,8 @@ def verify_scene(scene, *, points=None, branch=None, options=None, on_start=None
     q0, lam0 = adapter.initial_state()
     states.append(State("initial", "initial", q0, lam0))
     if stem is None and options.points > 0:
-        lam, qs, status = adapter.trace_branch()
-        source = f"traced: {status}"
+        lam, qs, status, complete = adapter.trace_branch()
+        source, short = f"traced: {status}", not complete
     if stem is not None or options.points > 0:
         for i in pick_points(len(lam), options.points):
             states.append(State(f"branch-{i}", "branch", qs[i], float(lam[i]), i))
@@ -135,7 +135,7 @@ def verify_scene(scene, *, points=None, branch=None, options=None, on_start=None
             on_state(rep)
         reports.append(rep)
     return VerifyReport(scene.name, view.n_dofs, int(view.free_dofs.size), options.steps,
-                        options.tolerance, source, reports, options.points)
+                        options.tolerance, source, reports, options.points, short)
 
 
 def check_state(adapter, state, options) -> StateReport:

@@ -161,6 +161,9 @@ class VerifyReport:
     states : list of StateReport
     points : int
         Branch states asked for (fewer are checked if the branch has fewer points).
+    stopped_short : bool
+        Whether the traced branch stopped before the end of the scene's run (failed, or
+        the step bound): its states may not reach the hard part of the branch.
     """
 
     scene: str
@@ -171,6 +174,7 @@ class VerifyReport:
     branch: str
     states: list
     points: int = 0
+    stopped_short: bool = False
 
     @property
     def branch_states(self) -> int:
@@ -180,9 +184,7 @@ class VerifyReport:
         n = self.branch_states
         if n < self.points:
             return f"; only {n} of {self.points} branch states (branch {self.branch})"
-        if self.branch.startswith("traced:") and (
-                "(max_steps)" in self.branch or not self.branch.startswith("traced: finished")):
-            # the states are of a trace that stopped short (a wrong tangent can do that)
+        if self.stopped_short:  # (a wrong tangent can make a trace stop short)
             return f"; branch {self.branch}"
         return ""
 
@@ -246,7 +248,8 @@ class VerifyReport:
                 "passed": self.passed, "n_dofs": self.n_dofs, "n_free": self.n_free,
                 "steps": list(self.steps), "tolerance": self.tolerance,
                 "branch": self.branch, "branch_states": self.branch_states,
-                "branch_states_asked": self.points, "worst": w,
+                "branch_states_asked": self.points, "stopped_short": self.stopped_short,
+                "worst": w,
                 "failures": [{"state": s.name, **(c.summary() if c else
                                                    {"check": "admissible"})}
                              for s, c in self.failures()],

@@ -103,6 +103,9 @@ def test_a_short_branch_is_said_in_the_verdict():
     assert 0 < report.branch_states < 10
     assert f"only {report.branch_states} of 10 branch states" in report.verdict()
     assert report.summary()["branch_states_asked"] == 10
+    # the trace ended by the step bound, which the report states as such (not from its
+    # status line)
+    assert report.stopped_short and report.summary()["stopped_short"]
 
 
 def test_a_trace_that_stopped_short_is_named_in_the_verdict():
@@ -110,13 +113,13 @@ def test_a_trace_that_stopped_short_is_named_in_the_verdict():
     verdict, which the text output prints, not only in the JSON's ``branch``."""
     from peelcont.verify.report import VerifyReport
 
-    def report(branch):
-        return VerifyReport("gecko", 10, 8, (1e-6,), 1e-6, branch, [], 0)
+    def report(branch, short):
+        return VerifyReport("gecko", 10, 8, (1e-6,), 1e-6, branch, [], 0, short)
 
-    assert "max_steps" in report("traced: finished (max_steps)")._shortfall()
-    assert "failed" in report("traced: failed (no convergence)")._shortfall()
-    assert report("traced: finished (snap-off)")._shortfall() == ""
-    assert report("saved: /tmp/x")._shortfall() == ""
+    assert "max_steps" in report("traced: finished (max_steps)", True)._shortfall()
+    assert "failed" in report("traced: failed (no convergence)", True)._shortfall()
+    assert report("traced: finished (snap-off)", False)._shortfall() == ""
+    assert report("saved: /tmp/x", False)._shortfall() == ""
 
 
 def test_the_trace_is_bounded(monkeypatch):
