@@ -457,7 +457,7 @@ class PseudoArclength:
                 return CorrectorResult(False, iterations=it, reason=(
                     "predictor outside the problem's domain" if it == 0
                     else "Newton iterate outside the problem's domain"))
-            rnorm = lin.residual_norm
+            rnorm = lin.residual_norm  # (self.residual_norm(lin), inline)
             if rnorm is None:
                 rnorm = float(max_abs_or_nan(lin.residual))
             if not math.isfinite(rnorm):

@@ -415,11 +415,10 @@ class Stepper:
             return Examination("ambiguous")
 
     def _with_eigenpairs(self, point, res, h: float, local: Counters):
-        """``point`` with its lowest eigenpairs (if any are asked for), warm-started from
-        the extrapolated eigenvectors of the last points."""
+        """``point`` with its lowest eigenpairs (the caller asks only where the run has
+        eigenvalues), warm-started from the extrapolated eigenvectors of the last
+        points."""
         n = self.options.n_eigenvalues
-        if n <= 0:
-            return point
         # from the corrector's factorization kept in ``res``: asked only once a step has
         # passed its guards, so a rejected step costs no eigensolve
         cur = self.state.recent[-1]
