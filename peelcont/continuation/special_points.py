@@ -428,6 +428,16 @@ RESULTS_KEPT = 3
 _RTOL = 4 * np.finfo(float).eps
 
 
+#: Two nested root brackets whose secant slopes agree to this fraction show the test
+#: function linear at their scale (:func:`brent_root`).
+LINEAR_AGREE = 0.25
+#: ... when the outer one is at least this many times as wide.
+LINEAR_SCALES = 10.0
+#: A root bracket whose secant slope exceeds the linear one by this factor holds end
+#: values that the linear function cannot have at its width: they are its rounding.
+NOISE_SLOPE = 2.0
+
+
 def brent_root(f, a, b, fa, fb, tol: float, max_iter: int):
     """The root of f in [a, b] (f(a), f(b) of opposite signs, given) by Brent's method:
     returns (x, iterations, converged), converged when the sign-change bracket around x
@@ -439,6 +449,12 @@ def brent_root(f, a, b, fa, fb, tol: float, max_iter: int):
     bracket and shrinks faster than the step before last; otherwise it bisects. A step
     shorter than the tolerance is lengthened to it, so the last evaluation closes the
     bracket. Brent (1973), *Algorithms for Minimization without Derivatives*, ch. 4.
+
+    It also stops (converged) where f's rounding, not its root, would decide the next
+    steps: once two nested brackets have had the same secant slope |f(b) − f(c)| / |b −
+    c| to :data:`LINEAR_AGREE` (f is linear at that scale), a bracket whose secant slope
+    exceeds :data:`NOISE_SLOPE` times that slope has end values that its width cannot
+    explain, its rounding does. The bracket at the stop is the root's honest width.
     """
     if fa == 0.0:
         return a, 0, True
@@ -446,6 +462,7 @@ def brent_root(f, a, b, fa, fb, tol: float, max_iter: int):
         return b, 0, True
     c, fc = a, fa
     d = e = b - a
+    brackets, slope_linear = [], math.inf
     for it in range(1, max_iter + 1):
         if (fb > 0) == (fc > 0):  # the root is between a and b: a is the contrapoint
             c, fc = a, fa
@@ -458,6 +475,16 @@ def brent_root(f, a, b, fa, fb, tol: float, max_iter: int):
         m = 0.5 * (c - b)
         if abs(m) <= tol1 or fb == 0.0:
             return b, it - 1, True
+        width = abs(c - b)
+        slope = abs(fb - fc) / width
+        if slope > NOISE_SLOPE * slope_linear:
+            return b, it - 1, True
+        for w_out, s_out in reversed(brackets):
+            if width * LINEAR_SCALES <= w_out:
+                if abs(slope - s_out) <= LINEAR_AGREE * s_out:
+                    slope_linear = slope
+                break
+        brackets.append((width, slope))
         if abs(e) >= tol1 and abs(fa) > abs(fb):
             s = fb / fa
             if a == c:  # secant

@@ -54,3 +54,51 @@ def test_exact_zeros_and_the_iteration_limit():
     x, n, ok = brent_root(lambda x: math.atan(x - 0.1) ** 3, -1.0, 1.0,
                           math.atan(-1.1) ** 3, math.atan(0.9) ** 3, 1e-14, 3)
     assert not ok and n == 3 and -1.0 < x < 1.0
+
+
+def _final_bracket(f, a, b, calls):
+    """The sign-change bracket the evaluations leave, as the root finder keeps it."""
+    lo, hi = (a, b) if a < b else (b, a)
+    f_lo = f(lo)
+    for x in calls:
+        if (f(x) > 0) == (f_lo > 0):
+            lo = x
+        else:
+            hi = x
+    return lo, hi
+
+
+def test_a_noisy_root_stops_at_its_scatter():
+    # a curved test function whose values scatter by 3e-10 at a slope of 7e-3 at the root
+    # (a fold's dλ/ds on the shear-rigid gecko branch): below a σ-width of about
+    # scatter / slope its sign is rounding, and the finder stops there instead of
+    # following it down to the tolerance
+    slope, scatter, tol = 7e-3, 3e-10, 1e-10
+    width = scatter / slope
+    total = 0
+    for root in (0.3, 0.4567, 0.5, 0.61, 0.739544662, 0.81):
+        def f(x, root=root):
+            return slope * (root - x) * (1 + 2 * (root - x)) + scatter * math.sin(1e12 * x)
+        x, n, ok, calls = _run(f, 0.0, 0.9, tol)
+        lo, hi = _final_bracket(f, 0.0, 0.9, calls)
+        assert ok and lo <= x <= hi
+        assert hi - lo <= 4 * width  # not stopped before the scatter shows
+        assert abs(x - root) <= width  # the root where the scatter lets it be
+        total += n
+    # (following the scatter down to the tolerance takes over half again as many)
+    assert total <= 70
+
+
+@pytest.mark.parametrize("f, a, b", [
+    (lambda x: math.tanh(100 * x), -0.3, 0.2),
+    (lambda x: math.atan(1e3 * x) + 0.01 * x, -0.1, 0.5),
+    (lambda x: x ** 3 + 1e-4 * x, -0.5, 0.7),
+    (lambda x: math.expm1(30 * x), -0.2, 0.1),
+    (lambda x: math.sinh(50 * x), -0.4, 0.05),
+])
+def test_smooth_steep_roots_are_not_taken_for_noise(f, a, b):
+    # the secant slope of a smooth function changes with the bracket until the bracket is
+    # small enough for f to be linear: none of these stops before the tolerance
+    tol = 1e-12
+    x, n, ok, calls = _run(f, a, b, tol)
+    assert ok and abs(x) <= tol + 1e-15

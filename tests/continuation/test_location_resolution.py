@@ -83,11 +83,17 @@ def test_a_flat_extremum_stops_at_its_resolution():
     assert width > 100 * TOL
     x, bracket, n = _locate(ReactionExtremumEvent(), rate, h)
     x_plain, bracket_plain, n_plain = _locate(_PlainRate(), rate, h)
-    assert bracket <= width and bracket_plain <= TOL + 1e-15
-    # the root to its resolution (the scatter moves the sign change by at most
-    # amplitude / slope)
-    assert abs(x - root) <= width + 4e-13 * h / 5e-6
-    assert n < n_plain
+    # the σ-width of the scatter: the sign change moves by at most amplitude / slope
+    noise = 4e-13 * h / 5e-6
+    # the stated resolution, or the scatter showing in the bracket's end values
+    # (brent_root's own test), stops it: whichever comes first
+    assert bracket <= max(width, 2 * noise)
+    assert abs(x - root) <= bracket + noise
+    assert n <= n_plain
+    # without a stated resolution it goes on until the tolerance or the scatter stops
+    # it, with the root inside the bracket
+    assert bracket_plain <= 2 * noise
+    assert abs(x_plain - root) <= bracket_plain + noise
 
 
 def test_a_steep_extremum_is_located_to_the_tolerance():
