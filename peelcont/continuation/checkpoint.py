@@ -8,6 +8,7 @@ JSON header, and is safe to load from anywhere.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import os
@@ -15,10 +16,11 @@ import os
 import numpy as np
 
 from peelcont.continuation.counters import Counters
+from peelcont.continuation.events import Detection
 from peelcont.continuation.options import ContinuationOptions
 from peelcont.continuation.point import Point
 from peelcont.continuation.special_points import SpecialPoint
-from peelcont.continuation.state import ContinuationState, History
+from peelcont.continuation.state import ContinuationState, HeldExtremum, History
 from peelcont.io import atomic_save_npz, load_npz
 
 FORMAT = "peelcont-checkpoint-2"  # 2: once-events spent, named point values
@@ -82,6 +84,10 @@ def save_checkpoint(path, state: ContinuationState, options: ContinuationOptions
                           else np.empty((0, int(problem.size))))
     for i, p in enumerate(state.recent):
         arrays.update(p.to_arrays(f"r{i}_"))
+    held = state.held
+    if held is not None:
+        arrays.update(held.a.to_arrays("held_a_"))
+        arrays.update(held.b.to_arrays("held_b_"))
     arrays["sp_states"] = (np.array([sp.state for sp in state.special_points])
                            if state.special_points else np.empty((0, int(problem.size))))
     arrays["next_step"] = np.array(state.next_step, dtype=float)
@@ -94,7 +100,10 @@ def save_checkpoint(path, state: ContinuationState, options: ContinuationOptions
             "stop_reason": state.stop_reason, "spent": list(state.spent),
             "initial_stable": state.initial_stable, "n_recent": len(state.recent),
             "energy_keys": list(h.energies), "value_keys": list(h.values),
-            "special_points": [sp.summary() for sp in state.special_points]}
+            "special_points": [sp.summary() for sp in state.special_points],
+            "held": None if held is None else {
+                "kind": held.kind, "index": held.index,
+                "detection": dataclasses.asdict(held.detection)}}
     if _key(path) in _METADATA:
         meta["metadata"] = _METADATA[_key(path)]
     arrays["meta"] = np.array(json.dumps(meta))
@@ -143,6 +152,12 @@ def load_checkpoint(path, problem=None):
                               mu_max=float(data["mu_max"]),
                               reaction_scale=float(data["reaction_scale"]),
                               wall_time=float(data["wall_time"]))
+    held = meta.get("held")
+    if held is not None:
+        found = dict(held["detection"], neighbours=tuple(held["detection"]["neighbours"]))
+        state.held = HeldExtremum(held["kind"], int(held["index"]),
+                                  Point.from_arrays(data, "held_a_"),
+                                  Point.from_arrays(data, "held_b_"), Detection(**found))
     if not math.isfinite(state.next_step):
         raise CheckpointError(f"{path}: corrupt step length")
     return state, options

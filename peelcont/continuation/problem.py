@@ -226,6 +226,14 @@ class ContinuationProblem:
         present); default: False, every one is located."""
         return False
 
+    def ripple_span(self) -> float:
+        """The largest λ-distance between a turn and the next that :meth:`ripple` can
+        call a ripple of it. Within it a detected reaction extremum is held until the
+        next turn shows whether the two are a pair of ripples (neither located) or not
+        (it is located). Optional (looked up only if present, and only with
+        :meth:`ripple`); default: 0, every extremum is judged at once."""
+        return 0.0
+
     def result(self, branch):
         """Default: the branch as the engine traced it."""
         return branch

@@ -45,6 +45,34 @@ def _state_chunk(rows: int, n: int) -> np.ndarray:
     return np.ndarray((rows, n), dtype=float, buffer=mapping, offset=-start % HUGE_PAGE)
 
 
+@dataclass(frozen=True)
+class HeldExtremum:
+    """A reaction extremum detected in the accepted step a → b and held, not yet
+    located: a problem's ripple rule judges a turn by the turn before it, so the first
+    turn of a pair of ripples looks like a turn of the branch until the second comes.
+    It is held while the branch stays within the problem's ``ripple_span`` of it; if
+    the next turn is a ripple of it and it a ripple of that turn, both are counted and
+    neither located, otherwise it is located from a → b as it would have been at once.
+
+    Attributes
+    ----------
+    kind : str
+        "reaction-max" or "reaction-min".
+    index : int
+        Index of a among the accepted points.
+    a, b : Point
+        The step's ends.
+    detection : Detection
+        What the ripple rule saw (:class:`~peelcont.continuation.events.Detection`).
+    """
+
+    kind: str
+    index: int
+    a: object
+    b: object
+    detection: object
+
+
 @dataclass
 class History:
     """Per-point arrays of the branch, grown one accepted point at a time."""
@@ -217,6 +245,9 @@ class ContinuationState:
         Largest |reaction| seen so far (the scale of ``reaction_tolerance``).
     wall_time : float
         Seconds spent in ``step()`` (summed over resumed sessions).
+    held : HeldExtremum or None
+        A detected reaction extremum not yet located: the next turn may still show it
+        the first of a pair of ripples (see :class:`HeldExtremum`).
     """
 
     recent: list
@@ -232,6 +263,7 @@ class ContinuationState:
     mu_max: float = -math.inf
     reaction_scale: float = 0.0
     wall_time: float = 0.0
+    held: HeldExtremum | None = None
 
     @property
     def current(self):

@@ -46,7 +46,7 @@ from peelcont.continuation.pseudo_arclength import PseudoArclength, extrapolated
 from peelcont.continuation.pairs import Examination, examine
 from peelcont.continuation.special_points import (LocationContext, LocationFailed, _bracketed,
                                                   locate_pair)
-from peelcont.continuation.state import RECENT, ContinuationState
+from peelcont.continuation.state import RECENT, ContinuationState, HeldExtremum
 from peelcont.continuation.step_control import (can_refine, capped_step, cut, judge, measure,
                                                 reaction_resolution, step_after)
 from peelcont.continuation.work import segment_work
@@ -119,6 +119,12 @@ class Stepper:
         self._given_events = list(events)
         self._noise_memo = (None, 0.0)  # (point, its reaction noise): see _reaction_noise
         self._noise_hook = getattr(problem, "reaction_noise", None)
+        # how far a detected reaction extremum may be held (HeldExtremum): only where the
+        # problem's ripple rule judges extrema and says how far apart a pair can be
+        span = getattr(problem, "ripple_span", None)
+        self._hold_span = (float(span()) if span is not None and not
+                           self.options.locate_ripples and getattr(problem, "ripple", None)
+                           is not None else 0.0)
         #: whether the run writes checkpoints (:meth:`_checkpoint`)
         self._checkpointing = bool(self.options.checkpoint_path) and \
             self.options.checkpoint_every > 0
@@ -173,6 +179,9 @@ class Stepper:
                                      and e in events), None)
         #: events a hidden pair fired in the step being accepted (see _hidden_pair)
         self._pending_spent = []
+        #: (held extremum, its special point, the counts of locating it) where the
+        #: branch finished with it held (see _stop)
+        self._held_located = None
 
     def _start(self) -> ContinuationState:
         opts = self.options
@@ -445,18 +454,55 @@ class Stepper:
             if end_event.record:
                 specials.append(sp)
         fired, ripples = [], 0
+        st = self.state
+        held, earlier = st.held, []
+        if held is not None and (end_event is not None
+                                 or abs(end.lam - held.detection.lam) > self._hold_span):
+            earlier.append(self._locate_held(held, ctx))
+            held = None
         for ev in self._roots:
-            if ev.once and ev.kind in self.state.spent:
+            if ev.once and ev.kind in st.spent:
                 continue
             if ev.crossed(cur, end):
-                if isinstance(ev, ReactionExtremumEvent) and self._ripple(
-                        extremum_detection(ev.classify(cur, end)[0], cur, end,
-                                           self.state.history)):
-                    ripples += 1
-                    continue
+                if isinstance(ev, ReactionExtremumEvent):
+                    kind = ev.classify(cur, end)[0]
+                    turn = extremum_detection(kind, cur, end, st.history)
+                    ripple = self._ripple(turn)
+                    if held is not None:
+                        if ripple and self._pair_of_ripples(held.detection, turn):
+                            ripples += 2
+                            held = None
+                            continue
+                        earlier.append(self._locate_held(held, ctx))
+                        held = None
+                    if ripple:
+                        ripples += 1
+                        continue
+                    if self._hold_span > 0 and end_event is None and not (
+                            ev.terminal or ev.once):
+                        held = HeldExtremum(kind, st.n_points - 1, cur, end, turn)
+                        continue
                 specials.append(ev.find(cur, end, ctx, specials))
                 fired.append(ev)
-        return _Found(specials, end, end_event, fired, ripples)
+        return _Found(specials, end, end_event, fired, ripples, held, earlier)
+
+    def _pair_of_ripples(self, first, second) -> bool:
+        """Whether the held turn ``first`` and the next turn ``second`` (a ripple of
+        ``first`` by the problem's rule) are a pair of ripples: ``first`` is the turn
+        ``second`` was judged by, and is a ripple of ``second`` by the same rule (a
+        maximum that may be the peak is never one)."""
+        return first.lam == second.previous_lam and self._ripple(dataclasses.replace(
+            first, previous_lam=second.lam, previous_value=second.value))
+
+    def _locate_held(self, held: HeldExtremum, ctx):
+        """The special point of a held reaction extremum, located on its step as it
+        would have been when detected, with its index and work."""
+        event = next(e for e in self._roots if isinstance(e, ReactionExtremumEvent))
+        sp = event.find(held.a, held.b, ctx, [])
+        sp.index = held.index
+        sp.work = self.state.history.work[held.index] + segment_work(
+            held.a, sp.point, sp.sigma, self.algorithm.metric, self.problem.control_kind)
+        return sp
 
     def _reaction_noise(self, a, b) -> float:
         """The problem's rounding error of the reaction at the step's ends a and b
@@ -561,6 +607,8 @@ class Stepper:
         local.ripple_extrema += found.ripples
         specials = (found.specials + self._minima(cur, end, solved.context)
                     if self._minima_events else found.specials)
+        if found.earlier:
+            specials = found.earlier + specials
         found.fired.extend(self._pending_spent)
         for sp in specials:
             sp.point = None  # done with it: a branch may have hundreds of special points
@@ -572,10 +620,11 @@ class Stepper:
         local.steps += 1
         self._commit(end, work_end, specials, step_after(solved.h, end.newton_iterations, m,
                                                          algo.step_options),
-                     found.fired, local, keep_state=found.end_event is not None)
+                     found.fired, local, keep_state=found.end_event is not None,
+                     held=found.held)
         self._stop(found, end)
 
-    def _commit(self, end, work_end, specials, next_h, fired, local, keep_state):
+    def _commit(self, end, work_end, specials, next_h, fired, local, keep_state, held):
         """Commit an accepted point. A Ctrl-C (KeyboardInterrupt) arriving inside the
         commit is undone before it propagates, so the state is never half-committed
         (cheaper than swapping the SIGINT handler at every point)."""
@@ -585,7 +634,7 @@ class Stepper:
         # (the counters and lists are replaced, never changed in place: the saved ones
         # are the state before the commit)
         saved = (st.special_points, st.recent, st.mu_max, st.next_step, st.reaction_scale,
-                 st.counters, st.spent)
+                 st.counters, st.spent, st.held)
         try:
             st.history.append(end, work_end, keep_state=keep)
             if specials:
@@ -594,6 +643,7 @@ class Stepper:
             if end.eigenvalues.size and end.inertia == 0:  # (end.stable)
                 st.mu_max = max(st.mu_max, float(end.eigenvalues[0]))
             st.next_step = next_h
+            st.held = held
             if math.isfinite(end.reaction):
                 st.reaction_scale = max(st.reaction_scale, abs(float(end.reaction)))
             st.counters = st.counters.plus(local)
@@ -602,13 +652,16 @@ class Stepper:
         except KeyboardInterrupt:
             st.history.truncate(n_before)
             (st.special_points, st.recent, st.mu_max, st.next_step, st.reaction_scale,
-             st.counters, st.spent) = saved
+             st.counters, st.spent, st.held) = saved
             raise
 
     def _stop(self, found: "_Found", end):
         """The stop conditions after a commit, first match wins: a terminal root that
         ended the step, a stop condition of the end point, a terminal event found in the
-        step, ``max_steps``."""
+        step, ``max_steps``. A reaction extremum still held when the branch ends is
+        located for the result (:meth:`_special_points_so_far`); the state keeps it
+        held, so that a run resumed past ``max_steps`` goes on as one that never
+        stopped."""
         st = self.state
         event = found.end_event
         if event is None:
@@ -626,6 +679,12 @@ class Stepper:
             if self._checkpointing:
                 self._checkpoint()
             return
+        if st.held is not None:
+            spent = Counters.zero()
+            sp = self._locate_held(st.held, LocationContext(self.algorithm, spent,
+                                                            self.options))
+            sp.point = None
+            self._held_located = (st.held, sp, spent)
         st.status, st.stop_reason, st.message = "finished", done, message
         st.history.keep_state(st.n_points - 1, end.q)
         logger.info("continuation finished (%s) after %d points", done, st.n_points)
@@ -660,17 +719,39 @@ class Stepper:
         st = self.state
         h = st.history
         idx, states = h.take_states(int(self.problem.size))
+        specials, counters = self._special_points_so_far()
         arrays = {name: np.array(getattr(h, name)) for name in h.SCALARS}
         arrays.update({name: np.array(getattr(h, name), dtype=np.int64) for name in h.INTS})
         branch = Branch(**arrays, energies={k: np.array(v) for k, v in h.energies.items()},
                         values={k: np.array(v) for k, v in h.values.items()},
                         lowest_eigenvalues=h.eigenvalue_matrix(),
-                        special_points=list(st.special_points), state_indices=idx,
+                        special_points=specials, state_indices=idx,
                         states=states, status=st.status, message=st.message,
                         stop_reason=st.stop_reason,
-                        counters=Counters(**st.counters.to_dict()), wall_time=st.wall_time,
+                        counters=counters, wall_time=st.wall_time,
                         control_kind=self.problem.control_kind, options=self.options.to_dict())
         return self.problem.result(branch)
+
+    def _special_points_so_far(self):
+        """The special points of the branch so far and the run's counters, with a
+        reaction extremum still held: located where the branch finished with it
+        (:meth:`_stop`, its re-solves counted), else (a run that failed or was
+        interrupted, or a snapshot of a running one) bracketed on its step."""
+        st = self.state
+        held = st.held
+        counters = Counters(**st.counters.to_dict())
+        if held is None:
+            return list(st.special_points), counters
+        located = self._held_located
+        if located is not None and located[0] is held:
+            sp = located[1]
+            counters = counters.plus(located[2])
+        else:
+            sp = _bracketed(held.kind, held.a, held.b, "held: the branch ended before the "
+                            "next turn showed whether it is a ripple")
+            sp.index, sp.point = held.index, None
+            sp.work = st.history.work[held.index + 1]
+        return _merged(st.special_points, [sp]), counters
 
 
 def _why_short(trial, h: float) -> str:
@@ -702,14 +783,18 @@ class _Trial:
 @dataclass
 class _Found:
     """The special points of a step, its end (shortened by a terminal root), the
-    terminal root's event that ended it (or None), the root events that fired and the
-    reaction extrema counted as ripples."""
+    terminal root's event that ended it (or None), the root events that fired, the
+    reaction extrema counted as ripples, the reaction extremum held after the step
+    (:class:`~peelcont.continuation.state.HeldExtremum`, or None) and the held ones the
+    step located (with their own indices)."""
 
     specials: list
     end: object
     end_event: object
     fired: list
     ripples: int = 0
+    held: object = None
+    earlier: list = dataclasses.field(default_factory=list)
 
 
 @dataclass

@@ -15,7 +15,7 @@ import numpy as np
 from peelcont.continuation.events import StopCondition, UserEvent
 from peelcont.continuation.problem import ContinuationProblem, Linearization
 from peelcont.model import assembly
-from peelcont.model.adequacy import is_ripple
+from peelcont.model.adequacy import RIPPLE_CYCLE, is_ripple
 from peelcont.model.branch import PeelingBranch
 from peelcont.model.boundary import make_control
 from peelcont.model.kernels import assembly_variant
@@ -239,6 +239,12 @@ class PeelingProblem(ContinuationProblem):
         is_ripple`); counted, not located, unless ``continuation.locate_ripples``."""
         return is_ripple(detection, self.mesh.element_length,
                          self._control_rounding(detection.lam))
+
+    def ripple_span(self) -> float:
+        """The engine's ``problem.ripple_span`` hook: the λ-distance within which
+        :meth:`ripple` calls a turn a ripple of the one before (``RIPPLE_CYCLE`` element
+        lengths, :func:`peelcont.model.adequacy.is_ripple`)."""
+        return RIPPLE_CYCLE * self.mesh.element_length
 
     def reaction_noise(self, point) -> float:
         """The engine's ``problem.reaction_noise`` hook: :meth:`_control_rounding` at the

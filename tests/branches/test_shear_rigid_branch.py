@@ -72,3 +72,23 @@ def test_stiff_shear_rigid_strip_reaches_the_free_rigid_limit():
     _, branch = traced(RIGID + (f"material.E={E0 * 1e6}",))
     assert no_nan(branch)
     assert abs(branch.peak_reaction / P_INF_FREE - 1) <= 0.03
+
+
+def test_the_shear_rigid_plateau_ripple_pair_is_counted_not_located():
+    """On 300 elements the shear-rigid reaction, nearly flat before the snap-off, turns
+    twice inside one element length (a minimum, then a maximum a few 1e-7 higher): the
+    peel front crossing an element. It is the mesh's: 600 elements have no turn there.
+    The pair is counted (both turns), not located; the peak and the fold are."""
+    from peelcont.model.adequacy import RIPPLE_CYCLE
+
+    problem, rigid = traced(RIGID)
+    kinds = [sp.kind for sp in rigid.special_points]
+    assert kinds == ["reaction-max", "fold", "snap-off"]
+    assert rigid.counters.ripple_extrema == 2
+    _, every = traced(RIGID, locate_ripples=True)
+    pair = [sp for sp in every.special_points if sp.kind.startswith("reaction-")][1:]
+    assert [sp.kind for sp in pair] == ["reaction-min", "reaction-max"]
+    assert pair[1].lam - pair[0].lam <= RIPPLE_CYCLE * problem.mesh.element_length
+    assert 0 < pair[1].reaction - pair[0].reaction < 1e-5 * pair[0].reaction
+    _, fine = traced(RIGID + ("mesh.elements=600",), locate_ripples=True)
+    assert [sp.kind for sp in fine.special_points] == ["reaction-max", "fold", "snap-off"]

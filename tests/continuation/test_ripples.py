@@ -163,3 +163,88 @@ def test_detection_of_a_minimum_finds_the_previous_discrete_minimum():
                           _history(lams, [0.0] * 5, mus))
     assert (d.kind, d.value, d.neighbours) == ("near-singular", 3.0, (3.5, 3.2))
     assert (d.previous_lam, d.previous_value) == (1.0, 2.0)
+
+
+class RippledSpan(Rippled):
+    """:class:`Rippled` with a ``ripple_span`` (its rule's 1.5 ℓ): a detected extremum is
+    held until the next turn shows whether the two are a pair of ripples."""
+
+    def ripple_span(self):
+        return 1.5 * ELL
+
+
+def _held_run(**changes):
+    problem = RippledSpan()
+    branch = continuation(problem, ContinuationOptions(**{**OPTIONS, **changes}))
+    return problem, branch
+
+
+def test_the_first_turn_of_a_pair_of_ripples_is_held_and_counted_not_located():
+    _, every = _run(True)
+    _, judged = _run(False)  # each turn judged at once: the train's first is located
+    problem, held = _held_run()
+    assert held.status == "finished", held.message
+    np.testing.assert_array_equal(every.lam, held.lam)  # the stepping is the same
+    extrema = _kinds(every, "reaction-max") + _kinds(every, "reaction-min")
+    located = _kinds(held, "reaction-max") + _kinds(held, "reaction-min")
+    # only the peak is located (it is held, and passes its span with no turn near),
+    # the same special point as when located at once
+    peak = _kinds(every, "reaction-max")[0]
+    assert len(located) == 1 and located[0].status == "located"
+    assert (located[0].kind, located[0].lam, located[0].reaction) == (
+        peak.kind, peak.lam, peak.reaction)
+    assert located[0].index == peak.index and located[0].work == peak.work
+    assert held.counters.ripple_extrema == len(extrema) - 1
+    assert held.counters.location_solves < judged.counters.location_solves
+    # each pair asks the rule once more, with the second turn as the first's previous
+    assert len(problem.asked) > len(extrema)
+
+
+def _first_train_turn(every):
+    """The first reaction extremum after the peak (the first of the ripple train)."""
+    return sorted(_kinds(every, "reaction-max")[1:] + _kinds(every, "reaction-min"),
+                  key=lambda sp: sp.lam)[0]
+
+
+@pytest.mark.parametrize("how", ["lambda_max", "max_steps"])
+def test_an_extremum_held_when_the_branch_ends_is_located(how):
+    _, every = _run(True)
+    first = _first_train_turn(every)
+    # end the branch one step after the step that holds it: before its pair comes
+    end = every.lam[first.index + 2]
+    changes = ({"lambda_max": float(end)} if how == "lambda_max"
+               else {"max_steps": first.index + 2, "stop": "lambda_max"})
+    _, branch = _held_run(**changes)
+    assert branch.status == "finished", branch.message
+    sps = [sp for sp in branch.special_points if sp.kind == first.kind]
+    mine = [sp for sp in sps if abs(sp.lam - first.lam) < 1e-9]
+    assert len(mine) == 1 and mine[0].status == "located"
+    assert mine[0].reaction == first.reaction and mine[0].index == first.index
+
+
+def test_a_checkpoint_with_an_extremum_held_resumes_as_the_run_that_never_stopped(tmp_path):
+    from peelcont.continuation import Stepper
+
+    _, straight = _held_run()
+    options = ContinuationOptions(**OPTIONS)
+    stepper = Stepper(RippledSpan(), options)
+    while stepper.state.held is None or stepper.state.held.kind == "reaction-max" and \
+            stepper.state.held.detection.lam < 1.5:
+        stepper.step()
+    held = stepper.state.held
+    # a snapshot shows it bracketed on its step
+    snap = [sp for sp in stepper.result().special_points if sp.index == held.index]
+    assert [sp.status for sp in snap] == ["bracketed"] and "held" in snap[0].detail
+    path = tmp_path / "held.npz"
+    stepper.save_checkpoint(path)
+    resumed = Stepper.resume(RippledSpan(), path)
+    assert resumed.state.held.detection == held.detection
+    np.testing.assert_array_equal(resumed.state.held.b.q, held.b.q)
+    while resumed.state.status == "running":
+        resumed.step()
+    branch = resumed.result()
+    np.testing.assert_array_equal(branch.lam, straight.lam)
+    assert [(sp.kind, sp.lam, sp.reaction) for sp in branch.special_points] == \
+        [(sp.kind, sp.lam, sp.reaction) for sp in straight.special_points]
+    assert branch.counters.ripple_extrema == straight.counters.ripple_extrema
+    assert branch.counters.location_solves == straight.counters.location_solves
