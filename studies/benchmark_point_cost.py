@@ -355,8 +355,10 @@ def shear_rows(counts: dict, s: Settings) -> list:
     rows = []
     for label, c in counts.items():
         u = "—" if c["snap_off_u"] is None else f"{c['snap_off_u']:.3f} nm"
-        rows.append(_row(sec, label, c["linearizations"] / c["points"], "lin",
-                         f"linearizations per point; {c['newton_iterations'] / c['points']:.3f}"
+        per_point = c["linearizations"] / c["points"]
+        rows.append(_row(sec, label, per_point, "lin",
+                         f"{per_point:.3f} linearizations per point; "
+                         f"{c['newton_iterations'] / c['points']:.3f}"
                          f" Newton corrections per point, {c['predictor_only']} of "
                          f"{c['points']} points from the predictor alone; snap-off at {u}"))
     return rows

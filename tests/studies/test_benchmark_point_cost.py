@@ -57,4 +57,5 @@ def test_shear_rows_per_point():
     assert [r["quantity"] for r in rows] == ["GA_s = 1 EA", "shear-rigid element"]
     assert [r["value"] for r in rows] == pytest.approx([2.0, 2.06])
     assert "0.950 Newton corrections per point, 5 of 100 points" in rows[0]["note"]
+    assert rows[1]["note"].startswith("2.060 linearizations per point;")
     assert "snap-off at —" in rows[1]["note"]
