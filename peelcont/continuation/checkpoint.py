@@ -154,10 +154,10 @@ def load_checkpoint(path, problem=None):
                               wall_time=float(data["wall_time"]))
     held = meta.get("held")
     if held is not None:
-        found = dict(held["detection"], neighbours=tuple(held["detection"]["neighbours"]))
+        seen = dict(held["detection"], neighbours=tuple(held["detection"]["neighbours"]))
         state.held = HeldExtremum(held["kind"], int(held["index"]),
                                   Point.from_arrays(data, "held_a_"),
-                                  Point.from_arrays(data, "held_b_"), Detection(**found))
+                                  Point.from_arrays(data, "held_b_"), Detection(**seen))
     if not math.isfinite(state.next_step):
         raise CheckpointError(f"{path}: corrupt step length")
     return state, options

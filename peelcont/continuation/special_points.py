@@ -451,10 +451,11 @@ def brent_root(f, a, b, fa, fb, tol: float, max_iter: int):
     bracket. Brent (1973), *Algorithms for Minimization without Derivatives*, ch. 4.
 
     It also stops (converged) where f's rounding, not its root, would decide the next
-    steps: once two nested brackets have had the same secant slope |f(b) − f(c)| / |b −
-    c| to :data:`LINEAR_AGREE` (f is linear at that scale), a bracket whose secant slope
-    exceeds :data:`NOISE_SLOPE` times that slope has end values that its width cannot
-    explain, its rounding does. The bracket at the stop is the root's honest width.
+    steps: once a bracket has had the secant slope |f(b) − f(c)| / |b − c| of the last
+    one at least :data:`LINEAR_SCALES` times as wide, to :data:`LINEAR_AGREE` (f is
+    linear over that range of scales), a bracket whose secant slope exceeds
+    :data:`NOISE_SLOPE` times that slope has end values that its width cannot explain:
+    its rounding does. The bracket at the stop is the root's honest width.
     """
     if fa == 0.0:
         return a, 0, True
