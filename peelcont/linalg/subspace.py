@@ -228,16 +228,33 @@ def definite_warm(ab, norm: float, lt, guess, k: int, tol: float):
     collapsed and needs its repair, Ritz values out of order).
     """
     p, fixed, shift_rate = _block_start(guess, k, ab.shape[1])
-    status, it, nshift, theta, V, residual, sigmas, tau_out = _definite_iteration(
-        ab, norm, lt, 0.0, guess, fixed, k, p, tol, RESIDUAL_FLOOR * norm, MAX_ITERATIONS,
-        ROW_SHIFT_FRACTION, shift_rate)
+    (status, it, ordered, values, rows, residuals, next_value, tau, tau_count,
+     tau_growth) = _definite_warm_iteration(ab, norm, lt, guess, fixed, k, p, tol,
+                                            RESIDUAL_FLOOR * norm, MAX_ITERATIONS,
+                                            ROW_SHIFT_FRACTION, shift_rate)
     if status != 0:
         return GENERAL if status == _REORTHONORMALIZE else None
-    th = theta[:k].tolist()
-    if th != sorted(th):
+    if not ordered:
         return GENERAL
-    return (theta[:k], V[:k], V[:k + KEPT_GUARDS], int(it), residual[:k], float(theta[k]),
-            float(tau_out[0]), int(tau_out[1]), float(tau_out[2]))
+    return (values, rows[:k], rows, it, residuals, next_value, tau, tau_count, tau_growth)
+
+
+@njit(cache=True, error_model="numpy")
+def _definite_warm_iteration(ab, norm, lt, guess, fixed, k, p, tol, floor, max_iter,
+                             shift_fraction, shift_rate):
+    """:func:`_definite_iteration` from σ = 0 with what :func:`definite_warm` hands back
+    taken out in the same call (each array a numba call returns costs a boxing):
+    (status, steps, whether the k Ritz values ascend, θ[:k], V[:k + KEPT_GUARDS],
+    residual[:k], θ[k], τ, its count, its growth)."""
+    status, it, _, theta, V, residual, _, tau_out = _definite_iteration(
+        ab, norm, lt, 0.0, guess, fixed, k, p, tol, floor, max_iter, shift_fraction,
+        shift_rate)
+    ordered = True
+    for i in range(k - 1):
+        if theta[i] > theta[i + 1]:
+            ordered = False
+    return (status, it, ordered, theta[:k], V[:k + KEPT_GUARDS], residual[:k], theta[k],
+            tau_out[0], int(tau_out[1]), tau_out[2])
 
 
 #: :func:`_iterate`'s request to re-orthonormalize the block (in Python, where the
