@@ -102,7 +102,7 @@ def save_checkpoint(path, state: ContinuationState, options: ContinuationOptions
             "energy_keys": list(h.energies), "value_keys": list(h.values),
             "special_points": [sp.summary() for sp in state.special_points],
             "held": None if held is None else {
-                "kind": held.kind, "index": held.index,
+                "index": held.index,
                 "detection": dataclasses.asdict(held.detection)}}
     if _key(path) in _METADATA:
         meta["metadata"] = _METADATA[_key(path)]
@@ -155,7 +155,7 @@ def load_checkpoint(path, problem=None):
     held = meta.get("held")
     if held is not None:
         seen = dict(held["detection"], neighbours=tuple(held["detection"]["neighbours"]))
-        state.held = HeldExtremum(held["kind"], int(held["index"]),
+        state.held = HeldExtremum(int(held["index"]),
                                   Point.from_arrays(data, "held_a_"),
                                   Point.from_arrays(data, "held_b_"), Detection(**seen))
     if not math.isfinite(state.next_step):

@@ -56,17 +56,15 @@ class HeldExtremum:
 
     Attributes
     ----------
-    kind : str
-        "reaction-max" or "reaction-min".
     index : int
         Index of a among the accepted points.
     a, b : Point
         The step's ends.
     detection : Detection
-        What the ripple rule saw (:class:`~peelcont.continuation.events.Detection`).
+        What the ripple rule saw (:class:`~peelcont.continuation.events.Detection`); its
+        ``kind`` ("reaction-max" or "reaction-min") is the extremum's.
     """
 
-    kind: str
     index: int
     a: object
     b: object

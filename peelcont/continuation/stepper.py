@@ -480,7 +480,7 @@ class Stepper:
                         continue
                     if self._hold_span > 0 and end_event is None and not (
                             ev.terminal or ev.once):
-                        held = HeldExtremum(kind, st.n_points - 1, cur, end, turn)
+                        held = HeldExtremum(st.n_points - 1, cur, end, turn)
                         continue
                 specials.append(ev.find(cur, end, ctx, specials))
                 fired.append(ev)
@@ -747,7 +747,7 @@ class Stepper:
             sp = located[1]
             counters = counters.plus(located[2])
         else:
-            sp = _bracketed(held.kind, held.a, held.b, "held: the branch ended before the "
+            sp = _bracketed(held.detection.kind, held.a, held.b, "held: the branch ended before the "
                             "next turn showed whether it is a ripple")
             sp.index, sp.point = held.index, None
             sp.work = st.history.work[held.index + 1]
@@ -792,9 +792,9 @@ class _Found:
     end: object
     end_event: object
     fired: list
-    ripples: int = 0
-    held: object = None
-    earlier: list = dataclasses.field(default_factory=list)
+    ripples: int
+    held: object
+    earlier: list
 
 
 @dataclass

@@ -228,7 +228,7 @@ def test_a_checkpoint_with_an_extremum_held_resumes_as_the_run_that_never_stoppe
     _, straight = _held_run()
     options = ContinuationOptions(**OPTIONS)
     stepper = Stepper(RippledSpan(), options)
-    while stepper.state.held is None or stepper.state.held.kind == "reaction-max" and \
+    while stepper.state.held is None or stepper.state.held.detection.kind == "reaction-max" and \
             stepper.state.held.detection.lam < 1.5:
         stepper.step()
     held = stepper.state.held
