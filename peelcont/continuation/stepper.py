@@ -239,7 +239,11 @@ class Stepper:
                                              state.stop_reason == "max_steps" and
                                              state.counters.steps < options.max_steps):
             state.status, state.message, state.stop_reason = "running", "", ""
-        return cls(problem, options, events=events, _state=state)
+        stepper = cls(problem, options, events=events, _state=state)
+        if state.status == "finished":
+            # a finished branch reports its held extremum as the run that saved it did
+            stepper._locate_final_held()
+        return stepper
 
     # --- public state ---------------------------------------------------------------------
 
@@ -679,16 +683,22 @@ class Stepper:
             if self._checkpointing:
                 self._checkpoint()
             return
-        if st.held is not None:
-            spent = Counters.zero()
-            sp = self._locate_held(st.held, LocationContext(self.algorithm, spent,
-                                                            self.options))
-            sp.point = None
-            self._held_located = (st.held, sp, spent)
+        self._locate_final_held()
         st.status, st.stop_reason, st.message = "finished", done, message
         st.history.keep_state(st.n_points - 1, end.q)
         logger.info("continuation finished (%s) after %d points", done, st.n_points)
         self._checkpoint(force=True)
+
+    def _locate_final_held(self):
+        """Locate the reaction extremum still held where the branch ends, for the result
+        only (the state keeps it held; its re-solves are counted with it)."""
+        st = self.state
+        if st.held is None:
+            return
+        spent = Counters.zero()
+        sp = self._locate_held(st.held, LocationContext(self.algorithm, spent, self.options))
+        sp.point = None
+        self._held_located = (st.held, sp, spent)
 
     def _checkpoint(self, force: bool = False):
         opts = self.options

@@ -222,6 +222,31 @@ def test_an_extremum_held_when_the_branch_ends_is_located(how):
     assert mine[0].reaction == first.reaction and mine[0].index == first.index
 
 
+def test_a_finished_checkpoint_with_an_extremum_held_reports_it_located(tmp_path):
+    from peelcont.continuation import Stepper
+
+    _, every = _run(True)
+    first = _first_train_turn(every)
+    # max_steps ends the branch while it is held (an end event would locate it on the
+    # step that ends the branch)
+    path = tmp_path / "finished.npz"
+    options = ContinuationOptions(**{**OPTIONS, "max_steps": first.index + 2,
+                                     "checkpoint_every": 1000, "checkpoint_path": str(path)})
+    stepper = Stepper(RippledSpan(), options)
+    while stepper.state.status == "running":
+        stepper.step()
+    assert stepper.state.held is not None  # the state keeps it held
+    ran = stepper.result()
+    resumed = Stepper.resume(RippledSpan(), path)
+    assert resumed.status == "finished" and resumed.stop_reason == ran.stop_reason
+    back = resumed.result()
+    mine = [sp for sp in back.special_points if sp.index == first.index]
+    assert [sp.status for sp in mine] == ["located"]
+    assert [(sp.kind, sp.lam, sp.reaction, sp.index, sp.work) for sp in back.special_points] \
+        == [(sp.kind, sp.lam, sp.reaction, sp.index, sp.work) for sp in ran.special_points]
+    assert back.counters.location_solves == ran.counters.location_solves
+
+
 def test_a_checkpoint_with_an_extremum_held_resumes_as_the_run_that_never_stopped(tmp_path):
     from peelcont.continuation import Stepper
 
