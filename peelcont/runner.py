@@ -105,6 +105,8 @@ def summarize(branch, problem, *, wall_time=None, compile_time=0.0) -> dict:
         "points": n,
         "newton_iterations": branch.counters.newton_iterations,
         "rejected_steps": branch.counters.rejected_steps,
+        # every work counter of the run (linearizations, location solves, ripples, ...)
+        "counters": branch.counters.to_dict(),
         "wall_time": branch.wall_time if wall_time is None else wall_time,
         "compile_time": compile_time,
         "initial_gap": problem.initial.gap,

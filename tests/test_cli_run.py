@@ -38,6 +38,12 @@ def test_run_writes_branch_files_and_json_summary(cwd, capsys):
     assert not any(name.endswith(".tmp") for name in files)
     saved = json.loads((cwd / "res" / "gecko.json").read_text())
     assert saved["points"] == summary["points"]
+    # the run's work counters, consistent with the top-level counts
+    counters = summary["counters"]
+    assert counters["newton_iterations"] == summary["newton_iterations"]
+    assert counters["steps"] >= summary["points"] - 1
+    assert counters["linearizations"] >= summary["points"] + summary["newton_iterations"]
+    assert {"location_solves", "ripple_extrema", "ripple_minima"} <= set(counters)
     assert "peak P" in out and "snap-off" in out
 
 
