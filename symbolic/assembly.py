@@ -66,8 +66,10 @@ def assemble_{beam}_{stem}(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamaker, r0
     on = {switch_start} * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):

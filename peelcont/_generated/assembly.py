@@ -1,5 +1,5 @@
 # GENERATED FILE — DO NOT EDIT. Produced by `python -m symbolic` from symbolic/assembly.py.
-# source sha256 symbolic/assembly.py: 3f45da663aa917496ab8306da3ac7a1e5b0e0ee7240c5b5b3e5cb2428acbaf9a
+# source sha256 symbolic/assembly.py: f58af622e3974bcd98a2ba609000c967736bb27bd7119cd938b61dcdd7a3a967
 # source sha256 symbolic/beam.py: 8b174f763443c257b968a52f922fd115ad7aa2e97aecf809c4338e4462de3629
 # source sha256 symbolic/adhesion.py: c3a1e04fc5d8ceceabff8bd3936e39948cc7dabdc861e983b743b638e44276f7
 # source sha256 symbolic/lennard_jones.py: f5549634a78e193b5d587c4ef415011250a06f4419597a23196b357e2eb9c4ee
@@ -57,8 +57,10 @@ def assemble_reissner_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
     on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):
@@ -213,8 +215,10 @@ def assemble_reissner_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, h
     on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):
@@ -367,8 +371,10 @@ def assemble_reissner_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ha
     on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):
@@ -521,8 +527,10 @@ def assemble_reissner_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss
     on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):
@@ -675,8 +683,10 @@ def assemble_reissner_adhesion_cos(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ham
     on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):
@@ -829,8 +839,10 @@ def assemble_reissner_adhesion_cos_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_
     on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):
@@ -983,8 +995,10 @@ def assemble_reissner_adhesion_moment(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, 
     on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):
@@ -1137,8 +1151,10 @@ def assemble_reissner_adhesion_moment_thick(le, y0, u, EA, GA, EI, gauss_xi, gau
     on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):
@@ -1291,8 +1307,10 @@ def assemble_rigid_adhesion_full(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
     on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):
@@ -1447,8 +1465,10 @@ def assemble_rigid_adhesion_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hama
     on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):
@@ -1601,8 +1621,10 @@ def assemble_rigid_adhesion_flat(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamak
     on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):
@@ -1755,8 +1777,10 @@ def assemble_rigid_adhesion_flat_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w,
     on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):
@@ -1909,8 +1933,10 @@ def assemble_rigid_adhesion_cos(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, hamake
     on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):
@@ -2063,8 +2089,10 @@ def assemble_rigid_adhesion_cos_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, 
     on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):
@@ -2217,8 +2245,10 @@ def assemble_rigid_adhesion_moment(le, y0, u, EA, GA, EI, gauss_xi, gauss_w, ham
     on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):
@@ -2371,8 +2401,10 @@ def assemble_rigid_adhesion_moment_thick(le, y0, u, EA, GA, EI, gauss_xi, gauss_
     on = 0.5 * cutoff
     # 1. the quadrature points to evaluate: r_M, θ, cos θ, sin θ into wk's columns
     n_g = gauss_xi.shape[1]
-    m = 0
-    n_series = 0
+    # (int64 from the start: a literal 0 would have numba compile the block kernels
+    # a second time, for a literal count)
+    m = np.int64(0)
+    n_series = np.int64(0)
     for e in range(gauss_xi.shape[0]):
         o = 3 * e
         for g in range(n_g):

@@ -148,11 +148,14 @@ def _ldlt_factor_generic(ab, growth_rel):
         if s[j] > norm:
             norm = s[j]
     limit = growth_rel * max(norm, _TINY)
-    status = _eliminate_rows(a, 0, limit)
+    # (constant arguments cast to int64: numba compiles a jitted callee once for each
+    # literal value it is called with, and with it everything that callee calls)
+    status = _eliminate_rows(a, np.int64(0), limit)
     if status != -1:
         return a, status, norm, 0, zeros[:0], 0.0, 0.0
     tiny = _EPS * (norm if norm > 0 else 1.0)
-    nz, neg, dmin, dmax = _pivot_pass(a, 0, tiny, zeros, 0, 0, np.inf, 0.0)
+    nz, neg, dmin, dmax = _pivot_pass(a, np.int64(0), tiny, zeros, np.int64(0), np.int64(0),
+                                      np.inf, 0.0)
     return a, -1, norm, neg, zeros[:nz], dmin, dmax
 
 
@@ -215,8 +218,8 @@ def _ldlt_factor5(ab, growth_rel):
     if not (limit <= _HUGE):  # inf or nan: the generic loop, whose zero skips then matter
         return lt, _GENERIC, norm, 0, zeros[:0], 0.0, 0.0
     tiny = _EPS * (norm if norm > 0 else 1.0)
-    neg = 0
-    nz = 0
+    neg = np.int64(0)  # (not a literal 0: see _ldlt_factor_generic)
+    nz = np.int64(0)
     dmin = np.inf
     dmax = 0.0
     # s_ab = S[j + b, j + a] (a ≤ b) of the Schur complement before column j
@@ -342,6 +345,8 @@ def ldlt_factor_banded(ab, growth_rel):
     dmin, dmax : float
         Smallest and largest |pivot| (after regularization).
     """
+    if not ab.flags.c_contiguous:  # (one compiled layout)
+        ab = np.ascontiguousarray(ab)
     if _kd5(ab):
         out = _ldlt_factor5(ab, growth_rel)
         if out[1] != _GENERIC:

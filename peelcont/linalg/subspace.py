@@ -309,10 +309,12 @@ def _definite_iteration(ab, norm, lt, sigma, guess, fixed, k, p, tol, floor, max
      tau_out) = _workspace(n, p, k, guess, fixed)
     sigmas[0] = sigma
     exact[0] = True
+    # (constant arguments cast to int64 and bool_ here and below: numba compiles a
+    # jitted callee, and everything it calls, once more for each literal argument)
     status, it, nshift, _, _ = _iterate(
-        ab, norm, lt, lts, sigmas, exact, 1, V, theta, KV, XW, M, H, C, op, scratch, KY,
-        residual, k, tol, floor, -1, shift_fraction, shift_rate, tau_out, max_iter, 1, 0,
-        False)
+        ab, norm, lt, lts, sigmas, exact, np.int64(1), V, theta, KV, XW, M, H, C, op,
+        scratch, KY, residual, k, tol, floor, np.int64(-1), shift_fraction, shift_rate,
+        tau_out, max_iter, np.int64(1), np.int64(0), np.bool_(False))
     return status, it, nshift, theta, V, residual, sigmas, tau_out
 
 
@@ -330,14 +332,14 @@ def _indefinite_iteration(ab, norm, lt, sigma, guess, fixed, k, p, tol, floor, m
     if not _cholesky_qr(V, CHOLESKY_QR_LIMIT) > 0.0:
         return _REORTHONORMALIZE, 0, 0, theta, V, residual, sigmas, tau_out
     status, nshift, low_slot = _indefinite_start(
-        ab, norm, lt, sigma, 1, lts, sigmas, exact, V, theta, KV, XW, M, H, C, op, scratch,
-        k, residual, tol, floor, KY)
+        ab, norm, lt, sigma, np.int64(1), lts, sigmas, exact, V, theta, KV, XW, M, H, C, op,
+        scratch, k, residual, tol, floor, KY)
     if status != 0:
         return status, 0, nshift, theta, V, residual, sigmas, tau_out
     status, it, nshift, _, _ = _iterate(
         ab, norm, lt, lts, sigmas, exact, nshift, V, theta, KV, XW, M, H, C, op, scratch,
         KY, residual, k, tol, floor, low_slot, shift_fraction, shift_rate, tau_out,
-        max_iter, 1, 0, False)
+        max_iter, np.int64(1), np.int64(0), np.bool_(False))
     return status, it, nshift, theta, V, residual, sigmas, tau_out
 
 
@@ -350,8 +352,9 @@ def _indefinite_start(ab, norm, lt, sigma, negative, lts, sigmas, exact, V, thet
     without an origin, ``negative < 0``), a low shift below the spectrum after it.
     Returns (status, nshift, low slot): status 0, or 2 (no low shift found) or 3 (the
     block is numerically rank deficient)."""
-    if not _rayleigh_ritz(ab, lts[0], lts, sigmas, 0, exact, V, theta, KV, XW, M, H, C,
-                          op, 0, True, scratch, k, residual, -1, tol, floor, KY)[0]:
+    if not _rayleigh_ritz(ab, lts[0], lts, sigmas, np.int64(0), exact, V, theta, KV, XW,
+                          M, H, C, op, np.int64(0), np.bool_(True), scratch, k, residual,
+                          np.int64(-1), tol, floor, KY)[0]:
         return 3, 0, -1
     need_low = negative < 0 or (
         theta[0] < 0.0 and abs(theta[0]) > LOW_SHIFT_RATIO * abs(theta[k - 1]))
@@ -402,15 +405,15 @@ def _iterate(ab, norm, first, lts, sigmas, exact, nshift, V, theta, KV, XW, M, H
     while it <= max_iter:
         ok, lead, passed, confirmed = _rayleigh_ritz(
             ab, first, lts, sigmas, nshift, exact, V, theta, KV, XW, M, H, C, op, locked,
-            False, scratch, k, residual, low, tol, floor, KY)
+            np.bool_(False), scratch, k, residual, low, tol, floor, KY)
         if not ok and not row_shifts and _rayleigh_ritz(
-                ab, first, lts, sigmas, nshift, exact, V, theta, KV, XW, M, H, C, op, 0,
-                True, scratch, k, residual, low, tol, floor, KY)[0]:
+                ab, first, lts, sigmas, nshift, exact, V, theta, KV, XW, M, H, C, op,
+                np.int64(0), np.bool_(True), scratch, k, residual, low, tol, floor, KY)[0]:
             # X numerically rank deficient before any row shift: the rows collapse onto
             # an eigenvalue far nearer the origin than the others (a near-null mode).
             # The Ritz pairs of the block itself place a shift at every wanted pair.
             nshift = _add_row_shifts(ab, norm, theta, k, lts, sigmas, exact, nshift,
-                                     shift_fraction, 0.0, tau_out, False)
+                                     shift_fraction, 0.0, tau_out, np.bool_(False))
             row_shifts = True
             locked = 0
             it += 1
@@ -429,7 +432,7 @@ def _iterate(ab, norm, first, lts, sigmas, exact, nshift, V, theta, KV, XW, M, H
             locked = 0
         if not row_shifts:  # (a rank-deficient first step must not skip them)
             nshift = _add_row_shifts(ab, norm, theta, k, lts, sigmas, exact, nshift,
-                                     shift_fraction, shift_rate, tau_out, True)
+                                     shift_fraction, shift_rate, tau_out, np.bool_(True))
             row_shifts = True
         it += 1
     return 1, max_iter, nshift, locked, row_shifts
