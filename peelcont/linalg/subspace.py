@@ -72,7 +72,7 @@ block that collapses before any row shift run in one numba call (:func:`_iterate
 warm start takes about two steps, and the Python between a dozen kernel calls cost as
 much as a step's solves. With K's factor at hand the setup joins them in that call —
 the block's allocation, for an indefinite K also its Cholesky QR, the Rayleigh–Ritz of
-the guess and the low shift (:func:`_definite_iteration`, :func:`_indefinite_iteration`).
+the guess and the low shift (:func:`_block_iteration`, one compiled entry for both).
 Python keeps the repairs of a block that does not orthonormalize by Cholesky QR or
 collapses later (Gram–Schmidt with fixed vectors, LAPACK), and the start without an
 origin, all rare.
@@ -145,10 +145,9 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
     negative = -1 if origin is None else int(origin[2])
     if negative >= 0:
         # the usual cases (K's factor at hand, definite or not): one numba call
-        iteration = _definite_iteration if negative == 0 else _indefinite_iteration
-        status, it, nshift, theta, V, residual, sigmas, tau_out = iteration(
-            ab, norm, origin[0], float(origin[1]), guess, fixed, k, p, tol, floor,
-            max_iter, shift_fraction, shift_rate)
+        status, it, nshift, theta, V, residual, sigmas, tau_out = _block_iteration(
+            ab, norm, origin[0], float(origin[1]), negative == 0, guess, fixed, k, p, tol,
+            floor, max_iter, shift_fraction, shift_rate)
         if status != _REORTHONORMALIZE:
             return (status, theta, V, residual, it, float(tau_out[0]), int(tau_out[1]),
                     float(tau_out[2]), tuple(sigmas[:nshift].tolist()))
@@ -168,10 +167,10 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
     # low shift next to the origin; then the shifts of single rows, τ among them
     low_slot = -1
     if negative == 0:
-        # (a block that collapsed in _definite_iteration: again, with the repair)
+        # (a definite block that collapsed in _block_iteration: again, with the repair)
         first = origin[0]
         sigmas[0], exact[0], nshift = origin[1], True, 1
-    else:  # (without an origin, or again after _indefinite_iteration, with the repairs)
+    else:  # (without an origin, or an indefinite one again, with the repairs)
         if (not _cholesky_qr(V, CHOLESKY_QR_LIMIT) > 0.0
                 and orthonormalize_rows(V, p - m) < 0):
             return result(3, 0)
@@ -242,13 +241,14 @@ def definite_warm(ab, norm: float, lt, guess, k: int, tol: float):
 @njit(cache=True, error_model="numpy")
 def _definite_warm_iteration(ab, norm, lt, guess, fixed, k, p, tol, floor, max_iter,
                              shift_fraction, shift_rate):
-    """:func:`_definite_iteration` from σ = 0 with what :func:`definite_warm` hands back
-    taken out in the same call (each array a numba call returns costs a boxing):
+    """:func:`_block_iteration` of a definite K from σ = 0 with what
+    :func:`definite_warm` hands back taken out in the same call (each array a numba call
+    returns costs a boxing):
     (status, steps, whether the k Ritz values ascend, θ[:k], V[:k + KEPT_GUARDS],
     residual[:k], θ[k], τ, its count, its growth)."""
-    status, it, _, theta, V, residual, _, tau_out = _definite_iteration(
-        ab, norm, lt, 0.0, guess, fixed, k, p, tol, floor, max_iter, shift_fraction,
-        shift_rate)
+    status, it, _, theta, V, residual, _, tau_out = _block_iteration(
+        ab, norm, lt, 0.0, np.bool_(True), guess, fixed, k, p, tol, floor, max_iter,
+        shift_fraction, shift_rate)
     ordered = True
     for i in range(k - 1):
         if theta[i] > theta[i + 1]:
@@ -296,46 +296,37 @@ def _workspace(n, p, k, guess, fixed):
 
 
 @njit(cache=True, error_model="numpy")
-def _definite_iteration(ab, norm, lt, sigma, guess, fixed, k, p, tol, floor, max_iter,
-                        shift_fraction, shift_rate):
-    """:func:`block_inverse_iteration` with K − σI positive definite and factored (``lt``:
-    the origin), in one call: (status, steps, nshift, θ, V, residual, sigmas, tau_out),
-    status as there or ``_REORTHONORMALIZE`` (the block collapsed after row shifts: the
-    caller starts again on the path that repairs it). Inverse iteration needs only a
+def _block_iteration(ab, norm, lt, sigma, definite, guess, fixed, k, p, tol, floor,
+                     max_iter, shift_fraction, shift_rate):
+    """:func:`block_inverse_iteration` with K − σI factored (``lt``: the origin), in one
+    call: (status, steps, nshift, θ, V, residual, sigmas, tau_out), status as there or
+    ``_REORTHONORMALIZE`` (the caller starts again on the path that repairs it).
+
+    ``definite``: K − σI is positive definite. Inverse iteration then needs only a
     basis: a rank-deficient V gives a rank-deficient X = (K − σI)⁻¹ V, which the
-    Rayleigh–Ritz step detects and repairs."""
+    Rayleigh–Ritz step detects and repairs; ``_REORTHONORMALIZE`` where the block
+    collapsed after row shifts. Otherwise the block is orthonormalized by Cholesky QR
+    (``_REORTHONORMALIZE`` where that fails), and the Rayleigh–Ritz pairs of the guess
+    decide whether a low shift below the spectrum joins the origin. (One compiled entry
+    for both, with :func:`_indefinite_start` and :func:`_iterate` inlined: numba links a
+    jitted callee's code into each caller's module and generates it there again.)"""
     n = ab.shape[1]
     (V, theta, residual, KV, XW, M, H, C, scratch, op, KY, lts, sigmas, exact,
      tau_out) = _workspace(n, p, k, guess, fixed)
-    sigmas[0] = sigma
-    exact[0] = True
     # (constant arguments cast to int64 and bool_ here and below: numba compiles a
     # jitted callee, and everything it calls, once more for each literal argument)
-    status, it, nshift, _, _ = _iterate(
-        ab, norm, lt, lts, sigmas, exact, np.int64(1), V, theta, KV, XW, M, H, C, op,
-        scratch, KY, residual, k, tol, floor, np.int64(-1), shift_fraction, shift_rate,
-        tau_out, max_iter, np.int64(1), np.int64(0), np.bool_(False))
-    return status, it, nshift, theta, V, residual, sigmas, tau_out
-
-
-@njit(cache=True, error_model="numpy")
-def _indefinite_iteration(ab, norm, lt, sigma, guess, fixed, k, p, tol, floor, max_iter,
-                          shift_fraction, shift_rate):
-    """:func:`block_inverse_iteration` with K − σI indefinite and factored (``lt``: the
-    origin), in one call, returning as :func:`_definite_iteration` does;
-    ``_REORTHONORMALIZE`` also where the block does not orthonormalize by Cholesky QR
-    (the caller starts again on the path that repairs it). The Rayleigh–Ritz pairs of
-    the guess decide whether a low shift below the spectrum joins the origin."""
-    n = ab.shape[1]
-    (V, theta, residual, KV, XW, M, H, C, scratch, op, KY, lts, sigmas, exact,
-     tau_out) = _workspace(n, p, k, guess, fixed)
-    if not _cholesky_qr(V, CHOLESKY_QR_LIMIT) > 0.0:
-        return _REORTHONORMALIZE, 0, 0, theta, V, residual, sigmas, tau_out
-    status, nshift, low_slot = _indefinite_start(
-        ab, norm, lt, sigma, np.int64(1), lts, sigmas, exact, V, theta, KV, XW, M, H, C, op,
-        scratch, k, residual, tol, floor, KY)
-    if status != 0:
-        return status, 0, nshift, theta, V, residual, sigmas, tau_out
+    if definite:
+        sigmas[0] = sigma
+        exact[0] = True
+        nshift, low_slot = np.int64(1), np.int64(-1)
+    else:
+        if not _cholesky_qr(V, CHOLESKY_QR_LIMIT) > 0.0:
+            return _REORTHONORMALIZE, 0, 0, theta, V, residual, sigmas, tau_out
+        status, nshift, low_slot = _indefinite_start(
+            ab, norm, lt, sigma, np.int64(1), lts, sigmas, exact, V, theta, KV, XW, M, H,
+            C, op, scratch, k, residual, tol, floor, KY)
+        if status != 0:
+            return status, 0, nshift, theta, V, residual, sigmas, tau_out
     status, it, nshift, _, _ = _iterate(
         ab, norm, lt, lts, sigmas, exact, nshift, V, theta, KV, XW, M, H, C, op, scratch,
         KY, residual, k, tol, floor, low_slot, shift_fraction, shift_rate, tau_out,
@@ -343,7 +334,8 @@ def _indefinite_iteration(ab, norm, lt, sigma, guess, fixed, k, p, tol, floor, m
     return status, it, nshift, theta, V, residual, sigmas, tau_out
 
 
-@njit(cache=True, error_model="numpy")
+# (inlined into _block_iteration, its one jitted caller: see there)
+@njit(cache=True, error_model="numpy", inline="always")
 def _indefinite_start(ab, norm, lt, sigma, negative, lts, sigmas, exact, V, theta, KV, XW,
                       M, H, C, op, scratch, k, residual, tol, floor, KY):
     """The shifts of a block V (orthonormal) for an indefinite K: the Rayleigh–Ritz of V
@@ -391,7 +383,8 @@ def _rayleigh_ritz(ab, first, lts, sigmas, nshift, exact, V, theta, KV, XW, M, H
     return True, lead, passed, confirmed
 
 
-@njit(cache=True, error_model="numpy")
+# (inlined into _block_iteration, its one jitted caller: see there)
+@njit(cache=True, error_model="numpy", inline="always")
 def _iterate(ab, norm, first, lts, sigmas, exact, nshift, V, theta, KV, XW, M, H, C, op,
              scratch, KY, residual, k, tol, floor, low, shift_fraction, shift_rate, tau_out,
              max_iter, it, locked, row_shifts):
