@@ -90,9 +90,11 @@ def test_a_branch_with_eigenvalues_compiles_no_literal_specialization(tmp_path):
     assert proc.returncode == 0, proc.stderr
     seen = json.loads(proc.stdout.strip().splitlines()[-1])
     # the whole call tree was compiled here, down to the functions called only from
-    # jitted code (the Rayleigh–Ritz step, the LDLᵀ pivot pass, the adhesion block)
+    # jitted code (the Rayleigh–Ritz step, the LDLᵀ pivot pass, the adhesion block),
+    # and the block iteration's one entry from both the warm and the general path
     for name in ("linalg.subspace._rayleigh_ritz", "linalg.ldlt._pivot_pass",
-                 "_generated.adhesion.adhesion_full_block"):
+                 "_generated.adhesion.adhesion_full_block",
+                 "linalg.subspace._block_iteration"):
         assert len(seen["peelcont." + name]) == 1, (name, seen["peelcont." + name])
     literal = {name: sigs for name, sigs in seen.items()
                if any("Literal" in s for s in sigs)}
