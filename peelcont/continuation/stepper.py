@@ -696,7 +696,8 @@ class Stepper:
         if st.held is None:
             return
         spent = Counters.zero()
-        sp = self._locate_held(st.held, LocationContext(self.algorithm, spent, self.options))
+        ctx = LocationContext(self.algorithm, spent, self.options)
+        sp = self._locate_held(st.held, ctx)
         sp.point = None
         self._held_located = (st.held, sp, spent)
 
@@ -757,8 +758,9 @@ class Stepper:
             sp = located[1]
             counters = counters.plus(located[2])
         else:
-            sp = _bracketed(held.detection.kind, held.a, held.b, "held: the branch ended before the "
-                            "next turn showed whether it is a ripple")
+            sp = _bracketed(held.detection.kind, held.a, held.b,
+                            "held: the branch ended before the next turn showed whether "
+                            "it is a ripple")
             sp.index, sp.point = held.index, None
             sp.work = st.history.work[held.index + 1]
         return _merged(st.special_points, [sp]), counters
