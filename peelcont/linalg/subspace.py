@@ -145,12 +145,13 @@ def block_inverse_iteration(ab, norm, origin, guess, k, tol, floor, max_iter,
     negative = -1 if origin is None else int(origin[2])
     if negative >= 0:
         # the usual cases (K's factor at hand, definite or not): one numba call
-        status, it, nshift, theta, V, residual, sigmas, tau_out = _block_iteration(
-            ab, norm, origin[0], float(origin[1]), negative == 0, guess, fixed, k, p, tol,
-            floor, max_iter, shift_fraction, shift_rate)
+        (status, it, nshift, _, theta, V, residual, sigmas, tau, tau_count,
+         tau_growth) = _block_iteration(ab, norm, origin[0], float(origin[1]),
+                                        negative == 0, guess, fixed, k, p, tol, floor,
+                                        max_iter, shift_fraction, shift_rate)
         if status != _REORTHONORMALIZE:
-            return (status, theta, V, residual, it, float(tau_out[0]), int(tau_out[1]),
-                    float(tau_out[2]), tuple(sigmas[:nshift].tolist()))
+            return (status, theta, V, residual, it, tau, tau_count, tau_growth,
+                    tuple(sigmas[:nshift].tolist()))
     (V, theta, residual, KV, XW, M, H, C, scratch, op, KY, lts, sigmas, exact,
      tau_out) = _workspace(n, p, k, guess, fixed)
     # the factorizations of K − σI in use: slot o has the shift sigmas[o], the factor
@@ -227,34 +228,17 @@ def definite_warm(ab, norm: float, lt, guess, k: int, tol: float):
     collapsed and needs its repair, Ritz values out of order).
     """
     p, fixed, shift_rate = _block_start(guess, k, ab.shape[1])
-    (status, it, ordered, values, rows, residuals, next_value, tau, tau_count,
-     tau_growth) = _definite_warm_iteration(ab, norm, lt, guess, fixed, k, p, tol,
-                                            RESIDUAL_FLOOR * norm, MAX_ITERATIONS,
-                                            ROW_SHIFT_FRACTION, shift_rate)
+    (status, it, _, ordered, theta, V, residual, _, tau, tau_count,
+     tau_growth) = _block_iteration(ab, norm, lt, 0.0, True, guess, fixed, k, p, tol,
+                                    RESIDUAL_FLOOR * norm, MAX_ITERATIONS,
+                                    ROW_SHIFT_FRACTION, shift_rate)
     if status != 0:
         return GENERAL if status == _REORTHONORMALIZE else None
     if not ordered:
         return GENERAL
-    return (values, rows[:k], rows, it, residuals, next_value, tau, tau_count, tau_growth)
-
-
-@njit(cache=True, error_model="numpy")
-def _definite_warm_iteration(ab, norm, lt, guess, fixed, k, p, tol, floor, max_iter,
-                             shift_fraction, shift_rate):
-    """:func:`_block_iteration` of a definite K from σ = 0 with what
-    :func:`definite_warm` hands back taken out in the same call (each array a numba call
-    returns costs a boxing):
-    (status, steps, whether the k Ritz values ascend, θ[:k], V[:k + KEPT_GUARDS],
-    residual[:k], θ[k], τ, its count, its growth)."""
-    status, it, _, theta, V, residual, _, tau_out = _block_iteration(
-        ab, norm, lt, 0.0, np.bool_(True), guess, fixed, k, p, tol, floor, max_iter,
-        shift_fraction, shift_rate)
-    ordered = True
-    for i in range(k - 1):
-        if theta[i] > theta[i + 1]:
-            ordered = False
-    return (status, it, ordered, theta[:k], V[:k + KEPT_GUARDS], residual[:k], theta[k],
-            tau_out[0], int(tau_out[1]), tau_out[2])
+    rows = V[:k + KEPT_GUARDS]
+    return (theta[:k], rows[:k], rows, it, residual[:k], theta[k], tau, tau_count,
+            tau_growth)
 
 
 #: :func:`_iterate`'s request to re-orthonormalize the block (in Python, where the
@@ -299,8 +283,13 @@ def _workspace(n, p, k, guess, fixed):
 def _block_iteration(ab, norm, lt, sigma, definite, guess, fixed, k, p, tol, floor,
                      max_iter, shift_fraction, shift_rate):
     """:func:`block_inverse_iteration` with K − σI factored (``lt``: the origin), in one
-    call: (status, steps, nshift, θ, V, residual, sigmas, tau_out), status as there or
-    ``_REORTHONORMALIZE`` (the caller starts again on the path that repairs it).
+    call: (status, steps, nshift, whether the k first Ritz values ascend, θ, V, residual,
+    sigmas, τ, its count, its growth), status as there or ``_REORTHONORMALIZE`` (the
+    caller starts again on the path that repairs it). (The one compiled entry for the
+    warm start at a stable point as well, :func:`definite_warm`, which takes its parts
+    of the result in Python: numba links a jitted callee's code into each caller's
+    module and generates it there again, so a second entry would compile the whole
+    iteration twice.)
 
     ``definite``: K − σI is positive definite. Inverse iteration then needs only a
     basis: a rank-deficient V gives a rank-deficient X = (K − σI)⁻¹ V, which the
@@ -308,8 +297,7 @@ def _block_iteration(ab, norm, lt, sigma, definite, guess, fixed, k, p, tol, flo
     collapsed after row shifts. Otherwise the block is orthonormalized by Cholesky QR
     (``_REORTHONORMALIZE`` where that fails), and the Rayleigh–Ritz pairs of the guess
     decide whether a low shift below the spectrum joins the origin. (One compiled entry
-    for both, with :func:`_indefinite_start` and :func:`_iterate` inlined: numba links a
-    jitted callee's code into each caller's module and generates it there again.)"""
+    for both, with :func:`_indefinite_start` and :func:`_iterate` inlined.)"""
     n = ab.shape[1]
     (V, theta, residual, KV, XW, M, H, C, scratch, op, KY, lts, sigmas, exact,
      tau_out) = _workspace(n, p, k, guess, fixed)
@@ -321,17 +309,24 @@ def _block_iteration(ab, norm, lt, sigma, definite, guess, fixed, k, p, tol, flo
         nshift, low_slot = np.int64(1), np.int64(-1)
     else:
         if not _cholesky_qr(V, CHOLESKY_QR_LIMIT) > 0.0:
-            return _REORTHONORMALIZE, 0, 0, theta, V, residual, sigmas, tau_out
+            return (_REORTHONORMALIZE, 0, 0, False, theta, V, residual, sigmas,
+                    tau_out[0], int(tau_out[1]), tau_out[2])
         status, nshift, low_slot = _indefinite_start(
             ab, norm, lt, sigma, np.int64(1), lts, sigmas, exact, V, theta, KV, XW, M, H,
             C, op, scratch, k, residual, tol, floor, KY)
         if status != 0:
-            return status, 0, nshift, theta, V, residual, sigmas, tau_out
+            return (status, 0, nshift, False, theta, V, residual, sigmas, tau_out[0],
+                    int(tau_out[1]), tau_out[2])
     status, it, nshift, _, _ = _iterate(
         ab, norm, lt, lts, sigmas, exact, nshift, V, theta, KV, XW, M, H, C, op, scratch,
         KY, residual, k, tol, floor, low_slot, shift_fraction, shift_rate, tau_out,
         max_iter, np.int64(1), np.int64(0), np.bool_(False))
-    return status, it, nshift, theta, V, residual, sigmas, tau_out
+    ordered = True
+    for i in range(k - 1):
+        if theta[i] > theta[i + 1]:
+            ordered = False
+    return (status, it, nshift, ordered, theta, V, residual, sigmas, tau_out[0],
+            int(tau_out[1]), tau_out[2])
 
 
 # (inlined into _block_iteration, its one jitted caller: see there)
