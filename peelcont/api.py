@@ -122,7 +122,7 @@ def trace(scene=None, overrides=None, *, out=None, progress=None, **kw):
 
 def trace_scene(scene=None, overrides=None, *, out=None, progress=None, options=None,
                 events=(), until=None, resume=False, force=False,
-                plot=True) -> TracedScene:
+                plot=True, compile_ahead=False) -> TracedScene:
     """:func:`trace`, returning the scene, its problem and the branch.
 
     Parameters
@@ -151,6 +151,10 @@ def trace_scene(scene=None, overrides=None, *, out=None, progress=None, options=
         (the result files record that it was forced, and from what).
     plot : bool
         Also write ``NAME.png`` (with ``out``).
+    compile_ahead : bool
+        On a cold numba cache, compile the kernels in two processes first
+        (:func:`peelcont.compilation.compile_ahead`, as ``peelcont run`` does); the
+        time counts as ``compile_time``.
     """
     from peelcont.continuation.checkpoint import attach_metadata
     from peelcont.model.device import problem_for
@@ -166,13 +170,16 @@ def trace_scene(scene=None, overrides=None, *, out=None, progress=None, options=
         forced_from = verify_checkpoint(checkpoint, identity, force=force)
         if forced_from is not None:
             identity = run_identity(loaded, opts.to_dict(), forced_from=forced_from)
-    from peelcont.compilation import watch
+    from peelcont import compilation
 
     notice = getattr(progress, "compiling", None)
-    with output_folder(out, loaded.name), watch(notice) as clock:
+    with output_folder(out, loaded.name), compilation.watch(notice) as clock:
         if checkpoint is not None:
             attach_metadata(checkpoint, identity)
         try:
+            if compile_ahead:
+                with clock.timing():
+                    compilation.compile_ahead(loaded)
             from peelcont.model.adequacy import run_report, warn_if_inadequate
             warn_if_inadequate(loaded)  # before the run: a mesh that cannot resolve the front
             problem = problem_for(loaded)

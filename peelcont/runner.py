@@ -405,7 +405,7 @@ def run_command(args) -> int:
         try:
             traced = trace_scene(args.scene, args.overrides, out=out, plot=plot,
                                  progress=bar, resume=args.resume,
-                                 force=getattr(args, "force", False))
+                                 force=getattr(args, "force", False), compile_ahead=True)
         except KeyboardInterrupt as exc:
             bar.close()
             name = getattr(exc, "signal_name", "SIGINT")

@@ -49,7 +49,9 @@ start-up is shown separately): wall time of the whole set.
 
 *Start-up*: a fresh interpreter (a subprocess) imports peelcont, builds the default
 problem and traces its branch to snap-off; cold with ``NUMBA_CACHE_DIR`` an empty
-temporary folder (every kernel compiles), warm with the same folder populated. The
+temporary folder (every kernel compiles), warm with the same folder populated. Like
+``peelcont run`` it first calls :func:`peelcont.compilation.compile_ahead`, which on
+the cold cache compiles in two processes (and on the warm one does nothing). The
 time is the subprocess's wall time, interpreter start included.
 
 *Peak memory*: the high-water mark of the resident set (``VmHWM``; ``ru_maxrss`` where
@@ -493,6 +495,7 @@ def peak_rss():
 
 rss_start = peak_rss()
 t0 = time.perf_counter()
+from peelcont.compilation import compile_ahead
 from peelcont.continuation import continuation
 from peelcont.model import PeelingProblem
 from peelcont.runner import options_from_scene
@@ -500,13 +503,15 @@ from peelcont.scene import load_scene
 t1 = time.perf_counter()
 rss_import = peak_rss()
 scene = load_scene(sys.argv[1], json.loads(sys.argv[2]))
+compile_ahead(scene)  # as peelcont run does: on a cold cache, in two processes
+t1a = time.perf_counter()
 problem = PeelingProblem(scene)
 problem.initial_state()
 t2 = time.perf_counter()
 rss_setup = peak_rss()
 branch = continuation(problem, options_from_scene(scene))
 t3 = time.perf_counter()
-print(json.dumps({"import": t1 - t0, "setup": t2 - t1, "branch": t3 - t2,
+print(json.dumps({"import": t1 - t0, "ahead": t1a - t1, "setup": t2 - t1a, "branch": t3 - t2,
                   "wall_time": branch.wall_time, "points": len(branch),
                   "status": branch.status, "states_bytes": int(branch.states.nbytes),
                   "rss_start": rss_start, "rss_import": rss_import, "rss_setup": rss_setup,
@@ -532,7 +537,7 @@ def _child(elements: int, cache_dir=None) -> dict:
 
 
 def _median_runs(runs) -> dict:
-    keys = ("total", "import", "setup", "branch")
+    keys = ("total", "import", "ahead", "setup", "branch")
     return {k: _median(r[k] for r in runs) for k in keys} | {"runs": len(runs)}
 
 
@@ -709,8 +714,9 @@ def _why(parts: dict) -> dict:
                               f"(E/E0 = {slowest['ratio']:g} alone: "
                               f"{slowest['linearizations']} iterations = "
                               f"{slowest['linearizations'] * t1_floor:.2f} s)",
-        "cold_start": f"compiling: set-up {cold['setup']:.1f} s + first branch "
-                      f"{cold['branch']:.1f} s; import {cold['import']:.1f} s",
+        "cold_start": f"compiling ahead in two processes {cold['ahead']:.1f} s + set-up "
+                      f"{cold['setup']:.1f} s + first branch {cold['branch']:.1f} s; "
+                      f"import {cold['import']:.1f} s",
         "memory_3000": (f"a process running one trivial numba function peaks at "
                         f"{mem['numba_floor'] / 1e6:.0f} MB; " if mem.get("numba_floor")
                         else "") +
@@ -809,7 +815,8 @@ def startup_rows(st: dict, elements: int) -> list:
         r = st[kind]
         rows.append(_row("start-up", label, r["total"], "s",
                          f"fresh interpreter to a first branch to snap-off, {elements} "
-                         f"elements: import {r['import']:.2f} s, set-up {r['setup']:.2f} s, "
+                         f"elements: import {r['import']:.2f} s, compiling ahead "
+                         f"{r['ahead']:.2f} s, set-up {r['setup']:.2f} s, "
                          f"branch {r['branch']:.2f} s; median of {r['runs']}"))
     return rows
 
