@@ -7,11 +7,11 @@ one has lasted ``after`` seconds, and adds up the time of the outermost compilat
 (numba's ``numba:compile`` events; loading from the cache is not one). The run reports
 that as ``compile_time``, apart from the continuation's ``wall_time``.
 
-On a cold cache :func:`compile_ahead` halves that wait on a machine with two cores or
-more: the eigensolver's kernels, about two thirds of the compilation, compile in this
-process on a small matrix while a second process traces the scene on a coarse mesh
-without eigenvalues, which compiles (and caches) the scene's assembly, factorization
-and continuation kernels. The run itself then loads them all from the cache.
+On a cold cache :func:`compile_ahead` shortens that wait on a machine with two cores or
+more: the eigensolver's kernels, most of the compilation, compile in this process on
+small matrices while a second process traces the scene on a coarse mesh without
+eigenvalues, which compiles (and caches) the scene's assembly, factorization and
+continuation kernels. The run itself then loads them all from the cache.
 """
 
 from __future__ import annotations
@@ -154,14 +154,17 @@ def compile_ahead(scene) -> bool:
     from peelcont.scene import scene_to_toml
 
     with tempfile.TemporaryDirectory(prefix="peelcont-compile-") as folder:
-        path = Path(folder) / f"{scene.name}.toml"
+        path = Path(folder) / "scene.toml"
         path.write_text(scene_to_toml(scene), encoding="utf-8")
         env = dict(os.environ)
         if config.CACHE_DIR:
             env["NUMBA_CACHE_DIR"] = str(config.CACHE_DIR)
-        child = subprocess.Popen(_child_command(path), stdin=subprocess.DEVNULL,
-                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                                 env=env)
+        try:
+            child = subprocess.Popen(_child_command(path), stdin=subprocess.DEVNULL,
+                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                     env=env)
+        except OSError:  # (no interpreter to start, no processes left): the run compiles
+            return False
         try:
             exercise_eigensolver(scene.continuation.eigenvalues)
             child.wait(timeout=AHEAD_TIMEOUT)

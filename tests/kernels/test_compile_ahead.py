@@ -76,6 +76,13 @@ def test_a_second_process_that_fails_fails_nothing(cold, monkeypatch):
     assert compilation.compile_ahead(load_scene("gecko")) is True
 
 
+def test_a_second_process_that_cannot_start_fails_nothing(cold, monkeypatch, tmp_path):
+    monkeypatch.setattr(compilation, "_child_command",
+                        lambda path: [str(tmp_path / "no-such-interpreter")])
+    assert compilation.compile_ahead(load_scene("gecko")) is False
+    assert cold == []
+
+
 def test_an_interrupt_stops_the_second_process(cold, monkeypatch):
     children = []
     real_popen = subprocess.Popen
