@@ -40,9 +40,20 @@ def cli(*args, timeout=600, **kw) -> subprocess.CompletedProcess:
                           text=True, env=env(), timeout=timeout, **kw)
 
 
-def popen(*args, **kw) -> subprocess.Popen:
-    """``peelcont ARGS`` started in its own session (so its whole tree can be killed)."""
-    return subprocess.Popen([sys.executable, "-m", "peelcont.cli", *args],
+#: ``peelcont`` with SIGINT handled as in a terminal's foreground job. A process started
+#: in the background by a non-interactive shell (``nohup pytest … &``) ignores SIGINT,
+#: its children inherit that, and Python then installs no handler for it.
+_INTERRUPTIBLE = ("import runpy, signal; "
+                  "signal.signal(signal.SIGINT, signal.default_int_handler); "
+                  "runpy.run_module('peelcont.cli', run_name='__main__')")
+
+
+def popen(*args, interruptible=False, **kw) -> subprocess.Popen:
+    """``peelcont ARGS`` started in its own session (so its whole tree can be killed);
+    ``interruptible``: with SIGINT raising KeyboardInterrupt whatever this process
+    ignores (a test that sends Ctrl-C)."""
+    command = ["-c", _INTERRUPTIBLE] if interruptible else ["-m", "peelcont.cli"]
+    return subprocess.Popen([sys.executable, *command, *args],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             env=env(), start_new_session=True, **kw)
 

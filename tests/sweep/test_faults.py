@@ -14,8 +14,6 @@ import json
 import os
 import shutil
 import signal
-import subprocess
-import sys
 import time
 
 import pytest
@@ -23,7 +21,7 @@ import pytest
 from peelcont.sweep.options import SweepOptions
 from peelcont.sweep.run import run_sweep
 from peelcont.sweep.spec import SweepSpec
-from tests.sweep.common import cli, env, last_json, numbers, popen
+from tests.sweep.common import cli, last_json, numbers, popen
 
 psutil = pytest.importorskip("psutil")
 
@@ -151,22 +149,11 @@ LONG_ARGS = ("sweep", "gecko", "--param", "material.E=1.5:5:24",
              *[a for f in FIXED for a in ("--set", f)], "--no-plot", "--json")
 
 
-#: ``peelcont ARGS`` with SIGINT handled as in a terminal's foreground job. A process
-#: started in the background by a non-interactive shell (``nohup pytest … &``) ignores
-#: SIGINT, its children inherit that, and Python then installs no handler for it: the
-#: sweep would run to its end through the Ctrl-C.
-_INTERRUPTIBLE = ("import runpy, signal; "
-                  "signal.signal(signal.SIGINT, signal.default_int_handler); "
-                  "runpy.run_module('peelcont.cli', run_name='__main__')")
-
-
 @pytest.mark.parametrize("workers", ["2", "1"])
 def test_ctrl_c_stops_the_sweep_and_keeps_what_is_finished(tmp_path, workers):
     out = tmp_path / "s"
-    proc = subprocess.Popen([sys.executable, "-c", _INTERRUPTIBLE, *LONG_ARGS,
-                             "--workers", workers, "--out", str(out)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            env=env(), start_new_session=True)
+    # (SIGINT as a terminal's foreground job has it: see tests/sweep/common.py)
+    proc = popen(*LONG_ARGS, "--workers", workers, "--out", str(out), interruptible=True)
     try:
         _wait_for(lambda: len(_results(out)) >= 1, what="the first result")
         # (a sweep that has already ended would make the interrupt a test of nothing)
