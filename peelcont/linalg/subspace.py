@@ -303,25 +303,22 @@ def _block_iteration(ab, norm, lt, sigma, definite, guess, fixed, k, p, tol, flo
      tau_out) = _workspace(n, p, k, guess, fixed)
     # (constant arguments cast to int64 and bool_ here and below: numba compiles a
     # jitted callee, and everything it calls, once more for each literal argument)
+    status, it, nshift, low_slot = np.int64(0), np.int64(0), np.int64(1), np.int64(-1)
     if definite:
         sigmas[0] = sigma
         exact[0] = True
-        nshift, low_slot = np.int64(1), np.int64(-1)
+    elif not _cholesky_qr(V, CHOLESKY_QR_LIMIT) > 0.0:
+        status, nshift = np.int64(_REORTHONORMALIZE), np.int64(0)
     else:
-        if not _cholesky_qr(V, CHOLESKY_QR_LIMIT) > 0.0:
-            return (_REORTHONORMALIZE, 0, 0, False, theta, V, residual, sigmas,
-                    tau_out[0], int(tau_out[1]), tau_out[2])
         status, nshift, low_slot = _indefinite_start(
             ab, norm, lt, sigma, np.int64(1), lts, sigmas, exact, V, theta, KV, XW, M, H,
             C, op, scratch, k, residual, tol, floor, KY)
-        if status != 0:
-            return (status, 0, nshift, False, theta, V, residual, sigmas, tau_out[0],
-                    int(tau_out[1]), tau_out[2])
-    status, it, nshift, _, _ = _iterate(
-        ab, norm, lt, lts, sigmas, exact, nshift, V, theta, KV, XW, M, H, C, op, scratch,
-        KY, residual, k, tol, floor, low_slot, shift_fraction, shift_rate, tau_out,
-        max_iter, np.int64(1), np.int64(0), np.bool_(False))
-    ordered = True
+    if status == 0:
+        status, it, nshift, _, _ = _iterate(
+            ab, norm, lt, lts, sigmas, exact, nshift, V, theta, KV, XW, M, H, C, op,
+            scratch, KY, residual, k, tol, floor, low_slot, shift_fraction, shift_rate,
+            tau_out, max_iter, np.int64(1), np.int64(0), np.bool_(False))
+    ordered = status == 0
     for i in range(k - 1):
         if theta[i] > theta[i + 1]:
             ordered = False
